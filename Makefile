@@ -1,0 +1,48 @@
+# glider: the pipeline as make targets. Everything runs in the project's own virtual environment.
+PYTHON3 ?= python3
+VENV    := .venv
+PY      := $(VENV)/bin/python
+STAMP   := $(VENV)/.installed-stamp
+OUT     ?= out
+
+.PHONY: all setup generate check-generated lint pytest test run bench clean
+
+all: test
+
+# A fresh venv with the package (compiled from generated/) and the dev tools; rebuilt when the
+# generated C, the build script or the dependencies change.
+$(STAMP): pyproject.toml setup.py generated/manifest.json $(wildcard generated/*.c)
+	test -x $(PY) || $(PYTHON3) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e ".[dev]"
+	touch $@
+
+setup: $(STAMP)
+
+generate: $(STAMP)
+	$(PY) -m derive.generate generated
+
+check-generated: $(STAMP)
+	@tmp=$$(mktemp -d) && $(PY) -m derive.generate $$tmp >/dev/null && \
+	  if diff -r generated $$tmp >/dev/null; then echo "generated/ is up to date"; rm -rf $$tmp; \
+	  else diff -r generated $$tmp | head -n 20; rm -rf $$tmp; \
+	       echo "generated/ is stale: run 'make generate' and commit"; exit 1; fi
+
+lint: $(STAMP)
+	$(VENV)/bin/ruff check .
+
+pytest: $(STAMP)
+	$(PY) -m pytest
+
+# The README's test command.
+test: lint check-generated pytest
+
+# The README's main command.
+run: $(STAMP)
+	$(VENV)/bin/glider run --out $(OUT)
+
+bench: $(STAMP)
+	PYTHONPATH=. $(PY) benchmarks/bench.py --json $(OUT)/bench.json
+
+clean:
+	rm -rf build glider/*.so *.egg-info .pytest_cache .ruff_cache

@@ -1,0 +1,70 @@
+"""Every generated function, declared once (see :mod:`derive.registry`)."""
+
+from __future__ import annotations
+
+import casadi as ca
+
+from . import model
+from .registry import Arg, Spec, register
+from .symbols import INPUT, PARAMS, STATE, STEADY
+
+X = Arg("x", len(STATE), doc="state [x y z (m), phi theta psi (rad), v (m/s), w (rad/s)]")
+U = Arg("u", len(INPUT), doc="input [m0 (kg), rp1 (m), delta (rad)]")
+P = Arg("p", len(PARAMS), doc="vehicle parameters and actuator limits, in manifest order")
+
+MODEL = "glider_model"
+
+
+def _dynamics(x, u, p):
+    return [model.dynamics(x, u, p)]
+
+
+def _jacobians(x, u, p):
+    f = model.dynamics(x, u, p)
+    return [ca.jacobian(f, x), ca.jacobian(f, u)]
+
+
+def _input_affine(x, u, p):
+    accel = model.dynamics(x, u, p)[6:12]
+    f0, g = model.input_affine_terms(accel, u)
+    return [f0, g, model.input_structure_derivatives(accel, u)]
+
+
+def _steady_residual(z, u, p):
+    x = model.steady_state_from_unknowns(z)
+    residual = model.dynamics(x, u, p)[6:12]
+    return [residual, ca.jacobian(residual, z), x]
+
+
+def _rk4(x, u, p, h):
+    return [model.rk4_step(x, u, p, h)]
+
+
+def _pose(x, u, p):
+    return list(model.pose_derivatives(x, u, p))
+
+
+register(Spec("glider_dynamics", MODEL, [X, U, P],
+              [Arg("xdot", 12, doc="dX/dt, Eq. 2")], _dynamics,
+              doc="Right-hand side of the 6-DOF glider dynamics (Eq. 1-2, corrected)."))
+register(Spec("glider_jacobians", MODEL, [X, U, P],
+              [Arg("A", 12, 12, doc="df/dX"), Arg("B", 12, 3, doc="df/du")], _jacobians,
+              doc="Jacobians of the dynamics by automatic differentiation."))
+register(Spec("glider_input_affine", MODEL, [X, U, P],
+              [Arg("f0", 6, doc="accelerations at u = 0"),
+               Arg("G", 6, 4, doc="coefficients of m0, rp1, delta, delta^2 (Eq. 3)"),
+               Arg("vanishing", 6, 9, doc="derivatives Eq. 3 says vanish")], _input_affine,
+              doc="Input-affine decomposition of the accelerations, Eq. 3, and its check."))
+register(Spec("glider_steady_residual", MODEL,
+              [Arg("z", len(STEADY), doc="[v1 v2 v3 (m/s), phi theta (rad), Omega (rad/s)]"), U, P],
+              [Arg("r", 6, doc="accelerations of the steady spiral"),
+               Arg("J", 6, 6, doc="dr/dz"), Arg("x", 12, doc="the corresponding state")],
+              _steady_residual, doc="Residual of a steady spiral (or glide) for Newton's method."))
+register(Spec("glider_rk4", MODEL, [X, U, P, Arg("h", 1, doc="step (s)")],
+              [Arg("x_next", 12, doc="state after one RK4 step")], _rk4,
+              doc="One RK4 step of the plant with the input held."))
+register(Spec("glider_pose", MODEL, [X, U, P],
+              [Arg("pose", 4, doc="[x y z (m), theta (rad)]"),
+               Arg("pose_dot", 4, doc="d pose/dt"), Arg("pose_ddot", 4, doc="d2 pose/dt2")],
+              _pose, doc="Pose and its two time derivatives along the dynamics (virtual copy)."))
+

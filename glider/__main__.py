@@ -1,0 +1,7 @@
+"""``python -m glider`` is the ``glider`` command."""
+
+import sys
+
+from .cli import main
+
+sys.exit(main())

@@ -1,0 +1,249 @@
+"""The glider's dynamics from the compiled generated code: right-hand side, Jacobians, equilibria.
+
+All quantities are SI: state ``X = [x, y, z (m, z down), phi, theta, psi (rad), v1, v2, v3 (m/s),
+w1, w2, w3 (rad/s)]`` (Eq. 1) and input ``u = [m0 (kg), rp1 (m), delta (rad)]``.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._checks import as_vector
+from ._native import library
+from .params import Params
+
+N_STATE, N_INPUT = 12, 3
+SINGULAR_COS = 1e-6
+"""|cos(theta)| below this is flagged: the Euler-angle rates of Eq. 2 are singular at +/-90 deg."""
+
+
+class SingularConfigurationWarning(RuntimeWarning):
+    """A configuration near a singularity of the equations: the result is finite but regularised."""
+
+
+class Model:
+    """The 6-DOF glider of Eq. 1-2 (with the specification's corrections) for one vehicle.
+
+    Parameters
+    ----------
+    params : Params
+        The vehicle (see :func:`glider.load_params`); passed to the generated code at run time.
+
+    Examples
+    --------
+    >>> import glider
+    >>> model = glider.Model(glider.load_params())
+    >>> xdot = model.rhs(x, [0.05, 0.005, 0.0])  # doctest: +SKIP
+    """
+
+    def __init__(self, params: Params) -> None:
+        if not isinstance(params, Params):
+            raise TypeError(f"params must be glider.Params, got {type(params).__name__}")
+        lib = library()
+        self.params = params
+        self.p = params.vector(lib.vector_names("params"))
+        self._rhs = lib.function("glider_dynamics")
+        self._jac = lib.function("glider_jacobians")
+        self._affine = lib.function("glider_input_affine")
+        for fn in (self._rhs, self._jac, self._affine):
+            fn.inputs["p"][:] = self.p
+
+    @staticmethod
+    def _flag_singular(x: np.ndarray) -> None:
+        if abs(math.cos(x[4])) < SINGULAR_COS:
+            warnings.warn(f"|cos(theta)| < {SINGULAR_COS:g} at theta = {x[4]!r} rad: the Euler "
+                          "rates are regularised (finite but not physical)",
+                          SingularConfigurationWarning, stacklevel=3)
+
+    def rhs(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """Time derivative of the state, Eq. 2.
+
+        Parameters
+        ----------
+        x : array_like, shape (12,)
+            State [x, y, z (m), phi, theta, psi (rad), v1, v2, v3 (m/s), w1, w2, w3 (rad/s)].
+        u : array_like, shape (3,)
+            Input [m0 (kg), rp1 (m), delta (rad)].
+
+        Returns
+        -------
+        numpy.ndarray, shape (12,)
+            dX/dt in the units of the state per second.
+        """
+        fn = self._rhs
+        fn.inputs["x"][:] = as_vector(x, N_STATE, "x")
+        fn.inputs["u"][:] = as_vector(u, N_INPUT, "u")
+        self._flag_singular(fn.inputs["x"])
+        fn.call()
+        return fn.outputs["xdot"].copy()
+
+    def jacobians(self, x: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Jacobians of :meth:`rhs` by automatic differentiation.
+
+        Parameters
+        ----------
+        x : array_like, shape (12,)
+            State (SI units, as in :meth:`rhs`).
+        u : array_like, shape (3,)
+            Input [m0 (kg), rp1 (m), delta (rad)].
+
+        Returns
+        -------
+        A : numpy.ndarray, shape (12, 12)
+            d(dX/dt)/dX.
+        B : numpy.ndarray, shape (12, 3)
+            d(dX/dt)/du.
+        """
+        fn = self._jac
+        fn.inputs["x"][:] = as_vector(x, N_STATE, "x")
+        fn.inputs["u"][:] = as_vector(u, N_INPUT, "u")
+        self._flag_singular(fn.inputs["x"])
+        fn.call()
+        return np.array(fn.outputs["A"]), np.array(fn.outputs["B"])
+
+    def input_affine(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Eq. 3: accelerations ``[dv/dt, dw/dt] = f0 + G [m0, rp1, delta, delta^2]``.
+
+        Parameters
+        ----------
+        x : array_like, shape (12,)
+            State (SI units).
+
+        Returns
+        -------
+        f0 : numpy.ndarray, shape (6,)
+            Accelerations at zero input (m/s^2, rad/s^2).
+        G : numpy.ndarray, shape (6, 4)
+            Their coefficients of m0 (per kg), rp1 (per m), delta (per rad) and delta^2.
+        """
+        fn = self._affine
+        fn.inputs["x"][:] = as_vector(x, N_STATE, "x")
+        fn.call()
+        return fn.outputs["f0"].copy(), np.array(fn.outputs["G"])
+
+
+@dataclass(frozen=True)
+class SteadyState:
+    """A steady glide or steady spiral (all angles in rad, speeds in m/s, lengths in m).
+
+    ``radius`` is ``inf`` for a straight glide (turn rate zero); ``glide_angle`` is the flight-path
+    angle ``-atan2(dz/dt, horizontal speed)``, negative when descending (``theta - alpha`` in the
+    vertical plane).
+    """
+
+    x: np.ndarray
+    u: np.ndarray
+    speed: float
+    alpha: float
+    beta: float
+    theta: float
+    phi: float
+    turn_rate: float
+    radius: float
+    glide_angle: float
+    descent_rate: float
+    iterations: int
+    residual: float
+
+
+class SteadyStateError(RuntimeError):
+    """Newton's method found no steady glide for the given input."""
+
+
+def _newton(fn, z: np.ndarray, tol: float, max_iter: int) -> tuple[np.ndarray, int, float]:
+    def evaluate(zz):
+        fn.inputs["z"][:] = zz
+        fn.call()
+        return fn.outputs["r"].copy(), np.array(fn.outputs["J"])
+
+    r, jac = evaluate(z)
+    norm = float(np.max(np.abs(r)))
+    for iteration in range(1, max_iter + 1):
+        if norm < tol:
+            return z, iteration - 1, norm
+        try:
+            step = np.linalg.solve(jac, -r)
+        except np.linalg.LinAlgError:
+            break
+        lam = 1.0
+        while lam > 1e-4:
+            trial = z + lam * step
+            r_t, jac_t = evaluate(trial)
+            norm_t = float(np.max(np.abs(r_t)))
+            if np.isfinite(norm_t) and norm_t < norm * (1 - 1e-4 * lam) or norm_t < tol:
+                z, r, jac, norm = trial, r_t, jac_t, norm_t
+                break
+            lam *= 0.5
+        else:
+            break
+    if norm < tol:
+        return z, max_iter, norm
+    raise SteadyStateError(f"Newton's method did not converge (max residual {norm:.3g})")
+
+
+def steady_state(params: Params, u: np.ndarray, tol: float = 1e-12,
+                 max_iter: int = 60) -> SteadyState:
+    """Steady glide or steady spiral of the vehicle under a constant input (Newton's method).
+
+    Solves the six accelerations = 0 for ``[v1, v2, v3, phi, theta, Omega]`` with the angular
+    velocity a turn about the vertical, ``w = Omega R^T k`` (as in the reference work on gliding
+    robotic fish). The straight glide at ``delta = 0`` is solved first from a generic guess; a
+    nonzero tail angle is then reached by continuation in ``delta``.
+
+    Parameters
+    ----------
+    params : Params
+        The vehicle.
+    u : array_like, shape (3,)
+        Constant input [m0 (kg), rp1 (m), delta (rad)]; ``m0`` must be nonzero (a neutrally
+        buoyant glider has no steady glide).
+    tol : float
+        Tolerance on the largest acceleration residual (m/s^2, rad/s^2).
+    max_iter : int
+        Newton iterations allowed per continuation step.
+
+    Returns
+    -------
+    SteadyState
+        The equilibrium state and its speed V, alpha, beta, theta, phi, turn rate, radius and
+        glide angle.
+
+    Raises
+    ------
+    ValueError
+        If ``u`` has the wrong shape, is not finite, or ``m0`` is zero.
+    SteadyStateError
+        If Newton's method does not converge.
+    """
+    u = as_vector(u, N_INPUT, "u")
+    if u[0] == 0:
+        raise ValueError("u: m0 must be nonzero for a steady glide (neutral buoyancy only hovers)")
+    lib = library()
+    fn = lib.function("glider_steady_residual")
+    fn.inputs["p"][:] = params.vector(lib.vector_names("params"))
+    sink = math.copysign(1.0, u[0])
+    z = np.array([0.3, 0.0, 0.01 * sink, 0.0, -0.4 * sink, 0.0])
+    iterations = 0
+    n_steps = max(1, math.ceil(abs(u[2]) / 0.05))
+    for delta in np.linspace(0.0, u[2], n_steps + 1):
+        fn.inputs["u"][:] = (u[0], u[1], delta)
+        z, its, residual = _newton(fn, z, tol, max_iter)
+        iterations += its
+    x = fn.outputs["x"].copy()
+    v = x[6:9]
+    speed = float(np.linalg.norm(v))
+    theta, phi, omega = float(z[4]), float(z[3]), float(z[5])
+    c_t, s_t, c_f, s_f = math.cos(theta), math.sin(theta), math.cos(phi), math.sin(phi)
+    descent = -s_t * v[0] + s_f * c_t * v[1] + c_f * c_t * v[2]
+    horizontal = math.sqrt(max(speed**2 - descent**2, 0.0))
+    radius = horizontal / abs(omega) if abs(omega) > 1e-12 else math.inf
+    return SteadyState(
+        x=x, u=u, speed=speed, alpha=math.atan2(v[2], v[0]), beta=math.asin(v[1] / speed),
+        theta=theta, phi=phi, turn_rate=omega, radius=radius,
+        glide_angle=-math.atan2(descent, horizontal), descent_rate=float(descent),
+        iterations=iterations, residual=residual,
+    )

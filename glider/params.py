@@ -1,0 +1,203 @@
+"""The vehicle's parameter table: a human-edited TOML file, validated into a typed, immutable form.
+
+The file has a ``[parameters]`` table of ``name = { value, unit, note }`` entries, a ``[limits]``
+table of ``input = { min, max, unit, note }`` entries, and a free-form ``[provenance]`` table. The
+parameter vector handed to the generated code is built by name in the order of the manifest, so a
+new vehicle needs no regeneration.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, fields
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+DEFAULT_VEHICLE = "default.toml"
+
+POSITIVE = ("rho", "g", "S", "m1", "m2", "m3", "J1", "J2", "J3", "mbar")
+"""Parameters that must be strictly positive (densities, areas, masses, inertias)."""
+NON_NEGATIVE = ("m_w", "r_w")
+"""Bottom-heaviness: zero is a neutral vehicle, negative would be top-heavy (unstable in roll)."""
+INPUTS = ("m0", "rp1", "delta")
+
+
+class ParameterError(ValueError):
+    """A vehicle file is invalid; the message names the file and the key."""
+
+    def __init__(self, path: Path | str, key: str, problem: str) -> None:
+        self.path, self.key = str(path), key
+        super().__init__(f"{path}: [{key}] {problem}")
+
+
+@dataclass(frozen=True)
+class Limits:
+    """Actuator limits: ``m0`` (kg), ``rp1`` (m), ``delta`` (rad), each as ``(min, max)``."""
+
+    m0: tuple[float, float]
+    rp1: tuple[float, float]
+    delta: tuple[float, float]
+
+    @property
+    def lower(self) -> np.ndarray:
+        """Lower limits ``[m0, rp1, delta]`` (kg, m, rad)."""
+        return np.array([self.m0[0], self.rp1[0], self.delta[0]])
+
+    @property
+    def upper(self) -> np.ndarray:
+        """Upper limits ``[m0, rp1, delta]`` (kg, m, rad)."""
+        return np.array([self.m0[1], self.rp1[1], self.delta[1]])
+
+
+@dataclass(frozen=True)
+class Params:
+    """A validated vehicle: every physical parameter (SI units, see the data file) and the limits."""
+
+    rho: float
+    g: float
+    S: float
+    m1: float
+    m2: float
+    m3: float
+    J1: float
+    J2: float
+    J3: float
+    mbar: float
+    m_w: float
+    r_w: float
+    C_D0: float
+    C_D_a: float
+    C_D_d: float
+    C_L0: float
+    C_L_a: float
+    C_FS_b: float
+    C_FS_d: float
+    C_M0: float
+    C_M_a: float
+    C_MR_b: float
+    C_MY_b: float
+    C_MY_d: float
+    K_q1: float
+    K_q2: float
+    K_q3: float
+    limits: Limits
+    source: str = "<memory>"
+
+    @classmethod
+    def physical_names(cls) -> tuple[str, ...]:
+        """Names of the physical parameters, in declaration order."""
+        return tuple(f.name for f in fields(cls) if f.type == "float")
+
+    def value(self, name: str) -> float:
+        """A parameter by its manifest name (physical names, or ``m0_min`` ... ``delta_max``)."""
+        head, _, bound = name.rpartition("_")
+        if bound in ("min", "max") and head in INPUTS:
+            return getattr(self.limits, head)[0 if bound == "min" else 1]
+        return getattr(self, name)
+
+    def vector(self, order: tuple[str, ...]) -> np.ndarray:
+        """The parameter vector in ``order`` (the manifest's ``params`` list)."""
+        return np.array([self.value(name) for name in order], dtype=np.float64)
+
+
+def _entry_number(path: Path, key: str, entry: object, field: str) -> float:
+    if not isinstance(entry, dict):
+        raise ParameterError(path, key, f"must be a table with '{field}', 'unit' and 'note'")
+    for required in (field, "unit"):
+        if required not in entry:
+            raise ParameterError(path, key, f"has no '{required}'")
+    value = entry[field]
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ParameterError(path, key, f"'{field}' must be a number, got {value!r}")
+    if not math.isfinite(value):
+        raise ParameterError(path, key, f"'{field}' must be finite, got {value!r}")
+    return float(value)
+
+
+def parse_params(data: dict, path: Path | str = "<memory>") -> Params:
+    """Validate a parsed vehicle table (as read from TOML) into :class:`Params`.
+
+    Raises
+    ------
+    ParameterError
+        On a missing or unknown key, a non-numeric or non-finite value, a non-positive mass,
+        inertia, density or area, or limits with ``min >= max`` or not bracketing zero.
+    """
+    path = Path(path) if not isinstance(path, Path) else path
+    for section in ("parameters", "limits"):
+        if not isinstance(data.get(section), dict):
+            raise ParameterError(path, section, "table is missing")
+    unknown_sections = set(data) - {"parameters", "limits", "provenance"}
+    if unknown_sections:
+        raise ParameterError(path, sorted(unknown_sections)[0], "unknown table")
+
+    names = Params.physical_names()
+    table = data["parameters"]
+    for key in table:
+        if key not in names:
+            raise ParameterError(path, f"parameters.{key}", "unknown parameter")
+    values: dict[str, float] = {}
+    for key in names:
+        if key not in table:
+            raise ParameterError(path, f"parameters.{key}", "missing")
+        values[key] = _entry_number(path, f"parameters.{key}", table[key], "value")
+    for key in POSITIVE:
+        if values[key] <= 0:
+            raise ParameterError(path, f"parameters.{key}", f"must be positive, got {values[key]}")
+    for key in NON_NEGATIVE:
+        if values[key] < 0:
+            raise ParameterError(path, f"parameters.{key}",
+                                 f"must be non-negative, got {values[key]}")
+
+    limits_table = data["limits"]
+    for key in limits_table:
+        if key not in INPUTS:
+            raise ParameterError(path, f"limits.{key}", "unknown input")
+    bounds: dict[str, tuple[float, float]] = {}
+    for key in INPUTS:
+        if key not in limits_table:
+            raise ParameterError(path, f"limits.{key}", "missing")
+        lo = _entry_number(path, f"limits.{key}", limits_table[key], "min")
+        hi = _entry_number(path, f"limits.{key}", limits_table[key], "max")
+        if not lo < hi:
+            raise ParameterError(path, f"limits.{key}", f"min ({lo}) must be below max ({hi})")
+        if not lo <= 0 <= hi:
+            raise ParameterError(path, f"limits.{key}", f"range [{lo}, {hi}] must contain 0")
+        bounds[key] = (lo, hi)
+    return Params(**values, limits=Limits(**bounds), source=str(path))
+
+
+def load_params(path: str | Path | None = None) -> Params:
+    """Load and validate a vehicle parameter file.
+
+    Parameters
+    ----------
+    path : str or Path, optional
+        A TOML vehicle file. Default: the packaged stand-in vehicle (``glider/data/vehicles/``).
+
+    Returns
+    -------
+    Params
+        The validated parameters (SI units: kg, m, s, rad).
+
+    Raises
+    ------
+    ParameterError
+        If the file is invalid (the message names the file and the key).
+    FileNotFoundError
+        If ``path`` does not exist.
+    """
+    if path is None:
+        resource = resources.files("glider") / "data" / "vehicles" / DEFAULT_VEHICLE
+        text, where = resource.read_text(encoding="utf-8"), Path(str(resource))
+    else:
+        where = Path(path)
+        text = where.read_text(encoding="utf-8")
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ParameterError(where, "toml", f"is not valid TOML: {exc}") from None
+    return parse_params(data, where)

@@ -1,0 +1,55 @@
+"""Compile the committed generated C (``generated/``) into a shared library inside ``glider/``.
+
+The library is plain C called through ctypes (no Python C-API), so it is built as an extension
+whose only Python-facing content is the manifest it embeds. The build refuses generated C whose
+hashes do not match ``generated/manifest.json`` (hand edits), and compiles with warnings as errors.
+"""
+
+import hashlib
+import json
+from pathlib import Path
+
+from setuptools import Extension, setup
+from setuptools.command.build_ext import build_ext
+
+ROOT = Path(__file__).parent
+GENERATED = ROOT / "generated"
+CFLAGS = ["-O3", "-Wall", "-Wextra", "-Wno-unused-parameter", "-Werror", "-std=c99"]
+# CasADi's calling convention passes work arrays and a memory index that simple functions ignore,
+# hence -Wno-unused-parameter; every other warning is an error.
+
+
+def _manifest() -> tuple[str, dict]:
+    text = (GENERATED / "manifest.json").read_text(encoding="ascii")
+    return text, json.loads(text)
+
+
+class BuildGenerated(build_ext):
+    """Checks the generated C against its manifest and embeds the manifest in the library."""
+
+    def build_extension(self, ext):
+        text, manifest = _manifest()
+        for name, digest in manifest["files"].items():
+            actual = hashlib.sha256((GENERATED / name).read_bytes()).hexdigest()
+            if actual != digest:
+                raise RuntimeError(f"generated/{name} does not match generated/manifest.json "
+                                   "(edited by hand?): run `make generate`")
+        blob = Path(self.build_temp) / "glider_manifest_blob.c"
+        blob.parent.mkdir(parents=True, exist_ok=True)
+        blob.write_text(
+            "/* Written by setup.py: the manifest this library was compiled from. */\n"
+            f"const char* glider_manifest(void) {{ return {json.dumps(text)}; }}\n",
+            encoding="ascii",
+        )
+        ext.sources = [f"generated/{name}" for name in manifest["files"]] + [str(blob)]
+        super().build_extension(ext)
+
+    def get_export_symbols(self, ext):
+        return []
+
+
+setup(
+    ext_modules=[Extension("glider._libglider", sources=["generated/manifest.json"],
+                           extra_compile_args=CFLAGS, libraries=["m"])],
+    cmdclass={"build_ext": BuildGenerated},
+)

@@ -1,0 +1,73 @@
+"""The generated C, compiled, against the CasADi virtual machine; determinism of the generator."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+import pytest
+
+from derive import catalog  # noqa: F401
+from derive.generate import generate
+from derive.registry import REGISTRY
+from tests.conftest import N_SAMPLES, relative_error
+from tests.samplers import sample_inputs
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.mark.parametrize("name", sorted(REGISTRY))
+def test_compiled_matches_casadi_vm(name, lib, params, p_vec, rng):
+    """Every generated function agrees with CasADi's VM to 1e-12 (relative, max-norm)."""
+    vm = REGISTRY[name].function()
+    compiled = lib.function(name)
+    worst = 0.0
+    for _ in range(N_SAMPLES):
+        inputs = sample_inputs(compiled.signature, rng, params, p_vec)
+        expected = vm.call({k: ca.DM(v) for k, v in inputs.items()})
+        actual = compiled(**inputs)
+        for key, value in actual.items():
+            ref = np.array(expected[key]).reshape(value.shape, order="F")
+            assert np.isfinite(value).all(), f"{name}.{key} not finite at {inputs}"
+            worst = max(worst, relative_error(value, ref))
+    assert worst <= 1e-12, f"{name}: worst relative error {worst:.3g}"
+
+
+def test_manifest_matches_registry(lib):
+    """The library's embedded signatures are those the registry declares (nothing stale)."""
+    embedded = lib.manifest["functions"]
+    assert sorted(embedded) == sorted(REGISTRY)
+    for name, spec in REGISTRY.items():
+        assert [a["name"] for a in embedded[name]["inputs"]] == [a.name for a in spec.inputs]
+        assert [(a["rows"], a["cols"]) for a in embedded[name]["outputs"]] == \
+            [(a.rows, a.cols) for a in spec.outputs]
+
+
+def test_generation_is_deterministic(tmp_path):
+    """Two generations give identical bytes, identical to the committed generated/ tree."""
+    first, second = tmp_path / "a", tmp_path / "b"
+    generate(first)
+    subprocess.run([sys.executable, "-m", "derive.generate", str(second)], cwd=ROOT, check=True,
+                   capture_output=True)
+    names = sorted(p.name for p in first.iterdir())
+    assert names == sorted(p.name for p in second.iterdir())
+    assert names == sorted(p.name for p in (ROOT / "generated").iterdir())
+    for name in names:
+        data = (first / name).read_bytes()
+        assert data == (second / name).read_bytes(), name
+        assert data == (ROOT / "generated" / name).read_bytes(), f"generated/{name} is stale"
+
+
+def test_generated_files_carry_banner_and_hashes():
+    """Every C file says how to regenerate it, and the manifest holds its content hash."""
+    manifest = json.loads((ROOT / "generated" / "manifest.json").read_text())
+    assert manifest["casadi_version"] == ca.__version__
+    for name, digest in manifest["files"].items():
+        data = (ROOT / "generated" / name).read_bytes()
+        assert b"DO NOT EDIT BY HAND" in data[:400] and b"make generate" in data[:400]
+        assert hashlib.sha256(data).hexdigest() == digest

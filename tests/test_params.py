@@ -1,0 +1,106 @@
+"""The vehicle file: loading, and every validation path naming the file and the key."""
+
+from __future__ import annotations
+
+import copy
+import tomllib
+from importlib import resources
+
+import numpy as np
+import pytest
+
+import glider
+from glider.params import parse_params
+
+
+@pytest.fixture(scope="module")
+def table() -> dict:
+    text = (resources.files("glider") / "data/vehicles/default.toml").read_text()
+    return tomllib.loads(text)
+
+
+def test_default_vehicle_loads(params, lib):
+    assert params.m1 == 5.2 and params.limits.rp1 == (-0.007, 0.007)
+    vector = params.vector(lib.vector_names("params"))
+    assert vector.shape == (33,) and np.isfinite(vector).all()
+    assert vector[lib.vector_names("params").index("delta_max")] == pytest.approx(np.pi / 3)
+
+
+def test_every_entry_has_unit_and_note(table):
+    for section in ("parameters", "limits"):
+        for key, entry in table[section].items():
+            assert entry.get("unit") and entry.get("note"), f"{section}.{key}"
+
+
+def test_manifest_params_are_the_file_keys(lib):
+    """The generated code's parameter order names exactly the file's parameters and limits."""
+    names = lib.vector_names("params")
+    physical = [n for n in names if not n.endswith(("_min", "_max"))]
+    assert tuple(physical) == glider.Params.physical_names()
+
+
+def test_load_from_path_and_new_vehicle_needs_no_regeneration(tmp_path, table):
+    """A modified vehicle loaded from disk changes the dynamics through the runtime parameter."""
+    text = (resources.files("glider") / "data/vehicles/default.toml").read_text()
+    path = tmp_path / "heavy.toml"
+    path.write_text(text.replace("value = 5.2,", "value = 6.2,"))
+    heavy = glider.load_params(path)
+    assert heavy.m1 == 6.2 and heavy.source == str(path)
+    x = np.zeros(12)
+    x[6] = 0.3
+    base = glider.Model(glider.load_params()).rhs(x, [0.05, 0, 0])
+    new = glider.Model(heavy).rhs(x, [0.05, 0, 0])
+    assert new[6] != pytest.approx(base[6])
+
+
+def _mutate(table, section, key, field, value):
+    data = copy.deepcopy(table)
+    if field is None:
+        del data[section][key]
+    else:
+        data[section].setdefault(key, {"unit": "-"})[field] = value
+    return data
+
+
+@pytest.mark.parametrize("section, key, field, value, match", [
+    ("parameters", "m1", None, None, r"\[parameters.m1\] missing"),
+    ("parameters", "m7", "value", 1.0, r"\[parameters.m7\] unknown parameter"),
+    ("parameters", "J2", "value", 0.0, r"\[parameters.J2\] must be positive"),
+    ("parameters", "m3", "value", -1.0, r"\[parameters.m3\] must be positive"),
+    ("parameters", "mbar", "value", float("nan"), r"\[parameters.mbar\] 'value' must be finite"),
+    ("parameters", "C_L_a", "value", float("inf"), r"\[parameters.C_L_a\] 'value' must be finite"),
+    ("parameters", "S", "value", "big", r"\[parameters.S\] 'value' must be a number"),
+    ("parameters", "r_w", "value", -0.01, r"\[parameters.r_w\] must be non-negative"),
+    ("limits", "rp1", "min", 0.01, r"\[limits.rp1\] min \(0.01\) must be below max"),
+    ("limits", "m0", "max", -0.2, r"\[limits.m0\] min .* must be below max"),
+    ("limits", "delta", "min", 0.1, r"\[limits.delta\] range .* must contain 0"),
+    ("limits", "delta", None, None, r"\[limits.delta\] missing"),
+    ("limits", "thrust", "min", 0.0, r"\[limits.thrust\] unknown input"),
+])
+def test_invalid_vehicle_is_named(table, section, key, field, value, match):
+    data = _mutate(table, section, key, field, value)
+    with pytest.raises(glider.ParameterError, match=match) as info:
+        parse_params(data, "vehicle.toml")
+    assert "vehicle.toml" in str(info.value)
+
+
+def test_entry_without_unit_or_not_a_table(table):
+    data = copy.deepcopy(table)
+    del data["parameters"]["g"]["unit"]
+    with pytest.raises(glider.ParameterError, match=r"\[parameters.g\] has no 'unit'"):
+        parse_params(data, "v.toml")
+    data = copy.deepcopy(table)
+    data["parameters"]["g"] = 9.81
+    with pytest.raises(glider.ParameterError, match=r"\[parameters.g\] must be a table"):
+        parse_params(data, "v.toml")
+
+
+def test_missing_table_and_bad_toml(tmp_path, table):
+    data = copy.deepcopy(table)
+    del data["limits"]
+    with pytest.raises(glider.ParameterError, match=r"\[limits\] table is missing"):
+        parse_params(data, "v.toml")
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[parameters\nrho = 1")
+    with pytest.raises(glider.ParameterError, match="bad.toml.*not valid TOML"):
+        glider.load_params(bad)
