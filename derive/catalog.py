@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import casadi as ca
 
-from . import model
+from . import model, tracking
 from .registry import Arg, Spec, register
-from .symbols import INPUT, PARAMS, STATE, STEADY
+from .symbols import GAINS, INPUT, PARAMS, STATE, STEADY
 
 X = Arg("x", len(STATE), doc="state [x y z (m), phi theta psi (rad), v (m/s), w (rad/s)]")
 U = Arg("u", len(INPUT), doc="input [m0 (kg), rp1 (m), delta (rad)]")
@@ -68,3 +68,54 @@ register(Spec("glider_pose", MODEL, [X, U, P],
                Arg("pose_dot", 4, doc="d pose/dt"), Arg("pose_ddot", 4, doc="d2 pose/dt2")],
               _pose, doc="Pose and its two time derivatives along the dynamics (virtual copy)."))
 
+
+CONTROL = "glider_control"
+PD = Arg("pd", 4, doc="reference pose [x_d y_d z_d (m), theta_d (rad)]")
+DPD = Arg("dpd", 4, doc="its first time derivative (m/s, rad/s)")
+DDPD = Arg("ddpd", 4, doc="its second time derivative (m/s^2, rad/s^2)")
+K = Arg("gains", len(GAINS), doc="backstepping gains, in manifest order")
+CONTROLLER_OUTPUTS = [
+    Arg("u", 3, doc="saturated input [m0 (kg), rp1 (m), delta (rad)]"),
+    Arg("u_raw", 3, doc="unsaturated input"),
+    Arg("errors", 5, doc="[rho_e (m), psi_e (rad), z_e (m), theta_e (rad), xi (rad)]"),
+    Arg("rates", 5, doc="their time derivatives (psi_e' and xi' with the eps of Eq. 6)"),
+    Arg("zeta", 3, doc="[zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]"),
+    Arg("lyapunov", 2, doc="[V, V_A]"),
+    Arg("F", 3, 5, doc="coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5"),
+    Arg("flags", len(tracking.FLAGS), doc=", ".join(tracking.FLAGS)),
+]
+
+
+def _tracking(x, pd, dpd, gains, p):
+    trk = tracking.tracking(x, pd, dpd, gains, p)
+    return [trk.errors, trk.rates, trk.zeta]
+
+
+def _zeta_rates(x, u, pd, dpd, ddpd, gains, p):
+    trk = tracking.tracking(x, pd, dpd, gains, p)
+    free_u = ca.SX.sym("u_free", 3)
+    r = tracking.zeta_rates(x, free_u, pd, dpd, ddpd, gains, p, trk)
+    at_u = ca.substitute([r.exact, r.simplified, r.vanishing], [free_u], [u])
+    return [*at_u[:2], r.table_exact, r.table_simplified, at_u[2]]
+
+
+def _controller(law):
+    def build(x, pd, dpd, ddpd, gains, p):
+        return list(tracking.controller(x, pd, dpd, ddpd, gains, p, law).values())
+    return build
+
+
+register(Spec("glider_tracking", CONTROL, [X, PD, DPD, K, P],
+              [CONTROLLER_OUTPUTS[2], CONTROLLER_OUTPUTS[3], CONTROLLER_OUTPUTS[4]], _tracking,
+              doc="Tracking errors (Eq. 4-6), hybrid error xi (Eq. 5) and zeta (Sec. III.A)."))
+register(Spec("glider_zeta_rates", CONTROL, [X, U, PD, DPD, DDPD, K, P],
+              [Arg("zeta_dot", 3, doc="d zeta/dt along the dynamics at input u"),
+               Arg("zeta_dot_simplified", 3, doc="the same with d2eta/dt2 dropped in row 2"),
+               Arg("F", 3, 5, doc="f_ij table of zeta_dot"),
+               Arg("F_simplified", 3, 5, doc="f_ij table of zeta_dot_simplified"),
+               Arg("vanishing", 3, 9, doc="derivatives the affine-quadratic form says vanish")],
+              _zeta_rates, doc="Time derivatives of the zeta-chain and their coefficients."))
+register(Spec("glider_controller", CONTROL, [X, PD, DPD, DDPD, K, P], CONTROLLER_OUTPUTS,
+              _controller("simplified"), doc="Backstepping controller, simplified law (Eq. 7)."))
+register(Spec("glider_controller_exact", CONTROL, [X, PD, DPD, DDPD, K, P], CONTROLLER_OUTPUTS,
+              _controller("exact"), doc="Backstepping controller keeping every term."))

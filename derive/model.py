@@ -145,8 +145,9 @@ def dynamics(x: ca.SX, u: ca.SX, p_vec: ca.SX) -> ca.SX:
 def input_affine_terms(accel: ca.SX, u: ca.SX) -> tuple[ca.SX, ca.SX]:
     """Eq. 3 by differentiation: ``accel = f0 + G [m0, rp1, delta, delta^2]``.
 
-    ``accel`` is the 6-vector ``[dv/dt, dw/dt]``. Returns ``f0`` (6, the accelerations at u = 0)
-    and ``G`` (6 x 4): the derivatives in m0 and rp1 and the first and half the second derivative
+    ``accel`` is the 6-vector ``[dv/dt, dw/dt]`` (or any expression of that form, such as the
+    zeta-rates of the controller). Returns ``f0`` (its value at u = 0) and ``G`` (n x 4): the
+    derivatives in m0 and rp1 and the first and half the second derivative
     in delta, all at u = 0. :func:`input_structure_derivatives` shows that nothing else depends on u.
     """
     d_u = ca.jacobian(accel, u)
@@ -157,7 +158,7 @@ def input_affine_terms(accel: ca.SX, u: ca.SX) -> tuple[ca.SX, ca.SX]:
 
 
 def input_structure_derivatives(accel: ca.SX, u: ca.SX) -> ca.SX:
-    """Every derivative that Eq. 3's form says vanishes, stacked (6 x 9).
+    """Every derivative that Eq. 3's form says vanishes, stacked (n x 9 for an n-vector ``accel``).
 
     The second derivatives in (m0, rp1) and the mixed ones with delta (columns 0-5, as the Jacobian
     in u of the first derivatives in m0 and rp1) and the third derivative in delta (columns 6-8
@@ -168,7 +169,7 @@ def input_structure_derivatives(accel: ca.SX, u: ca.SX) -> ca.SX:
     affine = ca.jacobian(ca.vec(d_u[:, 0:2]), u)
     d2_delta = ca.jacobian(d_u[:, 2], u[2])
     cubic = ca.jacobian(d2_delta, u)
-    return ca.horzcat(ca.reshape(affine, 6, 6), cubic)
+    return ca.horzcat(ca.reshape(affine, accel.numel(), 6), cubic)
 
 
 def steady_state_from_unknowns(z: ca.SX) -> ca.SX:

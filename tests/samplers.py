@@ -6,11 +6,32 @@ import numpy as np
 
 from tests.conftest import random_input, random_state
 
+DEFAULT_GAINS = np.array([0.4, 0.5, 0.5, 0.5, 1.0, 1.0, 1.0, 0.1, 0.2])
+"""The packaged backstepping gains in manifest order (c, k_z, k_psi, k_xi, k1, k2, k3, eps, l)."""
+
+
+def random_reference(rng: np.random.Generator, x: np.ndarray, near: bool = False):
+    """A reference pose 0.3-5 m (or, with ``near``, under eps) from ``x`` and its derivatives."""
+    distance = rng.uniform(0.0, 0.08) if near else rng.uniform(0.3, 5.0)
+    bearing = rng.uniform(-np.pi, np.pi)
+    pd = np.array([x[0] + distance * np.cos(bearing), x[1] + distance * np.sin(bearing),
+                   x[2] + rng.uniform(-1, 1), rng.uniform(-0.6, 0.6)])
+    dpd = np.concatenate([rng.uniform(-0.3, 0.3, 2), rng.uniform(-0.2, 0.2, 1),
+                          rng.uniform(-0.05, 0.05, 1)])
+    ddpd = rng.uniform(-0.02, 0.02, 4)
+    return pd, dpd, ddpd
+
 
 def sample_inputs(signature: dict, rng: np.random.Generator, params, p_vec) -> dict:
     """A dict of input name -> value for one random evaluation of a generated function."""
+    x = random_state(rng)
+    pd, dpd, ddpd = random_reference(rng, x, near=rng.uniform() < 0.2)
     draw = {
-        "x": lambda: random_state(rng),
+        "x": lambda: x,
+        "pd": lambda: pd,
+        "dpd": lambda: dpd,
+        "ddpd": lambda: ddpd,
+        "gains": lambda: DEFAULT_GAINS * rng.uniform(0.8, 1.25, DEFAULT_GAINS.size),
         "u": lambda: random_input(rng, params),
         "p": lambda: p_vec * rng.uniform(0.9, 1.1, p_vec.size),
         "z": lambda: np.array([rng.uniform(0.1, 0.4), *rng.uniform(-0.05, 0.05, 2),

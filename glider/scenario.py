@@ -1,0 +1,184 @@
+"""Scenario files: the virtual copy's input schedule, the run's length and the robot's start.
+
+A scenario is data (TOML), never executed. See ``glider/data/scenarios/*.toml`` for the format: a
+``name``, a ``duration`` (s), a ``[start_offset]`` table (robot start = copy's initial state plus
+this, by state name) and a list of ``[[segments]]``, each holding its inputs from ``start`` (s)
+until the next segment. An input is a number or a sine table ``{amplitude, period, phase, offset}``.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from .model import N_STATE
+from .params import INPUTS
+
+STATE_NAMES = ("x", "y", "z", "phi", "theta", "psi", "v1", "v2", "v3", "w1", "w2", "w3")
+TOP_LEVEL = {"name", "description", "duration", "start_offset", "segments"}
+SINE_KEYS = {"amplitude", "period", "phase", "offset"}
+
+
+class ScenarioError(ValueError):
+    """An invalid scenario file; the message names the file and the field."""
+
+    def __init__(self, path: Path | str, field: str, problem: str) -> None:
+        self.path, self.field = str(path), field
+        super().__init__(f"{path}: {field}: {problem}")
+
+
+@dataclass(frozen=True)
+class Sine:
+    """``offset + amplitude sin(2 pi t / period + phase)`` (input units; t, period in s)."""
+
+    amplitude: float
+    period: float
+    phase: float = 0.0
+    offset: float = 0.0
+
+    def __call__(self, t: float) -> float:
+        return self.offset + self.amplitude * math.sin(2 * math.pi * t / self.period + self.phase)
+
+
+@dataclass(frozen=True)
+class Segment:
+    """Inputs [m0 (kg), rp1 (m), delta (rad)] held from ``start`` (s) on."""
+
+    start: float
+    inputs: tuple[float | Sine, float | Sine, float | Sine]
+
+    def at(self, t: float) -> np.ndarray:
+        return np.array([v(t) if isinstance(v, Sine) else v for v in self.inputs])
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A reference scenario: the virtual copy's schedule, the duration and the robot's start."""
+
+    name: str
+    description: str
+    duration: float
+    start_offset: np.ndarray
+    segments: tuple[Segment, ...]
+    source: str = "<memory>"
+
+    def inputs(self, t: float) -> np.ndarray:
+        """The virtual copy's input [m0 (kg), rp1 (m), delta (rad)] at time ``t`` (s)."""
+        current = self.segments[0]
+        for segment in self.segments[1:]:
+            if segment.start > t:
+                break
+            current = segment
+        return current.at(t)
+
+
+def _number(path, field, value, positive=False) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ScenarioError(path, field, f"must be a number, got {value!r}")
+    if not math.isfinite(value):
+        raise ScenarioError(path, field, f"must be finite, got {value!r}")
+    if positive and value <= 0:
+        raise ScenarioError(path, field, f"must be positive, got {value!r}")
+    return float(value)
+
+
+def _input(path, field, value) -> float | Sine:
+    if isinstance(value, dict):
+        unknown = sorted(set(value) - SINE_KEYS)
+        if unknown:
+            raise ScenarioError(path, f"{field}.{unknown[0]}", f"unknown key (allowed: {sorted(SINE_KEYS)})")
+        for key in ("amplitude", "period"):
+            if key not in value:
+                raise ScenarioError(path, f"{field}.{key}", "missing")
+        return Sine(
+            amplitude=_number(path, f"{field}.amplitude", value["amplitude"]),
+            period=_number(path, f"{field}.period", value["period"], positive=True),
+            phase=_number(path, f"{field}.phase", value.get("phase", 0.0)),
+            offset=_number(path, f"{field}.offset", value.get("offset", 0.0)),
+        )
+    return _number(path, field, value)
+
+
+def parse_scenario(data: dict, path: Path | str = "<memory>") -> Scenario:
+    """Validate a parsed scenario table into a :class:`Scenario` (:class:`ScenarioError` if not)."""
+    unknown = sorted(set(data) - TOP_LEVEL)
+    if unknown:
+        raise ScenarioError(path, unknown[0], f"unknown field (allowed: {sorted(TOP_LEVEL)})")
+    for key in ("name", "duration", "segments"):
+        if key not in data:
+            raise ScenarioError(path, key, "missing")
+    if not isinstance(data["name"], str) or not data["name"]:
+        raise ScenarioError(path, "name", "must be a non-empty string")
+    duration = _number(path, "duration", data["duration"], positive=True)
+
+    offset = np.zeros(N_STATE)
+    table = data.get("start_offset", {})
+    if not isinstance(table, dict):
+        raise ScenarioError(path, "start_offset", "must be a table of state names")
+    for key, value in table.items():
+        if key not in STATE_NAMES:
+            raise ScenarioError(path, f"start_offset.{key}", f"unknown state (allowed: {list(STATE_NAMES)})")
+        offset[STATE_NAMES.index(key)] = _number(path, f"start_offset.{key}", value)
+
+    raw = data["segments"]
+    if not isinstance(raw, list) or not raw:
+        raise ScenarioError(path, "segments", "must be a non-empty list of [[segments]] tables")
+    segments = []
+    for i, seg in enumerate(raw):
+        where = f"segments[{i}]"
+        if not isinstance(seg, dict):
+            raise ScenarioError(path, where, "must be a table")
+        extra = sorted(set(seg) - {"start", *INPUTS})
+        if extra:
+            raise ScenarioError(path, f"{where}.{extra[0]}", "unknown field")
+        for key in ("start", *INPUTS):
+            if key not in seg:
+                raise ScenarioError(path, f"{where}.{key}", "missing")
+        start = _number(path, f"{where}.start", seg["start"])
+        if i == 0 and start != 0:
+            raise ScenarioError(path, f"{where}.start", f"the first segment must start at 0, got {start}")
+        if i > 0 and start <= segments[-1].start:
+            raise ScenarioError(path, f"{where}.start", "segments must start in increasing order")
+        if start >= duration:
+            raise ScenarioError(path, f"{where}.start", f"starts at or after the end ({duration} s)")
+        inputs = tuple(_input(path, f"{where}.{key}", seg[key]) for key in INPUTS)
+        segments.append(Segment(start, inputs))
+    return Scenario(data["name"], str(data.get("description", "")), duration, offset,
+                    tuple(segments), str(path))
+
+
+def packaged_scenarios() -> list[str]:
+    """Names of the scenarios shipped with the package."""
+    folder = resources.files("glider") / "data" / "scenarios"
+    return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".toml"))
+
+
+def load_scenario(name_or_path: str | Path) -> Scenario:
+    """A scenario by packaged name (``sawtooth``, ``spiral``, ``arbitrary``) or by file path.
+
+    Raises
+    ------
+    ScenarioError
+        If the file is invalid (naming the file and field) or no such scenario exists.
+    """
+    path = Path(name_or_path)
+    if path.suffix == ".toml" or path.exists():
+        if not path.is_file():
+            raise ScenarioError(path, "file", "does not exist")
+        text, where = path.read_text(encoding="utf-8"), path
+    else:
+        name = str(name_or_path)
+        if name not in packaged_scenarios():
+            raise ScenarioError(name, "name", f"no such scenario (packaged: {packaged_scenarios()})")
+        resource = resources.files("glider") / "data" / "scenarios" / f"{name}.toml"
+        text, where = resource.read_text(encoding="utf-8"), Path(str(resource))
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioError(where, "toml", f"not valid TOML: {exc}") from None
+    return parse_scenario(data, where)

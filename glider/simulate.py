@@ -1,0 +1,225 @@
+"""Closed-loop simulation: a controller at a fixed rate with zero-order hold, an RK4 plant.
+
+This is the per-step path (a Python loop over compiled calls): simple to follow and to debug.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ._native import library
+from .control import LAWS, BacksteppingController, BacksteppingGains, resolve_gains
+from .params import Params, load_params
+from .pid import PIDController, PIDGains
+from .reference import Reference, virtual_copy
+from .scenario import Scenario, load_scenario
+
+CONTROLLERS = ("bc", "pid")
+
+
+@dataclass
+class SimulationResult:
+    """One closed-loop run, sampled at the control instants (SI units).
+
+    Attributes
+    ----------
+    t : ndarray (N,)
+        Time (s).
+    x : ndarray (N, 12)
+        Plant state at ``t``.
+    u, u_raw : ndarray (N, 3)
+        Input applied over ``[t_k, t_k + dt)`` (saturated) and the law's unsaturated value.
+    reference : Reference
+        The virtual copy at the same instants.
+    errors : ndarray (N, 5)
+        [rho_e (m), psi_e (rad), z_e (m), theta_e (rad), xi (rad)].
+    zeta : ndarray (N, 3)
+        The backstepping variables (also evaluated for PID runs).
+    lyapunov : ndarray (N, 2)
+        [V, V_A].
+    flags : ndarray (N, 7) of bool
+        Controller flags (``glider.control.FLAG_NAMES``; saturation only for PID).
+    status : str
+        ``"ok"``, or ``"diverged"`` when the run stopped on a non-finite value (``message`` says
+        when and why; everything before is kept).
+    """
+
+    scenario: str
+    controller: str
+    t: np.ndarray
+    x: np.ndarray
+    u: np.ndarray
+    u_raw: np.ndarray
+    reference: Reference
+    errors: np.ndarray
+    zeta: np.ndarray
+    lyapunov: np.ndarray
+    flags: np.ndarray
+    status: str = "ok"
+    message: str = ""
+    settings: dict = field(default_factory=dict)
+
+    @property
+    def position_error(self) -> np.ndarray:
+        """(N, 4): x_e, y_e, z_e (m), theta_e (rad) as in Eq. 4 (robot minus reference)."""
+        return np.column_stack([self.x[:, :3] - self.reference.pose[:, :3],
+                                self.x[:, 4] - self.reference.pose[:, 3]])
+
+    @property
+    def metrics(self) -> dict:
+        """Summary numbers (see :func:`glider.metrics.compute_metrics`)."""
+        from .metrics import compute_metrics
+
+        return compute_metrics(self)
+
+
+def _progress(total: int, enabled: bool, label: str):
+    if not enabled:
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=label, unit="step", leave=False, mininterval=0.5)
+
+
+def simulate(
+    scenario: str | Scenario,
+    controller: str = "bc",
+    *,
+    law: str = "simplified",
+    params: Params | None = None,
+    gains: BacksteppingGains | Mapping[str, float] | None = None,
+    pid_gains: PIDGains | str | None = None,
+    dt: float = 0.02,
+    substeps: int = 1,
+    duration: float | None = None,
+    start: np.ndarray | None = None,
+    progress: bool = False,
+) -> SimulationResult:
+    """Run one scenario in closed loop.
+
+    Parameters
+    ----------
+    scenario : str or Scenario
+        A packaged scenario name (``sawtooth``, ``spiral``, ``arbitrary``), a TOML path, or a
+        loaded :class:`~glider.scenario.Scenario`.
+    controller : {"bc", "pid"}
+        Backstepping or the PID baseline.
+    law : {"simplified", "exact"}
+        Backstepping law (ignored for PID).
+    params : Params, optional
+        The vehicle (default: packaged); used by the plant, the virtual copy and the controller.
+    gains : BacksteppingGains or mapping, optional
+        Backstepping gains (or overrides). For PID runs, ``c``, ``eps`` and ``l`` still define the
+        errors psi_e and xi that the PID acts on.
+    pid_gains : PIDGains or str, optional
+        PID gains or a packaged name (``"paper"``, default, or ``"retuned"``).
+    dt : float
+        Control period (s); 0.02 s is 50 Hz.
+    substeps : int
+        RK4 steps of the plant per control period.
+    duration : float, optional
+        Override the scenario's duration (s).
+    start : array_like (12,), optional
+        Robot's initial state (default: the copy's initial state plus the scenario's offset).
+    progress : bool
+        Show a progress bar.
+
+    Returns
+    -------
+    SimulationResult
+    """
+    if controller not in CONTROLLERS:
+        raise ValueError(f"controller must be one of {CONTROLLERS}, got {controller!r}")
+    if law not in LAWS:
+        raise ValueError(f"law must be one of {sorted(LAWS)}, got {law!r}")
+    if not (isinstance(dt, (int, float)) and dt > 0):
+        raise ValueError(f"dt must be a positive number of seconds, got {dt!r}")
+    if not (isinstance(substeps, int) and substeps >= 1):
+        raise ValueError(f"substeps must be a positive integer, got {substeps!r}")
+    scen = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
+    if duration is not None:
+        if not duration > 0:
+            raise ValueError(f"duration must be positive, got {duration!r}")
+        scen = Scenario(scen.name, scen.description, float(duration), scen.start_offset,
+                        scen.segments, scen.source)
+    params = params or load_params()
+    ref = virtual_copy(scen, params, dt, substeps)
+    n = ref.t.size
+
+    lib = library()
+    p = params.vector(lib.vector_names("params"))
+    bc = BacksteppingController(params, gains, law)
+    tracker = lib.function("glider_tracking")
+    tracker.inputs["p"][:] = p
+    tracker.inputs["gains"][:] = resolve_gains(gains).vector(lib.vector_names("gains"))
+    pid = None
+    if controller == "pid":
+        if pid_gains is None or isinstance(pid_gains, str):
+            pid_gains = PIDGains.load(pid_gains or "paper")
+        pid = PIDController(params, pid_gains)
+    rk4 = lib.function("glider_rk4")
+    rk4.inputs["p"][:] = p
+    rk4.inputs["h"][0] = dt / substeps
+
+    x = (ref.x[0] + scen.start_offset) if start is None else np.array(start, dtype=float)
+    xs, us, us_raw = np.empty((n, 12)), np.empty((n, 3)), np.empty((n, 3))
+    errors, zetas = np.empty((n, 5)), np.empty((n, 3))
+    lyap, flags = np.empty((n, 2)), np.zeros((n, 7), dtype=bool)
+    status, message, last = "ok", "", n
+    bar = _progress(n, progress, f"{scen.name}/{controller}")
+    for k in range(n):
+        xs[k] = x
+        if pid is None:
+            out = bc(x, ref.pose[k], ref.pose_dot[k], ref.pose_ddot[k])
+            u, u_raw = out.u, out.u_raw
+            errors[k], zetas[k], lyap[k] = out.errors, out.zeta, (out.V, out.V_A)
+            flags[k] = list(out.flags.values())
+        else:
+            tracker.inputs["x"][:], tracker.inputs["pd"][:] = x, ref.pose[k]
+            tracker.inputs["dpd"][:] = ref.pose_dot[k]
+            tracker.call()
+            errors[k], zetas[k] = tracker.outputs["errors"], tracker.outputs["zeta"]
+            e = errors[k]
+            lyap[k] = (0.5 * (e[4] ** 2 + e[2] ** 2 + e[1] ** 2),
+                       0.5 * (e[4] ** 2 + e[2] ** 2 + e[1] ** 2) + 0.5 * zetas[k] @ zetas[k])
+            u, u_raw = pid.step(e, dt)
+            flags[k, :3] = u != u_raw
+        us[k], us_raw[k] = u, u_raw
+        if not np.isfinite(u_raw).all():
+            status, last = "diverged", k
+            message = (f"stopped at t = {ref.t[k]:.2f} s (step {k}): the {controller} input became "
+                       f"non-finite ({u_raw}); the {k} steps before are kept")
+            break
+        rk4.inputs["u"][:] = u
+        for _ in range(substeps):
+            rk4.inputs["x"][:] = x
+            rk4.call()
+            x = rk4.outputs["x_next"].copy()
+        if not np.isfinite(x).all():
+            status, last = "diverged", k + 1
+            message = (f"stopped at t = {ref.t[k] + dt:.2f} s (step {k + 1}): the plant state became "
+                       f"non-finite after applying u = {u}; the {k + 1} steps before are kept")
+            break
+        if bar is not None:
+            bar.update()
+    if bar is not None:
+        bar.close()
+
+    def cut(a):
+        return a[:last]
+
+    reference = Reference(*(cut(a) for a in (ref.t, ref.x, ref.u, ref.pose, ref.pose_dot,
+                                              ref.pose_ddot)))
+    label = controller if controller == "pid" else f"bc-{law}"
+    if pid is not None:
+        label = f"pid-{pid.gains.name}"
+    return SimulationResult(
+        scenario=scen.name, controller=label, t=cut(ref.t), x=cut(xs), u=cut(us),
+        u_raw=cut(us_raw), reference=reference, errors=cut(errors), zeta=cut(zetas),
+        lyapunov=cut(lyap), flags=cut(flags), status=status, message=message,
+        settings={"dt": dt, "substeps": substeps, "law": law, "duration": scen.duration,
+                  "gains": bc.gains_dict(), "pid_gains": None if pid is None else pid.gains.name},
+    )
