@@ -3,7 +3,7 @@ PYTHON3 ?= python3
 VENV    := .venv
 PY      := $(VENV)/bin/python
 STAMP   := $(VENV)/.installed-stamp
-OUT     ?= out
+OUT     ?= results
 
 .PHONY: all setup generate check-generated lint pytest test run bench clean
 

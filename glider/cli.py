@@ -1,8 +1,9 @@
-"""Command line: ``glider run`` (the main job), ``glider steady`` (equilibria)."""
+"""Command line: ``glider run`` (the main job), ``simulate``, ``steady``, ``tune-pid``."""
 
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import sys
 from collections.abc import Sequence
@@ -34,33 +35,101 @@ def steady_table(params, cases: Sequence[Sequence[float]]) -> str:
 
 
 def _cmd_steady(args: argparse.Namespace) -> int:
-    params = load_params(args.params)
-    print(steady_table(params, [args.u]))
+    print(steady_table(load_params(args.params), [args.u]))
     return 0
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
+    from .experiment import run_experiment
+
     params = load_params(args.params)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     table = steady_table(params, STEADY_CASES)
     (out / "steady_states.md").write_text(table + "\n")
-    print("Steady glides and spirals of", params.source)
-    print(table)
+    print(f"Steady glides and spirals of {params.source}:\n{table}\n")
+    results = run_experiment(out, params=params, progress=not args.no_progress)
+    print((out / "metrics.md").read_text())
+    for r in results:
+        if r.status != "ok":
+            print(f"WARNING {r.scenario}/{r.controller}: {r.message}")
+    print(f"figures, run data and metrics in {out}/")
+    return 0
+
+
+def _cmd_simulate(args: argparse.Namespace) -> int:
+    from .experiment import markdown_table, metrics_rows, save_run
+    from .plots import scenario_figure
+    from .simulate import simulate
+
+    params = load_params(args.params)
+    out = Path(args.out)
+    results = []
+    for controller in args.controller:
+        result = simulate(args.scenario, controller, law=args.law, params=params,
+                          pid_gains=args.pid_gains, dt=args.dt, substeps=args.substeps,
+                          duration=args.duration, progress=not args.no_progress)
+        save_run(result, out / "runs" / f"{result.scenario}_{result.controller}.npz")
+        results.append(result)
+        if result.status != "ok":
+            print(f"WARNING {result.controller}: {result.message}", file=sys.stderr)
+    rows = metrics_rows(results)
+    (out / "metrics.json").write_text(json.dumps(rows, indent=1) + "\n")
+    (out / "metrics.md").write_text(markdown_table(rows) + "\n")
+    figure = scenario_figure(results, out / f"{results[0].scenario}.png")
+    print(markdown_table(rows))
+    print(f"wrote {figure} and run data in {out}/runs/")
+    return 0 if all(r.status == "ok" for r in results) else 1
+
+
+def _cmd_tune(args: argparse.Namespace) -> int:
+    from .tune import tune_pid, write_gains
+
+    gains, report = tune_pid(args.scenario, params=load_params(args.params),
+                             max_evaluations=args.evaluations, progress=not args.no_progress)
+    path = write_gains(gains, report, args.write)
+    print(json.dumps(report, indent=1))
+    print(f"wrote {path}")
     return 0
 
 
 def build_parser() -> argparse.ArgumentParser:
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--params", default=None, help="vehicle TOML file (default: packaged)")
+    common.add_argument("--no-progress", action="store_true", help="hide progress bars")
     parser = argparse.ArgumentParser(prog="glider", description="Trajectory tracking for gliders.")
-    parser.add_argument("--params", default=None, help="vehicle TOML file (default: packaged)")
     sub = parser.add_subparsers(dest="command", required=True)
-    run = sub.add_parser("run", help="the main job: equilibria, scenarios, figures and tables")
+
+    run = sub.add_parser("run", parents=[common],
+                         help="the main job: all scenarios and controllers, figures, table")
     run.add_argument("--out", default="out", help="output folder (default: out)")
     run.set_defaults(func=_cmd_run)
-    steady = sub.add_parser("steady", help="steady glide or spiral for one constant input")
+
+    sim = sub.add_parser("simulate", parents=[common],
+                         help="one scenario with one or more controllers")
+    sim.add_argument("--scenario", required=True, help="packaged name or TOML file")
+    sim.add_argument("--controller", nargs="+", choices=("bc", "pid"), default=["bc", "pid"])
+    sim.add_argument("--law", choices=("simplified", "exact"), default="simplified")
+    sim.add_argument("--pid-gains", default="paper", help="packaged PID gains: paper or retuned")
+    sim.add_argument("--dt", type=float, default=0.02, help="control period (s)")
+    sim.add_argument("--substeps", type=int, default=1, help="RK4 steps per control period")
+    sim.add_argument("--duration", type=float, default=None, help="override the duration (s)")
+    sim.add_argument("--out", default="out", help="output folder")
+    sim.set_defaults(func=_cmd_simulate)
+
+    steady = sub.add_parser("steady", parents=[common],
+                            help="steady glide or spiral for one constant input")
     steady.add_argument("u", nargs=3, type=float, metavar=("M0", "RP1", "DELTA"),
                         help="m0 (kg), rp1 (m), delta (rad)")
     steady.set_defaults(func=_cmd_steady)
+
+    tune = sub.add_parser("tune-pid", parents=[common],
+                          help="retune the PID by optimisation on a scenario")
+    tune.add_argument("--scenario", default="arbitrary")
+    tune.add_argument("--evaluations", type=int, default=200)
+    tune.add_argument("--write", default="glider/data/pid_retuned.toml",
+                      help="where to write the gains (default: the packaged file)")
+    tune.set_defaults(func=_cmd_tune)
     return parser
 
 

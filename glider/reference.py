@@ -23,7 +23,8 @@ class Reference:
     """Samples of the virtual copy at the control instants ``t`` (s).
 
     ``x`` (N, 12) its state, ``u`` (N, 3) its held input, ``pose`` (N, 4) = [x_d, y_d, z_d (m),
-    theta_d (rad)], ``pose_dot`` and ``pose_ddot`` its time derivatives.
+    theta_d (rad)], ``pose_dot`` and ``pose_ddot`` its time derivatives. ``status`` is ``"ok"``,
+    or ``"diverged"`` if the copy went non-finite (the samples stop there; ``message`` says when).
     """
 
     t: np.ndarray
@@ -32,6 +33,13 @@ class Reference:
     pose: np.ndarray
     pose_dot: np.ndarray
     pose_ddot: np.ndarray
+    status: str = "ok"
+    message: str = ""
+
+    def truncated(self, n: int) -> Reference:
+        """The first ``n`` samples."""
+        return Reference(self.t[:n], self.x[:n], self.u[:n], self.pose[:n], self.pose_dot[:n],
+                         self.pose_ddot[:n], self.status, self.message)
 
 
 def virtual_copy(scenario: Scenario, params: Params, dt: float = 0.02, substeps: int = 1) -> Reference:
@@ -54,6 +62,11 @@ def virtual_copy(scenario: Scenario, params: Params, dt: float = 0.02, substeps:
         pose.call()
         poses[0, k], poses[1, k], poses[2, k] = (pose.outputs["pose"], pose.outputs["pose_dot"],
                                                  pose.outputs["pose_ddot"])
+        if not (np.isfinite(x).all() and np.isfinite(poses[:, k]).all()):
+            message = (f"the virtual copy became non-finite at t = {t[k]:.2f} s (step {k}); "
+                       f"the {k} samples before are kept")
+            ref = Reference(t, xs, us, poses[0], poses[1], poses[2], "diverged", message)
+            return ref.truncated(k)
         rk4.inputs["u"][:] = u
         for _ in range(substeps):
             rk4.inputs["x"][:] = x

@@ -168,7 +168,7 @@ def simulate(
     xs, us, us_raw = np.empty((n, 12)), np.empty((n, 3)), np.empty((n, 3))
     errors, zetas = np.empty((n, 5)), np.empty((n, 3))
     lyap, flags = np.empty((n, 2)), np.zeros((n, 7), dtype=bool)
-    status, message, last = "ok", "", n
+    status, message, last = ref.status, ref.message, n
     bar = _progress(n, progress, f"{scen.name}/{controller}")
     for k in range(n):
         xs[k] = x
@@ -211,8 +211,7 @@ def simulate(
     def cut(a):
         return a[:last]
 
-    reference = Reference(*(cut(a) for a in (ref.t, ref.x, ref.u, ref.pose, ref.pose_dot,
-                                              ref.pose_ddot)))
+    reference = ref.truncated(last)
     label = controller if controller == "pid" else f"bc-{law}"
     if pid is not None:
         label = f"pid-{pid.gains.name}"

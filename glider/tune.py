@@ -1,0 +1,84 @@
+"""Retune the PID baseline by optimisation (scipy) on a scenario, and save the gains as data."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+from scipy.optimize import minimize
+
+from .params import Params, load_params
+from .pid import CHANNELS, PIDChannel, PIDGains
+from .simulate import simulate
+
+FLOOR = 1e-3
+"""Gains are optimised in log space; a zero starting gain starts from this."""
+
+
+def tracking_cost(result) -> float:
+    """RMS over the run of rho_e (m) + z_e (m) + theta_e (rad); inf for a diverged run."""
+    if result.status != "ok":
+        return math.inf
+    err = result.position_error
+    rms = lambda a: float(np.sqrt(np.mean(a**2)))  # noqa: E731
+    return rms(result.errors[:, 0]) + rms(err[:, 2]) + rms(err[:, 3])
+
+
+def _gains(log_k: np.ndarray) -> PIDGains:
+    k = np.exp(log_k).reshape(3, 3)
+    return PIDGains(name="retuned", **{c: PIDChannel(*k[i]) for i, c in enumerate(CHANNELS)})
+
+
+def tune_pid(scenario: str = "arbitrary", start: PIDGains | None = None, params: Params | None = None,
+             max_evaluations: int = 200, progress: bool = True) -> tuple[PIDGains, dict]:
+    """Nelder-Mead on the log of the nine gains, minimising :func:`tracking_cost` on ``scenario``.
+
+    Returns the tuned gains and a report (costs before and after, evaluations).
+    """
+    params = params or load_params()
+    start = start or PIDGains.load("paper")
+    k0 = np.array([[getattr(start, c).kp, getattr(start, c).ki, getattr(start, c).kd]
+                   for c in CHANNELS])
+    x0 = np.log(np.maximum(k0, FLOOR)).ravel()
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=max_evaluations, desc=f"tuning PID on {scenario}", unit="run")
+
+    def cost(log_k):
+        if bar is not None:
+            bar.update()
+        return tracking_cost(simulate(scenario, "pid", params=params, pid_gains=_gains(log_k)))
+
+    before = tracking_cost(simulate(scenario, "pid", params=params, pid_gains=start))
+    res = minimize(cost, x0, method="Nelder-Mead",
+                   options={"maxfev": max_evaluations, "xatol": 1e-3, "fatol": 1e-5,
+                            "initial_simplex": x0 + np.vstack([np.zeros(9), 0.7 * np.eye(9)])})
+    if bar is not None:
+        bar.close()
+    tuned = _gains(res.x)
+    return tuned, {"scenario": scenario, "cost_before": before, "cost_after": float(res.fun),
+                   "evaluations": int(res.nfev), "cost": "RMS(rho_e) + RMS(z_e) + RMS(theta_e)"}
+
+
+def write_gains(gains: PIDGains, report: dict, path: Path | str) -> Path:
+    """Write tuned gains as a ``[pid.retuned]`` TOML table with its provenance."""
+    path = Path(path)
+    lines = [
+        "# PID gains retuned by `glider tune-pid` (Nelder-Mead on the log of the nine gains).",
+        f"# Scenario: {report['scenario']}; cost {report['cost']}: "
+        f"{report['cost_before']:.4f} (paper gains) -> {report['cost_after']:.4f} "
+        f"after {report['evaluations']} runs.",
+        "# Data, not code: read by glider.pid.PIDGains.load('retuned').",
+        "",
+        "[pid.retuned]",
+        f'note = "retuned on {report["scenario"]}: cost {report["cost_before"]:.4f} -> '
+        f'{report["cost_after"]:.4f}"',
+    ]
+    for c in CHANNELS:
+        ch = getattr(gains, c)
+        lines.append(f"{c:<5} = {{ kp = {ch.kp:.6g}, ki = {ch.ki:.6g}, kd = {ch.kd:.6g} }}")
+    path.write_text("\n".join(lines) + "\n")
+    return path

@@ -1,0 +1,100 @@
+"""The PID baseline: each channel's sign derived from the model, anti-windup, the psi_e seam."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import glider
+from glider.pid import PIDChannel, PIDController, PIDGainError, PIDGains
+
+
+@pytest.fixture(scope="module")
+def glide(params):
+    return glider.steady_state(params, [0.05, 0.005, 0.3])
+
+
+def errors_with(**values):
+    names = ["rho_e", "psi_e", "z_e", "theta_e", "xi"]
+    e = np.zeros(5)
+    for k, v in values.items():
+        e[names.index(k)] = v
+    return e
+
+
+def test_z_e_channel_reduces_depth_error(params, glide):
+    """z_e > 0 (robot below target): m0 goes negative, and d2z/dt2 grows with m0, so z_e falls."""
+    u, _ = PIDController(params).step(errors_with(z_e=0.01), 0.02)
+    assert u[0] < 0 and u[1] == 0 and u[2] == 0
+    model = glider.Model(params)
+    _, g = model.input_affine(glide.x)
+    x = glide.x
+    # d2z/dt2 per kg of m0 = (R dv'/dm0)_z: the change of dz/dt when v moves along dv'/dm0.
+    dz_dm0 = (model.rhs(x + np.r_[np.zeros(6), 1e-6 * g[0:3, 0], np.zeros(3)], glide.u)[2]
+              - model.rhs(x, glide.u)[2]) / 1e-6
+    assert dz_dm0 > 0
+
+
+def test_xi_channel_reduces_hybrid_error(params, glide):
+    """xi > 0 (nose above its target): rp1 goes forward, which pitches the nose down."""
+    u, _ = PIDController(params).step(errors_with(xi=0.05), 0.02)
+    assert u[1] > 0 and u[0] == 0 and u[2] == 0
+    _, g = glider.Model(params).input_affine(glide.x)
+    assert g[4, 1] < 0      # d(w2')/d rp1 < 0: theta' decreases, so theta_e and xi decrease
+
+
+def test_psi_e_channel_reduces_heading_error(params, glide):
+    """psi_e > 0 (heading right of the target direction): delta > 0 turns to port (psi falls)."""
+    u, _ = PIDController(params).step(errors_with(psi_e=0.2), 0.02)
+    assert u[2] > 0 and u[0] == 0 and u[1] == 0
+    _, g = glider.Model(params).input_affine(glide.x)
+    assert g[5, 2] < 0      # d(w3')/d delta < 0
+
+
+def test_closed_loop_depth_offset_shrinks(params):
+    """The paper PID around the plant from a 0.3 m depth offset drives z_e toward zero (it then
+    overshoots: kd = 0 and m0 saturates, which is the paper's tuning on this model)."""
+    start = glider.steady_state(params, [0.05, 0.005, 0.0]).x.copy()
+    start[2] += 0.3
+    r = glider.simulate("sawtooth", "pid", params=params, duration=15.0, start=start)
+    assert r.errors[0, 2] == pytest.approx(0.3)
+    z_e = r.errors[:, 2]
+    assert np.all(np.diff(z_e[: 100]) < 0)          # falling over the first 2 s
+    assert z_e.min() < 0.05
+
+
+def test_anti_windup_stops_integrating_in_saturation(params):
+    ctrl = PIDController(params)
+    for _ in range(500):
+        u, u_raw = ctrl.step(errors_with(z_e=1.0), 0.02)   # drives m0 to its lower limit
+    assert u[0] == params.limits.m0[0] and u_raw[0] < u[0]
+    assert ctrl.integral[0] == 0.0                          # saturated from the first step: clamped
+    u, _ = ctrl.step(errors_with(z_e=-0.001), 0.02)          # error reverses: leaves saturation
+    assert u[0] > params.limits.m0[0]
+
+
+def test_psi_e_derivative_does_not_jump_across_the_seam(params):
+    gains = PIDGains(psi_e=PIDChannel(0, 0, 1.0), xi=PIDChannel(0, 0, 0), z_e=PIDChannel(0, 0, 0))
+    ctrl = PIDController(params, gains)
+    ctrl.step(errors_with(psi_e=math.pi - 0.01), 0.02)
+    u, _ = ctrl.step(errors_with(psi_e=-math.pi + 0.01), 0.02)
+    assert u[2] == pytest.approx(0.02 / 0.02)              # +0.02 rad in 0.02 s, not -2 pi
+
+
+def test_packaged_gains_and_errors(tmp_path):
+    paper = PIDGains.load("paper")
+    assert (paper.psi_e.kp, paper.xi.ki, paper.z_e.kp) == (1.0, 0.036, 10.0)
+    retuned = PIDGains.load("retuned")
+    assert retuned.name == "retuned" and retuned.z_e.kp > 0
+    bad = tmp_path / "g.toml"
+    bad.write_text("[pid.mine]\nz_e = { kp = 1, ki = 0, kd = 0 }\nxi = { kp = 1, ki = 0, kd = 0 }\n"
+                   "psi_e = { kp = 1, ki = 0, kd = -1 }\n")
+    with pytest.raises(PIDGainError, match=r"g.toml: \[mine.psi_e.kd\] must be a finite non-negative"):
+        PIDGains.load("mine", bad)
+    with pytest.raises(PIDGainError, match=r"no \[pid.other\] table"):
+        PIDGains.load("other", bad)
+    bad.write_text("[pid.mine]\nz_e = { kp = 1, ki = 0, kd = 0 }\n")
+    with pytest.raises(PIDGainError, match=r"\[mine.xi\] missing"):
+        PIDGains.load("mine", bad)
