@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import casadi as ca
 
-from . import model, tracking
+from . import model, observer, tracking
 from .registry import Arg, Spec, register
 from .symbols import GAINS, INPUT, PARAMS, STATE, STEADY
 
@@ -119,3 +119,22 @@ register(Spec("glider_controller", CONTROL, [X, PD, DPD, DDPD, K, P], CONTROLLER
               _controller("simplified"), doc="Backstepping controller, simplified law (Eq. 7)."))
 register(Spec("glider_controller_exact", CONTROL, [X, PD, DPD, DDPD, K, P], CONTROLLER_OUTPUTS,
               _controller("exact"), doc="Backstepping controller keeping every term."))
+
+OBSERVER = "glider_observer"
+ZH = Arg("z_hat", 6, doc="observer state [p_hat (m), v_hat (m/s)]")
+Y = Arg("y", len(observer.MEASUREMENT), doc="measurement [x y z (m), phi theta psi (rad), w (rad/s)]")
+OG = Arg("obs_gains", len(observer.OBSERVER_GAINS),
+         doc="[lambda1 (m/s), lambda2 (m/s^2), layer (m)]")
+
+register(Spec("glider_observer_rhs", OBSERVER, [ZH, Y, U, P, OG],
+              [Arg("z_hat_dot", 6, doc="d z_hat/dt")],
+              lambda z, y, u, p, g: [observer.observer_rhs(z, y, u, p, g)],
+              doc="Sliding mode velocity observer, continuous time."))
+register(Spec("glider_observer_step", OBSERVER, [ZH, Y, U, P, OG, Arg("h", 1, doc="step (s)")],
+              [Arg("z_hat_next", 6, doc="observer state after one RK4 step")],
+              lambda z, y, u, p, g, h: [observer.observer_step(z, y, u, p, g, h)],
+              doc="One RK4 step of the observer with measurement and input held."))
+register(Spec("glider_observer_design", OBSERVER, [X, U, P],
+              [Arg("M", 3, 3, doc="R A_vv R^T + R' R^T (1/s)")],
+              lambda x, u, p: [observer.velocity_error_lognorm(x, u, p)],
+              doc="Matrix of the observer's velocity-error dynamics (design rule)."))

@@ -68,7 +68,8 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     for controller in args.controller:
         result = simulate(args.scenario, controller, law=args.law, params=params,
                           pid_gains=args.pid_gains, dt=args.dt, substeps=args.substeps,
-                          duration=args.duration, progress=not args.no_progress)
+                          duration=args.duration, feedback=args.feedback,
+                          progress=not args.no_progress)
         save_run(result, out / "runs" / f"{result.scenario}_{result.controller}.npz")
         results.append(result)
         if result.status != "ok":
@@ -114,6 +115,8 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--dt", type=float, default=0.02, help="control period (s)")
     sim.add_argument("--substeps", type=int, default=1, help="RK4 steps per control period")
     sim.add_argument("--duration", type=float, default=None, help="override the duration (s)")
+    sim.add_argument("--feedback", choices=("state", "observer"), default="state",
+                     help="full state, or the velocity observer with sensor noise")
     sim.add_argument("--out", default="out", help="output folder")
     sim.set_defaults(func=_cmd_simulate)
 

@@ -12,7 +12,7 @@ import numpy as np
 from .metrics import COMPONENTS, INPUT_NAMES, TRANSIENT
 from .params import Params, load_params
 from .pid import PIDGains
-from .plots import scenario_figure
+from .plots import observer_figure, scenario_figure
 from .scenario import packaged_scenarios
 from .simulate import SimulationResult, simulate
 
@@ -21,7 +21,12 @@ CONTROLLER_SETS = {
     "bc-exact": {"controller": "bc", "law": "exact"},
     "pid-paper": {"controller": "pid", "pid_gains": "paper"},
     "pid-retuned": {"controller": "pid", "pid_gains": "retuned"},
+    "bc-simplified+obs": {"controller": "bc", "law": "simplified", "feedback": "observer"},
+    "bc-exact+obs": {"controller": "bc", "law": "exact", "feedback": "observer"},
+    "pid-paper+obs": {"controller": "pid", "pid_gains": "paper", "feedback": "observer"},
 }
+"""Every run of the experiment; ``+obs`` runs close the loop through the velocity observer with
+the packaged sensor noise (seed 0) and a 50 % initial velocity error."""
 FIGURE_CONTROLLERS = ("bc-simplified", "bc-exact", "pid-paper")
 
 
@@ -33,6 +38,7 @@ def save_run(result: SimulationResult, path: Path) -> Path:
         pose_d=result.reference.pose, pose_d_dot=result.reference.pose_dot,
         pose_d_ddot=result.reference.pose_ddot, x_copy=result.reference.x,
         errors=result.errors, zeta=result.zeta, lyapunov=result.lyapunov, flags=result.flags,
+        x_hat=result.x_hat,
         state_names=np.array(["x", "y", "z", "phi", "theta", "psi", "v1", "v2", "v3",
                               "w1", "w2", "w3"]),
         input_names=np.array(INPUT_NAMES),
@@ -63,6 +69,8 @@ def metrics_rows(results: Sequence[SimulationResult]) -> list[dict]:
             row[f"effort_rms_{name}"] = m["effort_rms"][name]
             row[f"saturated_{name}"] = m["saturated_fraction"][name]
             row[f"tv_per_s_{name}"] = m["total_variation_per_s"][name]
+        if "velocity_error" in m:
+            row.update({f"v_err_{k}": v for k, v in m["velocity_error"].items()})
         rows.append(row)
     return rows
 
@@ -87,6 +95,13 @@ def markdown_table(rows: Sequence[dict]) -> str:
             f"{100 * r['saturated_delta']:.1f} "
             f"| {1e3 * r['tv_per_s_m0']:.2f} / {1e3 * r['tv_per_s_rp1']:.3f} / "
             f"{math.degrees(r['tv_per_s_delta']):.2f} |")
+    observed = [r for r in rows if "v_err_rms_after_20s" in r]
+    if observed:
+        lines += ["", "| scenario | controller | v-error RMS t>20 s (m/s) | max t>20 s (m/s) "
+                  "| last time above 5 % of speed (s) |", "|---|---|---:|---:|---:|"]
+        for r in observed:
+            lines.append(f"| {r['scenario']} | {r['controller']} | {r['v_err_rms_after_20s']:.4f} "
+                         f"| {r['v_err_max_after_20s']:.4f} | {r['v_err_last_above_5pct']:.1f} |")
     return "\n".join(lines)
 
 
@@ -130,6 +145,9 @@ def run_experiment(out: Path | str, scenarios: Sequence[str] | None = None,
         if shown:
             scenario_figure(shown, out / f"{scenario}.png", f"Scenario '{scenario}': reference vs "
                             "backstepping (both laws) vs PID")
+        observed = [r for r in results if r.scenario == scenario and r.controller.endswith("+obs")]
+        if observed:
+            observer_figure(observed, out / f"{scenario}_observer.png")
     rows = metrics_rows(results)
     (out / "metrics.md").write_text(markdown_table(rows) + "\n")
     (out / "metrics.json").write_text(json.dumps(rows, indent=1) + "\n")

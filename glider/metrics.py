@@ -22,6 +22,7 @@ def compute_metrics(result, transient: float = TRANSIENT) -> dict:
     - ``effort_rms``: RMS of each input (kg, m, rad).
     - ``saturated_fraction``: fraction of steps with each input at a limit.
     - ``total_variation_per_s``: sum of |u_k+1 - u_k| per second of run, per input (chattering).
+    - ``velocity_error`` (observer runs): see :func:`velocity_error_metrics`.
     """
     err = result.position_error
     comps = np.column_stack([err, result.errors[:, 0]])
@@ -29,7 +30,10 @@ def compute_metrics(result, transient: float = TRANSIENT) -> dict:
     dt = float(result.t[1] - result.t[0]) if result.t.size > 1 else float("nan")
     span = max(result.t[-1] - result.t[0], dt) if result.t.size else float("nan")
     tv = np.abs(np.diff(result.u, axis=0)).sum(axis=0) / span
-    return {
+    extra = {}
+    if result.settings.get("feedback") == "observer":
+        extra["velocity_error"] = velocity_error_metrics(result)
+    return extra | {
         "status": result.status,
         "rms": dict(zip(COMPONENTS, map(_rms, comps.T), strict=True)),
         "rms_after": dict(zip(COMPONENTS, map(_rms, comps[after].T), strict=True)),
@@ -38,4 +42,18 @@ def compute_metrics(result, transient: float = TRANSIENT) -> dict:
         "saturated_fraction": dict(zip(INPUT_NAMES, map(float, result.flags[:, :3].mean(axis=0)),
                                        strict=True)),
         "total_variation_per_s": dict(zip(INPUT_NAMES, map(float, tv), strict=True)),
+    }
+
+
+def velocity_error_metrics(result, settle: float = 20.0) -> dict:
+    """Observer accuracy: RMS and max of |v_hat - v| (m/s) after ``settle`` s, and the last time
+    (s) the error exceeded 5 % of the speed."""
+    err = np.linalg.norm(result.velocity_error, axis=1)
+    speed = np.linalg.norm(result.x[:, 6:9], axis=1)
+    late = result.t > settle
+    above = np.flatnonzero(err > 0.05 * speed)
+    return {
+        "rms_after_20s": _rms(err[late]),
+        "max_after_20s": float(err[late].max()) if late.any() else float("nan"),
+        "last_above_5pct": float(result.t[above[-1]]) if above.size else 0.0,
     }

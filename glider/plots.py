@@ -20,7 +20,11 @@ STYLE = {
 
 
 def _style(label: str) -> dict:
-    return STYLE.get(label, {"color": None, "label": label})
+    base, _, obs = label.partition("+")
+    style = dict(STYLE.get(base, {"color": None, "label": base}))
+    if obs:
+        style["label"] += " + observer"
+    return style
 
 
 def scenario_figure(results: Sequence, path: Path | str, title: str = "") -> Path:
@@ -75,6 +79,49 @@ def scenario_figure(results: Sequence, path: Path | str, title: str = "") -> Pat
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.suptitle(title or f"Scenario: {results[0].scenario}", fontsize=14)
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return path
+
+
+def _running_rms(a: np.ndarray, window: int) -> np.ndarray:
+    kernel = np.ones(window) / window
+    return np.sqrt(np.convolve(a**2, kernel, mode="same"))
+
+
+def observer_figure(results: Sequence, path: Path | str) -> Path:
+    """Velocity estimation error of the observer runs of one scenario.
+
+    Left: the relative error |v_hat - v| / |v| as a 2 s running RMS (log scale), per run. Right:
+    the components of the first run over the first 30 s (convergence from the initial error).
+    """
+    fig, axes = plt.subplots(1, 2, figsize=(13, 4.5), constrained_layout=True)
+    for r in results:
+        s = _style(r.controller)
+        dt = float(r.t[1] - r.t[0])
+        rel = np.linalg.norm(r.velocity_error, axis=1) / np.linalg.norm(r.x[:, 6:9], axis=1)
+        axes[0].semilogy(r.t, _running_rms(rel, max(1, round(2.0 / dt))), color=s["color"], lw=1.2,
+                         label=s["label"])
+    axes[0].axhline(0.05, color="k", ls=":", lw=1, label="5 % of speed")
+    axes[0].set_xlabel("t (s)")
+    axes[0].set_ylabel("|v_hat - v| / |v|, 2 s running RMS (-)")
+    axes[0].set_title("relative velocity estimation error")
+    axes[0].grid(alpha=0.3, which="both")
+    axes[0].legend(fontsize=8)
+    first = results[0]
+    early = first.t <= 30.0
+    for i, name in enumerate(("v1", "v2", "v3")):
+        axes[1].plot(first.t[early], 100 * first.velocity_error[early, i], lw=0.8, alpha=0.8,
+                     label=f"{name}_hat - {name}")
+    axes[1].set_xlabel("t (s)")
+    axes[1].set_ylabel("error (cm/s)")
+    axes[1].set_title(f"components, first 30 s, {_style(first.controller)['label']}")
+    axes[1].grid(alpha=0.3)
+    axes[1].legend(fontsize=8)
+    fig.suptitle(f"Scenario '{first.scenario}': sliding mode velocity observer from a 50 % initial "
+                 "error, with sensor noise")
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=90)

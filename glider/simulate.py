@@ -12,12 +12,14 @@ import numpy as np
 
 from ._native import library
 from .control import LAWS, BacksteppingController, BacksteppingGains, resolve_gains
+from .observer import ObserverGains, SensorModel, VelocityObserver, measure
 from .params import Params, load_params
 from .pid import PIDController, PIDGains
 from .reference import Reference, virtual_copy
 from .scenario import Scenario, load_scenario
 
 CONTROLLERS = ("bc", "pid")
+FEEDBACK = ("state", "observer")
 
 
 @dataclass
@@ -42,6 +44,9 @@ class SimulationResult:
         [V, V_A].
     flags : ndarray (N, 7) of bool
         Controller flags (``glider.control.FLAG_NAMES``; saturation only for PID).
+    x_hat : ndarray (N, 12)
+        What the controller saw: the state itself (``feedback="state"``) or the measured pose
+        and rates with the observer's velocity (``feedback="observer"``).
     status : str
         ``"ok"``, or ``"diverged"`` when the run stopped on a non-finite value (``message`` says
         when and why; everything before is kept).
@@ -58,6 +63,7 @@ class SimulationResult:
     zeta: np.ndarray
     lyapunov: np.ndarray
     flags: np.ndarray
+    x_hat: np.ndarray
     status: str = "ok"
     message: str = ""
     settings: dict = field(default_factory=dict)
@@ -67,6 +73,11 @@ class SimulationResult:
         """(N, 4): x_e, y_e, z_e (m), theta_e (rad) as in Eq. 4 (robot minus reference)."""
         return np.column_stack([self.x[:, :3] - self.reference.pose[:, :3],
                                 self.x[:, 4] - self.reference.pose[:, 3]])
+
+    @property
+    def velocity_error(self) -> np.ndarray:
+        """(N, 3): estimated minus true body velocity (m/s); zero for state feedback."""
+        return self.x_hat[:, 6:9] - self.x[:, 6:9]
 
     @property
     def metrics(self) -> dict:
@@ -96,6 +107,10 @@ def simulate(
     substeps: int = 1,
     duration: float | None = None,
     start: np.ndarray | None = None,
+    feedback: str = "state",
+    sensors: SensorModel | None = None,
+    observer_gains: ObserverGains | None = None,
+    observer_init_error: float = 0.5,
     progress: bool = False,
 ) -> SimulationResult:
     """Run one scenario in closed loop.
@@ -124,6 +139,16 @@ def simulate(
         Override the scenario's duration (s).
     start : array_like (12,), optional
         Robot's initial state (default: the copy's initial state plus the scenario's offset).
+    feedback : {"state", "observer"}
+        Full state feedback, or output feedback through the sliding mode velocity observer.
+    sensors : SensorModel, optional
+        Measurement noise and biases for ``feedback="observer"`` (default: the packaged noise
+        levels, seed 0; ``SensorModel.noise_free()`` for none).
+    observer_gains : ObserverGains, optional
+        Default: the packaged observer gains.
+    observer_init_error : float
+        The observer starts from ``(1 - observer_init_error)`` times the true velocity (0.5: a
+        50 % error) and the measured position.
     progress : bool
         Show a progress bar.
 
@@ -137,6 +162,8 @@ def simulate(
         raise ValueError(f"law must be one of {sorted(LAWS)}, got {law!r}")
     if not (isinstance(dt, (int, float)) and dt > 0):
         raise ValueError(f"dt must be a positive number of seconds, got {dt!r}")
+    if feedback not in FEEDBACK:
+        raise ValueError(f"feedback must be one of {FEEDBACK}, got {feedback!r}")
     if not (isinstance(substeps, int) and substeps >= 1):
         raise ValueError(f"substeps must be a positive integer, got {substeps!r}")
     scen = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
@@ -165,20 +192,33 @@ def simulate(
     rk4.inputs["h"][0] = dt / substeps
 
     x = (ref.x[0] + scen.start_offset) if start is None else np.array(start, dtype=float)
+    observer = None
+    if feedback == "observer":
+        sensors = sensors or SensorModel.default()
+        noise = sensors.noise(n)
+        observer = VelocityObserver(params, observer_gains)
+        observer.reset(measure(x, noise[0])[0:3], (1 - observer_init_error) * x[6:9])
     xs, us, us_raw = np.empty((n, 12)), np.empty((n, 3)), np.empty((n, 3))
+    x_hats = np.empty((n, 12))
     errors, zetas = np.empty((n, 5)), np.empty((n, 3))
     lyap, flags = np.empty((n, 2)), np.zeros((n, 7), dtype=bool)
     status, message, last = ref.status, ref.message, n
     bar = _progress(n, progress, f"{scen.name}/{controller}")
     for k in range(n):
         xs[k] = x
+        if observer is None:
+            y, seen = None, x
+        else:
+            y = measure(x, noise[k])
+            seen = observer.estimate(y)
+        x_hats[k] = seen
         if pid is None:
-            out = bc(x, ref.pose[k], ref.pose_dot[k], ref.pose_ddot[k])
+            out = bc(seen, ref.pose[k], ref.pose_dot[k], ref.pose_ddot[k])
             u, u_raw = out.u, out.u_raw
             errors[k], zetas[k], lyap[k] = out.errors, out.zeta, (out.V, out.V_A)
             flags[k] = list(out.flags.values())
         else:
-            tracker.inputs["x"][:], tracker.inputs["pd"][:] = x, ref.pose[k]
+            tracker.inputs["x"][:], tracker.inputs["pd"][:] = seen, ref.pose[k]
             tracker.inputs["dpd"][:] = ref.pose_dot[k]
             tracker.call()
             errors[k], zetas[k] = tracker.outputs["errors"], tracker.outputs["zeta"]
@@ -193,6 +233,8 @@ def simulate(
             message = (f"stopped at t = {ref.t[k]:.2f} s (step {k}): the {controller} input became "
                        f"non-finite ({u_raw}); the {k} steps before are kept")
             break
+        if observer is not None:
+            observer.step(y, u, dt)
         rk4.inputs["u"][:] = u
         for _ in range(substeps):
             rk4.inputs["x"][:] = x
@@ -215,10 +257,13 @@ def simulate(
     label = controller if controller == "pid" else f"bc-{law}"
     if pid is not None:
         label = f"pid-{pid.gains.name}"
+    if observer is not None:
+        label += "+obs"
     return SimulationResult(
         scenario=scen.name, controller=label, t=cut(ref.t), x=cut(xs), u=cut(us),
         u_raw=cut(us_raw), reference=reference, errors=cut(errors), zeta=cut(zetas),
-        lyapunov=cut(lyap), flags=cut(flags), status=status, message=message,
+        lyapunov=cut(lyap), flags=cut(flags), x_hat=cut(x_hats), status=status, message=message,
         settings={"dt": dt, "substeps": substeps, "law": law, "duration": scen.duration,
-                  "gains": bc.gains_dict(), "pid_gains": None if pid is None else pid.gains.name},
+                  "gains": bc.gains_dict(), "pid_gains": None if pid is None else pid.gains.name,
+                  "feedback": feedback},
     )

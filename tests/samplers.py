@@ -38,6 +38,11 @@ def sample_inputs(signature: dict, rng: np.random.Generator, params, p_vec) -> d
                                rng.uniform(-0.2, 0.2), rng.uniform(-0.6, 0.6),
                                rng.uniform(-0.3, 0.3)]),
         "h": lambda: np.array([rng.uniform(0.005, 0.05)]),
+        "z_hat": lambda: np.concatenate([x[0:3] + rng.uniform(-0.1, 0.1, 3),
+                                         x[6:9] * rng.uniform(0.3, 1.7, 3)]),
+        "y": lambda: np.concatenate([x[0:6], x[9:12]]) + rng.normal(0, 0.01, 9),
+        "obs_gains": lambda: np.array([0.3, 0.3, 0.03 if rng.uniform() < 0.7 else 0.0])
+        * rng.uniform(0.5, 2.0, 3),
     }
     values = {}
     for arg in signature["inputs"]:

@@ -1,0 +1,68 @@
+"""Sliding mode observer of the body velocity v from what a glider measures (issue: observer).
+
+Measured: position ``p = [x, y, z]`` (x, y taken as known, as in the paper; z from the depth
+sensor), Euler angles ``Psi`` and body rates ``w``. With ``e = p_meas - p_hat`` and the injection
+``s = sat(e / layer)`` (``sign(e)`` when ``layer = 0``)::
+
+    p_hat' = R(Psi) v_hat + lambda1 s
+    v_hat' = f_v(Psi, v_hat, w, u) + R(Psi)^T (lambda2 s)
+
+``f_v`` is the velocity row of the same symbolic model (Eq. 2). Design rule (docs/observer.md):
+``lambda1`` above the largest inertial velocity error expected (the reaching condition: e reaches
+the sliding surface e = 0 in finite time); on the surface the equivalent injection is
+``s = R e_v / lambda1`` and the inertial velocity error obeys
+``w_e' = -(lambda2 / lambda1) w_e + (R A_vv R^T + R' R^T) w_e``, so ``lambda2 / lambda1`` above the
+log-norm of the second term gives exponential convergence at rate ``lambda2/lambda1 - mu``.
+"""
+
+from __future__ import annotations
+
+import casadi as ca
+
+from .model import dynamics, rotation_zyx
+
+OBSERVER_GAINS = ("lambda1", "lambda2", "layer")
+"""Injection gains lambda1 (m/s) and lambda2 (m/s^2), boundary-layer width (m; 0 = plain sign)."""
+MEASUREMENT = ("x", "y", "z", "phi", "theta", "psi", "w1", "w2", "w3")
+
+
+def injection(error: ca.SX, layer: ca.SX) -> ca.SX:
+    """``sat(error / layer)``, or ``sign(error)`` for ``layer <= 0``."""
+    safe = ca.if_else(layer > 0, layer, 1.0)
+    return ca.if_else(layer > 0, ca.fmin(ca.fmax(error / safe, -1), 1), ca.sign(error))
+
+
+def estimated_state(z_hat: ca.SX, y: ca.SX) -> ca.SX:
+    """The 12-state the controller sees: measured pose and rates, estimated velocity."""
+    return ca.vertcat(y[0:3], y[3:6], z_hat[3:6], y[6:9])
+
+
+def observer_rhs(z_hat: ca.SX, y: ca.SX, u: ca.SX, p: ca.SX, gains: ca.SX) -> ca.SX:
+    """Time derivative of the observer state ``z_hat = [p_hat, v_hat]`` (6)."""
+    lam1, lam2, layer = gains[0], gains[1], gains[2]
+    rot = rotation_zyx(y[3], y[4], y[5])
+    s = injection(y[0:3] - z_hat[0:3], layer)
+    f_v = dynamics(estimated_state(z_hat, y), u, p)[6:9]
+    return ca.vertcat(rot @ z_hat[3:6] + lam1 * s, f_v + rot.T @ (lam2 * s))
+
+
+def observer_step(z_hat: ca.SX, y: ca.SX, u: ca.SX, p: ca.SX, gains: ca.SX, h: ca.SX) -> ca.SX:
+    """One RK4 step of the observer over ``h`` (s) with the measurement and the input held."""
+    def f(z):
+        return observer_rhs(z, y, u, p, gains)
+
+    k1 = f(z_hat)
+    k2 = f(z_hat + 0.5 * h * k1)
+    k3 = f(z_hat + 0.5 * h * k2)
+    k4 = f(z_hat + h * k3)
+    return z_hat + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+
+
+def velocity_error_lognorm(x: ca.SX, u: ca.SX, p: ca.SX) -> ca.SX:
+    """``mu``: the log-norm (largest eigenvalue of the symmetric part) bound input of the design
+    rule, returned as the matrix ``R A_vv R^T + R' R^T`` whose symmetric part's top eigenvalue it is."""
+    rot = rotation_zyx(x[3], x[4], x[5])
+    xdot = dynamics(x, u, p)
+    a_vv = ca.jacobian(xdot[6:9], x[6:9])
+    rot_dot = ca.jtimes(rot, x[3:6], xdot[3:6])
+    return rot @ a_vv @ rot.T + rot_dot @ rot.T

@@ -1,0 +1,133 @@
+"""Output feedback: the sensor model and the sliding mode velocity observer (compiled).
+
+The observer (``derive/observer.py``, ``docs/observer.md``) estimates the body velocity v from the
+measured position (x, y known, z from depth), Euler angles and body rates, and the applied input.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, field, fields
+from importlib import resources
+
+import numpy as np
+
+from ._checks import as_vector
+from ._native import library
+from .params import Params
+
+
+def _data(section: str) -> dict:
+    text = (resources.files("glider") / "data" / "controllers.toml").read_text(encoding="utf-8")
+    return tomllib.loads(text)[section]
+
+
+class ObserverGainError(ValueError):
+    """Invalid observer gains; the message names the gain."""
+
+
+@dataclass(frozen=True)
+class ObserverGains:
+    """``lambda1`` (m/s), ``lambda2`` (m/s^2), boundary ``layer`` (m; 0 = plain sign injection)."""
+
+    lambda1: float
+    lambda2: float
+    layer: float
+
+    @classmethod
+    def default(cls) -> ObserverGains:
+        table = _data("observer")
+        return cls(**{f.name: float(table[f.name]["value"]) for f in fields(cls)})
+
+    def validate(self) -> ObserverGains:
+        for f in fields(self):
+            v = getattr(self, f.name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v)):
+                raise ObserverGainError(f"observer gain {f.name} must be finite, got {v!r}")
+        if self.lambda1 <= 0 or self.lambda2 <= 0:
+            raise ObserverGainError("observer gains lambda1 and lambda2 must be positive")
+        if self.layer < 0:
+            raise ObserverGainError(f"observer gain layer must be >= 0, got {self.layer}")
+        return self
+
+    def vector(self) -> np.ndarray:
+        return np.array([self.lambda1, self.lambda2, self.layer])
+
+
+@dataclass(frozen=True)
+class SensorModel:
+    """Additive Gaussian noise (standard deviations) and constant biases on the measurements.
+
+    The measurement is ``[x, y, z, phi, theta, psi, w1, w2, w3]``; x and y are exact (known, as in
+    the paper). ``bias`` is a 9-vector added as is (default zero). ``seed`` seeds the noise.
+    """
+
+    angle_noise: float
+    rate_noise: float
+    depth_noise: float
+    bias: np.ndarray = field(default_factory=lambda: np.zeros(9))
+    seed: int = 0
+
+    @classmethod
+    def default(cls, seed: int = 0) -> SensorModel:
+        table = _data("sensors")
+        return cls(angle_noise=float(table["angle_noise"]["value"]),
+                   rate_noise=float(table["rate_noise"]["value"]),
+                   depth_noise=float(table["depth_noise"]["value"]), seed=seed)
+
+    @classmethod
+    def noise_free(cls) -> SensorModel:
+        return cls(0.0, 0.0, 0.0)
+
+    @property
+    def sigma(self) -> np.ndarray:
+        """Noise standard deviation per measurement component."""
+        return np.array([0, 0, self.depth_noise, *[self.angle_noise] * 3, *[self.rate_noise] * 3])
+
+    def noise(self, n: int) -> np.ndarray:
+        """(n, 9) noise plus bias, from this model's seed."""
+        rng = np.random.default_rng(self.seed)
+        return rng.standard_normal((n, 9)) * self.sigma + as_vector(self.bias, 9, "bias")
+
+
+def measure(x: np.ndarray, noise: np.ndarray) -> np.ndarray:
+    """The measurement of state ``x`` with additive ``noise`` (9)."""
+    return np.concatenate([x[0:6], x[9:12]]) + noise
+
+
+class VelocityObserver:
+    """The compiled sliding mode observer, stepped at the control rate.
+
+    Parameters
+    ----------
+    params : Params
+        The vehicle (the observer uses the same model).
+    gains : ObserverGains, optional
+        Default: the packaged gains.
+    """
+
+    def __init__(self, params: Params, gains: ObserverGains | None = None) -> None:
+        lib = library()
+        self.gains = (gains or ObserverGains.default()).validate()
+        self.step_fn = lib.function("glider_observer_step")
+        self.step_fn.inputs["p"][:] = params.vector(lib.vector_names("params"))
+        self.step_fn.inputs["obs_gains"][:] = self.gains.vector()
+        self.z_hat = np.zeros(6)
+
+    def reset(self, position: np.ndarray, velocity: np.ndarray) -> None:
+        """Start from the estimate ``[position (m), velocity (m/s)]``."""
+        self.z_hat = np.concatenate([as_vector(position, 3, "position"),
+                                     as_vector(velocity, 3, "velocity")])
+
+    def estimate(self, y: np.ndarray) -> np.ndarray:
+        """The 12-state the controller sees: measured pose and rates, estimated velocity."""
+        return np.concatenate([y[0:6], self.z_hat[3:6], y[6:9]])
+
+    def step(self, y: np.ndarray, u: np.ndarray, dt: float) -> None:
+        """Advance the estimate by ``dt`` (s) with measurement ``y`` and input ``u`` held."""
+        fn = self.step_fn
+        fn.inputs["z_hat"][:], fn.inputs["y"][:], fn.inputs["u"][:] = self.z_hat, y, u
+        fn.inputs["h"][0] = dt
+        fn.call()
+        self.z_hat = fn.outputs["z_hat_next"].copy()

@@ -1,0 +1,112 @@
+"""The sliding mode velocity observer: convergence, noise, output-feedback tracking, design rule."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import glider
+from glider.observer import ObserverGainError, ObserverGains, SensorModel, VelocityObserver
+
+SCENARIOS = ("sawtooth", "spiral", "arbitrary")
+TRANSIENT = 150.0
+
+
+def _rms(a):
+    return float(np.sqrt(np.mean(np.asarray(a) ** 2)))
+
+
+@pytest.fixture(scope="module")
+def runs(params):
+    out = {}
+    for s in SCENARIOS:
+        out[(s, "clean")] = glider.simulate(s, "bc", law="exact", params=params, feedback="observer",
+                                            sensors=SensorModel.noise_free())
+        out[(s, "noisy")] = glider.simulate(s, "bc", law="exact", params=params, feedback="observer")
+        out[(s, "state")] = glider.simulate(s, "bc", law="exact", params=params)
+    for s in ("spiral", "arbitrary"):
+        out[(s, "pid-noisy")] = glider.simulate(s, "pid", params=params, feedback="observer")
+    return out
+
+
+@pytest.mark.parametrize("scenario", SCENARIOS)
+def test_estimate_converges_from_50_percent_error(runs, scenario):
+    """Noise-free: from v_hat = 0.5 v, |v_hat - v| < 5 % of the speed for all t >= 20 s."""
+    r = runs[(scenario, "clean")]
+    err = np.linalg.norm(r.velocity_error, axis=1)
+    speed = np.linalg.norm(r.x[:, 6:9], axis=1)
+    assert err[0] == pytest.approx(0.5 * speed[0])
+    late = r.t >= 20.0
+    assert np.all(err[late] < 0.05 * speed[late]), (err[late] / speed[late]).max()
+
+
+@pytest.mark.parametrize("scenario", SCENARIOS)
+def test_estimate_stays_bounded_with_sensor_noise(runs, scenario):
+    """Default noise (0.5 deg, 0.01 rad/s, 1 cm): error bounded by 3 cm/s after 20 s, RMS < 1 cm/s."""
+    r = runs[(scenario, "noisy")]
+    err = np.linalg.norm(r.velocity_error, axis=1)[r.t > 20]
+    assert err.max() < 0.03 and _rms(err) < 0.01
+
+
+@pytest.mark.parametrize("scenario", SCENARIOS)
+def test_output_feedback_tracking_within_1p5_of_full_state(runs, scenario):
+    after = runs[(scenario, "state")].t > TRANSIENT
+    full = _rms(runs[(scenario, "state")].errors[after, 0])
+    observed = _rms(runs[(scenario, "noisy")].errors[after, 0])
+    assert observed < 1.5 * full, (observed, full)
+
+
+@pytest.mark.parametrize("scenario", ["spiral", "arbitrary"])
+def test_output_feedback_backstepping_beats_pid(runs, scenario):
+    after = runs[(scenario, "noisy")].t > TRANSIENT
+    bc = _rms(runs[(scenario, "noisy")].errors[after, 0])
+    pid = _rms(runs[(scenario, "pid-noisy")].errors[after, 0])
+    assert bc < pid, (bc, pid)
+
+
+def test_plain_sign_injection_converges_but_chatters(params):
+    """layer = 0 (sign injection): still converges noise-free, with a rougher estimate."""
+    gains = ObserverGains(0.3, 0.3, 0.0)
+    sign = glider.simulate("spiral", "bc", params=params, feedback="observer", duration=60.0,
+                           sensors=SensorModel.noise_free(), observer_gains=gains)
+    layer = glider.simulate("spiral", "bc", params=params, feedback="observer", duration=60.0,
+                            sensors=SensorModel.noise_free())
+    late = sign.t > 20
+    speed = np.linalg.norm(sign.x[late, 6:9], axis=1)
+    assert np.all(np.linalg.norm(sign.velocity_error[late], axis=1) < 0.05 * speed)
+    roughness = [np.abs(np.diff(r.x_hat[late, 6:9], n=2, axis=0)).mean() for r in (sign, layer)]
+    assert roughness[0] > 3 * roughness[1]
+
+
+def test_design_rule_velocity_error_dynamics_contract(params, lib, p_vec):
+    """The log-norm mu of R A_vv R^T + R' R^T is negative on the steady glides and spirals of the
+    envelope, so any lambda2/lambda1 > 0 converges there, at a rate of at least lambda2/lambda1."""
+    fn = lib.function("glider_observer_design")
+    fn.inputs["p"][:] = p_vec
+    worst = -np.inf
+    for m0 in (-0.1, -0.05, 0.05, 0.1):
+        for delta in (-1.0, -0.5, 0.0, 0.5, 1.0):
+            u = np.array([m0, 0.07 * m0, delta])
+            s = glider.steady_state(params, u)
+            m = fn(x=s.x, u=u)["M"]
+            worst = max(worst, np.linalg.eigvalsh(0.5 * (m + m.T)).max())
+    assert worst < 0
+
+
+def test_sensor_model_noise_is_seeded_and_scaled():
+    model = SensorModel.default(seed=3)
+    a, b = model.noise(2000), SensorModel.default(seed=3).noise(2000)
+    np.testing.assert_array_equal(a, b)
+    assert np.all(a[:, :2] == 0)                                    # x, y known
+    np.testing.assert_allclose(a.std(axis=0)[2:], model.sigma[2:], rtol=0.1)
+    biased = SensorModel(0, 0, 0, bias=np.r_[np.zeros(6), 0.01, 0, 0])
+    assert np.all(biased.noise(5)[:, 6] == 0.01)
+
+
+def test_bad_observer_gains(params):
+    with pytest.raises(ObserverGainError, match="lambda1 and lambda2 must be positive"):
+        VelocityObserver(params, ObserverGains(0.0, 0.3, 0.03))
+    with pytest.raises(ObserverGainError, match="layer must be >= 0"):
+        VelocityObserver(params, ObserverGains(0.3, 0.3, -1.0))
+    with pytest.raises(ValueError, match="feedback must be one of"):
+        glider.simulate("spiral", feedback="kalman")
