@@ -1,7 +1,8 @@
-"""`make bench`: per-call cost of the generated functions (C alone, from Python, CasADi VM).
+"""`make bench`: per-call cost of the generated functions, whole 300 s runs four ways, batch
+throughput, and the instruction-count bound.
 
 Each figure is the median of several timed runs after a warm-up, all on this machine in one run.
-Prints a markdown table and writes JSON. Not a test: nothing here asserts a speed.
+Prints markdown tables and writes JSON. Not a test: nothing here asserts a speed.
 """
 
 from __future__ import annotations
@@ -24,6 +25,11 @@ import glider
 from derive import catalog  # noqa: F401
 from derive.registry import REGISTRY
 from glider._native import library
+from glider.batch import SweepSpec, run_sweep
+from glider.observer import ObserverGains
+from glider.pid import PIDGains
+from glider.rollout import Rollout
+from glider.scenario import load_scenario
 
 HERE = Path(__file__).resolve().parent
 REPEATS = 7
@@ -47,9 +53,21 @@ def _c_timer() -> ctypes.CDLL:
 
 
 def _sample_inputs(fn, params, p_vec) -> dict:
-    state = glider.steady_state(params, [0.05, 0.005, 0.5]).x
+    copy = glider.steady_state(params, [0.05, 0.005, 0.5]).x
+    state = copy + load_scenario("spiral").start_offset
+    pose = library().function("glider_pose")
+    pose.inputs["p"][:] = p_vec
+    ref = pose(x=copy, u=np.array([0.05, 0.005, 0.5]))
+    gains = glider.BacksteppingGains.default().vector(library().vector_names("gains"))
     values = {"x": state, "u": np.array([0.05, 0.005, 0.5]), "p": p_vec, "h": np.array([0.02]),
-              "z": np.array([0.2, 0.02, 0.02, -0.06, -0.44, -0.15])}
+              "z": np.array([0.2, 0.02, 0.02, -0.06, -0.44, -0.15]), "pd": ref["pose"],
+              "dpd": ref["pose_dot"], "ddpd": ref["pose_ddot"], "gains": gains,
+              "z_hat": np.concatenate([state[0:3], 0.5 * state[6:9]]),
+              "y": np.concatenate([state[0:6], state[9:12]]),
+              "obs_gains": ObserverGains.default().vector(),
+              "s": np.concatenate([state, copy, np.zeros(7), state[0:3], 0.5 * state[6:9]]),
+              "u_copy": np.array([0.05, 0.005, 0.5]), "noise": np.zeros(9), "p_plant": p_vec,
+              "pid_gains": PIDGains.load("paper").matrix().ravel(), "dt": np.array([0.02])}
     return {a["name"]: values[a["name"]] for a in fn.signature["inputs"]}
 
 
@@ -123,19 +141,126 @@ def machine() -> str:
     return f"{cpu}, {platform.system()} {platform.machine()}, Python {platform.python_version()}"
 
 
+def _median_s(fn, repeats: int = REPEATS) -> float:
+    fn()
+    runs = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        runs.append(time.perf_counter() - t0)
+    return statistics.median(runs)
+
+
+def vm_loop(params, duration: float = 300.0) -> float:
+    """The per-step loop with every piece evaluated by the CasADi VM, DM in and DM out (the
+    fastest way to call the VM from Python: no NumPy conversion between the calls)."""
+    p = ca.DM(params.vector(library().vector_names("params")))
+    gains = ca.DM(glider.BacksteppingGains.default().vector(library().vector_names("gains")))
+    pose, ctrl, rk4 = (REGISTRY[n].function() for n in ("glider_pose", "glider_controller",
+                                                         "glider_rk4"))
+    scen = load_scenario("spiral")
+    xc0 = glider.steady_state(params, scen.inputs(0.0)).x
+    xc, x = ca.DM(xc0), ca.DM(xc0 + scen.start_offset)
+    uc, h = ca.DM(scen.inputs(0.0)), ca.DM(0.02)
+    for _ in range(int(round(duration / 0.02)) + 1):
+        pd, dpd, ddpd = pose(xc, uc, p)
+        u = ctrl(x, pd, dpd, ddpd, gains, p)[0]
+        x = rk4(x, u, p, h)
+        xc = rk4(xc, uc, p, h)
+    return float(np.hypot(*np.array(x - xc).ravel()[:2]))
+
+
+def bench_runs(params) -> dict:
+    """One 300 s spiral (paper's law, state feedback), end to end, four ways."""
+    from benchmarks import numpy_baseline
+
+    steps = 15001
+    rollout_s = _median_s(lambda: glider.simulate("spiral", params=params))
+    python_s = _median_s(lambda: glider.simulate("spiral", params=params, engine="python"), 3)
+    vm_s = _median_s(lambda: vm_loop(params), 3)
+    short = 15.0
+    reference = glider.simulate("spiral", params=params, duration=short).reference
+    start = glider.simulate("spiral", params=params, duration=0.02).x[0]
+    numpy_short = _median_s(lambda: numpy_baseline.run(reference, params, start), 3)
+    numpy_s = numpy_short * (steps - 1) / (reference.t.size - 1)
+    check = numpy_baseline.run(reference, params, start)
+    fast = glider.simulate("spiral", params=params, duration=short)
+    # C alone: the rollout call itself, without Python's preparation and result building
+    lib = library()
+    order = lib.vector_names("params")
+    scen = load_scenario("spiral")
+    u_copy = scen.inputs_at(np.arange(steps) * 0.02)
+    x_copy = glider.steady_state(params, u_copy[0]).x
+    s0 = np.concatenate([x_copy + scen.start_offset, x_copy, np.zeros(13)])
+    rollout = Rollout("bc_simplified_state")
+    out = np.empty((steps, rollout.n_out))
+    p = params.vector(order)
+    gains = glider.BacksteppingGains.default().vector(lib.vector_names("gains"))
+    c_only_s = _median_s(lambda: rollout.run(s0, u_copy, np.zeros((steps, 9)), p, p, gains,
+                                             np.zeros(9), np.zeros(3), 0.02, out=out))
+    return {
+        "steps": steps, "rollout_end_to_end_s": rollout_s, "rollout_c_only_s": c_only_s,
+        "python_compiled_loop_s": python_s, "casadi_vm_loop_s": vm_s, "numpy_scipy_s": numpy_s,
+        "numpy_scipy_measured_on_s": short,
+        "numpy_vs_rollout_max_state_difference_15s": float(np.abs(check - fast.x).max()),
+        "step_instructions": rollout.n_instructions,
+    }
+
+
+def bench_batch(params) -> dict:
+    spec = SweepSpec(scenario="spiral", runs=1000, seed=1, controllers=("bc-simplified",),
+                     start_offset_std={"x": 0.5, "y": 0.5, "z": 0.2, "psi": 0.3},
+                     params_rel_std={"m1": 0.05, "C_D0": 0.1})
+    run_sweep(SweepSpec(**{**vars(spec), "runs": 20}), params=params, progress=False)
+    two = run_sweep(spec, params=params, workers=2, progress=False).seconds
+    one_spec = SweepSpec(**{**vars(spec), "runs": 200})
+    one = run_sweep(one_spec, params=params, workers=1, progress=False).seconds
+    return {"rollouts_2_threads": 1000, "seconds_2_threads": two,
+            "rollouts_per_s_2_threads": 1000 / two, "rollouts_per_s_1_thread": 200 / one}
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", type=Path, default=Path("out/bench.json"))
     args = parser.parse_args()
     started = time.time()
-    names = [n for n in ("glider_dynamics", "glider_jacobians", "glider_rk4", "glider_controller",
-                         "glider_controller_exact") if n in library().manifest["functions"]]
-    rows = bench_calls(names)
+    params = glider.load_params()
+    names = ["glider_dynamics", "glider_rk4", "glider_controller", "glider_controller_exact",
+             "glider_observer_step", "glider_step_bc_simplified_state"]
+    calls = bench_calls(names)
+    measured = [r for r in calls if r.get("c_alone_ns") and not r["function"].startswith("glider_step")]
+    ns_per_instruction = sum(r["c_alone_ns"] for r in measured) / sum(r["instructions"] for r in measured)
+    runs = bench_runs(params)
+    bound_s = runs["step_instructions"] * ns_per_instruction * 1e-9 * runs["steps"]
+    runs.update(ns_per_instruction=ns_per_instruction, bound_s=bound_s)
+    batch = bench_batch(params)
+
     print(f"Machine: {machine()}\n")
     print("Per call (median of 7 runs after warm-up):\n")
-    print(table(rows))
+    print(table(calls))
+    r = runs
+    print(f"\nOne 300 s spiral at 50 Hz ({r['steps']} steps), end to end from Python "
+          "(median after warm-up):\n")
+    print("| path | time (ms) | vs rollout |\n|---|---:|---:|")
+    for label, key in (("generated rollout (glider.simulate)", "rollout_end_to_end_s"),
+                       ("  of which the C call", "rollout_c_only_s"),
+                       ("per-step loop of compiled calls", "python_compiled_loop_s"),
+                       ("per-step loop of CasADi VM calls (DM in/out)", "casadi_vm_loop_s"),
+                       (f"NumPy/SciPy (solve_ivp; measured on {r['numpy_scipy_measured_on_s']:.0f} s, "
+                        "scaled)", "numpy_scipy_s")):
+        print(f"| {label} | {1e3 * r[key]:,.1f} | {r[key] / r['rollout_end_to_end_s']:,.1f}x |")
+    print(f"\nBound: {r['step_instructions']} instructions per step x {ns_per_instruction:.3f} ns "
+          f"per instruction (C-alone calls above) x {r['steps']} steps = {1e3 * bound_s:.1f} ms; "
+          f"the rollout's C call takes {r['rollout_c_only_s'] / bound_s:.2f}x the bound, end to end "
+          f"{r['rollout_end_to_end_s'] / bound_s:.2f}x.")
+    print(f"\nBatch: 1000 perturbed spiral rollouts on 2 threads in {batch['seconds_2_threads']:.1f} s "
+          f"({batch['rollouts_per_s_2_threads']:.0f}/s; 1 thread: "
+          f"{batch['rollouts_per_s_1_thread']:.0f}/s).")
+    print(f"NumPy/SciPy baseline vs rollout over 15 s: max state difference "
+          f"{r['numpy_vs_rollout_max_state_difference_15s']:.2e}")
     args.json.parent.mkdir(parents=True, exist_ok=True)
-    args.json.write_text(json.dumps({"machine": machine(), "calls": rows}, indent=1) + "\n")
+    args.json.write_text(json.dumps({"machine": machine(), "calls": calls, "runs": runs,
+                                     "batch": batch}, indent=1) + "\n")
     print(f"\nwrote {args.json} in {time.time() - started:.0f} s")
     return 0
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import casadi as ca
 
-from . import model, observer, tracking
-from .registry import Arg, Spec, register
+from . import closed_loop, model, observer, tracking
+from .registry import APPENDICES, Arg, Spec, register
 from .symbols import GAINS, INPUT, PARAMS, STATE, STEADY
 
 X = Arg("x", len(STATE), doc="state [x y z (m), phi theta psi (rad), v (m/s), w (rad/s)]")
@@ -138,3 +138,36 @@ register(Spec("glider_observer_design", OBSERVER, [X, U, P],
               [Arg("M", 3, 3, doc="R A_vv R^T + R' R^T (1/s)")],
               lambda x, u, p: [observer.velocity_error_lognorm(x, u, p)],
               doc="Matrix of the observer's velocity-error dynamics (design rule)."))
+
+CLOSED_LOOP = "glider_closed_loop"
+STEP_INPUTS = [
+    Arg("s", closed_loop.N_STATE, doc="step state [x (12), x_copy (12), pid (7), z_hat (6)]"),
+    Arg("u_copy", 3, doc="the virtual copy's input this step"),
+    Arg("noise", len(observer.MEASUREMENT), doc="measurement noise this step (observer variants)"),
+    Arg("p_plant", len(PARAMS), doc="the plant's parameters (may differ from p: mismatch)"),
+    P, K,
+    Arg("pid_gains", len(closed_loop.PID_GAINS), doc="kp, ki, kd of z_e, xi, psi_e"),
+    OG, Arg("dt", 1, doc="control period (s)"),
+]
+
+
+def _step(variant):
+    def build(*args):
+        return list(closed_loop.closed_loop_step(variant, *args))
+    return build
+
+
+for _variant in closed_loop.VARIANTS:
+    register(Spec(f"glider_step_{_variant}", CLOSED_LOOP, STEP_INPUTS,
+                  [Arg("s_next", closed_loop.N_STATE, doc="step state after the period"),
+                   Arg("out", closed_loop.N_OUT, doc="record of the step (see OUT_LAYOUT)")],
+                  _step(_variant), doc=f"One closed-loop control period, {_variant}."))
+
+
+def _rollout_appendix(functions: dict[str, ca.Function]) -> str:
+    steps = sorted(n for n in functions if n.startswith("glider_step_"))
+    return closed_loop.rollout_source(
+        steps, {n: (int(functions[n].sz_arg()), int(functions[n].sz_res())) for n in steps})
+
+
+APPENDICES[CLOSED_LOOP] = _rollout_appendix

@@ -19,7 +19,8 @@ from . import (
     catalog,  # noqa: F401  (declares the functions)
     symbols,
 )
-from .registry import REGISTRY, Spec
+from .closed_loop import N_OUT, N_STATE, OUT_LAYOUT, STATE_LAYOUT
+from .registry import APPENDICES, REGISTRY, Spec
 
 CASADI_VERSION = "3.8.2"
 """The generated code is pinned to this CasADi; any other refuses to generate."""
@@ -33,11 +34,14 @@ BANNER = """\
 """
 
 
-def _unit_source(unit: str, specs: list[Spec]) -> str:
+def _unit_source(unit: str, specs: list[Spec], functions: dict[str, ca.Function]) -> str:
     gen = ca.CodeGenerator(f"{unit}.c", {"with_header": False, "verbose": False})
     for spec in specs:
-        gen.add(spec.function())
-    return BANNER.format(version=ca.__version__) + gen.dump()
+        gen.add(functions[spec.name])
+    text = BANNER.format(version=ca.__version__) + gen.dump()
+    if unit in APPENDICES:
+        text += APPENDICES[unit]({s.name: functions[s.name] for s in specs})
+    return text
 
 
 def _signature(spec: Spec, function: ca.Function) -> dict:
@@ -67,9 +71,10 @@ def generate(outdir: Path) -> dict:
     for spec in REGISTRY.values():
         units[spec.unit].append(spec)
 
+    functions = {name: spec.function() for name, spec in REGISTRY.items()}
     files = {}
     for unit in sorted(units):
-        text = _unit_source(unit, units[unit])
+        text = _unit_source(unit, units[unit], functions)
         path = outdir / f"{unit}.c"
         path.write_text(text, encoding="ascii")
         files[path.name] = hashlib.sha256(text.encode("ascii")).hexdigest()
@@ -86,7 +91,13 @@ def generate(outdir: Path) -> dict:
             "gains": list(symbols.GAINS),
             "steady": list(symbols.STEADY),
         },
-        "functions": {name: _signature(spec, spec.function()) for name, spec in REGISTRY.items()},
+        "functions": {name: _signature(spec, functions[name]) for name, spec in REGISTRY.items()},
+        "rollout": {
+            "state_layout": [list(x) for x in STATE_LAYOUT], "out_layout": [list(x) for x in OUT_LAYOUT],
+            "n_state": N_STATE, "n_out": N_OUT,
+            "functions": {n.replace("glider_step_", "glider_rollout_"): n
+                          for n in REGISTRY if n.startswith("glider_step_")},
+        },
     }
     (outdir / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n", encoding="ascii")
     return manifest

@@ -59,21 +59,26 @@ def gravity_in_body(phi: ca.SX, theta: ca.SX) -> ca.SX:
     return ca.vertcat(-ca.sin(theta), ca.sin(phi) * ca.cos(theta), ca.cos(phi) * ca.cos(theta))
 
 
-def flow_angles(v: ca.SX) -> tuple[ca.SX, ca.SX, ca.SX]:
-    """Speed V (m/s), angle of attack alpha = atan2(v3, v1) and side-slip beta = asin(v2 / V) (rad)."""
+def flow_angles(v: ca.SX) -> tuple[ca.SX, ca.SX, ca.SX, tuple[ca.SX, ca.SX, ca.SX, ca.SX]]:
+    """Speed V (m/s), angle of attack alpha = atan2(v3, v1), side-slip beta = asin(v2 / V) (rad),
+    and (cos alpha, sin alpha, cos beta, sin beta) from the components (no trigonometric calls:
+    the generated code runs a few hundred of these per control step)."""
     speed_sq = ca.sumsqr(v)
     speed = ca.sqrt(speed_sq)
     safe_speed = ca.sqrt(speed_sq + SPEED_FLOOR**2)
     plane_sq = v[0] ** 2 + v[2] ** 2
-    alpha = ca.if_else(plane_sq > SPEED_FLOOR**2, ca.atan2(v[2], v[0]), 0)
-    beta = ca.asin(v[1] / safe_speed)
-    return speed, alpha, beta
+    moving = plane_sq > SPEED_FLOOR**2
+    alpha = ca.if_else(moving, ca.atan2(v[2], v[0]), 0)
+    plane = ca.sqrt(ca.if_else(moving, plane_sq, 1))
+    cos_a, sin_a = ca.if_else(moving, v[0] / plane, 1), ca.if_else(moving, v[2] / plane, 0)
+    sin_b = v[1] / safe_speed
+    cos_b = ca.sqrt(plane_sq + SPEED_FLOOR**2) / safe_speed
+    return speed, alpha, ca.asin(sin_b), (cos_a, sin_a, cos_b, sin_b)
 
 
-def rotation_body_from_velocity(alpha: ca.SX, beta: ca.SX) -> ca.SX:
-    """``R_bv = Ry(-alpha) Rz(beta)``: velocity frame to body frame, so ``v = R_bv [V, 0, 0]``."""
-    ca_, sa = ca.cos(alpha), ca.sin(alpha)
-    cb, sb = ca.cos(beta), ca.sin(beta)
+def rotation_body_from_velocity(ca_: ca.SX, sa: ca.SX, cb: ca.SX, sb: ca.SX) -> ca.SX:
+    """``R_bv = Ry(-alpha) Rz(beta)`` from the cosines and sines of alpha and beta: velocity
+    frame to body frame, so ``v = R_bv [V, 0, 0]``."""
     return ca.vertcat(
         ca.horzcat(ca_ * cb, -ca_ * sb, -sa),
         ca.horzcat(sb, cb, 0),
@@ -88,6 +93,7 @@ class Hydrodynamics:
     speed: ca.SX
     alpha: ca.SX
     beta: ca.SX
+    r_bv: ca.SX
     drag: ca.SX
     lift: ca.SX
     side_force: ca.SX
@@ -96,7 +102,7 @@ class Hydrodynamics:
 
 def hydrodynamics(v: ca.SX, w: ca.SX, delta: ca.SX, p: dict[str, ca.SX]) -> Hydrodynamics:
     """Drag, lift, side force and the three moments of ``model.md`` (tail as a rudder)."""
-    speed, alpha, beta = flow_angles(v)
+    speed, alpha, beta, trig = flow_angles(v)
     q = 0.5 * p["rho"] * ca.sumsqr(v) * p["S"]
     drag = q * (p["C_D0"] + p["C_D_a"] * alpha**2 + p["C_D_d"] * delta**2)
     lift = q * (p["C_L0"] + p["C_L_a"] * alpha)
@@ -106,7 +112,8 @@ def hydrodynamics(v: ca.SX, w: ca.SX, delta: ca.SX, p: dict[str, ca.SX]) -> Hydr
         p["C_M0"] + p["C_M_a"] * alpha + p["K_q2"] * w[1],
         p["C_MY_b"] * beta + p["K_q3"] * w[2] + p["C_MY_d"] * delta,
     )
-    return Hydrodynamics(speed, alpha, beta, drag, lift, side, moments)
+    return Hydrodynamics(speed, alpha, beta, rotation_body_from_velocity(*trig), drag, lift, side,
+                         moments)
 
 
 def dynamics(x: ca.SX, u: ca.SX, p_vec: ca.SX) -> ca.SX:
@@ -121,7 +128,7 @@ def dynamics(x: ca.SX, u: ca.SX, p_vec: ca.SX) -> ca.SX:
     inertia = ca.diag(ca.vertcat(p["J1"], p["J2"], p["J3"]))
     gravity = gravity_in_body(s["phi"], s["theta"])
     flow = hydrodynamics(v, w, delta, p)
-    r_bv = rotation_body_from_velocity(flow.alpha, flow.beta)
+    r_bv = flow.r_bv
     force = r_bv @ ca.vertcat(-flow.drag, flow.side_force, -flow.lift)
     torque = r_bv @ flow.moments
     r_p = ca.vertcat(rp1, 0, 0)

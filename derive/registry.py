@@ -50,6 +50,9 @@ class Spec:
 
 REGISTRY: dict[str, Spec] = {}
 
+APPENDICES: dict[str, Callable[[dict[str, ca.Function]], str]] = {}
+"""Hand-templated C appended to a unit (the rollout loops), built from the unit's functions."""
+
 
 def register(spec: Spec) -> Spec:
     """Add ``spec`` to the registry (names are unique)."""

@@ -1,4 +1,4 @@
-"""Command line: ``glider run`` (the main job), ``simulate``, ``steady``, ``tune-pid``."""
+"""Command line: ``glider run`` (the main job), ``simulate``, ``sweep``, ``steady``, ``tune-pid``."""
 
 from __future__ import annotations
 
@@ -94,6 +94,29 @@ def _cmd_tune(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from .batch import load_sweep_spec, run_sweep
+
+    spec = load_sweep_spec(args.spec)
+    result = run_sweep(spec, params=load_params(args.params), workers=args.workers,
+                       progress=not args.no_progress)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    table = result.table()
+    (out / "sweep.md").write_text(table + "\n")
+    (out / "sweep.json").write_text(json.dumps({
+        "spec": str(args.spec), "seconds": result.seconds, "workers": args.workers,
+        "final_planar_error": {k: v.tolist() for k, v in result.final_planar_error.items()},
+        "rms_planar_after": {k: v.tolist() for k, v in result.rms_planar_after.items()},
+        "rms_depth_after": {k: v.tolist() for k, v in result.rms_depth_after.items()},
+    }) + "\n")
+    figure = result.figure(out / "sweep.png")
+    n = sum(v.size for v in result.final_planar_error.values())
+    print(table)
+    print(f"{n} rollouts in {result.seconds:.1f} s on {args.workers} threads; wrote {figure}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     common = argparse.ArgumentParser(add_help=False)
     common.add_argument("--params", default=None, help="vehicle TOML file (default: packaged)")
@@ -125,6 +148,13 @@ def build_parser() -> argparse.ArgumentParser:
     steady.add_argument("u", nargs=3, type=float, metavar=("M0", "RP1", "DELTA"),
                         help="m0 (kg), rp1 (m), delta (rad)")
     steady.set_defaults(func=_cmd_steady)
+
+    sweep = sub.add_parser("sweep", parents=[common],
+                           help="batch of perturbed rollouts from a sweep file, on both cores")
+    sweep.add_argument("--spec", required=True, help="sweep TOML file (see docs/sweep_spiral.toml)")
+    sweep.add_argument("--workers", type=int, default=2, help="threads (default: 2)")
+    sweep.add_argument("--out", default="results/sweep", help="output folder")
+    sweep.set_defaults(func=_cmd_sweep)
 
     tune = sub.add_parser("tune-pid", parents=[common],
                           help="retune the PID by optimisation on a scenario")

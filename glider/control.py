@@ -7,14 +7,13 @@ called here through the generated C. Gains and vehicle parameters are runtime in
 from __future__ import annotations
 
 import math
-import tomllib
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass, fields, replace
-from importlib import resources
 
 import numpy as np
 
 from ._checks import as_vector
+from ._data import packaged_toml
 from ._native import library
 from .params import Params
 
@@ -25,11 +24,6 @@ FLAG_NAMES = ("saturated_m0", "saturated_rp1", "saturated_delta", "singular_deno
 
 class GainError(ValueError):
     """Controller gains that violate the design conditions; the message names the gain."""
-
-
-def _data_table(section: str) -> dict:
-    text = (resources.files("glider") / "data" / "controllers.toml").read_text(encoding="utf-8")
-    return tomllib.loads(text)[section]
 
 
 @dataclass(frozen=True)
@@ -64,7 +58,7 @@ class BacksteppingGains:
     @classmethod
     def default(cls) -> BacksteppingGains:
         """The packaged gains (``glider/data/controllers.toml``)."""
-        table = _data_table("backstepping")
+        table = packaged_toml("controllers.toml")["backstepping"]
         return cls(**{f.name: float(table[f.name]["value"]) for f in fields(cls)})
 
     def validate(self) -> BacksteppingGains:

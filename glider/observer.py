@@ -7,20 +7,14 @@ measured position (x, y known, z from depth), Euler angles and body rates, and t
 from __future__ import annotations
 
 import math
-import tomllib
 from dataclasses import dataclass, field, fields
-from importlib import resources
 
 import numpy as np
 
 from ._checks import as_vector
+from ._data import packaged_toml
 from ._native import library
 from .params import Params
-
-
-def _data(section: str) -> dict:
-    text = (resources.files("glider") / "data" / "controllers.toml").read_text(encoding="utf-8")
-    return tomllib.loads(text)[section]
 
 
 class ObserverGainError(ValueError):
@@ -37,7 +31,7 @@ class ObserverGains:
 
     @classmethod
     def default(cls) -> ObserverGains:
-        table = _data("observer")
+        table = packaged_toml("controllers.toml")["observer"]
         return cls(**{f.name: float(table[f.name]["value"]) for f in fields(cls)})
 
     def validate(self) -> ObserverGains:
@@ -71,7 +65,7 @@ class SensorModel:
 
     @classmethod
     def default(cls, seed: int = 0) -> SensorModel:
-        table = _data("sensors")
+        table = packaged_toml("controllers.toml")["sensors"]
         return cls(angle_noise=float(table["angle_noise"]["value"]),
                    rate_noise=float(table["rate_noise"]["value"]),
                    depth_noise=float(table["depth_noise"]["value"]), seed=seed)

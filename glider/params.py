@@ -11,10 +11,11 @@ from __future__ import annotations
 import math
 import tomllib
 from dataclasses import dataclass, fields
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
+
+from ._data import packaged_path, packaged_toml
 
 DEFAULT_VEHICLE = "default.toml"
 
@@ -191,11 +192,10 @@ def load_params(path: str | Path | None = None) -> Params:
         If ``path`` does not exist.
     """
     if path is None:
-        resource = resources.files("glider") / "data" / "vehicles" / DEFAULT_VEHICLE
-        text, where = resource.read_text(encoding="utf-8"), Path(str(resource))
-    else:
-        where = Path(path)
-        text = where.read_text(encoding="utf-8")
+        relative = f"vehicles/{DEFAULT_VEHICLE}"
+        return parse_params(packaged_toml(relative), packaged_path(relative))
+    where = Path(path)
+    text = where.read_text(encoding="utf-8")
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:

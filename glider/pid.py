@@ -13,11 +13,11 @@ from __future__ import annotations
 import math
 import tomllib
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
 
+from ._data import packaged_path, packaged_toml
 from .params import Params
 
 CHANNELS = ("z_e", "xi", "psi_e")
@@ -78,11 +78,10 @@ class PIDGains:
         the ``[pid.NAME]`` table of the TOML file ``path``."""
         if path is None:
             file = "pid_retuned.toml" if name == "retuned" else "controllers.toml"
-            resource = resources.files("glider") / "data" / file
-            text, where = resource.read_text(encoding="utf-8"), str(resource)
+            tables, where = packaged_toml(file).get("pid", {}), str(packaged_path(file))
         else:
             text, where = Path(path).read_text(encoding="utf-8"), str(path)
-        tables = tomllib.loads(text).get("pid", {})
+            tables = tomllib.loads(text).get("pid", {})
         if name not in tables:
             raise PIDGainError(f"{where}: no [pid.{name}] table (found: {sorted(tables)})")
         return cls.from_table(tables[name], name, where)
@@ -121,7 +120,7 @@ class PIDController:
             de = np.zeros(3)
         else:
             de = e - self._previous
-            de[2] = math.remainder(de[2], 2 * math.pi)
+            de[2] -= 2 * math.pi * math.floor(de[2] / (2 * math.pi) + 0.5)
             de /= dt
         self._previous = e
         kp, ki, kd = self._k.T

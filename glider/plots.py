@@ -127,3 +127,27 @@ def observer_figure(results: Sequence, path: Path | str) -> Path:
     fig.savefig(path, dpi=90)
     plt.close(fig)
     return path
+
+
+def sweep_figure(result, path: Path) -> Path:
+    """Distribution of the final planar error per controller over a sweep (log-spaced bins)."""
+    fig, ax = plt.subplots(figsize=(8, 4.5), constrained_layout=True)
+    finals = {k: v[np.isfinite(v)] for k, v in result.final_planar_error.items()}
+    values = np.concatenate([v for v in finals.values() if v.size] or [np.array([1e-3, 1.0])])
+    bins = np.logspace(np.log10(max(values.min(), 1e-4)), np.log10(values.max() * 1.01), 40)
+    for name, v in finals.items():
+        s = _style(name)
+        ax.hist(np.maximum(v, bins[0]), bins=bins, histtype="step", lw=1.5, color=s["color"],
+                label=f"{s['label']} (median {np.median(v):.3f} m)" if v.size else s["label"])
+    ax.set_xscale("log")
+    ax.set_xlabel("final planar error rho_e at the end of the run (m)")
+    ax.set_ylabel("runs")
+    spec = result.spec
+    ax.set_title(f"{spec.runs} perturbed '{spec.scenario}' runs per controller "
+                 f"({spec.feedback} feedback)")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=9)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return path

@@ -54,10 +54,11 @@ def virtual_copy(scenario: Scenario, params: Params, dt: float = 0.02, substeps:
     t = np.arange(n) * dt
     xs, us = np.empty((n, 12)), np.empty((n, 3))
     poses = np.empty((3, n, 4))
-    x = steady_state(params, scenario.inputs(0.0)).x
+    us[:] = scenario.inputs_at(t)
+    x = steady_state(params, us[0]).x
     for k in range(n):
-        u = scenario.inputs(t[k])
-        xs[k], us[k] = x, u
+        u = us[k]
+        xs[k] = x
         pose.inputs["x"][:], pose.inputs["u"][:] = x, u
         pose.call()
         poses[0, k], poses[1, k], poses[2, k] = (pose.outputs["pose"], pose.outputs["pose_dot"],

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ._data import packaged_path, packaged_toml
 from .model import N_STATE
 from .params import INPUTS
 
@@ -55,6 +56,16 @@ class Segment:
     def at(self, t: float) -> np.ndarray:
         return np.array([v(t) if isinstance(v, Sine) else v for v in self.inputs])
 
+    def at_times(self, t: np.ndarray) -> np.ndarray:
+        """(len(t), 3) inputs at the times ``t`` (s), vectorised."""
+        cols = []
+        for v in self.inputs:
+            if isinstance(v, Sine):
+                cols.append(v.offset + v.amplitude * np.sin(2 * np.pi * t / v.period + v.phase))
+            else:
+                cols.append(np.full(t.shape, v))
+        return np.column_stack(cols)
+
 
 @dataclass(frozen=True)
 class Scenario:
@@ -75,6 +86,18 @@ class Scenario:
                 break
             current = segment
         return current.at(t)
+
+    def inputs_at(self, t: np.ndarray) -> np.ndarray:
+        """(len(t), 3) copy inputs at the times ``t`` (s): :meth:`inputs`, vectorised."""
+        t = np.asarray(t, dtype=float)
+        starts = np.array([s.start for s in self.segments])
+        which = np.searchsorted(starts, t, side="right") - 1
+        out = np.empty((t.size, 3))
+        for i, segment in enumerate(self.segments):
+            mask = which == i
+            if mask.any():
+                out[mask] = segment.at_times(t[mask])
+        return out
 
 
 def _number(path, field, value, positive=False) -> float:
@@ -148,6 +171,7 @@ def parse_scenario(data: dict, path: Path | str = "<memory>") -> Scenario:
             raise ScenarioError(path, f"{where}.start", f"starts at or after the end ({duration} s)")
         inputs = tuple(_input(path, f"{where}.{key}", seg[key]) for key in INPUTS)
         segments.append(Segment(start, inputs))
+    offset.setflags(write=False)
     return Scenario(data["name"], str(data.get("description", "")), duration, offset,
                     tuple(segments), str(path))
 
@@ -175,8 +199,8 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
         name = str(name_or_path)
         if name not in packaged_scenarios():
             raise ScenarioError(name, "name", f"no such scenario (packaged: {packaged_scenarios()})")
-        resource = resources.files("glider") / "data" / "scenarios" / f"{name}.toml"
-        text, where = resource.read_text(encoding="utf-8"), Path(str(resource))
+        relative = f"scenarios/{name}.toml"
+        return parse_scenario(packaged_toml(relative), packaged_path(relative))
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:

@@ -1,25 +1,31 @@
 """Closed-loop simulation: a controller at a fixed rate with zero-order hold, an RK4 plant.
 
-This is the per-step path (a Python loop over compiled calls): simple to follow and to debug.
+Two engines share every generated piece: ``"rollout"`` (default) runs the whole loop in generated C
+in one call (:mod:`glider.rollout`); ``"python"`` is a Python loop over compiled calls, simple to
+follow and to debug, and the cross-check of the rollout (they agree to 1e-9, tests).
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 
 from ._native import library
 from .control import LAWS, BacksteppingController, BacksteppingGains, resolve_gains
+from .model import steady_state
 from .observer import ObserverGains, SensorModel, VelocityObserver, measure
 from .params import Params, load_params
 from .pid import PIDController, PIDGains
 from .reference import Reference, virtual_copy
+from .rollout import REASONS, Rollout
 from .scenario import Scenario, load_scenario
 
 CONTROLLERS = ("bc", "pid")
 FEEDBACK = ("state", "observer")
+ENGINES = ("rollout", "python")
 
 
 @dataclass
@@ -95,12 +101,35 @@ def _progress(total: int, enabled: bool, label: str):
     return tqdm(total=total, desc=label, unit="step", leave=False, mininterval=0.5)
 
 
+@dataclass
+class _Setup:
+    """Everything both engines need, prepared once."""
+
+    scenario: Scenario
+    controller: str
+    law: str
+    feedback: str
+    params: Params
+    plant_params: Params
+    gains: BacksteppingGains
+    pid_gains: PIDGains | None
+    observer_gains: ObserverGains
+    dt: float
+    substeps: int
+    n: int
+    start: np.ndarray | None
+    noise: np.ndarray
+    init_error: float
+    label: str
+
+
 def simulate(
     scenario: str | Scenario,
     controller: str = "bc",
     *,
     law: str = "simplified",
     params: Params | None = None,
+    plant_params: Params | None = None,
     gains: BacksteppingGains | Mapping[str, float] | None = None,
     pid_gains: PIDGains | str | None = None,
     dt: float = 0.02,
@@ -111,6 +140,7 @@ def simulate(
     sensors: SensorModel | None = None,
     observer_gains: ObserverGains | None = None,
     observer_init_error: float = 0.5,
+    engine: str = "rollout",
     progress: bool = False,
 ) -> SimulationResult:
     """Run one scenario in closed loop.
@@ -125,7 +155,9 @@ def simulate(
     law : {"simplified", "exact"}
         Backstepping law (ignored for PID).
     params : Params, optional
-        The vehicle (default: packaged); used by the plant, the virtual copy and the controller.
+        The vehicle (default: packaged), as known to the virtual copy, the law and the observer.
+    plant_params : Params, optional
+        The simulated plant's parameters if they differ from ``params`` (model mismatch).
     gains : BacksteppingGains or mapping, optional
         Backstepping gains (or overrides). For PID runs, ``c``, ``eps`` and ``l`` still define the
         errors psi_e and xi that the PID acts on.
@@ -134,7 +166,7 @@ def simulate(
     dt : float
         Control period (s); 0.02 s is 50 Hz.
     substeps : int
-        RK4 steps of the plant per control period.
+        RK4 steps of plant and copy per control period (more than 1 uses the Python engine).
     duration : float, optional
         Override the scenario's duration (s).
     start : array_like (12,), optional
@@ -149,13 +181,25 @@ def simulate(
     observer_init_error : float
         The observer starts from ``(1 - observer_init_error)`` times the true velocity (0.5: a
         50 % error) and the measured position.
+    engine : {"rollout", "python"}
+        The whole loop in generated C (default), or the per-step Python loop (cross-check).
     progress : bool
-        Show a progress bar.
+        Show a progress bar (Python engine; a rollout takes milliseconds).
 
     Returns
     -------
     SimulationResult
     """
+    setup = _prepare(scenario, controller, law, params, plant_params, gains, pid_gains, dt,
+                     substeps, duration, start, feedback, sensors, observer_gains,
+                     observer_init_error, engine)
+    if engine == "rollout" and substeps == 1:
+        return _run_rollout(setup)
+    return _run_python(setup, progress)
+
+
+def _prepare(scenario, controller, law, params, plant_params, gains, pid_gains, dt, substeps,
+             duration, start, feedback, sensors, observer_gains, init_error, engine) -> _Setup:
     if controller not in CONTROLLERS:
         raise ValueError(f"controller must be one of {CONTROLLERS}, got {controller!r}")
     if law not in LAWS:
@@ -164,6 +208,8 @@ def simulate(
         raise ValueError(f"dt must be a positive number of seconds, got {dt!r}")
     if feedback not in FEEDBACK:
         raise ValueError(f"feedback must be one of {FEEDBACK}, got {feedback!r}")
+    if engine not in ENGINES:
+        raise ValueError(f"engine must be one of {ENGINES}, got {engine!r}")
     if not (isinstance(substeps, int) and substeps >= 1):
         raise ValueError(f"substeps must be a positive integer, got {substeps!r}")
     scen = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
@@ -173,37 +219,102 @@ def simulate(
         scen = Scenario(scen.name, scen.description, float(duration), scen.start_offset,
                         scen.segments, scen.source)
     params = params or load_params()
-    ref = virtual_copy(scen, params, dt, substeps)
-    n = ref.t.size
+    if controller == "pid" and (pid_gains is None or isinstance(pid_gains, str)):
+        pid_gains = PIDGains.load(pid_gains or "paper")
+    n = int(round(scen.duration / dt)) + 1
+    noise = np.zeros((n, 9))
+    if feedback == "observer":
+        noise = (sensors or SensorModel.default()).noise(n)
+    label = f"pid-{pid_gains.name}" if controller == "pid" else f"bc-{law}"
+    if feedback == "observer":
+        label += "+obs"
+    return _Setup(
+        scenario=scen, controller=controller, law=law, feedback=feedback, params=params,
+        plant_params=plant_params or params, gains=resolve_gains(gains),
+        pid_gains=pid_gains if controller == "pid" else None,
+        observer_gains=(observer_gains or ObserverGains.default()).validate(), dt=float(dt),
+        substeps=substeps, n=n, start=None if start is None else np.array(start, dtype=float),
+        noise=noise, init_error=float(init_error), label=label,
+    )
 
+
+def _settings(setup: _Setup, engine: str) -> dict:
+    return {"dt": setup.dt, "substeps": setup.substeps, "law": setup.law,
+            "duration": setup.scenario.duration, "gains": dict(vars(setup.gains)),
+            "pid_gains": None if setup.pid_gains is None else setup.pid_gains.name,
+            "feedback": setup.feedback, "engine": engine,
+            "mismatch": setup.plant_params is not setup.params}
+
+
+@lru_cache(maxsize=32)
+def _copy_start(params: Params, u0: tuple[float, float, float]) -> np.ndarray:
+    """The virtual copy's start, the steady glide of its first input (cached: batch runs share it)."""
+    x = steady_state(params, np.array(u0)).x
+    x.setflags(write=False)
+    return x
+
+
+def _run_rollout(setup: _Setup) -> SimulationResult:
     lib = library()
-    p = params.vector(lib.vector_names("params"))
-    bc = BacksteppingController(params, gains, law)
+    order = lib.vector_names("params")
+    variant = ("pid" if setup.controller == "pid" else f"bc_{setup.law}") + f"_{setup.feedback}"
+    rollout = Rollout(variant)
+    t = np.arange(setup.n) * setup.dt
+    u_copy = setup.scenario.inputs_at(t)
+    x_copy = _copy_start(setup.params, tuple(u_copy[0]))
+    x0 = x_copy + setup.scenario.start_offset if setup.start is None else setup.start
+    z_hat = np.zeros(6)
+    if setup.feedback == "observer":
+        z_hat = np.concatenate([measure(x0, setup.noise[0])[0:3],
+                                (1 - setup.init_error) * x0[6:9]])
+    s0 = np.concatenate([x0, x_copy, np.zeros(7), z_hat])
+    pid = setup.pid_gains.matrix().ravel() if setup.pid_gains else np.zeros(9)
+    run = rollout.run(s0, u_copy, setup.noise, setup.plant_params.vector(order),
+                      setup.params.vector(order), setup.gains.vector(lib.vector_names("gains")),
+                      pid, setup.observer_gains.vector(), setup.dt)
+    rec, last = run.records, run.steps
+    status, message = "ok", ""
+    if run.reason:
+        status = "diverged"
+        message = (f"stopped at t = {last * setup.dt:.2f} s (step {last}): "
+                   f"{REASONS[run.reason]}; the {last} steps before are kept")
+    # The records are views into one buffer allocated for this run (no copies).
+    reference = Reference(t[:last], rec["x_copy"], u_copy[:last], rec["pose"], rec["pose_dot"],
+                          rec["pose_ddot"], status, message)
+    return SimulationResult(
+        scenario=setup.scenario.name, controller=setup.label, t=t[:last], x=rec["x"],
+        u=rec["u"], u_raw=rec["u_raw"], reference=reference, errors=rec["errors"],
+        zeta=rec["zeta"], lyapunov=rec["lyapunov"], flags=rec["flags"] != 0, x_hat=rec["x_hat"],
+        status=status, message=message, settings=_settings(setup, "rollout"),
+    )
+
+
+def _run_python(setup: _Setup, progress: bool) -> SimulationResult:
+    params, dt, substeps = setup.params, setup.dt, setup.substeps
+    ref = virtual_copy(setup.scenario, params, dt, substeps)
+    n = ref.t.size
+    lib = library()
+    bc = BacksteppingController(params, setup.gains, setup.law)
     tracker = lib.function("glider_tracking")
-    tracker.inputs["p"][:] = p
-    tracker.inputs["gains"][:] = resolve_gains(gains).vector(lib.vector_names("gains"))
-    pid = None
-    if controller == "pid":
-        if pid_gains is None or isinstance(pid_gains, str):
-            pid_gains = PIDGains.load(pid_gains or "paper")
-        pid = PIDController(params, pid_gains)
+    tracker.inputs["p"][:] = params.vector(lib.vector_names("params"))
+    tracker.inputs["gains"][:] = setup.gains.vector(lib.vector_names("gains"))
+    pid = PIDController(params, setup.pid_gains) if setup.pid_gains else None
     rk4 = lib.function("glider_rk4")
-    rk4.inputs["p"][:] = p
+    rk4.inputs["p"][:] = setup.plant_params.vector(lib.vector_names("params"))
     rk4.inputs["h"][0] = dt / substeps
 
-    x = (ref.x[0] + scen.start_offset) if start is None else np.array(start, dtype=float)
+    x = (ref.x[0] + setup.scenario.start_offset) if setup.start is None else setup.start.copy()
+    noise = setup.noise
     observer = None
-    if feedback == "observer":
-        sensors = sensors or SensorModel.default()
-        noise = sensors.noise(n)
-        observer = VelocityObserver(params, observer_gains)
-        observer.reset(measure(x, noise[0])[0:3], (1 - observer_init_error) * x[6:9])
+    if setup.feedback == "observer":
+        observer = VelocityObserver(params, setup.observer_gains)
+        observer.reset(measure(x, noise[0])[0:3], (1 - setup.init_error) * x[6:9])
     xs, us, us_raw = np.empty((n, 12)), np.empty((n, 3)), np.empty((n, 3))
     x_hats = np.empty((n, 12))
     errors, zetas = np.empty((n, 5)), np.empty((n, 3))
     lyap, flags = np.empty((n, 2)), np.zeros((n, 7), dtype=bool)
     status, message, last = ref.status, ref.message, n
-    bar = _progress(n, progress, f"{scen.name}/{controller}")
+    bar = _progress(n, progress, f"{setup.scenario.name}/{setup.label}")
     for k in range(n):
         xs[k] = x
         if observer is None:
@@ -223,14 +334,14 @@ def simulate(
             tracker.call()
             errors[k], zetas[k] = tracker.outputs["errors"], tracker.outputs["zeta"]
             e = errors[k]
-            lyap[k] = (0.5 * (e[4] ** 2 + e[2] ** 2 + e[1] ** 2),
-                       0.5 * (e[4] ** 2 + e[2] ** 2 + e[1] ** 2) + 0.5 * zetas[k] @ zetas[k])
+            v = 0.5 * (e[4] ** 2 + e[2] ** 2 + e[1] ** 2)
+            lyap[k] = (v, v + 0.5 * zetas[k] @ zetas[k])
             u, u_raw = pid.step(e, dt)
             flags[k, :3] = u != u_raw
         us[k], us_raw[k] = u, u_raw
         if not np.isfinite(u_raw).all():
             status, last = "diverged", k
-            message = (f"stopped at t = {ref.t[k]:.2f} s (step {k}): the {controller} input became "
+            message = (f"stopped at t = {ref.t[k]:.2f} s (step {k}): the law's input became "
                        f"non-finite ({u_raw}); the {k} steps before are kept")
             break
         if observer is not None:
@@ -242,28 +353,17 @@ def simulate(
             x = rk4.outputs["x_next"].copy()
         if not np.isfinite(x).all():
             status, last = "diverged", k + 1
-            message = (f"stopped at t = {ref.t[k] + dt:.2f} s (step {k + 1}): the plant state became "
-                       f"non-finite after applying u = {u}; the {k + 1} steps before are kept")
+            message = (f"stopped at t = {ref.t[k] + dt:.2f} s (step {k + 1}): the plant state "
+                       f"became non-finite after applying u = {u}; the {k + 1} steps before are "
+                       "kept")
             break
         if bar is not None:
             bar.update()
     if bar is not None:
         bar.close()
-
-    def cut(a):
-        return a[:last]
-
-    reference = ref.truncated(last)
-    label = controller if controller == "pid" else f"bc-{law}"
-    if pid is not None:
-        label = f"pid-{pid.gains.name}"
-    if observer is not None:
-        label += "+obs"
     return SimulationResult(
-        scenario=scen.name, controller=label, t=cut(ref.t), x=cut(xs), u=cut(us),
-        u_raw=cut(us_raw), reference=reference, errors=cut(errors), zeta=cut(zetas),
-        lyapunov=cut(lyap), flags=cut(flags), x_hat=cut(x_hats), status=status, message=message,
-        settings={"dt": dt, "substeps": substeps, "law": law, "duration": scen.duration,
-                  "gains": bc.gains_dict(), "pid_gains": None if pid is None else pid.gains.name,
-                  "feedback": feedback},
+        scenario=setup.scenario.name, controller=setup.label, t=ref.t[:last], x=xs[:last],
+        u=us[:last], u_raw=us_raw[:last], reference=ref.truncated(last), errors=errors[:last],
+        zeta=zetas[:last], lyapunov=lyap[:last], flags=flags[:last], x_hat=x_hats[:last],
+        status=status, message=message, settings=_settings(setup, "python"),
     )

@@ -41,6 +41,16 @@ def sample_inputs(signature: dict, rng: np.random.Generator, params, p_vec) -> d
         "z_hat": lambda: np.concatenate([x[0:3] + rng.uniform(-0.1, 0.1, 3),
                                          x[6:9] * rng.uniform(0.3, 1.7, 3)]),
         "y": lambda: np.concatenate([x[0:6], x[9:12]]) + rng.normal(0, 0.01, 9),
+        "s": lambda: np.concatenate([
+            x, x + np.r_[rng.uniform(-3, 3, 3), rng.uniform(-0.2, 0.2, 3), rng.uniform(-0.05, 0.05, 6)],
+            rng.uniform(-0.5, 0.5, 6), [float(rng.uniform() < 0.8)],
+            x[0:3] + rng.uniform(-0.1, 0.1, 3), x[6:9] * rng.uniform(0.3, 1.7, 3)]),
+        "u_copy": lambda: random_input(rng, params),
+        "noise": lambda: rng.normal(0, 0.01, 9),
+        "p_plant": lambda: p_vec * rng.uniform(0.9, 1.1, p_vec.size),
+        "pid_gains": lambda: np.array([10, 0.01, 0.0, 0.083, 0.036, 0.042, 1.0, 0.001, 0.1])
+        * rng.uniform(0.5, 2.0, 9),
+        "dt": lambda: np.array([rng.uniform(0.01, 0.05)]),
         "obs_gains": lambda: np.array([0.3, 0.3, 0.03 if rng.uniform() < 0.7 else 0.0])
         * rng.uniform(0.5, 2.0, 3),
     }

@@ -1,0 +1,114 @@
+"""The generated rollout (whole run in C) against the per-step Python path, and batch runs."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+import glider
+from glider.batch import SweepSpec, SweepSpecError, load_sweep_spec, run_sweep
+
+CASES = [("bc", "simplified", "state"), ("bc", "exact", "state"), ("pid", "simplified", "state"),
+         ("bc", "simplified", "observer"), ("bc", "exact", "observer"), ("pid", "simplified", "observer")]
+FIELDS = ("x", "u", "u_raw", "errors", "zeta", "lyapunov", "x_hat")
+
+
+def _max_difference(a, b) -> float:
+    worst = max(np.abs(getattr(a, f) - getattr(b, f)).max() for f in FIELDS)
+    worst = max(worst, np.abs(a.reference.pose - b.reference.pose).max(),
+                np.abs(a.reference.pose_ddot - b.reference.pose_ddot).max())
+    assert np.array_equal(a.flags, b.flags)
+    return float(worst)
+
+
+@pytest.mark.parametrize("scenario", ["sawtooth", "spiral", "arbitrary"])
+@pytest.mark.parametrize("controller, law, feedback", CASES)
+def test_rollout_matches_per_step_path(params, scenario, controller, law, feedback):
+    """The generated rollout and the Python loop over compiled calls agree to 1e-9, 300 s."""
+    kwargs = dict(law=law, params=params, feedback=feedback)
+    fast = glider.simulate(scenario, controller, **kwargs)
+    slow = glider.simulate(scenario, controller, engine="python", **kwargs)
+    assert fast.settings["engine"] == "rollout" and slow.settings["engine"] == "python"
+    assert fast.t.size == slow.t.size == 15001 and fast.controller == slow.controller
+    assert _max_difference(fast, slow) <= 1e-9
+
+
+def test_rollout_with_model_mismatch_matches(params):
+    heavy = dataclasses.replace(params, m1=params.m1 * 1.2, C_D0=params.C_D0 * 1.3)
+    kwargs = dict(params=params, plant_params=heavy, duration=60.0)
+    fast, slow = glider.simulate("spiral", **kwargs), glider.simulate("spiral", engine="python", **kwargs)
+    assert _max_difference(fast, slow) <= 1e-9
+    nominal = glider.simulate("spiral", params=params, duration=60.0)
+    assert np.abs(fast.x - nominal.x).max() > 1e-3          # the mismatch does change the plant
+
+
+def test_rollout_divergence_report_matches(params):
+    fast = glider.simulate("spiral", params=params, dt=3.0, duration=100.0)
+    slow = glider.simulate("spiral", params=params, dt=3.0, duration=100.0, engine="python")
+    assert fast.status == slow.status == "diverged"
+    assert fast.t.size == slow.t.size and "non-finite" in fast.message
+    np.testing.assert_array_equal(fast.x, slow.x)
+
+
+def test_substeps_use_the_python_engine(params):
+    r = glider.simulate("spiral", params=params, duration=2.0, substeps=2)
+    assert r.settings["engine"] == "python"
+    with pytest.raises(ValueError, match="engine must be one of"):
+        glider.simulate("spiral", engine="gpu")
+
+
+SPEC = """
+scenario = "spiral"
+runs = 12
+seed = 7
+duration = 200.0
+controllers = ["bc-exact", "pid-paper"]
+
+[start_offset_std]
+x = 0.5
+y = 0.5
+psi = 0.2
+
+[params_rel_std]
+m1 = 0.05
+C_D0 = 0.1
+"""
+
+
+def test_sweep_spec_validation(tmp_path):
+    path = tmp_path / "sweep.toml"
+    path.write_text(SPEC)
+    spec = load_sweep_spec(path)
+    assert spec.runs == 12 and spec.controllers == ("bc-exact", "pid-paper")
+    for bad, match in [
+        (SPEC.replace("runs = 12", "runs = 0"), "runs: must be a positive integer"),
+        (SPEC.replace("m1 = 0.05", "mass = 0.05"), r"params_rel_std.mass: unknown parameter"),
+        (SPEC.replace('"pid-paper"', '"lqr"'), "controllers: unknown controller 'lqr'"),
+        (SPEC.replace("psi = 0.2", "psi = -0.2"), r"start_offset_std.psi: must be non-negative"),
+        ("extra = 1\n" + SPEC, "extra: unknown field"),
+    ]:
+        path.write_text(bad)
+        with pytest.raises(SweepSpecError, match=match) as info:
+            load_sweep_spec(path)
+        assert "sweep.toml" in str(info.value)
+
+
+def test_sweep_is_seeded_and_matches_single_runs(tmp_path, params):
+    """Batch results are reproducible, use both workers, and equal the same runs done one by one."""
+    spec = SweepSpec(scenario="spiral", runs=6, seed=3, duration=160.0,
+                     controllers=("bc-exact",), start_offset_std={"x": 0.5, "psi": 0.2},
+                     params_rel_std={"m1": 0.05})
+    a = run_sweep(spec, params=params, workers=2, progress=False)
+    b = run_sweep(spec, params=params, workers=1, progress=False)
+    np.testing.assert_array_equal(a.final_planar_error["bc-exact"], b.final_planar_error["bc-exact"])
+    assert np.isfinite(a.final_planar_error["bc-exact"]).all()
+    case = a.cases[4]
+    single = glider.simulate("spiral", "bc", law="exact", params=params, duration=160.0,
+                             plant_params=case.plant_params, start=case.start)
+    assert single.errors[-1, 0] == a.final_planar_error["bc-exact"][4]
+    table = a.table()
+    assert "bc-exact" in table and "median" in table
+    figure = a.figure(tmp_path / "sweep.png")
+    assert figure.stat().st_size > 5000
