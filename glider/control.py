@@ -146,7 +146,8 @@ class BacksteppingController:
     params : Params
         The vehicle (its limits saturate the input).
     gains : BacksteppingGains or mapping, optional
-        Gains, or overrides of the packaged defaults; validated (:class:`GainError`).
+        Gains: c (rad), rates (1/s), eps and l (m); or overrides of the packaged defaults;
+        validated (:class:`GainError`).
     law : {"simplified", "exact"}
         ``"simplified"``: the paper's Eq. 7 (phi = 0, d2eta/dt2 = 0). ``"exact"``: every term kept,
         row 2 solved as a quadratic in delta (root nearest the simplified one).

@@ -130,9 +130,16 @@ class Model:
 class SteadyState:
     """A steady glide or steady spiral (all angles in rad, speeds in m/s, lengths in m).
 
-    ``radius`` is ``inf`` for a straight glide (turn rate zero); ``glide_angle`` is the flight-path
-    angle ``-atan2(dz/dt, horizontal speed)``, negative when descending (``theta - alpha`` in the
-    vertical plane).
+    Attributes
+    ----------
+    x : the equilibrium state (12; position and heading zero). u : the input (3).
+    speed : V (m/s). alpha, beta : angle of attack and side-slip (rad).
+    theta, phi : pitch and roll (rad). turn_rate : dpsi/dt (rad/s; negative turns to port).
+    radius : turn radius (m); ``inf`` for a straight glide.
+    glide_angle : flight-path angle ``-atan2(dz/dt, horizontal speed)`` (rad), negative when
+        descending (``theta - alpha`` in the vertical plane).
+    descent_rate : dz/dt (m/s, positive down).
+    iterations : Newton iterations used. residual : largest acceleration residual left.
     """
 
     x: np.ndarray

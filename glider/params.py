@@ -55,7 +55,23 @@ class Limits:
 
 @dataclass(frozen=True)
 class Params:
-    """A validated vehicle: every physical parameter (SI units, see the data file) and the limits."""
+    """A validated vehicle: every physical parameter and the actuator limits (SI units).
+
+    Attributes
+    ----------
+    rho : water density (kg/m^3). g : gravity (m/s^2). S : reference area (m^2).
+    m1, m2, m3 : total masses along the body axes, incl. added mass (kg).
+    J1, J2, J3 : total inertias about the body axes, incl. added inertia (kg m^2).
+    mbar : movable mass (kg). m_w, r_w : bottom-heaviness mass (kg) and its offset (m).
+    C_D0, C_D_a, C_D_d : drag coefficients (-, 1/rad^2, 1/rad^2).
+    C_L0, C_L_a : lift coefficients (-, 1/rad). C_FS_b, C_FS_d : side force (1/rad).
+    C_M0, C_M_a : pitch moment (m, m/rad). C_MR_b : roll moment (m/rad).
+    C_MY_b, C_MY_d : yaw moment (m/rad). K_q1, K_q2, K_q3 : rotational damping (m s/rad).
+    limits : Limits
+        Actuator limits of m0 (kg), rp1 (m), delta (rad).
+    source : str
+        The file the values came from (provenance and notes are there).
+    """
 
     rho: float
     g: float
