@@ -175,7 +175,6 @@ def bench_runs(params) -> dict:
     from benchmarks import numpy_baseline
 
     steps = 15001
-    rollout_s = _median_s(lambda: glider.simulate("spiral", params=params))
     python_s = _median_s(lambda: glider.simulate("spiral", params=params, engine="python"), 3)
     vm_s = _median_s(lambda: vm_loop(params), 3)
     short = 15.0
@@ -196,8 +195,18 @@ def bench_runs(params) -> dict:
     out = np.empty((steps, rollout.n_out))
     p = params.vector(order)
     gains = glider.BacksteppingGains.default().vector(lib.vector_names("gains"))
-    c_only_s = _median_s(lambda: rollout.run(s0, u_copy, np.zeros((steps, 9)), p, p, gains,
-                                             np.zeros(9), np.zeros(3), 0.02, out=out))
+    # End to end and the C call alone, alternated in one loop so both see the same machine state.
+    noise, pid, obs = np.zeros((steps, 9)), np.zeros(9), np.zeros(3)
+    timings = {"e2e": [], "c": []}
+    for i in range(2 * REPEATS + 2):
+        t0 = time.perf_counter()
+        if i % 2:
+            rollout.run(s0, u_copy, noise, p, p, gains, pid, obs, 0.02, out=out)
+        else:
+            glider.simulate("spiral", params=params)
+        if i >= 2:
+            timings["c" if i % 2 else "e2e"].append(time.perf_counter() - t0)
+    rollout_s, c_only_s = statistics.median(timings["e2e"]), statistics.median(timings["c"])
     return {
         "steps": steps, "rollout_end_to_end_s": rollout_s, "rollout_c_only_s": c_only_s,
         "python_compiled_loop_s": python_s, "casadi_vm_loop_s": vm_s, "numpy_scipy_s": numpy_s,

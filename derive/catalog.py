@@ -136,7 +136,7 @@ register(Spec("glider_observer_step", OBSERVER, [ZH, Y, U, P, OG, Arg("h", 1, do
               doc="One RK4 step of the observer with measurement and input held."))
 register(Spec("glider_observer_design", OBSERVER, [X, U, P],
               [Arg("M", 3, 3, doc="R A_vv R^T + R' R^T (1/s)")],
-              lambda x, u, p: [observer.velocity_error_lognorm(x, u, p)],
+              lambda x, u, p: [observer.velocity_error_matrix(x, u, p)],
               doc="Matrix of the observer's velocity-error dynamics (design rule)."))
 
 CLOSED_LOOP = "glider_closed_loop"

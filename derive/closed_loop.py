@@ -109,9 +109,10 @@ ROLLOUT_TEMPLATE = """
 /* Rollout of {step}: n closed-loop steps in one call.
  * s: the step state (updated in place); u_copy (3 n), noise (9 n): per-step inputs, column k for
  * step k; out (N_OUT n): the record of each step. w, iw: work arrays of at least the step's sizes
- * plus N_STATE doubles. Returns n when every step stayed finite; otherwise k and *reason: 1 the
- * law's input became non-finite at step k (records 0..k-1 valid), 2 the plant state became
- * non-finite after step k-1 (records 0..k-1 valid), 3 the virtual copy became non-finite at step k. */
+ * plus N_STATE doubles. Returns n when every step stayed finite; otherwise k, the number of valid
+ * records, and *reason: 1 the law's input became non-finite at step k, 2 the plant state became
+ * non-finite after step k-1, 3 the virtual copy became non-finite at step k, 4 the step function
+ * reported an error at step k. */
 CASADI_SYMBOL_EXPORT long long int {name}(long long int n, casadi_real* s, const casadi_real* u_copy,
     const casadi_real* noise, const casadi_real* p_plant, const casadi_real* p,
     const casadi_real* gains, const casadi_real* pid_gains, const casadi_real* obs_gains,

@@ -17,9 +17,11 @@ import casadi as ca
 
 from . import (
     catalog,  # noqa: F401  (declares the functions)
+    observer,
     symbols,
+    tracking,
 )
-from .closed_loop import N_OUT, N_STATE, OUT_LAYOUT, STATE_LAYOUT
+from .closed_loop import N_OUT, N_STATE, OUT_LAYOUT, PID_GAINS, STATE_LAYOUT
 from .registry import APPENDICES, REGISTRY, Spec
 
 CASADI_VERSION = "3.8.2"
@@ -90,6 +92,11 @@ def generate(outdir: Path) -> dict:
             "pose": list(symbols.POSE),
             "gains": list(symbols.GAINS),
             "steady": list(symbols.STEADY),
+            "errors": list(tracking.ERRORS),
+            "flags": list(tracking.FLAGS),
+            "measurement": list(observer.MEASUREMENT),
+            "obs_gains": list(observer.OBSERVER_GAINS),
+            "pid_gains": list(PID_GAINS),
         },
         "functions": {name: _signature(spec, functions[name]) for name, spec in REGISTRY.items()},
         "rollout": {

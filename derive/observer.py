@@ -58,9 +58,9 @@ def observer_step(z_hat: ca.SX, y: ca.SX, u: ca.SX, p: ca.SX, gains: ca.SX, h: c
     return z_hat + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
 
 
-def velocity_error_lognorm(x: ca.SX, u: ca.SX, p: ca.SX) -> ca.SX:
-    """``mu``: the log-norm (largest eigenvalue of the symmetric part) bound input of the design
-    rule, returned as the matrix ``R A_vv R^T + R' R^T`` whose symmetric part's top eigenvalue it is."""
+def velocity_error_matrix(x: ca.SX, u: ca.SX, p: ca.SX) -> ca.SX:
+    """``R A_vv R^T + R' R^T``: the linear part of the inertial velocity-error dynamics on the
+    sliding surface. The design rule's ``mu`` is the largest eigenvalue of its symmetric part."""
     rot = rotation_zyx(x[3], x[4], x[5])
     xdot = dynamics(x, u, p)
     a_vv = ca.jacobian(xdot[6:9], x[6:9])

@@ -9,7 +9,7 @@ the generator and the loader cannot disagree about an argument's order or size.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import casadi as ca
 
@@ -34,7 +34,6 @@ class Spec:
     outputs: Sequence[Arg]
     build: Callable[..., Sequence[ca.SX]]
     doc: str = ""
-    options: dict = field(default_factory=dict)
 
     def function(self) -> ca.Function:
         """The casadi.Function, every output dense so the C buffers are plain column-major arrays."""

@@ -60,15 +60,28 @@ def planar_norm(e: ca.SX) -> ca.SX:
 class HybridShape:
     """The pluggable part of Eq. 5: ``xi = theta_e + sign * c * f1(theta) * f2(e, psi_e)``.
 
-    ``f1(0) = 0`` and ``f2(0, psi_e) = 0`` are required (checked symbolically by the generator's
-    tests). The default is the paper's ``tanh(theta) tanh(rho_e cos psi_e)`` with the sign that
-    fits the robot-to-target error vector.
+    ``f1(0) = 0`` and ``f2(0, psi_e) = 0`` are required; :meth:`check` verifies them (at
+    psi_e in [-pi, pi]) and :func:`tracking` refuses a shape that fails. The default is the
+    paper's ``tanh(theta) tanh(rho_e cos psi_e)`` with the sign that fits the robot-to-target
+    error vector.
     """
 
     f1: Callable[[ca.SX], ca.SX] = ca.tanh
     f2: Callable[[ca.SX, ca.SX], ca.SX] = staticmethod(
         lambda e, psi_e: ca.tanh(planar_norm(e) * ca.cos(psi_e)))
     sign: float = 1.0
+
+    def check(self, tol: float = 1e-8) -> None:
+        """Raise ``ValueError`` unless ``f1(0) = 0`` and ``f2(0, psi_e) = 0`` (Eq. 5's conditions)."""
+        theta, psi_e = ca.SX.sym("theta"), ca.SX.sym("psi_e")
+        f1 = ca.Function("f1", [theta], [self.f1(theta)])
+        f2 = ca.Function("f2", [psi_e], [self.f2(ca.SX.zeros(2), psi_e)])
+        if abs(float(f1(0.0))) > tol:
+            raise ValueError(f"hybrid-error shape: f1(0) = {float(f1(0.0))!r}, must be 0")
+        for value in (-3.14159, -2.0, -1.0, -0.3, 0.0, 0.3, 1.0, 2.0, 3.14159):
+            if abs(float(f2(value))) > tol:
+                raise ValueError(f"hybrid-error shape: f2(0, {value}) = {float(f2(value))!r}, "
+                                 "must be 0")
 
 
 @dataclass(frozen=True)
@@ -85,6 +98,7 @@ class Tracking:
 def tracking(x: ca.SX, pd: ca.SX, dpd: ca.SX, gains: ca.SX, p_vec: ca.SX,
              shape: HybridShape = HybridShape()) -> Tracking:
     """Eq. 4-6 and the hybrid error, their rates, and the zeta-chain of Section III.A."""
+    shape.check()
     k = named(gains, GAINS)
     s = x[5]  # psi
     velocity = rotation_zyx(x[3], x[4], x[5]) @ x[6:9]
@@ -203,7 +217,7 @@ def exact_law(table: ca.SX, gamma: ca.SX, u3_guess: ca.SX) -> tuple[ca.SX, ca.SX
     disc = qb**2 - 4 * qa * qc
     no_root = disc < 0
     q = -0.5 * (qb + ca.if_else(qb < 0, -1, 1) * ca.sqrt(ca.fmax(disc, 0)))
-    root_far, s_a = _safe_divide(q, qa)
+    root_far, _ = _safe_divide(q, qa)
     root_near, s_q = _safe_divide(qc, q)
     pick = ca.if_else(ca.fabs(root_far - u3_guess) < ca.fabs(root_near - u3_guess),
                       root_far, root_near)

@@ -20906,9 +20906,10 @@ CASADI_SYMBOL_EXPORT int glider_step_pid_observer_work_bytes(casadi_int *sz_arg,
 /* Rollout of glider_step_bc_exact_observer: n closed-loop steps in one call.
  * s: the step state (updated in place); u_copy (3 n), noise (9 n): per-step inputs, column k for
  * step k; out (N_OUT n): the record of each step. w, iw: work arrays of at least the step's sizes
- * plus N_STATE doubles. Returns n when every step stayed finite; otherwise k and *reason: 1 the
- * law's input became non-finite at step k (records 0..k-1 valid), 2 the plant state became
- * non-finite after step k-1 (records 0..k-1 valid), 3 the virtual copy became non-finite at step k. */
+ * plus N_STATE doubles. Returns n when every step stayed finite; otherwise k, the number of valid
+ * records, and *reason: 1 the law's input became non-finite at step k, 2 the plant state became
+ * non-finite after step k-1, 3 the virtual copy became non-finite at step k, 4 the step function
+ * reported an error at step k. */
 CASADI_SYMBOL_EXPORT long long int glider_rollout_bc_exact_observer(long long int n, casadi_real* s, const casadi_real* u_copy,
     const casadi_real* noise, const casadi_real* p_plant, const casadi_real* p,
     const casadi_real* gains, const casadi_real* pid_gains, const casadi_real* obs_gains,
@@ -20938,9 +20939,10 @@ CASADI_SYMBOL_EXPORT long long int glider_rollout_bc_exact_observer(long long in
 /* Rollout of glider_step_bc_exact_state: n closed-loop steps in one call.
  * s: the step state (updated in place); u_copy (3 n), noise (9 n): per-step inputs, column k for
  * step k; out (N_OUT n): the record of each step. w, iw: work arrays of at least the step's sizes
- * plus N_STATE doubles. Returns n when every step stayed finite; otherwise k and *reason: 1 the
- * law's input became non-finite at step k (records 0..k-1 valid), 2 the plant state became
- * non-finite after step k-1 (records 0..k-1 valid), 3 the virtual copy became non-finite at step k. */
+ * plus N_STATE doubles. Returns n when every step stayed finite; otherwise k, the number of valid
+ * records, and *reason: 1 the law's input became non-finite at step k, 2 the plant state became
+ * non-finite after step k-1, 3 the virtual copy became non-finite at step k, 4 the step function
+ * reported an error at step k. */
 CASADI_SYMBOL_EXPORT long long int glider_rollout_bc_exact_state(long long int n, casadi_real* s, const casadi_real* u_copy,
     const casadi_real* noise, const casadi_real* p_plant, const casadi_real* p,
     const casadi_real* gains, const casadi_real* pid_gains, const casadi_real* obs_gains,
@@ -20970,9 +20972,10 @@ CASADI_SYMBOL_EXPORT long long int glider_rollout_bc_exact_state(long long int n
 /* Rollout of glider_step_bc_simplified_observer: n closed-loop steps in one call.
  * s: the step state (updated in place); u_copy (3 n), noise (9 n): per-step inputs, column k for
  * step k; out (N_OUT n): the record of each step. w, iw: work arrays of at least the step's sizes
- * plus N_STATE doubles. Returns n when every step stayed finite; otherwise k and *reason: 1 the
- * law's input became non-finite at step k (records 0..k-1 valid), 2 the plant state became
- * non-finite after step k-1 (records 0..k-1 valid), 3 the virtual copy became non-finite at step k. */
+ * plus N_STATE doubles. Returns n when every step stayed finite; otherwise k, the number of valid
+ * records, and *reason: 1 the law's input became non-finite at step k, 2 the plant state became
+ * non-finite after step k-1, 3 the virtual copy became non-finite at step k, 4 the step function
+ * reported an error at step k. */
 CASADI_SYMBOL_EXPORT long long int glider_rollout_bc_simplified_observer(long long int n, casadi_real* s, const casadi_real* u_copy,
     const casadi_real* noise, const casadi_real* p_plant, const casadi_real* p,
     const casadi_real* gains, const casadi_real* pid_gains, const casadi_real* obs_gains,
@@ -21002,9 +21005,10 @@ CASADI_SYMBOL_EXPORT long long int glider_rollout_bc_simplified_observer(long lo
 /* Rollout of glider_step_bc_simplified_state: n closed-loop steps in one call.
  * s: the step state (updated in place); u_copy (3 n), noise (9 n): per-step inputs, column k for
  * step k; out (N_OUT n): the record of each step. w, iw: work arrays of at least the step's sizes
- * plus N_STATE doubles. Returns n when every step stayed finite; otherwise k and *reason: 1 the
- * law's input became non-finite at step k (records 0..k-1 valid), 2 the plant state became
- * non-finite after step k-1 (records 0..k-1 valid), 3 the virtual copy became non-finite at step k. */
+ * plus N_STATE doubles. Returns n when every step stayed finite; otherwise k, the number of valid
+ * records, and *reason: 1 the law's input became non-finite at step k, 2 the plant state became
+ * non-finite after step k-1, 3 the virtual copy became non-finite at step k, 4 the step function
+ * reported an error at step k. */
 CASADI_SYMBOL_EXPORT long long int glider_rollout_bc_simplified_state(long long int n, casadi_real* s, const casadi_real* u_copy,
     const casadi_real* noise, const casadi_real* p_plant, const casadi_real* p,
     const casadi_real* gains, const casadi_real* pid_gains, const casadi_real* obs_gains,
@@ -21034,9 +21038,10 @@ CASADI_SYMBOL_EXPORT long long int glider_rollout_bc_simplified_state(long long 
 /* Rollout of glider_step_pid_observer: n closed-loop steps in one call.
  * s: the step state (updated in place); u_copy (3 n), noise (9 n): per-step inputs, column k for
  * step k; out (N_OUT n): the record of each step. w, iw: work arrays of at least the step's sizes
- * plus N_STATE doubles. Returns n when every step stayed finite; otherwise k and *reason: 1 the
- * law's input became non-finite at step k (records 0..k-1 valid), 2 the plant state became
- * non-finite after step k-1 (records 0..k-1 valid), 3 the virtual copy became non-finite at step k. */
+ * plus N_STATE doubles. Returns n when every step stayed finite; otherwise k, the number of valid
+ * records, and *reason: 1 the law's input became non-finite at step k, 2 the plant state became
+ * non-finite after step k-1, 3 the virtual copy became non-finite at step k, 4 the step function
+ * reported an error at step k. */
 CASADI_SYMBOL_EXPORT long long int glider_rollout_pid_observer(long long int n, casadi_real* s, const casadi_real* u_copy,
     const casadi_real* noise, const casadi_real* p_plant, const casadi_real* p,
     const casadi_real* gains, const casadi_real* pid_gains, const casadi_real* obs_gains,
@@ -21066,9 +21071,10 @@ CASADI_SYMBOL_EXPORT long long int glider_rollout_pid_observer(long long int n, 
 /* Rollout of glider_step_pid_state: n closed-loop steps in one call.
  * s: the step state (updated in place); u_copy (3 n), noise (9 n): per-step inputs, column k for
  * step k; out (N_OUT n): the record of each step. w, iw: work arrays of at least the step's sizes
- * plus N_STATE doubles. Returns n when every step stayed finite; otherwise k and *reason: 1 the
- * law's input became non-finite at step k (records 0..k-1 valid), 2 the plant state became
- * non-finite after step k-1 (records 0..k-1 valid), 3 the virtual copy became non-finite at step k. */
+ * plus N_STATE doubles. Returns n when every step stayed finite; otherwise k, the number of valid
+ * records, and *reason: 1 the law's input became non-finite at step k, 2 the plant state became
+ * non-finite after step k-1, 3 the virtual copy became non-finite at step k, 4 the step function
+ * reported an error at step k. */
 CASADI_SYMBOL_EXPORT long long int glider_rollout_pid_state(long long int n, casadi_real* s, const casadi_real* u_copy,
     const casadi_real* noise, const casadi_real* p_plant, const casadi_real* p,
     const casadi_real* gains, const casadi_real* pid_gains, const casadi_real* obs_gains,

@@ -150,3 +150,9 @@ def library() -> Library:
     if _LIBRARY is None:
         _LIBRARY = Library(library_path())
     return _LIBRARY
+
+
+def vector_names(kind: str) -> tuple[str, ...]:
+    """Names, in the generated code's order, of ``state``, ``params``, ``gains``, ``flags``,
+    ``errors``, ``pid_gains``, ``obs_gains``, ``measurement`` ... (from the manifest)."""
+    return library().vector_names(kind)

@@ -27,15 +27,15 @@ from pathlib import Path
 
 import numpy as np
 
-from ._native import library
+from ._native import library, vector_names
 from .control import BacksteppingGains
 from .metrics import TRANSIENT
-from .observer import ObserverGains, SensorModel, measure
+from .observer import ObserverGains, SensorModel
 from .params import Params, load_params
 from .pid import PIDGains
-from .rollout import Rollout
-from .scenario import STATE_NAMES, load_scenario
-from .simulate import _copy_start
+from .rollout import Rollout, argument_vectors, copy_start, initial_step_state
+from .scenario import load_scenario
+from .simulate import DEFAULT_DT, DEFAULT_OBSERVER_INIT_ERROR
 
 CONTROLLERS = {"bc-simplified": ("bc_simplified", None), "bc-exact": ("bc_exact", None),
                "pid-paper": ("pid", "paper"), "pid-retuned": ("pid", "retuned")}
@@ -80,7 +80,10 @@ def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
     duration = data.get("duration")
     if duration is not None and not (isinstance(duration, (int, float)) and duration > 0):
         fail("duration", f"must be a positive number of seconds, got {duration!r}")
-    controllers = tuple(data.get("controllers", SweepSpec.controllers))
+    controllers = data.get("controllers", list(SweepSpec.controllers))
+    if not isinstance(controllers, list) or not controllers:
+        fail("controllers", f"must be a non-empty list of names, got {controllers!r}")
+    controllers = tuple(controllers)
     for name in controllers:
         if name not in CONTROLLERS:
             fail("controllers", f"unknown controller {name!r} (known: {sorted(CONTROLLERS)})")
@@ -88,7 +91,8 @@ def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
     if feedback not in ("state", "observer"):
         fail("feedback", f"must be 'state' or 'observer', got {feedback!r}")
     tables = {}
-    for key, names in (("start_offset_std", STATE_NAMES), ("params_rel_std", Params.physical_names())):
+    for key, names in (("start_offset_std", vector_names("state")),
+                       ("params_rel_std", Params.physical_names())):
         table = data.get(key, {})
         if not isinstance(table, dict):
             fail(key, "must be a table")
@@ -126,15 +130,15 @@ def make_cases(spec: SweepSpec, params: Params) -> tuple[list[Case], np.ndarray,
     """The perturbed cases (seeded), the copy's input schedule and its start."""
     scen = load_scenario(spec.scenario)
     duration = spec.duration or scen.duration
-    t = np.arange(int(round(duration / 0.02)) + 1) * 0.02
+    t = np.arange(int(round(duration / DEFAULT_DT)) + 1) * DEFAULT_DT
     u_copy = scen.inputs_at(t)
-    x_copy = _copy_start(params, tuple(u_copy[0]))
+    x_copy = copy_start(params, tuple(u_copy[0]))
     rng = np.random.default_rng(spec.seed)
     cases = []
     for i in range(spec.runs):
         start = x_copy + scen.start_offset
         for name, std in spec.start_offset_std.items():
-            start[STATE_NAMES.index(name)] += std * rng.standard_normal()
+            start[vector_names("state").index(name)] += std * rng.standard_normal()
         factors = {name: math.exp(std * rng.standard_normal())
                    for name, std in spec.params_rel_std.items()}
         plant = dataclasses.replace(params, **{k: getattr(params, k) * f for k, f in factors.items()})
@@ -182,15 +186,14 @@ def run_sweep(spec: SweepSpec, params: Params | None = None, workers: int = 2,
     """Run every (controller, case) rollout, ``workers`` threads in parallel."""
     params = params or load_params()
     lib = library()
-    order = lib.vector_names("params")
     cases, u_copy, x_copy = make_cases(spec, params)
     n = u_copy.shape[0]
-    t = np.arange(n) * 0.02
-    after = t > TRANSIENT
-    p_nominal = params.vector(order)
-    gains = BacksteppingGains.default().vector(lib.vector_names("gains"))
-    obs_gains = ObserverGains.default().vector()
-    plant_vectors = [c.plant_params.vector(order) for c in cases]
+    after = np.arange(n) * DEFAULT_DT > TRANSIENT
+    arguments = {  # per (controller, case): the constant inputs in the generated code's order
+        (c, case.index): argument_vectors(params, case.plant_params, BacksteppingGains.default(),
+                                          PIDGains.load(CONTROLLERS[c][1]) if CONTROLLERS[c][1]
+                                          else None, ObserverGains.default())
+        for c in spec.controllers for case in cases}
     local = threading.local()
     offsets = {}
     at = 0
@@ -199,8 +202,7 @@ def run_sweep(spec: SweepSpec, params: Params | None = None, workers: int = 2,
         at += size
 
     def one(controller: str, case: Case):
-        variant, pid_name = CONTROLLERS[controller]
-        variant = f"{variant}_{spec.feedback}"
+        variant = f"{CONTROLLERS[controller][0]}_{spec.feedback}"
         cache = getattr(local, "rollouts", None)
         if cache is None:
             cache = local.rollouts = {}
@@ -208,14 +210,12 @@ def run_sweep(spec: SweepSpec, params: Params | None = None, workers: int = 2,
         if variant not in cache:
             cache[variant] = Rollout(variant)
         noise = np.zeros((n, 9))
-        z_hat = np.zeros(6)
         if spec.feedback == "observer":
             noise = SensorModel.default(seed=spec.seed * 100_003 + case.index).noise(n)
-            z_hat = np.concatenate([measure(case.start, noise[0])[0:3], 0.5 * case.start[6:9]])
-        pid = PIDGains.load(pid_name).matrix().ravel() if pid_name else np.zeros(9)
-        s0 = np.concatenate([case.start, x_copy, np.zeros(7), z_hat])
-        run = cache[variant].run(s0, u_copy, noise, plant_vectors[case.index], p_nominal, gains,
-                                 pid, obs_gains, 0.02, out=local.out)
+        s0 = initial_step_state(case.start, x_copy, spec.feedback, noise[0],
+                                DEFAULT_OBSERVER_INIT_ERROR)
+        run = cache[variant].run(s0, u_copy, noise, dt=DEFAULT_DT, out=local.out,
+                                 **arguments[(controller, case.index)])
         if run.reason:
             return controller, case.index, math.nan, math.nan, math.nan
         rho = local.out[:, offsets["errors"]]

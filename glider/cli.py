@@ -9,6 +9,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+from ._data import packaged_path
 from .model import steady_state
 from .params import load_params
 
@@ -160,7 +161,7 @@ def build_parser() -> argparse.ArgumentParser:
                           help="retune the PID by optimisation on a scenario")
     tune.add_argument("--scenario", default="arbitrary")
     tune.add_argument("--evaluations", type=int, default=200)
-    tune.add_argument("--write", default="glider/data/pid_retuned.toml",
+    tune.add_argument("--write", default=str(packaged_path("pid_retuned.toml")),
                       help="where to write the gains (default: the packaged file)")
     tune.set_defaults(func=_cmd_tune)
     return parser

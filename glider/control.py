@@ -18,8 +18,7 @@ from ._native import library
 from .params import Params
 
 LAWS = {"simplified": "glider_controller", "exact": "glider_controller_exact"}
-FLAG_NAMES = ("saturated_m0", "saturated_rp1", "saturated_delta", "singular_denominator",
-              "singular_pitch", "no_real_root", "near_target")
+SATURATION_FLAGS = ("saturated_m0", "saturated_rp1", "saturated_delta")
 
 
 class GainError(ValueError):
@@ -77,7 +76,13 @@ class BacksteppingGains:
         return self
 
     def vector(self, order: tuple[str, ...]) -> np.ndarray:
-        """The gains in the generated code's order (the manifest's ``gains`` list)."""
+        """The gains handed to the generated code.
+
+        Parameters
+        ----------
+        order : tuple of str
+            The names in the generated code's order (the manifest's ``gains`` list).
+        """
         return np.array([getattr(self, name) for name in order], dtype=np.float64)
 
 
@@ -90,7 +95,12 @@ def resolve_gains(gains: BacksteppingGains | Mapping[str, float] | None) -> Back
         unknown = sorted(set(gains) - names)
         if unknown:
             raise GainError(f"unknown gain {unknown[0]!r}; expected some of {sorted(names)}")
-        gains = replace(BacksteppingGains.default(), **{k: float(v) for k, v in gains.items()})
+        values = {}
+        for key, value in gains.items():
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise GainError(f"gain {key} must be a finite number, got {value!r}")
+            values[key] = float(value)
+        gains = replace(BacksteppingGains.default(), **values)
     elif not isinstance(gains, BacksteppingGains):
         raise TypeError(f"gains must be BacksteppingGains, a mapping or None, got {type(gains)}")
     return gains.validate()
@@ -135,7 +145,7 @@ class ControlOutput:
     @property
     def saturated(self) -> np.ndarray:
         """Per input, whether saturation was active."""
-        return np.array([self.flags[n] for n in FLAG_NAMES[:3]])
+        return np.array([self.flags[n] for n in SATURATION_FLAGS])
 
 
 class BacksteppingController:
@@ -171,6 +181,7 @@ class BacksteppingController:
         self.function = lib.function(LAWS[law])
         self.function.inputs["p"][:] = params.vector(lib.vector_names("params"))
         self.function.inputs["gains"][:] = self.gains.vector(lib.vector_names("gains"))
+        self.flag_names = lib.vector_names("flags")
 
     def __call__(self, x: np.ndarray, p_d: np.ndarray, dp_d: np.ndarray,
                  ddp_d: np.ndarray) -> ControlOutput:
@@ -199,7 +210,7 @@ class BacksteppingController:
             u=out["u"].copy(), u_raw=out["u_raw"].copy(), errors=out["errors"].copy(),
             rates=out["rates"].copy(), zeta=out["zeta"].copy(),
             V=float(out["lyapunov"][0]), V_A=float(out["lyapunov"][1]), F=np.array(out["F"]),
-            flags={name: bool(v) for name, v in zip(FLAG_NAMES, out["flags"], strict=True)},
+            flags={name: bool(v) for name, v in zip(self.flag_names, out["flags"], strict=True)},
         )
 
     def gains_dict(self) -> dict[str, float]:

@@ -9,9 +9,9 @@ from pathlib import Path
 
 import numpy as np
 
+from ._native import vector_names
 from .metrics import COMPONENTS, INPUT_NAMES, TRANSIENT
 from .params import Params, load_params
-from .pid import PIDGains
 from .plots import observer_figure, scenario_figure
 from .scenario import packaged_scenarios
 from .simulate import SimulationResult, simulate
@@ -39,10 +39,8 @@ def save_run(result: SimulationResult, path: Path) -> Path:
         pose_d_ddot=result.reference.pose_ddot, x_copy=result.reference.x,
         errors=result.errors, zeta=result.zeta, lyapunov=result.lyapunov, flags=result.flags,
         x_hat=result.x_hat,
-        state_names=np.array(["x", "y", "z", "phi", "theta", "psi", "v1", "v2", "v3",
-                              "w1", "w2", "w3"]),
-        input_names=np.array(INPUT_NAMES),
-        error_names=np.array(["rho_e", "psi_e", "z_e", "theta_e", "xi"]),
+        state_names=np.array(vector_names("state")), input_names=np.array(vector_names("input")),
+        error_names=np.array(vector_names("errors")), flag_names=np.array(vector_names("flags")),
         status=np.array(result.status), message=np.array(result.message),
         scenario=np.array(result.scenario), controller=np.array(result.controller),
     )
@@ -58,9 +56,16 @@ def load_run(path: Path | str) -> dict[str, np.ndarray]:
 def metrics_rows(results: Sequence[SimulationResult]) -> list[dict]:
     """One flat row of metrics per run."""
     rows = []
+    nan = float("nan")
     for r in results:
-        m = r.metrics
         row = {"scenario": r.scenario, "controller": r.controller, "status": r.status}
+        if r.t.size < 2:  # stopped at once: nothing to summarise, but keep its row and status
+            row.update({f"{k}_{c}": nan for k in ("rms", "rms_after", "final") for c in COMPONENTS})
+            row.update({f"{k}_{n}": nan for k in ("effort_rms", "saturated", "tv_per_s")
+                        for n in INPUT_NAMES})
+            rows.append(row)
+            continue
+        m = r.metrics
         for comp in COMPONENTS:
             row[f"rms_{comp}"] = m["rms"][comp]
             row[f"rms_after_{comp}"] = m["rms_after"][comp]
@@ -85,7 +90,8 @@ def markdown_table(rows: Sequence[dict]) -> str:
     lines = [head, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
         lines.append(
-            f"| {r['scenario']} | {r['controller']} | {r['rms_after_rho_e']:.3f} "
+            f"| {r['scenario']} | {r['controller']}"
+            f"{'' if r['status'] == 'ok' else ' (' + r['status'] + ')'} | {r['rms_after_rho_e']:.3f} "
             f"| {r['rms_after_x_e']:.3f} / {r['rms_after_y_e']:.3f} | {100 * r['rms_after_z_e']:.2f} "
             f"| {math.degrees(r['rms_after_theta_e']):.2f} | {r['rms_rho_e']:.3f} "
             f"| {abs(r['final_rho_e']):.3f} "
@@ -95,13 +101,15 @@ def markdown_table(rows: Sequence[dict]) -> str:
             f"{100 * r['saturated_delta']:.1f} "
             f"| {1e3 * r['tv_per_s_m0']:.2f} / {1e3 * r['tv_per_s_rp1']:.3f} / "
             f"{math.degrees(r['tv_per_s_delta']):.2f} |")
-    observed = [r for r in rows if "v_err_rms_after_20s" in r]
+    observed = [r for r in rows if "v_err_rms_settled" in r]
     if observed:
-        lines += ["", "| scenario | controller | v-error RMS t>20 s (m/s) | max t>20 s (m/s) "
-                  "| last time above 5 % of speed (s) |", "|---|---|---:|---:|---:|"]
+        settle = f"{observed[0]['v_err_settle_s']:.0f}"
+        lines += ["", f"| scenario | controller | v-error RMS t>{settle} s (m/s) "
+                  f"| max t>{settle} s (m/s) | last time above 5 % of speed (s) |",
+                  "|---|---|---:|---:|---:|"]
         for r in observed:
-            lines.append(f"| {r['scenario']} | {r['controller']} | {r['v_err_rms_after_20s']:.4f} "
-                         f"| {r['v_err_max_after_20s']:.4f} | {r['v_err_last_above_5pct']:.1f} |")
+            lines.append(f"| {r['scenario']} | {r['controller']} | {r['v_err_rms_settled']:.4f} "
+                         f"| {r['v_err_max_settled']:.4f} | {r['v_err_last_above_5pct']:.1f} |")
     return "\n".join(lines)
 
 
@@ -130,10 +138,7 @@ def run_experiment(out: Path | str, scenarios: Sequence[str] | None = None,
     for scenario, name in jobs:
         if bar is not None:
             bar.set_postfix_str(f"{scenario}/{name}")
-        options = dict(CONTROLLER_SETS[name])
-        if isinstance(options.get("pid_gains"), str):
-            options["pid_gains"] = PIDGains.load(options["pid_gains"])
-        result = simulate(scenario, params=params, **options)
+        result = simulate(scenario, params=params, **CONTROLLER_SETS[name])
         save_run(result, out / "runs" / f"{scenario}_{name}.npz")
         results.append(result)
         if bar is not None:

@@ -24,6 +24,9 @@ def compute_metrics(result, transient: float = TRANSIENT) -> dict:
     - ``total_variation_per_s``: sum of |u_k+1 - u_k| per second of run, per input (chattering).
     - ``velocity_error`` (observer runs): see :func:`velocity_error_metrics`.
     """
+    if result.t.size < 2:
+        raise ValueError(f"metrics need at least two samples; the run has {result.t.size} "
+                         f"({result.status}: {result.message})")
     err = result.position_error
     comps = np.column_stack([err, result.errors[:, 0]])
     after = result.t > transient
@@ -46,14 +49,15 @@ def compute_metrics(result, transient: float = TRANSIENT) -> dict:
 
 
 def velocity_error_metrics(result, settle: float = 20.0) -> dict:
-    """Observer accuracy: RMS and max of |v_hat - v| (m/s) after ``settle`` s, and the last time
-    (s) the error exceeded 5 % of the speed."""
+    """Observer accuracy: RMS and max of |v_hat - v| (m/s) after ``settle`` s (``rms_settled``,
+    ``max_settled``), and the last time (s) the error exceeded 5 % of the speed."""
     err = np.linalg.norm(result.velocity_error, axis=1)
     speed = np.linalg.norm(result.x[:, 6:9], axis=1)
     late = result.t > settle
     above = np.flatnonzero(err > 0.05 * speed)
     return {
-        "rms_after_20s": _rms(err[late]),
-        "max_after_20s": float(err[late].max()) if late.any() else float("nan"),
+        "settle_s": settle,
+        "rms_settled": _rms(err[late]),
+        "max_settled": float(err[late].max()) if late.any() else float("nan"),
         "last_above_5pct": float(result.t[above[-1]]) if above.size else 0.0,
     }

@@ -132,14 +132,21 @@ class SteadyState:
 
     Attributes
     ----------
-    x : the equilibrium state (12; position and heading zero). u : the input (3).
-    speed : V (m/s). alpha, beta : angle of attack and side-slip (rad).
-    theta, phi : pitch and roll (rad). turn_rate : dpsi/dt (rad/s; negative turns to port).
-    radius : turn radius (m); ``inf`` for a straight glide.
-    glide_angle : flight-path angle ``-atan2(dz/dt, horizontal speed)`` (rad), negative when
-        descending (``theta - alpha`` in the vertical plane).
-    descent_rate : dz/dt (m/s, positive down).
-    iterations : Newton iterations used. residual : largest acceleration residual left.
+    x, u : ndarray
+        The equilibrium state (12; position and heading zero) and the input (3).
+    speed, alpha, beta : float
+        Speed V (m/s), angle of attack and side-slip (rad).
+    theta, phi, turn_rate : float
+        Pitch and roll (rad); dpsi/dt (rad/s; negative turns to port).
+    radius : float
+        Turn radius (m); ``inf`` for a straight glide.
+    glide_angle : float
+        Flight-path angle ``-atan2(dz/dt, horizontal speed)`` (rad), negative when descending
+        (``theta - alpha`` in the vertical plane).
+    descent_rate : float
+        dz/dt (m/s, positive down).
+    iterations, residual : int, float
+        Newton iterations used; the largest acceleration residual left (m/s^2, rad/s^2).
     """
 
     x: np.ndarray

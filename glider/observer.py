@@ -45,8 +45,9 @@ class ObserverGains:
             raise ObserverGainError(f"observer gain layer must be >= 0, got {self.layer}")
         return self
 
-    def vector(self) -> np.ndarray:
-        return np.array([self.lambda1, self.lambda2, self.layer])
+    def vector(self, order: tuple[str, ...] = ("lambda1", "lambda2", "layer")) -> np.ndarray:
+        """The gains in the generated code's order (the manifest's ``obs_gains`` list)."""
+        return np.array([getattr(self, name) for name in order], dtype=np.float64)
 
 
 @dataclass(frozen=True)
@@ -106,7 +107,7 @@ class VelocityObserver:
         self.gains = (gains or ObserverGains.default()).validate()
         self.step_fn = lib.function("glider_observer_step")
         self.step_fn.inputs["p"][:] = params.vector(lib.vector_names("params"))
-        self.step_fn.inputs["obs_gains"][:] = self.gains.vector()
+        self.step_fn.inputs["obs_gains"][:] = self.gains.vector(lib.vector_names("obs_gains"))
         self.z_hat = np.zeros(6)
 
     def reset(self, position: np.ndarray, velocity: np.ndarray) -> None:
@@ -120,8 +121,12 @@ class VelocityObserver:
 
     def step(self, y: np.ndarray, u: np.ndarray, dt: float) -> None:
         """Advance the estimate by ``dt`` (s) with measurement ``y`` and input ``u`` held."""
+        if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
+            raise ValueError(f"dt must be a positive number of seconds, got {dt!r}")
         fn = self.step_fn
-        fn.inputs["z_hat"][:], fn.inputs["y"][:], fn.inputs["u"][:] = self.z_hat, y, u
+        fn.inputs["z_hat"][:] = self.z_hat
+        fn.inputs["y"][:] = as_vector(y, 9, "y")
+        fn.inputs["u"][:] = as_vector(u, 3, "u")
         fn.inputs["h"][0] = dt
         fn.call()
         self.z_hat = fn.outputs["z_hat_next"].copy()

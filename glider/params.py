@@ -36,7 +36,13 @@ class ParameterError(ValueError):
 
 @dataclass(frozen=True)
 class Limits:
-    """Actuator limits: ``m0`` (kg), ``rp1`` (m), ``delta`` (rad), each as ``(min, max)``."""
+    """Actuator limits, each as ``(min, max)``.
+
+    Attributes
+    ----------
+    m0, rp1, delta : tuple of float
+        Net negative buoyancy (kg), movable-mass position (m), tail angle (rad).
+    """
 
     m0: tuple[float, float]
     rp1: tuple[float, float]
@@ -59,14 +65,22 @@ class Params:
 
     Attributes
     ----------
-    rho : water density (kg/m^3). g : gravity (m/s^2). S : reference area (m^2).
-    m1, m2, m3 : total masses along the body axes, incl. added mass (kg).
-    J1, J2, J3 : total inertias about the body axes, incl. added inertia (kg m^2).
-    mbar : movable mass (kg). m_w, r_w : bottom-heaviness mass (kg) and its offset (m).
-    C_D0, C_D_a, C_D_d : drag coefficients (-, 1/rad^2, 1/rad^2).
-    C_L0, C_L_a : lift coefficients (-, 1/rad). C_FS_b, C_FS_d : side force (1/rad).
-    C_M0, C_M_a : pitch moment (m, m/rad). C_MR_b : roll moment (m/rad).
-    C_MY_b, C_MY_d : yaw moment (m/rad). K_q1, K_q2, K_q3 : rotational damping (m s/rad).
+    rho, g, S : float
+        Water density (kg/m^3), gravity (m/s^2), reference area (m^2).
+    m1, m2, m3 : float
+        Total masses along the body axes, incl. added mass (kg).
+    J1, J2, J3 : float
+        Total inertias about the body axes, incl. added inertia (kg m^2).
+    mbar, m_w, r_w : float
+        Movable mass (kg); bottom-heaviness mass (kg) and its offset below the centre (m).
+    C_D0, C_D_a, C_D_d : float
+        Drag coefficients (-, 1/rad^2, 1/rad^2).
+    C_L0, C_L_a, C_FS_b, C_FS_d : float
+        Lift (-, 1/rad) and side-force (1/rad) coefficients.
+    C_M0, C_M_a, C_MR_b, C_MY_b, C_MY_d : float
+        Pitch (m, m/rad), roll (m/rad) and yaw (m/rad) moment coefficients.
+    K_q1, K_q2, K_q3 : float
+        Rotational damping (m s/rad).
     limits : Limits
         Actuator limits of m0 (kg), rp1 (m), delta (rad).
     source : str
@@ -109,14 +123,26 @@ class Params:
         return tuple(f.name for f in fields(cls) if f.type == "float")
 
     def value(self, name: str) -> float:
-        """A parameter by its manifest name (physical names, or ``m0_min`` ... ``delta_max``)."""
+        """A parameter by its manifest name.
+
+        Parameters
+        ----------
+        name : str
+            A physical parameter's name, or ``m0_min`` ... ``delta_max`` for a limit.
+        """
         head, _, bound = name.rpartition("_")
         if bound in ("min", "max") and head in INPUTS:
             return getattr(self.limits, head)[0 if bound == "min" else 1]
         return getattr(self, name)
 
     def vector(self, order: tuple[str, ...]) -> np.ndarray:
-        """The parameter vector in ``order`` (the manifest's ``params`` list)."""
+        """The parameter vector handed to the generated code.
+
+        Parameters
+        ----------
+        order : tuple of str
+            The names in the generated code's order (the manifest's ``params`` list).
+        """
         return np.array([self.value(name) for name in order], dtype=np.float64)
 
 

@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ._checks import as_vector
 from ._data import packaged_path, packaged_toml
 from .params import Params
 
@@ -53,6 +54,15 @@ class PIDGains:
         """(3, 3): rows [m0, rp1, delta] channels, columns [kp, ki, kd]."""
         return np.array([[c.kp, c.ki, c.kd] for c in (self.z_e, self.xi, self.psi_e)])
 
+    def vector(self, order: tuple[str, ...]) -> np.ndarray:
+        """The gains in the generated code's order (names such as ``z_e_kp``; the manifest's
+        ``pid_gains`` list)."""
+        values = []
+        for name in order:
+            channel, _, gain = name.rpartition("_")
+            values.append(getattr(getattr(self, channel), gain))
+        return np.array(values, dtype=np.float64)
+
     @classmethod
     def from_table(cls, table: dict, name: str, where: str = "<memory>") -> PIDGains:
         """Gains from a ``{psi_e: {kp, ki, kd}, xi: ..., z_e: ...}`` table (validated)."""
@@ -81,7 +91,10 @@ class PIDGains:
             tables, where = packaged_toml(file).get("pid", {}), str(packaged_path(file))
         else:
             text, where = Path(path).read_text(encoding="utf-8"), str(path)
-            tables = tomllib.loads(text).get("pid", {})
+            try:
+                tables = tomllib.loads(text).get("pid", {})
+            except tomllib.TOMLDecodeError as exc:
+                raise PIDGainError(f"{where}: not valid TOML: {exc}") from None
         if name not in tables:
             raise PIDGainError(f"{where}: no [pid.{name}] table (found: {sorted(tables)})")
         return cls.from_table(tables[name], name, where)
@@ -115,7 +128,9 @@ class PIDController:
 
         Returns the saturated and the unsaturated input [m0 (kg), rp1 (m), delta (rad)].
         """
-        e = np.asarray(errors, dtype=float)[ERROR_INDEX]
+        if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
+            raise ValueError(f"dt must be a positive number of seconds, got {dt!r}")
+        e = as_vector(errors, 5, "errors")[ERROR_INDEX]
         if self._previous is None:
             de = np.zeros(3)
         else:

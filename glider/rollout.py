@@ -9,10 +9,16 @@ from __future__ import annotations
 
 import ctypes
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
-from ._native import library
+from ._native import library, vector_names
+from .control import BacksteppingGains
+from .model import steady_state
+from .observer import ObserverGains, measure
+from .params import Params
+from .pid import PIDGains
 
 REASONS = {
     1: "the law's input became non-finite",
@@ -30,6 +36,36 @@ class RolloutOutput:
     steps: int
     reason: int
     final_state: np.ndarray
+
+
+@lru_cache(maxsize=32)
+def copy_start(params: Params, u0: tuple[float, float, float]) -> np.ndarray:
+    """The virtual copy's start, the steady glide of its first input (cached, read-only)."""
+    x = steady_state(params, np.array(u0)).x
+    x.setflags(write=False)
+    return x
+
+
+def initial_step_state(start: np.ndarray, x_copy: np.ndarray, feedback: str, noise0: np.ndarray,
+                       init_error: float) -> np.ndarray:
+    """The rollout's step state: plant, copy, zero PID state and the observer's first estimate
+    (measured position, ``1 - init_error`` times the true velocity)."""
+    z_hat = np.zeros(6)
+    if feedback == "observer":
+        z_hat = np.concatenate([measure(start, noise0)[0:3], (1 - init_error) * start[6:9]])
+    return np.concatenate([start, x_copy, np.zeros(7), z_hat])
+
+
+def argument_vectors(params: Params, plant_params: Params, gains: BacksteppingGains,
+                     pid_gains: PIDGains | None, observer_gains: ObserverGains) -> dict:
+    """The constant inputs of a rollout, each in the generated code's order."""
+    order = vector_names("params")
+    return {
+        "p_plant": plant_params.vector(order), "p": params.vector(order),
+        "gains": gains.vector(vector_names("gains")),
+        "pid_gains": pid_gains.vector(vector_names("pid_gains")) if pid_gains else np.zeros(9),
+        "obs_gains": observer_gains.vector(vector_names("obs_gains")),
+    }
 
 
 class Rollout:
@@ -61,15 +97,24 @@ class Rollout:
             dt: float, out: np.ndarray | None = None) -> RolloutOutput:
         """Run ``len(u_copy)`` steps from the step state ``s0``; ``out`` may be a reused
         (n, n_out) buffer. Not thread-safe on one instance: use one Rollout per thread."""
-        n = u_copy.shape[0]
+        n = np.shape(u_copy)[0]
         s = np.array(s0, dtype=np.float64)
         arrays = [np.ascontiguousarray(a, dtype=np.float64) for a in
                   (u_copy, noise, p_plant, p, gains, pid_gains, obs_gains)]
-        if s.shape != (self.n_state,) or arrays[0].shape != (n, 3) or arrays[1].shape != (n, 9):
-            raise ValueError(f"rollout shapes: s0 {s.shape}, u_copy {arrays[0].shape}, "
-                             f"noise {arrays[1].shape} (expected ({self.n_state},), (n, 3), (n, 9))")
-        if out is None or out.shape[0] < n:
+        expected = {"s0": (self.n_state,), "u_copy": (n, 3), "noise": (n, 9),
+                    "p_plant": (len(vector_names("params")),), "p": (len(vector_names("params")),),
+                    "gains": (len(vector_names("gains")),),
+                    "pid_gains": (len(vector_names("pid_gains")),),
+                    "obs_gains": (len(vector_names("obs_gains")),)}
+        for (name, shape), array in zip(expected.items(), [s, *arrays], strict=True):
+            if array.shape != shape:
+                raise ValueError(f"rollout argument {name} has shape {array.shape}, expected {shape}")
+        if out is None:
             out = np.empty((n, self.n_out))
+        elif (out.dtype != np.float64 or not out.flags.c_contiguous or out.ndim != 2
+              or out.shape[0] < n or out.shape[1] != self.n_out):
+            raise ValueError(f"out must be a C-contiguous float64 array of shape (>= {n}, "
+                             f"{self.n_out}), got {out.dtype} {out.shape}")
         steps = self._fn(n, s.ctypes.data, *(a.ctypes.data for a in arrays), float(dt),
                          out.ctypes.data, self._w.ctypes.data, self._iw.ctypes.data,
                          ctypes.addressof(self._reason))

@@ -17,10 +17,10 @@ from pathlib import Path
 import numpy as np
 
 from ._data import packaged_path, packaged_toml
+from ._native import vector_names
 from .model import N_STATE
 from .params import INPUTS
 
-STATE_NAMES = ("x", "y", "z", "phi", "theta", "psi", "v1", "v2", "v3", "w1", "w2", "w3")
 TOP_LEVEL = {"name", "description", "duration", "start_offset", "segments"}
 SINE_KEYS = {"amplitude", "period", "phase", "offset"}
 
@@ -53,9 +53,6 @@ class Segment:
     start: float
     inputs: tuple[float | Sine, float | Sine, float | Sine]
 
-    def at(self, t: float) -> np.ndarray:
-        return np.array([v(t) if isinstance(v, Sine) else v for v in self.inputs])
-
     def at_times(self, t: np.ndarray) -> np.ndarray:
         """(len(t), 3) inputs at the times ``t`` (s), vectorised."""
         cols = []
@@ -80,12 +77,7 @@ class Scenario:
 
     def inputs(self, t: float) -> np.ndarray:
         """The virtual copy's input [m0 (kg), rp1 (m), delta (rad)] at time ``t`` (s)."""
-        current = self.segments[0]
-        for segment in self.segments[1:]:
-            if segment.start > t:
-                break
-            current = segment
-        return current.at(t)
+        return self.inputs_at(np.array([t]))[0]
 
     def inputs_at(self, t: np.ndarray) -> np.ndarray:
         """(len(t), 3) copy inputs at the times ``t`` (s): :meth:`inputs`, vectorised."""
@@ -140,13 +132,15 @@ def parse_scenario(data: dict, path: Path | str = "<memory>") -> Scenario:
     duration = _number(path, "duration", data["duration"], positive=True)
 
     offset = np.zeros(N_STATE)
+    state_names = vector_names("state")
     table = data.get("start_offset", {})
     if not isinstance(table, dict):
         raise ScenarioError(path, "start_offset", "must be a table of state names")
     for key, value in table.items():
-        if key not in STATE_NAMES:
-            raise ScenarioError(path, f"start_offset.{key}", f"unknown state (allowed: {list(STATE_NAMES)})")
-        offset[STATE_NAMES.index(key)] = _number(path, f"start_offset.{key}", value)
+        if key not in state_names:
+            raise ScenarioError(path, f"start_offset.{key}",
+                                f"unknown state (allowed: {list(state_names)})")
+        offset[state_names.index(key)] = _number(path, f"start_offset.{key}", value)
 
     raw = data["segments"]
     if not isinstance(raw, list) or not raw:

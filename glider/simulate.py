@@ -7,22 +7,26 @@ follow and to debug, and the cross-check of the rollout (they agree to 1e-9, tes
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from functools import lru_cache
 
 import numpy as np
 
+from ._checks import as_vector
 from ._native import library
 from .control import LAWS, BacksteppingController, BacksteppingGains, resolve_gains
-from .model import steady_state
 from .observer import ObserverGains, SensorModel, VelocityObserver, measure
 from .params import Params, load_params
 from .pid import PIDController, PIDGains
 from .reference import Reference, virtual_copy
-from .rollout import REASONS, Rollout
+from .rollout import REASONS, Rollout, argument_vectors, copy_start, initial_step_state
 from .scenario import Scenario, load_scenario
 
+DEFAULT_DT = 0.02
+"""s; the paper's 50 Hz control rate."""
+DEFAULT_OBSERVER_INIT_ERROR = 0.5
+"""The observer starts from half the true velocity (a 50 % error)."""
 CONTROLLERS = ("bc", "pid")
 FEEDBACK = ("state", "observer")
 ENGINES = ("rollout", "python")
@@ -34,6 +38,8 @@ class SimulationResult:
 
     Attributes
     ----------
+    scenario, controller : str
+        The scenario's name and the controller's label (``bc-simplified``, ``pid-paper+obs``...).
     t : ndarray (N,)
         Time (s).
     x : ndarray (N, 12)
@@ -53,9 +59,11 @@ class SimulationResult:
     x_hat : ndarray (N, 12)
         What the controller saw: the state itself (``feedback="state"``) or the measured pose
         and rates with the observer's velocity (``feedback="observer"``).
-    status : str
-        ``"ok"``, or ``"diverged"`` when the run stopped on a non-finite value (``message`` says
-        when and why; everything before is kept).
+    status, message : str
+        ``"ok"``, or ``"diverged"`` when the run stopped on a non-finite value; ``message`` says
+        when and why (everything before is kept).
+    settings : dict
+        How the run was made: dt, substeps, law, duration, gains, PID gains, feedback, engine.
     """
 
     scenario: str
@@ -132,14 +140,14 @@ def simulate(
     plant_params: Params | None = None,
     gains: BacksteppingGains | Mapping[str, float] | None = None,
     pid_gains: PIDGains | str | None = None,
-    dt: float = 0.02,
+    dt: float = DEFAULT_DT,
     substeps: int = 1,
     duration: float | None = None,
     start: np.ndarray | None = None,
     feedback: str = "state",
     sensors: SensorModel | None = None,
     observer_gains: ObserverGains | None = None,
-    observer_init_error: float = 0.5,
+    observer_init_error: float = DEFAULT_OBSERVER_INIT_ERROR,
     engine: str = "rollout",
     progress: bool = False,
 ) -> SimulationResult:
@@ -204,8 +212,18 @@ def _prepare(scenario, controller, law, params, plant_params, gains, pid_gains, 
         raise ValueError(f"controller must be one of {CONTROLLERS}, got {controller!r}")
     if law not in LAWS:
         raise ValueError(f"law must be one of {sorted(LAWS)}, got {law!r}")
-    if not (isinstance(dt, (int, float)) and dt > 0):
-        raise ValueError(f"dt must be a positive number of seconds, got {dt!r}")
+    if isinstance(dt, bool) or not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
+        raise ValueError(f"dt must be a positive, finite number of seconds, got {dt!r}")
+    if params is not None and not isinstance(params, Params):
+        raise TypeError(f"params must be glider.Params, got {type(params).__name__}")
+    if plant_params is not None and not isinstance(plant_params, Params):
+        raise TypeError(f"plant_params must be glider.Params, got {type(plant_params).__name__}")
+    if pid_gains is not None and not isinstance(pid_gains, (PIDGains, str)):
+        raise TypeError(f"pid_gains must be PIDGains or a packaged name, got {type(pid_gains)}")
+    if not (isinstance(init_error, (int, float)) and math.isfinite(init_error)):
+        raise ValueError(f"observer_init_error must be a finite number, got {init_error!r}")
+    if start is not None:
+        start = as_vector(start, 12, "start")
     if feedback not in FEEDBACK:
         raise ValueError(f"feedback must be one of {FEEDBACK}, got {feedback!r}")
     if engine not in ENGINES:
@@ -214,8 +232,9 @@ def _prepare(scenario, controller, law, params, plant_params, gains, pid_gains, 
         raise ValueError(f"substeps must be a positive integer, got {substeps!r}")
     scen = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
     if duration is not None:
-        if not duration > 0:
-            raise ValueError(f"duration must be positive, got {duration!r}")
+        if isinstance(duration, bool) or not (isinstance(duration, (int, float))
+                                              and math.isfinite(duration) and duration > 0):
+            raise ValueError(f"duration must be a positive, finite number of seconds, got {duration!r}")
         scen = Scenario(scen.name, scen.description, float(duration), scen.start_offset,
                         scen.segments, scen.source)
     params = params or load_params()
@@ -246,32 +265,16 @@ def _settings(setup: _Setup, engine: str) -> dict:
             "mismatch": setup.plant_params is not setup.params}
 
 
-@lru_cache(maxsize=32)
-def _copy_start(params: Params, u0: tuple[float, float, float]) -> np.ndarray:
-    """The virtual copy's start, the steady glide of its first input (cached: batch runs share it)."""
-    x = steady_state(params, np.array(u0)).x
-    x.setflags(write=False)
-    return x
-
-
 def _run_rollout(setup: _Setup) -> SimulationResult:
-    lib = library()
-    order = lib.vector_names("params")
     variant = ("pid" if setup.controller == "pid" else f"bc_{setup.law}") + f"_{setup.feedback}"
-    rollout = Rollout(variant)
     t = np.arange(setup.n) * setup.dt
     u_copy = setup.scenario.inputs_at(t)
-    x_copy = _copy_start(setup.params, tuple(u_copy[0]))
+    x_copy = copy_start(setup.params, tuple(u_copy[0]))
     x0 = x_copy + setup.scenario.start_offset if setup.start is None else setup.start
-    z_hat = np.zeros(6)
-    if setup.feedback == "observer":
-        z_hat = np.concatenate([measure(x0, setup.noise[0])[0:3],
-                                (1 - setup.init_error) * x0[6:9]])
-    s0 = np.concatenate([x0, x_copy, np.zeros(7), z_hat])
-    pid = setup.pid_gains.matrix().ravel() if setup.pid_gains else np.zeros(9)
-    run = rollout.run(s0, u_copy, setup.noise, setup.plant_params.vector(order),
-                      setup.params.vector(order), setup.gains.vector(lib.vector_names("gains")),
-                      pid, setup.observer_gains.vector(), setup.dt)
+    s0 = initial_step_state(x0, x_copy, setup.feedback, setup.noise[0], setup.init_error)
+    args = argument_vectors(setup.params, setup.plant_params, setup.gains, setup.pid_gains,
+                            setup.observer_gains)
+    run = Rollout(variant).run(s0, u_copy, setup.noise, dt=setup.dt, **args)
     rec, last = run.records, run.steps
     status, message = "ok", ""
     if run.reason:

@@ -117,17 +117,33 @@ def test_zeta_rate_structure_symbolic():
     assert rates.table_simplified[1, 0].is_zero() and rates.table_simplified[1, 3].is_zero()
 
 
-def test_default_hybrid_shape_conditions():
-    """f1(0) = 0 and f2(0, psi_e) = 0 for the default xi (Eq. 5); a custom shape plugs in."""
-    shape = sym.HybridShape()
-    psi = ca.SX.sym("psi")
-    assert float(ca.evalf(shape.f1(ca.SX(0)))) == 0
-    f2_at_zero = ca.Function("f2", [psi], [shape.f2(ca.SX.zeros(2), psi)])
-    assert all(abs(float(f2_at_zero(v))) < 1e-8 for v in np.linspace(-3, 3, 13))
+def _xi(shape, x, pd, dpd):
+    xs, pds, dpds = ca.SX.sym("x", 12), ca.SX.sym("pd", 4), ca.SX.sym("dpd", 4)
+    gains = ca.SX.sym("g", 9)
+    trk = sym.tracking(xs, pds, dpds, gains, ca.SX.sym("p", 33), shape)
+    fn = ca.Function("xi", [xs, pds, dpds, gains], [trk.errors[4], trk.rates[4]])
+    return [float(v) for v in fn(x, pd, dpd, DEFAULT_GAINS)]
+
+
+def test_hybrid_shape_is_pluggable_and_checked(rng):
+    """Eq. 5's general form: a custom f1 f2 changes xi (and its AD rate) as its formula says; a
+    shape violating f1(0) = 0 or f2(0, psi_e) = 0 is refused."""
+    sym.HybridShape().check()
+    x = random_state(rng)
+    pd, dpd, _ = random_reference(rng, x)
     custom = sym.HybridShape(f1=ca.sin, f2=lambda e, psi_e: sym.planar_norm(e) * ca.cos(psi_e))
-    x, pd, dpd = ca.SX.sym("x", 12), ca.SX.sym("pd", 4), ca.SX.sym("dpd", 4)
-    trk = sym.tracking(x, pd, dpd, ca.SX.sym("g", 9), ca.SX.sym("p", 33), custom)
-    assert trk.errors.shape == (5, 1)
+    xi_default, rate_default = _xi(sym.HybridShape(), x, pd, dpd)
+    xi_custom, rate_custom = _xi(custom, x, pd, dpd)
+    rho = math.hypot(pd[0] - x[0], pd[1] - x[1])
+    psi_e = math.remainder(x[5] - math.atan2(pd[1] - x[1], pd[0] - x[0]), 2 * math.pi)
+    c, theta_e = DEFAULT_GAINS[0], x[4] - pd[3]
+    assert xi_default == pytest.approx(theta_e + c * math.tanh(x[4]) * math.tanh(rho * math.cos(psi_e)))
+    assert xi_custom == pytest.approx(theta_e + c * math.sin(x[4]) * rho * math.cos(psi_e))
+    assert rate_custom != pytest.approx(rate_default)
+    with pytest.raises(ValueError, match=r"f1\(0\) = "):
+        sym.HybridShape(f1=ca.cos).check()
+    with pytest.raises(ValueError, match=r"f2\(0, "):
+        sym.HybridShape(f2=lambda e, psi_e: ca.cos(psi_e)).check()
 
 
 def closed_loop_ode(model, ctrl, copy_u):
@@ -243,7 +259,7 @@ def test_controller_output_fields(params):
     assert out.errors[2] == pytest.approx(0.5)
     assert out.V == pytest.approx(0.5 * (out.errors[4] ** 2 + 0.25 + out.errors[1] ** 2))
     assert out.V_A == pytest.approx(out.V + 0.5 * out.zeta @ out.zeta)
-    assert out.F.shape == (3, 5) and set(out.flags) == set(glider.control.FLAG_NAMES)
+    assert out.F.shape == (3, 5) and tuple(out.flags) == glider._native.vector_names("flags")
 
 
 @pytest.mark.parametrize("gains, match", [

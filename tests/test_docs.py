@@ -1,12 +1,22 @@
-"""The public API documents every argument (numpydoc), as python-control checks its own."""
+"""The public API documents every argument and field (numpydoc), as python-control checks."""
 
 from __future__ import annotations
 
+import dataclasses
 import inspect
+import re
 
 import pytest
 
 import glider
+
+HEADER = re.compile(r"^\s*([\w*][\w*, ]*?)\s+:(?:\s|$)", re.M)
+
+
+def documented_names(doc: str) -> set[str]:
+    """Names that head a numpydoc entry (``name : type`` or ``a, b : type`` lines)."""
+    return {n.strip().lstrip("*") for m in HEADER.finditer(doc) for n in m.group(1).split(",")}
+
 
 PUBLIC = [getattr(glider, name) for name in glider.__all__]
 CALLABLES = []
@@ -14,25 +24,38 @@ for obj in PUBLIC:
     if inspect.isfunction(obj):
         CALLABLES.append((obj.__name__, obj, obj))
     elif inspect.isclass(obj) and not issubclass(obj, Exception):
-        CALLABLES.append((obj.__name__, obj.__init__, obj))
+        if not dataclasses.is_dataclass(obj):
+            CALLABLES.append((obj.__name__, obj.__init__, obj))
         for name, member in vars(obj).items():
-            if inspect.isfunction(member) and not name.startswith("_"):
+            if inspect.isfunction(member) and (not name.startswith("_") or name == "__call__"):
                 CALLABLES.append((f"{obj.__name__}.{name}", member, member))
-        if "__call__" in vars(obj):
-            CALLABLES.append((f"{obj.__name__}.__call__", obj.__call__, obj.__call__))
+DATACLASSES = [obj for obj in PUBLIC if inspect.isclass(obj) and dataclasses.is_dataclass(obj)]
 
 
 @pytest.mark.parametrize("name, function, documented", CALLABLES, ids=[c[0] for c in CALLABLES])
 def test_public_callables_document_their_arguments(name, function, documented):
     doc = inspect.getdoc(documented) or ""
     assert doc, f"{name} has no docstring"
-    if function is object.__init__:
-        return
     params = [p for p in inspect.signature(function).parameters if p not in ("self", "cls")]
-    if not params or inspect.isclass(documented) and "Attributes" in doc:
-        return
-    missing = [p for p in params if p not in doc and p.lstrip("_") not in doc]
-    assert not missing, f"{name}: arguments {missing} are not documented"
+    missing = [p for p in params if p not in documented_names(doc)]
+    assert not missing, f"{name}: arguments {missing} have no numpydoc entry"
+
+
+@pytest.mark.parametrize("cls", DATACLASSES, ids=[c.__name__ for c in DATACLASSES])
+def test_public_dataclasses_document_their_fields(cls):
+    doc = inspect.getdoc(cls) or ""
+    missing = [f.name for f in dataclasses.fields(cls) if f.name not in documented_names(doc)]
+    assert not missing, f"{cls.__name__}: fields {missing} have no numpydoc entry"
+
+
+def test_the_checker_sees_a_missing_entry():
+    def f(alpha, beta):
+        """Parameters
+        ----------
+        alpha : float
+            Mentions beta in prose only.
+        """
+    assert documented_names(inspect.getdoc(f)) == {"alpha"}
 
 
 def test_units_are_stated_in_the_main_entry_points():

@@ -17,8 +17,8 @@ FIELDS = ("x", "u", "u_raw", "errors", "zeta", "lyapunov", "x_hat")
 
 def _max_difference(a, b) -> float:
     worst = max(np.abs(getattr(a, f) - getattr(b, f)).max() for f in FIELDS)
-    worst = max(worst, np.abs(a.reference.pose - b.reference.pose).max(),
-                np.abs(a.reference.pose_ddot - b.reference.pose_ddot).max())
+    worst = max(worst, *(np.abs(getattr(a.reference, f) - getattr(b.reference, f)).max()
+                         for f in ("x", "u", "pose", "pose_dot", "pose_ddot")))
     assert np.array_equal(a.flags, b.flags)
     return float(worst)
 
@@ -96,7 +96,8 @@ def test_sweep_spec_validation(tmp_path):
 
 
 def test_sweep_is_seeded_and_matches_single_runs(tmp_path, params):
-    """Batch results are reproducible, use both workers, and equal the same runs done one by one."""
+    """Batch results are the same on one or two worker threads, and equal to the same runs done
+    one by one through glider.simulate."""
     spec = SweepSpec(scenario="spiral", runs=6, seed=3, duration=160.0,
                      controllers=("bc-exact",), start_offset_std={"x": 0.5, "psi": 0.2},
                      params_rel_std={"m1": 0.05})
