@@ -64,7 +64,7 @@ def _sample_inputs(fn, params, p_vec) -> dict:
               "dpd": ref["pose_dot"], "ddpd": ref["pose_ddot"], "gains": gains,
               "z_hat": np.concatenate([state[0:3], 0.5 * state[6:9]]),
               "y": np.concatenate([state[0:6], state[9:12]]),
-              "obs_gains": ObserverGains.default().vector(),
+              "obs_gains": ObserverGains.default().vector(library().vector_names("obs_gains")),
               "s": np.concatenate([state, copy, np.zeros(7), state[0:3], 0.5 * state[6:9]]),
               "u_copy": np.array([0.05, 0.005, 0.5]), "noise": np.zeros(9), "p_plant": p_vec,
               "pid_gains": PIDGains.load("paper").matrix().ravel(), "dt": np.array([0.02])}
@@ -196,7 +196,7 @@ def bench_runs(params) -> dict:
     p = params.vector(order)
     gains = glider.BacksteppingGains.default().vector(lib.vector_names("gains"))
     # End to end and the C call alone, alternated in one loop so both see the same machine state.
-    noise, pid, obs = np.zeros((steps, 9)), np.zeros(9), np.zeros(3)
+    noise, pid, obs = np.zeros((steps, 9)), np.zeros(9), np.zeros(4)
     timings = {"e2e": [], "c": []}
     for i in range(2 * REPEATS + 2):
         t0 = time.perf_counter()

@@ -124,7 +124,7 @@ OBSERVER = "glider_observer"
 ZH = Arg("z_hat", 6, doc="observer state [p_hat (m), v_hat (m/s)]")
 Y = Arg("y", len(observer.MEASUREMENT), doc="measurement [x y z (m), phi theta psi (rad), w (rad/s)]")
 OG = Arg("obs_gains", len(observer.OBSERVER_GAINS),
-         doc="[lambda1 (m/s), lambda2 (m/s^2), layer (m)]")
+         doc="[lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]")
 
 register(Spec("glider_observer_rhs", OBSERVER, [ZH, Y, U, P, OG],
               [Arg("z_hat_dot", 6, doc="d z_hat/dt")],

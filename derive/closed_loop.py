@@ -84,7 +84,7 @@ def closed_loop_step(variant: str, s: ca.SX, u_copy: ca.SX, noise: ca.SX, p_plan
     pose, pose_dot, pose_ddot = _symbolic("pose")(xc, u_copy, p)
     if feedback == "observer":
         y = ca.vertcat(x[0:6], x[9:12]) + noise
-        seen = obs.estimated_state(z_hat, y)
+        seen = obs.estimated_state(z_hat, y, obs_gains[3])
     else:
         seen = x
     if law == "pid":

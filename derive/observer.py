@@ -21,8 +21,10 @@ import casadi as ca
 
 from .model import dynamics, rotation_zyx
 
-OBSERVER_GAINS = ("lambda1", "lambda2", "layer")
-"""Injection gains lambda1 (m/s) and lambda2 (m/s^2), boundary-layer width (m; 0 = plain sign)."""
+OBSERVER_GAINS = ("lambda1", "lambda2", "layer", "dead_reckoning")
+"""Injection gains lambda1 (m/s) and lambda2 (m/s^2), boundary-layer width (m; 0 = plain sign),
+and the dead-reckoning switch (1: x, y are not measured; p_hat's x, y integrate R v_hat alone and
+the controller sees them, only depth is injected)."""
 MEASUREMENT = ("x", "y", "z", "phi", "theta", "psi", "w1", "w2", "w3")
 
 
@@ -32,17 +34,20 @@ def injection(error: ca.SX, layer: ca.SX) -> ca.SX:
     return ca.if_else(layer > 0, ca.fmin(ca.fmax(error / safe, -1), 1), ca.sign(error))
 
 
-def estimated_state(z_hat: ca.SX, y: ca.SX) -> ca.SX:
-    """The 12-state the controller sees: measured pose and rates, estimated velocity."""
-    return ca.vertcat(y[0:3], y[3:6], z_hat[3:6], y[6:9])
+def estimated_state(z_hat: ca.SX, y: ca.SX, dead_reckoning: ca.SX | float = 0.0) -> ca.SX:
+    """The 12-state the controller sees: measured pose (x, y dead-reckoned if so set) and rates,
+    estimated velocity."""
+    planar = ca.if_else(dead_reckoning > 0.5, z_hat[0:2], y[0:2])
+    return ca.vertcat(planar, y[2:6], z_hat[3:6], y[6:9])
 
 
 def observer_rhs(z_hat: ca.SX, y: ca.SX, u: ca.SX, p: ca.SX, gains: ca.SX) -> ca.SX:
     """Time derivative of the observer state ``z_hat = [p_hat, v_hat]`` (6)."""
-    lam1, lam2, layer = gains[0], gains[1], gains[2]
+    lam1, lam2, layer, dead_reckoning = gains[0], gains[1], gains[2], gains[3]
     rot = rotation_zyx(y[3], y[4], y[5])
-    s = injection(y[0:3] - z_hat[0:3], layer)
-    f_v = dynamics(estimated_state(z_hat, y), u, p)[6:9]
+    measured = ca.if_else(dead_reckoning > 0.5, ca.DM([0, 0, 1]), ca.DM([1, 1, 1]))
+    s = measured * injection(y[0:3] - z_hat[0:3], layer)
+    f_v = dynamics(estimated_state(z_hat, y, dead_reckoning), u, p)[6:9]
     return ca.vertcat(rot @ z_hat[3:6] + lam1 * s, f_v + rot.T @ (lam2 * s))
 
 

@@ -139,8 +139,9 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--dt", type=float, default=0.02, help="control period (s)")
     sim.add_argument("--substeps", type=int, default=1, help="RK4 steps per control period")
     sim.add_argument("--duration", type=float, default=None, help="override the duration (s)")
-    sim.add_argument("--feedback", choices=("state", "observer"), default="state",
-                     help="full state, or the velocity observer with sensor noise")
+    sim.add_argument("--feedback", choices=("state", "observer", "dead-reckoning"),
+                     default="state", help="full state, the velocity observer with sensor noise, "
+                     "or the observer with x, y dead-reckoned")
     sim.add_argument("--out", default="out", help="output folder")
     sim.set_defaults(func=_cmd_simulate)
 

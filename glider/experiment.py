@@ -24,9 +24,11 @@ CONTROLLER_SETS = {
     "bc-simplified+obs": {"controller": "bc", "law": "simplified", "feedback": "observer"},
     "bc-exact+obs": {"controller": "bc", "law": "exact", "feedback": "observer"},
     "pid-paper+obs": {"controller": "pid", "pid_gains": "paper", "feedback": "observer"},
+    "bc-exact+dr": {"controller": "bc", "law": "exact", "feedback": "dead-reckoning"},
 }
 """Every run of the experiment; ``+obs`` runs close the loop through the velocity observer with
-the packaged sensor noise (seed 0) and a 50 % initial velocity error."""
+the packaged sensor noise (seed 0) and a 50 % initial velocity error; ``+dr`` also dead-reckons
+x and y instead of measuring them."""
 FIGURE_CONTROLLERS = ("bc-simplified", "bc-exact", "pid-paper")
 
 
@@ -150,7 +152,8 @@ def run_experiment(out: Path | str, scenarios: Sequence[str] | None = None,
         if shown:
             scenario_figure(shown, out / f"{scenario}.png", f"Scenario '{scenario}': reference vs "
                             "backstepping (both laws) vs PID")
-        observed = [r for r in results if r.scenario == scenario and r.controller.endswith("+obs")]
+        observed = [r for r in results if r.scenario == scenario
+                    and r.controller.endswith(("+obs", "+dr"))]
         if observed:
             observer_figure(observed, out / f"{scenario}_observer.png")
     rows = metrics_rows(results)

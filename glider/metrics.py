@@ -17,8 +17,8 @@ def _rms(a: np.ndarray) -> float:
 def compute_metrics(result, transient: float = TRANSIENT) -> dict:
     """Metrics of a :class:`~glider.simulate.SimulationResult` (SI units; angles in rad).
 
-    - ``rms``, ``rms_after``, ``final``: per component (x_e, y_e, z_e, theta_e, rho_e), over the
-      whole run, after ``transient`` s, and at the last sample.
+    - ``rms``, ``rms_after``, ``final``: per component (x_e, y_e, z_e, theta_e, and the true
+      planar distance rho_e), over the whole run, after ``transient`` s, and at the last sample.
     - ``effort_rms``: RMS of each input (kg, m, rad).
     - ``saturated_fraction``: fraction of steps with each input at a limit.
     - ``total_variation_per_s``: sum of |u_k+1 - u_k| per second of run, per input (chattering).
@@ -28,13 +28,15 @@ def compute_metrics(result, transient: float = TRANSIENT) -> dict:
         raise ValueError(f"metrics need at least two samples; the run has {result.t.size} "
                          f"({result.status}: {result.message})")
     err = result.position_error
-    comps = np.column_stack([err, result.errors[:, 0]])
+    # The true planar distance (not the controller's rho_e, which is what it saw: with dead
+    # reckoning the two differ by the position estimate's error).
+    comps = np.column_stack([err, np.hypot(err[:, 0], err[:, 1])])
     after = result.t > transient
     dt = float(result.t[1] - result.t[0]) if result.t.size > 1 else float("nan")
     span = max(result.t[-1] - result.t[0], dt) if result.t.size else float("nan")
     tv = np.abs(np.diff(result.u, axis=0)).sum(axis=0) / span
     extra = {}
-    if result.settings.get("feedback") == "observer":
+    if result.settings.get("feedback", "state") != "state":
         extra["velocity_error"] = velocity_error_metrics(result)
     return extra | {
         "status": result.status,

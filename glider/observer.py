@@ -23,18 +23,32 @@ class ObserverGainError(ValueError):
 
 @dataclass(frozen=True)
 class ObserverGains:
-    """``lambda1`` (m/s), ``lambda2`` (m/s^2), boundary ``layer`` (m; 0 = plain sign injection)."""
+    """Gains of the sliding mode observer.
+
+    Attributes
+    ----------
+    lambda1, lambda2 : float
+        Position (m/s) and velocity (m/s^2) injection gains.
+    layer : float
+        Boundary-layer width of ``sat(e / layer)`` (m); 0 is the plain sign injection.
+    dead_reckoning : bool
+        If true, x and y are not measured: the observer integrates them from ``R v_hat`` and the
+        controller uses those estimates; only depth is injected.
+    """
 
     lambda1: float
     lambda2: float
     layer: float
+    dead_reckoning: bool = False
 
     @classmethod
     def default(cls) -> ObserverGains:
+        """The packaged gains (``glider/data/controllers.toml``), x and y measured."""
         table = packaged_toml("controllers.toml")["observer"]
-        return cls(**{f.name: float(table[f.name]["value"]) for f in fields(cls)})
+        return cls(**{name: float(table[name]["value"]) for name in ("lambda1", "lambda2", "layer")})
 
     def validate(self) -> ObserverGains:
+        """Raise :class:`ObserverGainError` unless the gains are finite and in range."""
         for f in fields(self):
             v = getattr(self, f.name)
             if not (isinstance(v, (int, float)) and math.isfinite(v)):
@@ -45,9 +59,15 @@ class ObserverGains:
             raise ObserverGainError(f"observer gain layer must be >= 0, got {self.layer}")
         return self
 
-    def vector(self, order: tuple[str, ...] = ("lambda1", "lambda2", "layer")) -> np.ndarray:
-        """The gains in the generated code's order (the manifest's ``obs_gains`` list)."""
-        return np.array([getattr(self, name) for name in order], dtype=np.float64)
+    def vector(self, order: tuple[str, ...]) -> np.ndarray:
+        """The gains handed to the generated code.
+
+        Parameters
+        ----------
+        order : tuple of str
+            The names in the generated code's order (the manifest's ``obs_gains`` list).
+        """
+        return np.array([float(getattr(self, name)) for name in order], dtype=np.float64)
 
 
 @dataclass(frozen=True)
@@ -116,8 +136,10 @@ class VelocityObserver:
                                      as_vector(velocity, 3, "velocity")])
 
     def estimate(self, y: np.ndarray) -> np.ndarray:
-        """The 12-state the controller sees: measured pose and rates, estimated velocity."""
-        return np.concatenate([y[0:6], self.z_hat[3:6], y[6:9]])
+        """The 12-state the controller sees: measured pose (x, y dead-reckoned if so set) and
+        rates, estimated velocity."""
+        planar = self.z_hat[0:2] if self.gains.dead_reckoning else y[0:2]
+        return np.concatenate([planar, y[2:6], self.z_hat[3:6], y[6:9]])
 
     def step(self, y: np.ndarray, u: np.ndarray, dt: float) -> None:
         """Advance the estimate by ``dt`` (s) with measurement ``y`` and input ``u`` held."""

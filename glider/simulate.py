@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -28,7 +28,7 @@ DEFAULT_DT = 0.02
 DEFAULT_OBSERVER_INIT_ERROR = 0.5
 """The observer starts from half the true velocity (a 50 % error)."""
 CONTROLLERS = ("bc", "pid")
-FEEDBACK = ("state", "observer")
+FEEDBACK = ("state", "observer", "dead-reckoning")
 ENGINES = ("rollout", "python")
 
 
@@ -130,6 +130,11 @@ class _Setup:
     init_error: float
     label: str
 
+    @property
+    def loop(self) -> str:
+        """The generated loop's feedback: ``state`` or ``observer`` (dead reckoning included)."""
+        return "state" if self.feedback == "state" else "observer"
+
 
 def simulate(
     scenario: str | Scenario,
@@ -179,10 +184,11 @@ def simulate(
         Override the scenario's duration (s).
     start : array_like (12,), optional
         Robot's initial state (default: the copy's initial state plus the scenario's offset).
-    feedback : {"state", "observer"}
-        Full state feedback, or output feedback through the sliding mode velocity observer.
+    feedback : {"state", "observer", "dead-reckoning"}
+        Full state feedback; output feedback through the sliding mode velocity observer (x, y
+        measured, as in the paper); or the observer with x, y dead-reckoned from ``R v_hat``.
     sensors : SensorModel, optional
-        Measurement noise and biases for ``feedback="observer"`` (default: the packaged noise
+        Measurement noise and biases for the observer (default: the packaged noise
         levels, seed 0; ``SensorModel.noise_free()`` for none).
     observer_gains : ObserverGains, optional
         Default: the packaged observer gains.
@@ -242,16 +248,18 @@ def _prepare(scenario, controller, law, params, plant_params, gains, pid_gains, 
         pid_gains = PIDGains.load(pid_gains or "paper")
     n = int(round(scen.duration / dt)) + 1
     noise = np.zeros((n, 9))
-    if feedback == "observer":
+    if feedback != "state":
         noise = (sensors or SensorModel.default()).noise(n)
+    observer_gains = observer_gains or ObserverGains.default()
+    if feedback == "dead-reckoning":
+        observer_gains = replace(observer_gains, dead_reckoning=True)
     label = f"pid-{pid_gains.name}" if controller == "pid" else f"bc-{law}"
-    if feedback == "observer":
-        label += "+obs"
+    label += {"observer": "+obs", "dead-reckoning": "+dr"}.get(feedback, "")
     return _Setup(
         scenario=scen, controller=controller, law=law, feedback=feedback, params=params,
         plant_params=plant_params or params, gains=resolve_gains(gains),
         pid_gains=pid_gains if controller == "pid" else None,
-        observer_gains=(observer_gains or ObserverGains.default()).validate(), dt=float(dt),
+        observer_gains=observer_gains.validate(), dt=float(dt),
         substeps=substeps, n=n, start=None if start is None else np.array(start, dtype=float),
         noise=noise, init_error=float(init_error), label=label,
     )
@@ -266,12 +274,12 @@ def _settings(setup: _Setup, engine: str) -> dict:
 
 
 def _run_rollout(setup: _Setup) -> SimulationResult:
-    variant = ("pid" if setup.controller == "pid" else f"bc_{setup.law}") + f"_{setup.feedback}"
+    variant = ("pid" if setup.controller == "pid" else f"bc_{setup.law}") + f"_{setup.loop}"
     t = np.arange(setup.n) * setup.dt
     u_copy = setup.scenario.inputs_at(t)
     x_copy = copy_start(setup.params, tuple(u_copy[0]))
     x0 = x_copy + setup.scenario.start_offset if setup.start is None else setup.start
-    s0 = initial_step_state(x0, x_copy, setup.feedback, setup.noise[0], setup.init_error)
+    s0 = initial_step_state(x0, x_copy, setup.loop, setup.noise[0], setup.init_error)
     args = argument_vectors(setup.params, setup.plant_params, setup.gains, setup.pid_gains,
                             setup.observer_gains)
     run = Rollout(variant).run(s0, u_copy, setup.noise, dt=setup.dt, **args)
@@ -309,7 +317,7 @@ def _run_python(setup: _Setup, progress: bool) -> SimulationResult:
     x = (ref.x[0] + setup.scenario.start_offset) if setup.start is None else setup.start.copy()
     noise = setup.noise
     observer = None
-    if setup.feedback == "observer":
+    if setup.loop == "observer":
         observer = VelocityObserver(params, setup.observer_gains)
         observer.reset(measure(x, noise[0])[0:3], (1 - setup.init_error) * x[6:9])
     xs, us, us_raw = np.empty((n, 12)), np.empty((n, 3)), np.empty((n, 3))

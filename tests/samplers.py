@@ -51,8 +51,8 @@ def sample_inputs(signature: dict, rng: np.random.Generator, params, p_vec) -> d
         "pid_gains": lambda: np.array([10, 0.01, 0.0, 0.083, 0.036, 0.042, 1.0, 0.001, 0.1])
         * rng.uniform(0.5, 2.0, 9),
         "dt": lambda: np.array([rng.uniform(0.01, 0.05)]),
-        "obs_gains": lambda: np.array([0.3, 0.3, 0.03 if rng.uniform() < 0.7 else 0.0])
-        * rng.uniform(0.5, 2.0, 3),
+        "obs_gains": lambda: np.r_[np.array([0.3, 0.3, 0.03 if rng.uniform() < 0.7 else 0.0])
+                                   * rng.uniform(0.5, 2.0, 3), float(rng.uniform() < 0.3)],
     }
     values = {}
     for arg in signature["inputs"]:

@@ -48,9 +48,9 @@ def test_pid_and_observer_steps_validate(params):
 def test_rollout_checks_every_argument_shape(params, p_vec):
     rollout = Rollout("bc_simplified_state")
     good = dict(s0=np.zeros(37), u_copy=np.zeros((4, 3)), noise=np.zeros((4, 9)), p_plant=p_vec,
-                p=p_vec, gains=np.ones(9), pid_gains=np.zeros(9), obs_gains=np.ones(3), dt=0.02)
+                p=p_vec, gains=np.ones(9), pid_gains=np.zeros(9), obs_gains=np.zeros(4), dt=0.02)
     for name, bad in [("p", p_vec[:-1]), ("gains", np.ones(8)), ("noise", np.zeros((3, 9))),
-                      ("obs_gains", np.ones(4)), ("s0", np.zeros(36))]:
+                      ("obs_gains", np.ones(3)), ("s0", np.zeros(36))]:
         with pytest.raises(ValueError, match=f"rollout argument {name} has shape"):
             rollout.run(**{**good, name: bad})
     with pytest.raises(ValueError, match="out must be a C-contiguous float64 array"):

@@ -64,6 +64,24 @@ def test_output_feedback_backstepping_beats_pid(runs, scenario):
     assert bc < pid, (bc, pid)
 
 
+@pytest.mark.parametrize("scenario", SCENARIOS)
+def test_dead_reckoning_option(params, scenario):
+    """Without x, y measurements (dead reckoning from R v_hat): the velocity still converges
+    (noise-free, 5 % of the speed after 20 s), the position estimate drifts by a bounded amount
+    (the integral of the initial velocity error, under 0.5 m), and the true planar error after
+    the transient stays below 0.5 m RMS."""
+    r = glider.simulate(scenario, "bc", law="exact", params=params, feedback="dead-reckoning",
+                        sensors=SensorModel.noise_free())
+    assert r.controller == "bc-exact+dr"
+    late = r.t >= 20.0
+    err = np.linalg.norm(r.velocity_error, axis=1)
+    assert np.all(err[late] < 0.05 * np.linalg.norm(r.x[late, 6:9], axis=1))
+    drift = np.hypot(*(r.x_hat[:, :2] - r.x[:, :2]).T)
+    assert drift[0] == 0.0 and 0.05 < drift.max() < 0.5
+    true_planar = np.hypot(*(r.x[:, :2] - r.reference.pose[:, :2]).T)
+    assert _rms(true_planar[r.t > TRANSIENT]) < 0.5
+
+
 def test_plain_sign_injection_converges_but_chatters(params):
     """layer = 0 (sign injection): still converges noise-free, with a rougher estimate."""
     gains = ObserverGains(0.3, 0.3, 0.0)

@@ -11,7 +11,8 @@ import glider
 from glider.batch import SweepSpec, SweepSpecError, load_sweep_spec, run_sweep
 
 CASES = [("bc", "simplified", "state"), ("bc", "exact", "state"), ("pid", "simplified", "state"),
-         ("bc", "simplified", "observer"), ("bc", "exact", "observer"), ("pid", "simplified", "observer")]
+         ("bc", "simplified", "observer"), ("bc", "exact", "observer"), ("pid", "simplified", "observer"),
+         ("bc", "exact", "dead-reckoning")]
 FIELDS = ("x", "u", "u_raw", "errors", "zeta", "lyapunov", "x_hat")
 
 
