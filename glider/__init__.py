@@ -6,6 +6,7 @@ The public API (SI units throughout; see the README):
 - :class:`Model` - the dynamics: ``rhs(x, u)``, ``jacobians(x, u)``, ``input_affine(x)``.
 - :func:`steady_state` - steady glides and spirals by Newton's method.
 - :class:`BacksteppingController` - the tracking law, ``ctrl(x, p_d, dp_d, ddp_d)``.
+- :func:`simulate` - one scenario in closed loop (the whole run in generated C by default).
 """
 
 from ._native import StaleLibraryError

@@ -233,6 +233,8 @@ def steady_state(params: Params, u: np.ndarray, tol: float = 1e-12,
     SteadyStateError
         If Newton's method does not converge.
     """
+    if not isinstance(params, Params):
+        raise TypeError(f"params must be glider.Params, got {type(params).__name__}")
     u = as_vector(u, N_INPUT, "u")
     if u[0] == 0:
         raise ValueError("u: m0 must be nonzero for a steady glide (neutral buoyancy only hovers)")
