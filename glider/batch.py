@@ -189,11 +189,13 @@ def run_sweep(spec: SweepSpec, params: Params | None = None, workers: int = 2,
     cases, u_copy, x_copy = make_cases(spec, params)
     n = u_copy.shape[0]
     after = np.arange(n) * DEFAULT_DT > TRANSIENT
-    arguments = {  # per (controller, case): the constant inputs in the generated code's order
-        (c, case.index): argument_vectors(params, case.plant_params, BacksteppingGains.default(),
-                                          PIDGains.load(CONTROLLERS[c][1]) if CONTROLLERS[c][1]
-                                          else None, ObserverGains.default())
-        for c in spec.controllers for case in cases}
+    arguments = {  # per controller: the constant inputs in the generated code's order
+        c: argument_vectors(params, params, BacksteppingGains.default(),
+                            PIDGains.load(CONTROLLERS[c][1]) if CONTROLLERS[c][1] else None,
+                            ObserverGains.default())
+        for c in spec.controllers}
+    order = vector_names("params")
+    plant_vectors = [case.plant_params.vector(order) for case in cases]
     local = threading.local()
     offsets = {}
     at = 0
@@ -215,7 +217,7 @@ def run_sweep(spec: SweepSpec, params: Params | None = None, workers: int = 2,
         s0 = initial_step_state(case.start, x_copy, spec.feedback, noise[0],
                                 DEFAULT_OBSERVER_INIT_ERROR)
         run = cache[variant].run(s0, u_copy, noise, dt=DEFAULT_DT, out=local.out,
-                                 **arguments[(controller, case.index)])
+                                 **{**arguments[controller], "p_plant": plant_vectors[case.index]})
         if run.reason:
             return controller, case.index, math.nan, math.nan, math.nan
         rho = local.out[:, offsets["errors"]]

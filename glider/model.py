@@ -126,6 +126,37 @@ class Model:
         return fn.outputs["f0"].copy(), np.array(fn.outputs["G"])
 
 
+class RK4Plant:
+    """The generated RK4 step (``glider_rk4``), input held over one control period.
+
+    Parameters
+    ----------
+    params : Params
+        The vehicle being integrated.
+    dt : float
+        Control period (s).
+    substeps : int
+        RK4 steps of ``dt / substeps`` per period.
+    """
+
+    def __init__(self, params: Params, dt: float, substeps: int = 1) -> None:
+        lib = library()
+        self.substeps = substeps
+        self._rk4 = lib.function("glider_rk4")
+        self._rk4.inputs["p"][:] = params.vector(lib.vector_names("params"))
+        self._rk4.inputs["h"][0] = dt / substeps
+
+    def advance(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """The state one control period after ``x`` (12) under the held input ``u`` (3)."""
+        fn = self._rk4
+        fn.inputs["u"][:] = u
+        for _ in range(self.substeps):
+            fn.inputs["x"][:] = x
+            fn.call()
+            x = fn.outputs["x_next"].copy()
+        return x
+
+
 @dataclass(frozen=True)
 class SteadyState:
     """A steady glide or steady spiral (all angles in rad, speeds in m/s, lengths in m).

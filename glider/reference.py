@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._native import library
-from .model import steady_state
+from .model import RK4Plant, steady_state
 from .params import Params
 from .scenario import Scenario
 
@@ -46,10 +46,8 @@ def virtual_copy(scenario: Scenario, params: Params, dt: float = 0.02, substeps:
     """Integrate the virtual copy over the scenario with RK4 (``substeps`` per step of ``dt`` s)."""
     lib = library()
     p = params.vector(lib.vector_names("params"))
-    rk4, pose = lib.function("glider_rk4"), lib.function("glider_pose")
-    rk4.inputs["p"][:] = p
+    plant, pose = RK4Plant(params, dt, substeps), lib.function("glider_pose")
     pose.inputs["p"][:] = p
-    rk4.inputs["h"][0] = dt / substeps
     n = int(round(scenario.duration / dt)) + 1
     t = np.arange(n) * dt
     xs, us = np.empty((n, 12)), np.empty((n, 3))
@@ -68,9 +66,5 @@ def virtual_copy(scenario: Scenario, params: Params, dt: float = 0.02, substeps:
                        f"the {k} samples before are kept")
             ref = Reference(t, xs, us, poses[0], poses[1], poses[2], "diverged", message)
             return ref.truncated(k)
-        rk4.inputs["u"][:] = u
-        for _ in range(substeps):
-            rk4.inputs["x"][:] = x
-            rk4.call()
-            x = rk4.outputs["x_next"].copy()
+        x = plant.advance(x, u)
     return Reference(t, xs, us, poses[0], poses[1], poses[2])

@@ -16,6 +16,7 @@ import numpy as np
 from ._checks import as_vector
 from ._native import library
 from .control import LAWS, BacksteppingController, BacksteppingGains, resolve_gains
+from .model import RK4Plant
 from .observer import ObserverGains, SensorModel, VelocityObserver, measure
 from .params import Params, load_params
 from .pid import PIDController, PIDGains
@@ -305,14 +306,12 @@ def _run_python(setup: _Setup, progress: bool) -> SimulationResult:
     ref = virtual_copy(setup.scenario, params, dt, substeps)
     n = ref.t.size
     lib = library()
-    bc = BacksteppingController(params, setup.gains, setup.law)
+    bc = None if setup.pid_gains else BacksteppingController(params, setup.gains, setup.law)
     tracker = lib.function("glider_tracking")
     tracker.inputs["p"][:] = params.vector(lib.vector_names("params"))
     tracker.inputs["gains"][:] = setup.gains.vector(lib.vector_names("gains"))
     pid = PIDController(params, setup.pid_gains) if setup.pid_gains else None
-    rk4 = lib.function("glider_rk4")
-    rk4.inputs["p"][:] = setup.plant_params.vector(lib.vector_names("params"))
-    rk4.inputs["h"][0] = dt / substeps
+    plant = RK4Plant(setup.plant_params, dt, substeps)
 
     x = (ref.x[0] + setup.scenario.start_offset) if setup.start is None else setup.start.copy()
     noise = setup.noise
@@ -357,11 +356,7 @@ def _run_python(setup: _Setup, progress: bool) -> SimulationResult:
             break
         if observer is not None:
             observer.step(y, u, dt)
-        rk4.inputs["u"][:] = u
-        for _ in range(substeps):
-            rk4.inputs["x"][:] = x
-            rk4.call()
-            x = rk4.outputs["x_next"].copy()
+        x = plant.advance(x, u)
         if not np.isfinite(x).all():
             status, last = "diverged", k + 1
             message = (f"stopped at t = {ref.t[k] + dt:.2f} s (step {k + 1}): the plant state "
