@@ -167,6 +167,33 @@ register(Spec("glider_robust_update", CONTROL,
               [RSTATE.renamed("robust_state_next", "the robust law's memory after the period")],
               lambda st, xs, z, f, u, g, p, dt: [robust.robust_update(st, xs, z, f, u, g, p, dt)],
               doc="The robust law's memory after one period (estimator step with the applied input)."))
+RLOCAL = Arg("robust_state", kind="robust_local",
+             doc="the robust law's memory, measurement-centred: started, disturbance estimate, "
+                 "estimator zeta, the prediction's offset from the last state given, that state")
+
+
+def _robust_local(x, pd, dpd, ddpd, gains, rgains, p, state, dt):
+    out = robust.robust_controller_local(x, pd, dpd, ddpd, gains, rgains, p, state, dt)
+    return [out[a] for a in ("u", "u_raw", "errors", "rates", "zeta", "lyapunov", "F", "flags",
+                             "x_seen")]
+
+
+# The robust law as the embedded export offers it (law="robust"): the measurement-centred form of
+# its memory (single-precision friendly; in exact arithmetic the law above), and its update.
+register(Spec("glider_controller_robust_local", CONTROL,
+              [X, PD, DPD, DDPD, K, RGAINS, P, RLOCAL, DT_ROBUST],
+              CONTROLLER_OUTPUTS + [X.renamed("x_seen", "the filtered state the law used")],
+              _robust_local, law="robust", update="glider_robust_update_local",
+              doc="The robust backstepping law, measurement-centred memory (the embedded export; "
+                  "the same law as glider_controller_robust in exact arithmetic)."))
+register(Spec("glider_robust_update_local", CONTROL,
+              [RLOCAL, X.renamed("x", "the state the law was given this period"),
+               ZETA, Arg("F", 3, 5, doc="the law's coefficient table"),
+               U.renamed("u", "the input the actuators applied over the period"), RGAINS, P, DT_ROBUST],
+              [RLOCAL.renamed("robust_state_next", "the robust law's memory after the period")],
+              lambda st, x, z, f, u, g, p, dt: [robust.robust_update_local(st, x, z, f, u, g, p, dt)],
+              doc="The robust law's measurement-centred memory after one period (estimator step "
+                  "with the applied input; the prediction relative to x)."))
 PID_STATE = Arg("pid_state", kind="pid_state", doc="the PID's memory: integrals, previous errors, "
                                                    "started (0/1)")
 PID_GAINS = Arg("pid_gains", kind="pid_gains", doc="kp, ki (1/s), kd (s) of z_e, xi, psi_e")

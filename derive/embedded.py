@@ -14,7 +14,8 @@ each checked afterwards (:func:`check_single_precision`, :func:`check_no_reads`)
    implements out of line; CasADi's own pre-C99 fallback ``x>y ? x : y`` is used instead (the same
    value for every non-NaN argument; a saturation ``fmin(fmax(u, lo), hi)`` of a NaN gives ``lo``
    either way).
-3. :func:`constant_reads`: reads of the constant inputs (parameters, gains, the period),
+3. :func:`constant_reads`: reads of the constant inputs (parameters, gains, the robust law's
+   settings, the period),
    ``arg[5]? arg[5][3] : 0``, become ``GLIDER_CONST(arg[5], P, 3)``, which ``glider_gen.h`` expands
    to the same read, or, with ``GLIDER_BAKED``, to the literal ``GLIDER_P_3`` of the exported
    vehicle (the compiler then folds the constant subexpressions).
@@ -33,8 +34,8 @@ OPTIONS = {"casadi_int": "int", "with_header": True, "with_export": False, "stat
 REALS = {"f64": "double", "f32": "float"}
 """Precision -> the C type of ``casadi_real``."""
 
-CONSTANT_TAGS = {"p": "P", "gains": "GAINS", "obs_gains": "OBS", "pid_gains": "PID", "h": "DT",
-                 "dt": "DT"}
+CONSTANT_TAGS = {"p": "P", "gains": "GAINS", "obs_gains": "OBS", "pid_gains": "PID",
+                 "robust_gains": "ROBUST", "h": "DT", "dt": "DT"}
 """Inputs that are constant for a vehicle (its parameters and limits, the gains, the control
 period) -> the tag of their baked literals ``GLIDER_<TAG>_<i>``."""
 

@@ -1,7 +1,8 @@
 """The embedded export's sources: ``generated/export/``, written by ``make generate``.
 
-For every backstepping law the registry declares (``Spec.law``), the measurement-centred observer
-and the PID baseline, the C of both precisions (``f64/``, ``f32/``: CasADi's code generator with the
+For every backstepping law the registry declares (``Spec.law``; for a law with memory, the robust
+law, also the update of its memory, ``Spec.update``), the measurement-centred observer and the PID
+baseline, the C of both precisions (``f64/``, ``f32/``: CasADi's code generator with the
 options of :mod:`derive.embedded`, then its rewrites), and the library around them
 (``template/``: the API header with the vector sizes and orders from :mod:`derive.symbols`, the
 wrapper, the test harness, the example firmware loop, the Makefile and the Cortex-M4 support files,
@@ -30,11 +31,21 @@ OBSERVER_FUNCTIONS = ("glider_observer_estimate_local", "glider_observer_step_lo
 PID_FUNCTION = "glider_pid"
 LAW_INPUTS = ("x", "pd", "dpd", "ddpd", "gains", "p")
 LAW_OUTPUTS = ("u", "u_raw", "errors", "rates", "zeta", "lyapunov", "F", "flags")
-"""The signature every exported law shares (the wrapper passes its buffers in this order)."""
+"""The signature every exported stateless law shares (the wrapper passes its buffers in this
+order)."""
+MEMORY_LAW_INPUTS = ("x", "pd", "dpd", "ddpd", "gains", "robust_gains", "p", "robust_state", "dt")
+MEMORY_LAW_OUTPUTS = (*LAW_OUTPUTS, "x_seen")
+UPDATE_INPUTS = ("robust_state", "x", "zeta", "F", "u", "robust_gains", "p", "dt")
+UPDATE_OUTPUTS = ("robust_state_next",)
+"""The signatures of a law with memory (the robust law: its settings, its memory and the period
+in, the state it saw out) and of the update of its memory after the period (from the state the
+law was given, its zeta and F, and the input the actuators applied)."""
+MEMORY_KIND = "robust_local"
+"""The vector a law's memory is (the wrapper's instance holds it)."""
 
 HEADER_VECTORS = ("state", "input", "pose", "measurement", "params", "gains", "obs_gains",
-                  "pid_gains", "pid_state", "observer_local", "anchor", "errors", "rates", "zeta",
-                  "lyapunov", "flags")
+                  "pid_gains", "robust_gains", "pid_state", "observer_local", "anchor",
+                  "robust_local", "errors", "rates", "zeta", "lyapunov", "flags")
 """The vectors whose size, order and index names the API header states."""
 
 BANNER = """\
@@ -47,17 +58,43 @@ BANNER = """\
 CALL = "(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem)"
 
 
+def updates() -> dict[str, str]:
+    """Law -> the generated function that advances its memory, for the laws with memory."""
+    return {law: REGISTRY[name].update for law, name in laws().items() if REGISTRY[name].update}
+
+
 def exported_functions() -> list[str]:
-    """Every function the export can contain: the laws, the observer and the PID."""
-    return [*laws().values(), *OBSERVER_FUNCTIONS, PID_FUNCTION]
+    """Every function the export can contain: the laws (and their memory updates), the observer
+    and the PID."""
+    return [*laws().values(), *updates().values(), *OBSERVER_FUNCTIONS, PID_FUNCTION]
+
+
+def _names(args) -> tuple[str, ...]:
+    return tuple(a.name for a in args)
 
 
 def _check_law(spec: Spec) -> None:
-    inputs = tuple(a.name for a in spec.inputs)
-    outputs = tuple(a.name for a in spec.outputs)
-    if inputs != LAW_INPUTS or outputs != LAW_OUTPUTS:
-        raise ValueError(f"law {spec.law} ({spec.name}) has the signature {inputs} -> {outputs}; "
-                         f"the export's wrapper passes {LAW_INPUTS} -> {LAW_OUTPUTS}")
+    """A law's signature (and its update's) must be one the wrapper passes buffers for."""
+    want = (MEMORY_LAW_INPUTS, MEMORY_LAW_OUTPUTS) if spec.update else (LAW_INPUTS, LAW_OUTPUTS)
+    got = (_names(spec.inputs), _names(spec.outputs))
+    if got != want:
+        raise ValueError(f"law {spec.law} ({spec.name}) has the signature {got[0]} -> {got[1]}; "
+                         f"the export's wrapper passes {want[0]} -> {want[1]}")
+    if spec.update:
+        update = REGISTRY.get(spec.update)
+        if update is None:
+            raise ValueError(f"law {spec.law} ({spec.name}): its update {spec.update} is not "
+                             "registered")
+        got = (_names(update.inputs), _names(update.outputs))
+        if got != (UPDATE_INPUTS, UPDATE_OUTPUTS):
+            raise ValueError(f"law {spec.law}: its update {update.name} has the signature {got[0]} "
+                             f"-> {got[1]}; the export's wrapper passes {UPDATE_INPUTS} -> "
+                             f"{UPDATE_OUTPUTS}")
+        kinds = {a.kind for a in (*spec.inputs, *update.inputs, *update.outputs)
+                 if a.name.startswith("robust_state")}
+        if kinds != {MEMORY_KIND}:
+            raise ValueError(f"law {spec.law}: its memory is {sorted(map(str, kinds))}, the "
+                             f"wrapper's instance holds a '{MEMORY_KIND}' vector")
 
 
 def _describe(arg: Arg) -> str:
@@ -178,6 +215,7 @@ def generate_export(outdir: Path, functions: dict[str, ca.Function]) -> str:
         "generator": "python -m derive.generate (make generate), derive/export.py",
         "casadi_version": ca.__version__,
         "laws": laws(),
+        "updates": updates(),
         "observer": list(OBSERVER_FUNCTIONS),
         "pid": PID_FUNCTION,
         "precisions": embedded.REALS,

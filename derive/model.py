@@ -321,13 +321,19 @@ def steady_state_from_unknowns(z: ca.SX) -> ca.SX:
     return ca.vertcat(0, 0, 0, phi, theta, 0, z[0:3], w)
 
 
-def rk4_step(x: ca.SX, u: ca.SX, p: ca.SX, h: ca.SX, cfg: Configuration = PAPER) -> ca.SX:
-    """One classical Runge-Kutta step of length h (s) with the input held constant."""
+def rk4_increment(x: ca.SX, u: ca.SX, p: ca.SX, h: ca.SX, cfg: Configuration = PAPER) -> ca.SX:
+    """The change of the state over one classical Runge-Kutta step of length h (s) with the input
+    held: ``rk4_step(x) - x``, computed as the weighted stages (never as a difference)."""
     k1 = dynamics(x, u, p, cfg)
     k2 = dynamics(x + 0.5 * h * k1, u, p, cfg)
     k3 = dynamics(x + 0.5 * h * k2, u, p, cfg)
     k4 = dynamics(x + h * k3, u, p, cfg)
-    return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+
+
+def rk4_step(x: ca.SX, u: ca.SX, p: ca.SX, h: ca.SX, cfg: Configuration = PAPER) -> ca.SX:
+    """One classical Runge-Kutta step of length h (s) with the input held constant."""
+    return x + rk4_increment(x, u, p, h, cfg)
 
 
 def pose_derivatives(x: ca.SX, u: ca.SX, p: ca.SX,

@@ -54,9 +54,11 @@ class Arg:
 class Spec:
     """A generated function: its C unit, signature and the builder of its output expressions.
 
-    ``law`` names a backstepping law of the paper configuration (``simplified``, ``exact``...):
-    every such function has the same signature, and the embedded export
-    (:mod:`derive.export`) offers exactly the laws registered with one.
+    ``law`` names a backstepping law of the paper configuration (``simplified``, ``exact``...) as
+    the embedded export (:mod:`derive.export`) offers it: the export offers exactly the laws
+    registered with one. A stateless law has one signature; a law with memory (``robust``) names
+    in ``update`` the generated function that advances its memory after the period, from the
+    input the actuators applied, and has the signature :data:`derive.export.MEMORY_LAW_INPUTS`.
     """
 
     name: str
@@ -66,6 +68,7 @@ class Spec:
     build: Callable[..., Sequence[ca.SX]]
     doc: str = ""
     law: str | None = None
+    update: str | None = None
 
     def function(self) -> ca.Function:
         """The casadi.Function, every output dense so the C buffers are plain column-major arrays."""

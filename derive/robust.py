@@ -31,8 +31,9 @@ from __future__ import annotations
 
 import casadi as ca
 
-from .model import named, rk4_step
-from .symbols import GAINS, ROBUST_GAINS, ROBUST_STATE, STATE
+from .model import named, rk4_increment, rk4_step
+from .observer import _check_translation_invariant
+from .symbols import GAINS, ROBUST_GAINS, ROBUST_LOCAL, ROBUST_STATE, STATE
 from .tracking import (
     COS_FLAG,
     all_finite,
@@ -75,10 +76,16 @@ def robust_controller(x: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, gains: ca.SX
     """The robust law's command from the measurement ``x`` and its memory ``state``: the
     controller's outputs (as :func:`derive.tracking.controller`) plus ``x_seen``, the filtered
     state it used."""
-    k = named(gains, GAINS)
-    g = named(rgains, ROBUST_GAINS)
     parts = _parts(state)
     seen = filtered_state(x, parts["x_pred"], parts["started"], rgains, dt)
+    return _command(seen, pd, dpd, ddpd, gains, rgains, p_vec, parts)
+
+
+def _command(seen: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, gains: ca.SX, rgains: ca.SX,
+             p_vec: ca.SX, parts: dict[str, ca.SX]) -> dict[str, ca.SX]:
+    """The exact law at the seen state, solving ``zeta' = -k zeta - d_hat``."""
+    k = named(gains, GAINS)
+    g = named(rgains, ROBUST_GAINS)
     # the tracking quantities and their rates on fresh symbols, then evaluated at the seen state
     xs = ca.SX.sym("x", _N)
     pds, dpds, ddpds = ca.SX.sym("pd", 4), ca.SX.sym("dpd", 4), ca.SX.sym("ddpd", 4)
@@ -111,8 +118,20 @@ def robust_update(state: ca.SX, x_seen: ca.SX, zeta: ca.SX, table: ca.SX, u: ca.
     applied), and one Euler step of the disturbance estimator with that input. A non-finite
     value (which the law's ``non_finite`` flag has already met with the safe input) restarts
     it."""
-    g = named(rgains, ROBUST_GAINS)
     parts = _parts(state)
+    zeta_hat_next, d_hat_next = _estimator_step(parts, zeta, table, u, rgains, dt)
+    predicted = rk4_step(x_seen, u, p_vec, dt)
+    finite = all_finite(zeta_hat_next, d_hat_next, predicted)
+    started_next = ca.if_else(finite, 1, 0)
+    return ca.vertcat(started_next, ca.if_else(finite, d_hat_next, ca.DM.zeros(3)),
+                      ca.if_else(finite, zeta_hat_next, ca.DM.zeros(3)),
+                      ca.if_else(finite, predicted, ca.DM.zeros(_N)))
+
+
+def _estimator_step(parts: dict[str, ca.SX], zeta: ca.SX, table: ca.SX, u: ca.SX, rgains: ca.SX,
+                    dt: ca.SX) -> tuple[ca.SX, ca.SX]:
+    """One Euler step of the disturbance estimator with the applied input ``u``."""
+    g = named(rgains, ROBUST_GAINS)
     started = parts["started"] > 0
     zeta_hat = ca.if_else(started, parts["zeta_hat"], zeta)
     d_hat = ca.if_else(started, parts["d_hat"], ca.DM.zeros(3))
@@ -121,9 +140,70 @@ def robust_update(state: ca.SX, x_seen: ca.SX, zeta: ca.SX, table: ca.SX, u: ca.
     innovation = zeta - zeta_hat
     zeta_hat_next = zeta_hat + dt * (zeta_rate + d_hat + 2 * w * innovation)
     d_hat_next = d_hat + dt * (w**2 * innovation)
-    predicted = rk4_step(x_seen, u, p_vec, dt)
-    finite = all_finite(zeta_hat_next, d_hat_next, predicted)
+    return zeta_hat_next, d_hat_next
+
+
+# ---- the measurement-centred form (the embedded export) ------------------------------------------
+#
+# In float32 the memory above loses: the prediction is an absolute state, rounded at every period
+# to the float spacing of its largest entries (a heading wound up over many turns of a spiral, a
+# depth), and the filter, which keeps 1 - a of it (a = dt / (tau + dt), 0.04-0.06), amplifies
+# that rounding about 1 / a times: with the heading 100 turns up the float32 law's tail differs
+# from float64's by up to 0.07 rad. The export carries the prediction instead as its offset from
+# the state the law was given last period, and that state itself (an input, never rounded):
+# symbols.ROBUST_LOCAL. Every period then works on differences of nearby inputs (exact in floating
+# point) and on small offsets; in exact arithmetic it is the law above (tests/test_export.py,
+# 1e-12 in double).
+
+def _local_parts(state: ca.SX) -> dict[str, ca.SX]:
+    s = named(state, ROBUST_LOCAL)
+    return {"started": s["started"],
+            "d_hat": ca.vertcat(s["d_hat1"], s["d_hat2"], s["d_hat3"]),
+            "zeta_hat": ca.vertcat(s["zeta_hat1"], s["zeta_hat2"], s["zeta_hat3"]),
+            "offset": state[7:7 + _N], "last": state[7 + _N:7 + 2 * _N]}
+
+
+def filtered_state_local(x: ca.SX, offset: ca.SX, last: ca.SX, started: ca.SX, rgains: ca.SX,
+                         dt: ca.SX) -> tuple[ca.SX, ca.SX]:
+    """:func:`filtered_state` centred on the measurement: with the prediction
+    ``x_pred = last + offset``, ``D = x - x_pred = (x - last) - offset`` (two nearby inputs first,
+    then the small offset; psi wrapped) and ``x_seen = x - (1 - A) D``, ``1 - a = tau / (tau +
+    dt)`` (x and y as measured, exactly). Returns ``x_seen`` and its correction ``x_seen - x``."""
+    g = named(rgains, ROBUST_GAINS)
+    keep_angle = g["tau_angle"] / (g["tau_angle"] + dt)
+    keep_rate = g["tau_rate"] / (g["tau_rate"] + dt)
+    keep = ca.vertcat(keep_angle, keep_angle, keep_angle, keep_angle, *([keep_rate] * 6))
+    diff = (x[2:] - last[2:]) - offset[2:]
+    diff[3] = ca.atan2(ca.sin(diff[3]), ca.cos(diff[3]))    # psi: the wrapped difference
+    correction = ca.if_else(started > 0, -keep * diff, ca.DM.zeros(_N - 2))
+    return ca.vertcat(x[0:2], x[2:] + correction), ca.vertcat(0, 0, correction)
+
+
+def robust_controller_local(x: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, gains: ca.SX,
+                            rgains: ca.SX, p_vec: ca.SX, state: ca.SX, dt: ca.SX) -> dict[str, ca.SX]:
+    """:func:`robust_controller` with the measurement-centred memory ``state``
+    (``symbols.ROBUST_LOCAL``)."""
+    parts = _local_parts(state)
+    seen, _ = filtered_state_local(x, parts["offset"], parts["last"], parts["started"], rgains, dt)
+    return _command(seen, pd, dpd, ddpd, gains, rgains, p_vec, parts)
+
+
+def robust_update_local(state: ca.SX, x: ca.SX, zeta: ca.SX, table: ca.SX, u: ca.SX,
+                        rgains: ca.SX, p_vec: ca.SX, dt: ca.SX) -> ca.SX:
+    """:func:`robust_update` with the measurement-centred memory: from the state ``x`` the law
+    was given (it recomputes the seen state from it and the memory), its ``zeta`` and ``F`` and
+    the applied input ``u``. The next prediction is carried as ``x_seen - x`` plus the RK4
+    increment from ``x_seen`` (the model does not depend on the position: no absolute value is
+    formed), relative to ``x``, which becomes ``last``."""
+    _check_translation_invariant()
+    parts = _local_parts(state)
+    seen, correction = filtered_state_local(x, parts["offset"], parts["last"], parts["started"],
+                                            rgains, dt)
+    zeta_hat_next, d_hat_next = _estimator_step(parts, zeta, table, u, rgains, dt)
+    offset_next = correction + rk4_increment(seen, u, p_vec, dt)
+    finite = all_finite(zeta_hat_next, d_hat_next, offset_next, x)
     started_next = ca.if_else(finite, 1, 0)
     return ca.vertcat(started_next, ca.if_else(finite, d_hat_next, ca.DM.zeros(3)),
                       ca.if_else(finite, zeta_hat_next, ca.DM.zeros(3)),
-                      ca.if_else(finite, predicted, ca.DM.zeros(_N)))
+                      ca.if_else(finite, offset_next, ca.DM.zeros(_N)),
+                      ca.if_else(finite, x, ca.DM.zeros(_N)))

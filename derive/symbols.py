@@ -85,6 +85,15 @@ ROBUST_STATE = (("started", "d_hat1", "d_hat2", "d_hat3", "zeta_hat1", "zeta_hat
 """The robust law's memory: whether it has run (0/1), the disturbance estimate on each row of the
 zeta-chain (its units per s), the estimator's zeta, and the model's prediction of the next state."""
 
+ROBUST_LOCAL = (ROBUST_STATE[:7] + tuple(f"d{n}_pred" for n in STATE)
+                + tuple(f"{n}_last" for n in STATE))
+"""The robust law's memory in the measurement-centred form (the embedded export): as
+:data:`ROBUST_STATE`, with the model's prediction carried as its offset from the state the law was
+given last period (``d<n>_pred = <n>_pred - <n>_last``, small) and that state (``<n>_last``, an
+input value, never rounded). In exact arithmetic the same law; in float32 no absolute value (a
+heading wound up over many turns, a depth, a position) is rounded into the filter's memory at
+every period (``derive/robust.py``, ``robust_controller_local``)."""
+
 PID_STATE = ("int_z_e", "int_xi", "int_psi_e", "prev_z_e", "prev_xi", "prev_psi_e", "started")
 """The PID's memory: integrals of each channel's error (error s), the previous errors, and whether
 a previous error exists (0/1: the first derivative is zero)."""
@@ -183,7 +192,7 @@ VECTORS = {
     "flags": FLAGS, "measurement": MEASUREMENT, "observer_state": OBSERVER_STATE,
     "observer_local": OBSERVER_LOCAL, "anchor": ANCHOR,
     "obs_gains": OBSERVER_GAINS, "pid_gains": PID_GAINS, "pid_state": PID_STATE,
-    "robust_gains": ROBUST_GAINS, "robust_state": ROBUST_STATE,
+    "robust_gains": ROBUST_GAINS, "robust_state": ROBUST_STATE, "robust_local": ROBUST_LOCAL,
     "current": CURRENT, "actuators": ACTUATORS, "sensor_timing": SENSOR_TIMING,
     "sensor_buffer": tuple(f"{n}_{k}" for n in MEASUREMENT for k in range(MAX_LATENCY + 1)),
     "water": ("water_north", "water_east", "water_down"),

@@ -392,6 +392,51 @@ int glider_robust_update(const casadi_real** arg, casadi_real** res, casadi_int*
 int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
 
 /*
+ * glider_controller_robust_local: The robust backstepping law, measurement-centred memory (the embedded export; the same law as glider_controller_robust in exact arithmetic).
+ * Inputs (arg[i], dense, column-major):
+ *   0. x[12] (vector 'state'): state [x y z (m), phi theta psi (rad), v (m/s), w (rad/s)]
+ *   1. pd[4] (vector 'pose'): reference pose [x_d y_d z_d (m), theta_d (rad)]
+ *   2. dpd[4] (vector 'pose'): its first time derivative (m/s, rad/s)
+ *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
+ *   4. gains[9] (vector 'gains'): backstepping gains, in manifest order
+ *   5. robust_gains[4] (vector 'robust_gains'): the robust law's estimator bandwidth (1/s), filter time constants (s), smooth switch
+ *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
+ *   7. robust_state[31] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state
+ *   8. dt[1]: control period (s)
+ * Outputs (res[i]):
+ *   0. u[3] (vector 'input'): saturated input [m0 (kg), rp1 (m), delta (rad)]
+ *   1. u_raw[3] (vector 'input'): unsaturated input
+ *   2. errors[5] (vector 'errors'): [rho_e (m), psi_e (rad), z_e (m), theta_e (rad), xi (rad)]
+ *   3. rates[5] (vector 'rates'): their time derivatives (psi_e' and xi' with the eps of Eq. 6)
+ *   4. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
+ *   5. lyapunov[2] (vector 'lyapunov'): [V, V_A]
+ *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
+ *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
+ *   8. x_seen[12] (vector 'state'): the filtered state the law used
+ * Cost: 1376 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 146. Returns 0 on success.
+ */
+int glider_controller_robust_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int glider_controller_robust_local_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
+
+/*
+ * glider_robust_update_local: The robust law's measurement-centred memory after one period (estimator step with the applied input; the prediction relative to x).
+ * Inputs (arg[i], dense, column-major):
+ *   0. robust_state[31] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state
+ *   1. x[12] (vector 'state'): the state the law was given this period
+ *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
+ *   3. F[3x5]: the law's coefficient table
+ *   4. u[3] (vector 'input'): the input the actuators applied over the period
+ *   5. robust_gains[4] (vector 'robust_gains'): the robust law's estimator bandwidth (1/s), filter time constants (s), smooth switch
+ *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
+ *   7. dt[1]: control period (s)
+ * Outputs (res[i]):
+ *   0. robust_state_next[31] (vector 'robust_local'): the robust law's memory after the period
+ * Cost: 1464 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 155. Returns 0 on success.
+ */
+int glider_robust_update_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int glider_robust_update_local_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
+
+/*
  * glider_pid: The PID baseline (Sec. IV) for one control period, with clamping anti-windup.
  * Inputs (arg[i], dense, column-major):
  *   0. x[12] (vector 'state'): state [x y z (m), phi theta psi (rad), v (m/s), w (rad/s)]

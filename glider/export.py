@@ -8,6 +8,11 @@ the gains (``glider_vehicle.c``, and as literals for a baked build in ``glider_r
 golden vectors computed by this package's own compiled functions (``test/golden_vectors.h``) and
 the example's steady glide. Nothing here does control arithmetic in C.
 
+The robust law (``--law robust``) has memory: the library keeps it in the instance (the
+measurement-centred form of ``derive/robust.py``), its settings in the config, and offers the
+two-phase step ``glider_control_step`` / ``glider_control_applied`` so its estimator is fed the input
+the actuators applied (``glider_step`` takes the command as applied).
+
 Parameters and gains are passed in a struct by default (``glider_config``; the exported vehicle's
 is ``glider_vehicle``, const): one build serves a vehicle whose gains are retuned or whose
 parameters are re-identified in the field, without recompiling. ``make BAKED=1`` compiles the same
@@ -31,7 +36,7 @@ import numpy as np
 from ._data import packaged_toml, read_toml
 from ._manifest import PACKAGE_DIR, REBUILD, manifest, vector
 from ._native import function
-from .control import BacksteppingGains
+from .control import BacksteppingGains, RobustGains, resolve_robust_gains
 from .errors import ArgumentError, GliderError, ParameterError, StaleLibraryError, SteadyStateError
 from .observer import ObserverGains
 from .outputs import OutputDir
@@ -50,15 +55,24 @@ block, max |error| <= 1e-4 max |value| + 1e-5 (in the block's SI units: m, rad, 
 flags and the status exactly. Why: the unit roundoff of float is 6e-8, and a law is a chain of
 about a thousand operations with divisions by the coefficients f_ij and differences of nearby
 terms (zeta = rate + k error nearly cancels once the robot tracks), so errors of 1e-6 relative are
-expected. The worst error measured (both laws, host and emulated Cortex-M4, golden cases and the
-150-period sequences) uses 7 % of the bound, and 1e-5 in SI units is far below what an actuator
-resolves (0.01 g of buoyancy, 10 um of movable mass, 0.6 mdeg of tail)."""
+expected. The worst error measured (host and emulated Cortex-M4, golden cases and the 150-period
+sequences) uses 7 % of the bound for the exact and simplified laws, 19 % for the robust law (the
+zeta of a law case), and 1e-5 in SI units is far below what an actuator resolves (0.01 g of
+buoyancy, 10 um of movable mass, 0.6 mdeg of tail)."""
 LAW_CASES_PER_SCENARIO = 10
 SEQUENCE_PERIODS = 150
 NAN_PERIOD = 60
 """The golden sequences hold this many periods (3 s at 50 Hz, from the start: the transient,
 with saturated inputs); period 60 has a non-finite measurement."""
 SEED = 20261214
+SKIP_APPLIED_EVERY = 7
+NAN_APPLIED_PERIOD = 90
+"""The two-phase golden sequence reports the applied input every period but one in
+``SKIP_APPLIED_EVERY`` (the next control step then takes the command), and a non-finite one at
+period ``NAN_APPLIED_PERIOD`` (refused: the same)."""
+STATUS_ENOSTEP, STATUS_EINVAL = -5, -1
+MEMORY_BLOCKS = (("started", 1), ("d_hat", 3), ("zeta_hat", 3), ("d_pred", 12), ("last", 12))
+"""The robust law's memory (vector ``robust_local``) as the golden test compares it."""
 
 
 @dataclass(frozen=True)
@@ -168,13 +182,18 @@ class _Constants:
     obs_gains: np.ndarray
     pid_gains: np.ndarray
     dt: float
+    robust_gains: np.ndarray | None = None
 
 
 def _config_values(constants: _Constants) -> list[tuple[str, str, np.ndarray, tuple[str, ...]]]:
+    """The config struct's fields in order: name, baked tag, values, entry names."""
+    robust = ([("robust_gains", "ROBUST", constants.robust_gains, vector("robust_gains"))]
+              if constants.robust_gains is not None else [])
     return [("p", "P", constants.p, vector("params")),
             ("gains", "GAINS", constants.gains, vector("gains")),
             ("obs_gains", "OBS", constants.obs_gains, vector("obs_gains")),
             ("pid_gains", "PID", constants.pid_gains, vector("pid_gains")),
+            *robust,
             ("dt", "DT", np.array([constants.dt]), ("dt",))]
 
 
@@ -182,6 +201,7 @@ def _gain_units() -> dict[str, str]:
     table = packaged_toml("controllers.toml")
     units = {k: v.get("unit", "") for k, v in table["backstepping"].items() if isinstance(v, dict)}
     units.update({k: v.get("unit", "") for k, v in table["observer"].items() if isinstance(v, dict)})
+    units.update({k: v.get("unit", "") for k, v in table["robust"].items() if isinstance(v, dict)})
     units["dead_reckoning"] = "0/1"
     units.update({f"{c}_{g}": u for c in ("z_e", "xi", "psi_e")
                   for g, u in (("kp", "per error"), ("ki", "per error s"), ("kd", "per error/s"))})
@@ -206,9 +226,9 @@ def _vehicle_source(params: Params, constants: _Constants, single: bool, what: s
             + "\n".join(blocks) + "\n};\n")
 
 
-def _config_header(law: str, law_function: str, constants: _Constants, single: bool,
-                  vehicle: str) -> str:
-    """``glider_robot_config.h``: precision, law, and the baked literals."""
+def _config_header(law: str, law_function: str, update_function: str | None, constants: _Constants,
+                   single: bool, vehicle: str) -> str:
+    """``glider_robot_config.h``: precision, law (and its memory's update), the baked literals."""
     real = "float" if single else "double"
     lines = [
         "/*",
@@ -222,8 +242,15 @@ def _config_header(law: str, law_function: str, constants: _Constants, single: b
         "#endif", f'#define GLIDER_VEHICLE_NAME "{vehicle}"', f'#define GLIDER_LAW_NAME "{law}"',
         f"#define GLIDER_LAW_FN {law_function}", f'#define GLIDER_LAW_HEADER "{law_function}.h"',
         f"#define GLIDER_LAW_SZ_ARG {law_function}_SZ_ARG",
-        f"#define GLIDER_LAW_SZ_RES {law_function}_SZ_RES", "",
-        "/* The exported vehicle's values as literals (the same as glider_vehicle.c). */"]
+        f"#define GLIDER_LAW_SZ_RES {law_function}_SZ_RES",
+        "/* 1: the law has memory (the robust law), advanced after the period by GLIDER_UPDATE_FN */",
+        f"#define GLIDER_ROBUST {int(update_function is not None)}"]
+    if update_function is not None:
+        lines += [f"#define GLIDER_UPDATE_FN {update_function}",
+                  f'#define GLIDER_UPDATE_HEADER "{update_function}.h"',
+                  f"#define GLIDER_UPDATE_SZ_ARG {update_function}_SZ_ARG",
+                  f"#define GLIDER_UPDATE_SZ_RES {update_function}_SZ_RES"]
+    lines += ["", "/* The exported vehicle's values as literals (the same as glider_vehicle.c). */"]
     for _, tag, values, names in _config_values(constants):
         lines += [f"#define GLIDER_BAKED_{tag}_{i} {_c_real(v, single)}  /* {n} */"
                   for i, (n, v) in enumerate(zip(names, values, strict=True))]
@@ -244,56 +271,121 @@ def _vector(name: str, values: np.ndarray, comment: str) -> str:
 
 class _Oracle:
     """The library's calls, composed in Python from the package's own compiled functions in the
-    order of ``glider_robot.c`` (the source of the golden vectors)."""
+    order of ``glider_robot.c`` (the source of the golden vectors). An instance of the library is a
+    dict here (``start``); ``control_step`` and ``applied`` mirror ``glider_control_step`` and
+    ``glider_control_applied``, with the same status bits."""
 
-    def __init__(self, law_function: str, c: _Constants) -> None:
+    def __init__(self, law_function: str, update_function: str | None, c: _Constants) -> None:
         self.c = c
-        self.law = function(law_function, p=c.p, gains=c.gains)
-        self.pid = function("glider_pid", gains=c.gains, pid_gains=c.pid_gains, p=c.p,
-                            dt=np.array([c.dt]))
+        self.robust = update_function is not None
+        dt = np.array([c.dt])
+        if self.robust:
+            self.law = function(law_function, p=c.p, gains=c.gains, robust_gains=c.robust_gains,
+                                dt=dt)
+            self.update = function(update_function, robust_gains=c.robust_gains, p=c.p, dt=dt)
+        else:
+            self.law = function(law_function, p=c.p, gains=c.gains)
+        self.pid = function("glider_pid", gains=c.gains, pid_gains=c.pid_gains, p=c.p, dt=dt)
         self.estimate = function("glider_observer_estimate_local", obs_gains=c.obs_gains)
-        self.step = function("glider_observer_step_local", p=c.p, obs_gains=c.obs_gains,
-                             h=np.array([c.dt]))
+        self.step = function("glider_observer_step_local", p=c.p, obs_gains=c.obs_gains, h=dt)
         self.flag = vector("flags").index("non_finite")
+        self.started = vector("robust_local").index("started")
 
-    def law_outputs(self, x, pose, pose_dot, pose_ddot) -> dict[str, np.ndarray]:
-        out = self.law.evaluate(x=x, pd=pose, dpd=pose_dot, ddpd=pose_ddot)
+    def law_outputs(self, x, pose, pose_dot, pose_ddot, memory=None) -> dict[str, np.ndarray]:
+        """``glider_law`` (``glider_robust_law`` with its memory), without the guard."""
+        extra = {"robust_state": memory} if self.robust else {}
+        out = self.law.evaluate(x=x, pd=pose, dpd=pose_dot, ddpd=pose_ddot, **extra)
         return {k: v.ravel(order="F") for k, v in out.items()}
 
-    def sequence(self, controller: str, init: np.ndarray, ys: np.ndarray,
-                 refs: np.ndarray) -> list[np.ndarray]:
-        """The rows of glider_step over the periods: u, x_hat, flags, r_hat, anchor, pid_state,
-        status."""
-        anchor, r_hat = init[0:3].copy(), np.r_[np.zeros(3), init[9:12]]
-        pid_state = np.zeros(len(vector("pid_state")))
-        rows = []
-        for y, ref in zip(ys, refs, strict=True):
-            x_hat = self.estimate.evaluate(r_hat=r_hat, anchor=anchor, y=y)["x_hat"]
-            status = 0
-            if controller == "pid":
-                out = self.pid.evaluate(x=x_hat, pd=ref[0:4], dpd=ref[4:8], pid_state=pid_state)
-                if np.isfinite(out["pid_state_next"]).all():
-                    pid_state = out["pid_state_next"]
-                else:
-                    status |= 2
-            else:
-                out = self.law_outputs(x_hat, ref[0:4], ref[4:8], ref[8:12])
-            u = out["u"]
-            if out["flags"][self.flag]:
-                status |= 1
-            if not np.isfinite(u).all():
-                u, status = np.zeros(3), status | 1
-            r_next = self.step.evaluate(r_hat=r_hat, anchor=anchor, y=y, u=u)["r_hat_next"]
-            if np.isfinite(r_next).all() and np.isfinite(y[0:3]).all():
-                r_hat, anchor = r_next, y[0:3].copy()
+    def advance(self, memory, x, zeta, table, u) -> tuple[np.ndarray, int]:
+        """``glider_robust_advance``: the memory after the period and the status bit."""
+        nxt = self.update.evaluate(robust_state=memory, x=x, zeta=zeta,
+                                   F=np.reshape(table, (3, 5), order="F"), u=u)["robust_state_next"]
+        return nxt, 0 if nxt[self.started] != 0 else 4
+
+    def start(self, controller: str, init: np.ndarray) -> dict:
+        """``glider_init`` from ``init`` = y0[9], v0[3]."""
+        return {"controller": controller, "anchor": init[0:3].copy(),
+                "r_hat": np.r_[np.zeros(3), init[9:12]],
+                "pid_state": np.zeros(len(vector("pid_state"))),
+                "robust": np.zeros(len(vector("robust_local"))), "pending": None}
+
+    def applied(self, g: dict, u: np.ndarray) -> int:
+        """``glider_control_applied``."""
+        if g["pending"] is None:
+            return STATUS_ENOSTEP
+        if not np.isfinite(u).all():
+            return STATUS_EINVAL
+        y, _, x, zeta, table = g["pending"]
+        status = 0
+        r_next = self.step.evaluate(r_hat=g["r_hat"], anchor=g["anchor"], y=y, u=u)["r_hat_next"]
+        if np.isfinite(r_next).all() and np.isfinite(y[0:3]).all():
+            g["r_hat"], g["anchor"] = r_next, y[0:3].copy()
+        else:
+            status |= 2
+        if self.robust and g["controller"] == "bc":
+            g["robust"], bit = self.advance(g["robust"], x, zeta, table, u)
+            status |= bit
+        g["pending"] = None
+        return status
+
+    def control_step(self, g: dict, y: np.ndarray, ref: np.ndarray) -> tuple[dict, int]:
+        """``glider_control_step``: the output (u, x_hat, flags, x_seen...) and the status."""
+        status = self.applied(g, g["pending"][1]) if g["pending"] is not None else 0
+        x_hat = self.estimate.evaluate(r_hat=g["r_hat"], anchor=g["anchor"], y=y)["x_hat"]
+        if g["controller"] == "pid":
+            out = self.pid.evaluate(x=x_hat, pd=ref[0:4], dpd=ref[4:8], pid_state=g["pid_state"])
+            out.update(x_seen=x_hat, F=np.zeros(15))
+        else:
+            out = self.law_outputs(x_hat, ref[0:4], ref[4:8], ref[8:12], g["robust"])
+        u, flags = out["u"].copy(), out["flags"].copy()
+        if flags[self.flag]:
+            status |= 1
+        if not np.isfinite(u).all():
+            u, flags[self.flag], status = np.zeros(3), 1.0, status | 1
+        if g["controller"] == "pid":
+            if np.isfinite(out["pid_state_next"]).all():
+                g["pid_state"] = out["pid_state_next"]
             else:
                 status |= 2
-            rows.append(np.concatenate([u, x_hat, out["flags"], r_hat, anchor, pid_state,
-                                        [status]]))
+        g["pending"] = (y.copy(), u, x_hat, out["zeta"], out["F"])
+        return {**out, "u": u, "flags": flags, "x_hat": x_hat}, status
+
+    def row(self, g: dict, out: dict, status: int, applied: int) -> np.ndarray:
+        """One period of a golden sequence (the blocks of :func:`_sequence_blocks`)."""
+        parts = [out["u"], out["x_hat"], out["flags"], g["r_hat"], g["anchor"], g["pid_state"],
+                 [status], [applied]]
+        if self.robust:
+            parts += [out.get("x_seen", out["x_hat"]), g["robust"]]
+        return np.concatenate(parts)
+
+    def sequence(self, controller: str, init: np.ndarray, ys: np.ndarray, refs: np.ndarray,
+                 applied: np.ndarray | None = None) -> list[np.ndarray]:
+        """The rows after each period: ``glider_step`` (``applied`` None: status is its return,
+        applied 0), or the two-phase step with ``applied[k] = [reported (0/1), u_applied[3]]``
+        (status: the control step's return, applied: ``glider_control_applied``'s, 0 if not
+        called)."""
+        g = self.start(controller, init)
+        rows = []
+        for k, (y, ref) in enumerate(zip(ys, refs, strict=True)):
+            out, status = self.control_step(g, y, ref)
+            if applied is None:
+                status |= self.applied(g, out["u"])
+                rows.append(self.row(g, out, status, 0))
+            else:
+                done = self.applied(g, applied[k, 1:4]) if applied[k, 0] else 0
+                rows.append(self.row(g, out, status, done))
         return rows
 
 
-def _runs(params: Params, law: str, gains, obs_gains, pid_gains, dt: float):
+def _sequence_blocks(robust: bool) -> list[tuple[str, int]]:
+    """The blocks of a golden sequence's row (test/test_golden.c reads them in this order)."""
+    blocks = [("u", 3), ("x_hat", 12), ("flags", 8), ("r_hat", 6), ("anchor", 3), ("pid_state", 7),
+              ("status", 1), ("applied", 1)]
+    return blocks + ([("x_seen", 12), *MEMORY_BLOCKS] if robust else [])
+
+
+def _runs(params: Params, law: str, gains, obs_gains, pid_gains, robust_gains, dt: float):
     """Closed-loop runs of the package on the vehicle's packaged scenarios (the golden inputs)."""
     from .loops import LoopSpec
     from .prepare import RunOptions, prepare
@@ -309,49 +401,124 @@ def _runs(params: Params, law: str, gains, obs_gains, pid_gains, dt: float):
             kwargs = {"params": params, "gains": gains, "observer_gains": obs_gains, "dt": dt}
             if loop.controller == "pid":
                 kwargs["pid_gains"] = pid_gains
+            elif law == "robust":
+                kwargs["robust_gains"] = robust_gains
             result = simulate(name, loop, **kwargs)
             setup = prepare(name, loop, RunOptions(params=params, gains=gains, dt=dt,
                                                    observer_gains=obs_gains,
-                                                   pid_gains=kwargs.get("pid_gains")))
+                                                   pid_gains=kwargs.get("pid_gains"),
+                                                   robust_gains=kwargs.get("robust_gains")))
             runs[loop.controller, name] = (result, setup)
     return scenarios, runs
 
 
-def _golden_source(params: Params, law: str, law_function: str, c: _Constants, gains, obs_gains,
-                  pid_gains, single: bool) -> str:
-    """``test/golden_vectors.h``: law cases and two sequences from the package's functions."""
-    q = _rounder(single)
-    oracle = _Oracle(law_function, c)
-    scenarios, runs = _runs(params, law, gains, obs_gains, pid_gains, c.dt)
-    rng = np.random.default_rng(SEED)
+def _measurements(result, setup, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The first ``n`` periods of a run as the library sees them: measurements, references
+    (pose, pose_dot, pose_ddot) and the first measurement with the first velocity estimate."""
+    measure, start = function("glider_measure"), function("glider_observer_start")
+    b = result.blocks
+    ys = np.array([measure.evaluate(x=b["x"][k], noise=setup.noise[k])["y"] for k in range(n)])
+    refs = np.concatenate([b["pose"][:n], b["pose_dot"][:n], b["pose_ddot"][:n]], axis=1)
+    z0 = start.evaluate(x=setup.start, noise=setup.noise[0], init_error=setup.init_error)["z_hat"]
+    return ys, refs, np.concatenate([ys[0], z0[3:6]])
+
+
+def _robust_law_cases(oracle: _Oracle, scenarios, runs, rng, q, limits) -> tuple[list, list]:
+    """Law cases of the robust law: at seeded periods of each scenario's run, replayed with the
+    package's functions so that its memory is the one it had there; the applied input is the
+    command or a perturbed one (alternately), and the memory's update is checked with it."""
     law_in, law_out = [], []
     for name in scenarios:
-        result, _ = runs["bc", name]
-        b = result.blocks
-        n = b["x"].shape[0]
+        result, setup = runs["bc", name]
+        n = result.blocks["x"].shape[0]
         picks = [0, *sorted(rng.choice(np.arange(1, n), LAW_CASES_PER_SCENARIO - 1, replace=False))]
-        for k in picks:
-            law_in.append(q(np.concatenate([b["x_hat"][k], b["pose"][k], b["pose_dot"][k],
-                                            b["pose_ddot"][k]])))
+        ys, refs, init = _measurements(result, setup, picks[-1] + 1)
+        g = oracle.start("bc", init)
+        for k in range(picks[-1] + 1):
+            memory = g["robust"].copy()
+            out, _ = oracle.control_step(g, ys[k], refs[k])
+            if k in picks:
+                u = out["u"]
+                if len(law_in) % 2:
+                    u = np.clip(u + rng.normal(0, 0.05, 3) * (limits.upper - limits.lower),
+                                limits.lower, limits.upper)
+                law_in.append(q(np.concatenate([out["x_hat"], refs[k], memory, u])))
+            oracle.applied(g, out["u"])
     bad = law_in[1].copy()
-    bad[5] = math.nan  # psi: the safe input
+    bad[5] = math.nan  # psi: the safe input, and the memory restarts
     law_in.append(bad)
     for row in law_in:
-        out = oracle.law_outputs(row[0:12], row[12:16], row[16:20], row[20:24])
+        x, ref, memory, u = row[0:12], row[12:24], row[24:55], row[55:58]
+        out = oracle.law_outputs(x, ref[0:4], ref[4:8], ref[8:12], memory)
+        status = 1 if out["flags"][oracle.flag] else 0
+        nxt, bit = oracle.advance(memory, x, out["zeta"], out["F"], u)
         law_out.append(np.concatenate([out[k] for k in ("u", "u_raw", "errors", "rates", "zeta",
-                                                        "lyapunov", "F", "flags")]))
-    measure, start = function("glider_measure"), function("glider_observer_start")
+                                                        "lyapunov", "F", "flags", "x_seen")]
+                                      + [nxt, [status | bit]]))
+    return law_in, law_out
+
+
+def _golden_source(params: Params, law: str, law_function: str, update_function: str | None,
+                   c: _Constants, gains, obs_gains, pid_gains, robust_gains, single: bool) -> str:
+    """``test/golden_vectors.h``: law cases and three sequences (backstepping and PID with
+    ``glider_step``, backstepping with the two-phase step) from the package's functions."""
+    from .field import Actuators
+
+    q = _rounder(single)
+    oracle = _Oracle(law_function, update_function, c)
+    scenarios, runs = _runs(params, law, gains, obs_gains, pid_gains, robust_gains, c.dt)
+    rng = np.random.default_rng(SEED)
+    if oracle.robust:
+        law_in, law_out = _robust_law_cases(oracle, scenarios, runs, rng, q, params.limits)
+    else:
+        law_in, law_out = [], []
+        for name in scenarios:
+            result, _ = runs["bc", name]
+            b = result.blocks
+            n = b["x"].shape[0]
+            picks = [0, *sorted(rng.choice(np.arange(1, n), LAW_CASES_PER_SCENARIO - 1,
+                                           replace=False))]
+            for k in picks:
+                law_in.append(q(np.concatenate([b["x_hat"][k], b["pose"][k], b["pose_dot"][k],
+                                                b["pose_ddot"][k]])))
+        bad = law_in[1].copy()
+        bad[5] = math.nan  # psi: the safe input
+        law_in.append(bad)
+        for row in law_in:
+            out = oracle.law_outputs(row[0:12], row[12:16], row[16:20], row[20:24])
+            law_out.append(np.concatenate([out[k] for k in ("u", "u_raw", "errors", "rates", "zeta",
+                                                            "lyapunov", "F", "flags")]))
     sequences = {}
     for controller in ("bc", "pid"):
         result, setup = runs[controller, scenarios[0]]
-        b, n = result.blocks, min(SEQUENCE_PERIODS, result.blocks["x"].shape[0])
-        ys = np.array([q(measure.evaluate(x=b["x"][k], noise=setup.noise[k])["y"]) for k in range(n)])
+        n = min(SEQUENCE_PERIODS, result.blocks["x"].shape[0])
+        ys, refs, init = (q(a) for a in _measurements(result, setup, n))
         ys[NAN_PERIOD, 5 if controller == "bc" else 2] = math.nan
-        refs = q(np.concatenate([b["pose"][:n], b["pose_dot"][:n], b["pose_ddot"][:n]], axis=1))
-        z0 = start.evaluate(x=setup.start, noise=setup.noise[0], init_error=setup.init_error)["z_hat"]
-        init = q(np.concatenate([ys[0], z0[3:6]]))
         sequences[controller] = (init, ys, refs, oracle.sequence(controller, init, ys, refs))
+    # the two-phase step: the applied input is the command through the vehicle's actuators (rate
+    # limits; a lag where it has none), reported every period but some, once non-finite
+    init, ys, refs, _ = sequences["bc"]
+    actuators = Actuators.of(params)
+    if actuators.is_ideal:
+        actuators = Actuators(tau=(0.5, 0.5, 0.5))
+    actuate = function("glider_actuate", actuators=actuators.array(c.dt), p=params)
+    g, applied, rows = oracle.start("bc", init), np.zeros((len(ys), 4)), []
+    position = np.clip(0.0, params.limits.lower, params.limits.upper)
+    for k, (y, ref) in enumerate(zip(ys, refs, strict=True)):
+        out, status = oracle.control_step(g, y, ref)
+        position = actuate.evaluate(position=position, command=out["u"])["next"]
+        applied[k] = [float(k % SKIP_APPLIED_EVERY != SKIP_APPLIED_EVERY - 1), *q(position)]
+        if k == NAN_APPLIED_PERIOD:
+            applied[k, 1 + k % 3] = math.nan
+        done = oracle.applied(g, applied[k, 1:4]) if applied[k, 0] else 0
+        rows.append(oracle.row(g, out, status, done))
+    sequences["two"] = (init, ys, refs, rows)
     rtol, atol = (FLOAT32_RTOL, FLOAT32_ATOL) if single else (DOUBLE_RTOL, 0.0)
+    blocks = _sequence_blocks(oracle.robust)
+    law_inputs = ("x[12] pose[4] pose_dot[4] pose_ddot[4]" + (" robust_state[31] u_applied[3]"
+                                                              if oracle.robust else ""))
+    law_outputs = ("u u_raw errors rates zeta lyapunov F (column-major) flags" + (
+        " x_seen robust_state_next status" if oracle.robust else ""))
     parts = [
         "/*", " * golden_vectors.h - what the glider package's own compiled functions give on these",
         f" * inputs (vehicle {params.name}, law {law}); written by `glider export c`. The inputs come",
@@ -361,20 +528,25 @@ def _golden_source(params: Params, law: str, law_function: str, c: _Constants, g
         f"/* The bound: {'float32' if single else 'double'} (glider/export.py). */",
         f"static const double golden_rtol = {rtol!r};", f"static const double golden_atol = {atol!r};",
         f"#define GOLDEN_N_LAW {len(law_in)}",
-        _table("golden_law_in", law_in, "law cases: x[12] pose[4] pose_dot[4] pose_ddot[4]; the "
-               "last has psi = NaN"),
-        _table("golden_law_out", law_out, "u u_raw errors rates zeta lyapunov F (column-major) flags")]
-    for controller, label in (("bc", "backstepping"), ("pid", "PID")):
-        init, ys, refs, rows = sequences[controller]
-        parts += [f"#define GOLDEN_N_{controller.upper()} {len(ys)}",
-                  _vector(f"golden_{controller}_init", init, f"{label}: the first measurement y0[9] "
+        f"#define GOLDEN_SEQ_WIDTH {sum(size for _, size in blocks)}",
+        f"/* a sequence's row: {' '.join(f'{n}[{s}]' for n, s in blocks)} */",
+        _table("golden_law_in", law_in, f"law cases: {law_inputs}; the last has psi = NaN"),
+        _table("golden_law_out", law_out, law_outputs)]
+    labels = {"bc": "backstepping, glider_step", "pid": "PID, glider_step",
+              "two": "backstepping, glider_control_step + glider_control_applied"}
+    for key, label in labels.items():
+        init, ys, refs, rows = sequences[key]
+        parts += [f"#define GOLDEN_N_{key.upper()} {len(ys)}",
+                  _vector(f"golden_{key}_init", init, f"{label}: the first measurement y0[9] "
                           "and the first velocity estimate v0[3]"),
-                  _table(f"golden_{controller}_y", list(ys), f"{label}: the measurement of each "
+                  _table(f"golden_{key}_y", list(ys), f"{label}: the measurement of each "
                          f"period (period {NAN_PERIOD} has a NaN)"),
-                  _table(f"golden_{controller}_ref", list(refs), f"{label}: pose[4] pose_dot[4] "
+                  _table(f"golden_{key}_ref", list(refs), f"{label}: pose[4] pose_dot[4] "
                          "pose_ddot[4] of each period"),
-                  _table(f"golden_{controller}_out", rows, f"{label}: u x_hat flags r_hat anchor "
-                         "pid_state status after each period")]
+                  _table(f"golden_{key}_out", rows, f"{label}: the row after each period")]
+    parts.append(_table("golden_two_applied", list(applied), "two-phase: reported (0/1) and the "
+                        f"applied input [3] of each period (period {NAN_APPLIED_PERIOD}: "
+                        "non-finite, refused)"))
     parts.append("#endif\n")
     return "\n".join(parts)
 
@@ -416,6 +588,7 @@ def _readme(template: str, params: Params, law: str, single: bool, pid_gains: PI
 def export_c(out: str | Path, vehicle: str | Path | Params | None = None, law: str = "exact",
              float32: bool = False, pid_gains: str = "paper", dt: float = DEFAULT_DT,
              gains: BacksteppingGains | None = None, observer_gains: ObserverGains | None = None,
+             robust_gains: RobustGains | None = None,
              command: list[str] | None = None) -> ExportResult:
     """Write the standalone C library for one vehicle and law into ``out``.
 
@@ -428,7 +601,9 @@ def export_c(out: str | Path, vehicle: str | Path | Params | None = None, law: s
         paper configuration (inputs m0, rp1, delta) has the exported laws and observer.
     law : str
         A backstepping law the derivation registers (:func:`export_laws`: ``exact``,
-        ``simplified``...).
+        ``simplified``, ``robust``...). The robust law has memory: the library keeps it in the
+        instance and offers the two-phase step (``glider_control_step``, then
+        ``glider_control_applied`` with the input the actuators applied).
     float32 : bool
         Single precision (for an FPU without doubles, e.g. a Cortex-M4F) instead of double.
     pid_gains : str
@@ -439,6 +614,8 @@ def export_c(out: str | Path, vehicle: str | Path | Params | None = None, law: s
         Backstepping gains (default: the packaged ones).
     observer_gains : ObserverGains, optional
         Observer gains (default: the packaged ones, x and y measured).
+    robust_gains : RobustGains, optional
+        The robust law's settings (default: the packaged ones; used by ``law="robust"`` only).
     command : list of str, optional
         The command line, recorded in the folder's manifest.
 
@@ -457,23 +634,28 @@ def export_c(out: str | Path, vehicle: str | Path | Params | None = None, law: s
     gains = (gains or BacksteppingGains.default()).validate()
     obs = (observer_gains or ObserverGains.default()).validate()
     pid = PIDGains.load(pid_gains)
+    law_function, update_function = laws[law], meta.get("updates", {}).get(law)
+    if robust_gains is not None and update_function is None:
+        raise ArgumentError(f"robust_gains: the {law} law has no such settings (only the robust law)")
+    robust = resolve_robust_gains(robust_gains) if update_function else None
     single = bool(float32)
     precision = "f32" if single else "f64"
     q = _rounder(single)
     constants = _Constants(q(params.array()), q(gains.array()), q(obs.array()), q(pid.array()),
-                           float(q([dt])[0]))
-    law_function = laws[law]
+                           float(q([dt])[0]), None if robust is None else q(robust.array()))
     folder = source_dir()
     template = {p.relative_to(folder / "template").as_posix(): p
                 for p in sorted((folder / "template").rglob("*")) if p.is_file()}
-    generated = [law_function, *meta["observer"], meta["pid"]]
+    generated = [law_function, *([update_function] if update_function else []), *meta["observer"],
+                 meta["pid"]]
     what = f"vehicle {params.name} ({params.source}), law {law}, {'float' if single else 'double'}"
     texts = {
-        "glider_robot_config.h": _config_header(law, law_function, constants, single, params.name),
+        "glider_robot_config.h": _config_header(law, law_function, update_function, constants,
+                                                single, params.name),
         "glider_vehicle.c": _vehicle_source(params, constants, single, what),
         "example/example_glide.h": _example_header(params, single),
-        "test/golden_vectors.h": _golden_source(params, law, law_function, constants, gains, obs, pid,
-                                               single),
+        "test/golden_vectors.h": _golden_source(params, law, law_function, update_function,
+                                                constants, gains, obs, pid, robust, single),
     }
     written = []
     with OutputDir(out, command or ["glider.export.export_c"], {"vehicle": params.source}) as target:
@@ -527,16 +709,19 @@ class HostLibrary:
         self._lib.glider_build.restype = ctypes.c_char_p
         self.build = self._lib.glider_build().decode("ascii")
         self.law, precision, self.parameters = self.build.split()
+        self.robust = hasattr(self._lib, "glider_robust_law")
         real = ctypes.c_float if precision == "float" else ctypes.c_double
         self.dtype = np.float32 if precision == "float" else np.float64
         self.precision = precision
+        robust = self.robust
 
         def arr(kind: str | int):
             return real * (kind if isinstance(kind, int) else len(vector(kind)))
 
         class Config(ctypes.Structure):
             _fields_ = [("p", arr("params")), ("gains", arr("gains")), ("obs_gains", arr("obs_gains")),
-                        ("pid_gains", arr("pid_gains")), ("dt", real)]
+                        ("pid_gains", arr("pid_gains")),
+                        *([("robust_gains", arr("robust_gains"))] if robust else []), ("dt", real)]
 
         class Reference(ctypes.Structure):
             _fields_ = [("pose", arr("pose")), ("pose_dot", arr("pose")), ("pose_ddot", arr("pose"))]
@@ -545,12 +730,18 @@ class HostLibrary:
             _fields_ = [("u", arr("input")), ("u_raw", arr("input")), ("errors", arr("errors")),
                         ("rates", arr("rates")), ("zeta", arr("zeta")), ("lyapunov", arr("lyapunov")),
                         ("F", arr(15)), ("flags", arr("flags")), ("x_hat", arr("state")),
-                        ("status", ctypes.c_int)]
+                        *([("x_seen", arr("state"))] if robust else []), ("status", ctypes.c_int)]
 
         class Instance(ctypes.Structure):
             _fields_ = [("config", ctypes.c_void_p), ("controller", ctypes.c_int),
                         ("r_hat", arr("observer_local")), ("anchor", arr("anchor")),
-                        ("pid_state", arr("pid_state")), ("steps", ctypes.c_ulong)]
+                        ("pid_state", arr("pid_state")),
+                        *([("robust_state", arr("robust_local"))] if robust else []),
+                        ("pending", ctypes.c_int), ("y_pending", arr("measurement")),
+                        ("u_pending", arr("input")),
+                        *([("x_pending", arr("state")), ("zeta_pending", arr("zeta")),
+                           ("F_pending", arr(15))] if robust else []),
+                        ("steps", ctypes.c_ulong)]
 
         self._lib.glider_sizeof.restype = ctypes.c_size_t
         self._lib.glider_sizeof.argtypes = [ctypes.c_int]
@@ -560,15 +751,27 @@ class HostLibrary:
                                   f"bytes in C, {ctypes.sizeof(cls)} in this binding")
         self.Config, self.Reference, self.Output, self.Instance = Config, Reference, Output, Instance
         self._real = real
-        vec = ctypes.POINTER(real)
-        self._lib.glider_init.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, vec, vec]
-        self._lib.glider_step.argtypes = [ctypes.c_void_p, vec, ctypes.c_void_p, ctypes.c_void_p]
-        self._lib.glider_law.argtypes = [ctypes.c_void_p, vec, ctypes.c_void_p, ctypes.c_void_p]
+        vec, ptr = ctypes.POINTER(real), ctypes.c_void_p
+        self._lib.glider_init.argtypes = [ptr, ptr, ctypes.c_int, vec, vec]
+        for name in ("glider_step", "glider_control_step"):
+            getattr(self._lib, name).argtypes = [ptr, vec, ptr, ptr]
+        self._lib.glider_control_applied.argtypes = [ptr, vec]
+        if robust:
+            self._lib.glider_robust_law.argtypes = [ptr, vec, vec, ptr, ptr]
+            self._lib.glider_robust_advance.argtypes = [ptr, vec, vec, vec, vec, vec]
+        else:
+            self._lib.glider_law.argtypes = [ptr, vec, ptr, ptr]
         self.vehicle = Config.in_dll(self._lib, "glider_vehicle")
 
     def _vec(self, values) -> tuple[np.ndarray, object]:
         data = np.ascontiguousarray(values, dtype=self.dtype)
         return data, data.ctypes.data_as(ctypes.POINTER(self._real))
+
+    def _reference(self, pose, pose_dot, pose_ddot):
+        ref = self.Reference()
+        ref.pose[:], ref.pose_dot[:], ref.pose_ddot[:] = (
+            np.asarray(a, dtype=self.dtype).tolist() for a in (pose, pose_dot, pose_ddot))
+        return ref
 
     def start(self, y0, v0, controller: str = "bc"):
         """A new instance (the exported vehicle's config), started like ``glider_init``.
@@ -589,25 +792,56 @@ class HostLibrary:
             raise GliderError(f"glider_init returned {status}")
         return g
 
-    def evaluate_law(self, x, pose, pose_dot, pose_ddot):
-        """One ``glider_law`` with the exported vehicle's config: returns the output struct.
+    def evaluate_law(self, x, pose, pose_dot, pose_ddot, memory=None):
+        """One ``glider_law`` (``glider_robust_law`` for the robust law) with the exported
+        vehicle's config: returns the output struct.
 
         Parameters
         ----------
         x : array_like (12,)
-            The state the law sees.
+            The state the law is given.
         pose, pose_dot, pose_ddot : array_like (4,)
             The reference.
+        memory : array_like (31,), optional
+            The robust law's memory (vector ``robust_local``; default zeros, a fresh start).
         """
-        ref, out = self.Reference(), self.Output()
-        ref.pose[:], ref.pose_dot[:], ref.pose_ddot[:] = (
-            np.asarray(a, dtype=self.dtype).tolist() for a in (pose, pose_dot, pose_ddot))
+        ref, out = self._reference(pose, pose_dot, pose_ddot), self.Output()
         _, xp = self._vec(x)
-        status = self._lib.glider_law(ctypes.addressof(self.vehicle), xp, ctypes.byref(ref),
-                                      ctypes.byref(out))
+        if self.robust:
+            _, mp = self._vec(np.zeros(len(vector("robust_local"))) if memory is None else memory)
+            status = self._lib.glider_robust_law(ctypes.addressof(self.vehicle), mp, xp,
+                                                 ctypes.byref(ref), ctypes.byref(out))
+        elif memory is not None:
+            raise ArgumentError(f"memory: the {self.law} law has none")
+        else:
+            status = self._lib.glider_law(ctypes.addressof(self.vehicle), xp, ctypes.byref(ref),
+                                          ctypes.byref(out))
         if status < 0:
-            raise GliderError(f"glider_law returned {status}")
+            raise GliderError(f"the law returned {status}")
         return out
+
+    def advance(self, memory, x, out, u) -> tuple[np.ndarray, int]:
+        """``glider_robust_advance``: the robust law's memory after the period and the status.
+
+        Parameters
+        ----------
+        memory : array_like (31,)
+            Its memory before the period.
+        x : array_like (12,)
+            The state the law was given.
+        out : Output
+            What the law gave (its zeta and F are used).
+        u : array_like (3,)
+            The input the actuators applied over the period.
+        """
+        if not self.robust:
+            raise ArgumentError(f"advance: the {self.law} law has no memory")
+        (mem, mp), (_, xp), (_, up) = self._vec(memory), self._vec(x), self._vec(u)
+        (_, zp), (_, fp) = self._vec(out.zeta[:]), self._vec(out.F[:])
+        status = self._lib.glider_robust_advance(ctypes.addressof(self.vehicle), mp, xp, zp, fp, up)
+        if status < 0:
+            raise GliderError(f"glider_robust_advance returned {status}")
+        return mem.astype(np.float64), status
 
     def step(self, g, y, pose, pose_dot, pose_ddot):
         """One ``glider_step``: returns the output struct (its arrays in the library's type).
@@ -621,22 +855,57 @@ class HostLibrary:
         pose, pose_dot, pose_ddot : array_like (4,)
             The reference.
         """
-        ref, out = self.Reference(), self.Output()
-        ref.pose[:], ref.pose_dot[:], ref.pose_ddot[:] = (
-            np.asarray(a, dtype=self.dtype).tolist() for a in (pose, pose_dot, pose_ddot))
+        return self._call("glider_step", g, y, pose, pose_dot, pose_ddot)
+
+    def control_step(self, g, y, pose, pose_dot, pose_ddot):
+        """One ``glider_control_step`` (phase 1 of the two-phase step): the output struct.
+
+        Parameters
+        ----------
+        g : Instance
+            From :meth:`start`.
+        y : array_like (9,)
+            The measurement.
+        pose, pose_dot, pose_ddot : array_like (4,)
+            The reference.
+        """
+        return self._call("glider_control_step", g, y, pose, pose_dot, pose_ddot)
+
+    def applied(self, g, u) -> int:
+        """``glider_control_applied`` (phase 2): returns its status (negative: an error code).
+
+        Parameters
+        ----------
+        g : Instance
+            From :meth:`start`.
+        u : array_like (3,)
+            The input the actuators applied over the period.
+        """
+        _, up = self._vec(u)
+        return int(self._lib.glider_control_applied(ctypes.byref(g), up))
+
+    def _call(self, name: str, g, y, pose, pose_dot, pose_ddot):
+        ref, out = self._reference(pose, pose_dot, pose_ddot), self.Output()
         _, yp = self._vec(y)
-        status = self._lib.glider_step(ctypes.byref(g), yp, ctypes.byref(ref), ctypes.byref(out))
+        status = getattr(self._lib, name)(ctypes.byref(g), yp, ctypes.byref(ref), ctypes.byref(out))
         if status < 0:
-            raise GliderError(f"glider_step returned {status}")
+            raise GliderError(f"{name} returned {status}")
         return out
 
 
 def run_in_loop(library: HostLibrary, scenario: str, params: Params | None = None,
-                controller: str = "bc", duration: float | None = None) -> dict[str, np.ndarray]:
+                controller: str = "bc", duration: float | None = None, current=None,
+                actuators=None, position_offset: float = 0.0,
+                heading_turns: int = 0) -> dict[str, np.ndarray]:
     """Software in the loop: the package's plant (RK4, double) and virtual copy, the exported
-    library's ``glider_step`` as the controller and observer, with the package's sensor noise, in
-    the order of the package's closed loop (so a double export reproduces
-    ``simulate(scenario, "bc-<law>+obs")``).
+    library as the controller and observer, with the package's sensor noise, in the order of the
+    package's closed loop (so a double export reproduces ``simulate(scenario, "bc-<law>+obs")``,
+    with the same ``current`` and ``actuators``).
+
+    With ideal actuators the library runs ``glider_step``; with actuator dynamics the two-phase
+    step: ``glider_control_step``, the actuators' positions after the period (the package's
+    actuator model, for the plant and the virtual copy as in the package's loop), then
+    ``glider_control_applied`` with them.
 
     Parameters
     ----------
@@ -650,11 +919,23 @@ def run_in_loop(library: HostLibrary, scenario: str, params: Params | None = Non
         Backstepping or the PID baseline.
     duration : float, optional
         Override the scenario's duration (s).
+    current : Current, mapping, sequence or None
+        The water's velocity (as :func:`glider.simulate`; default the scenario's, else still).
+    actuators : {"ideal", "vehicle"}, Actuators or None
+        The plant's actuators (as :func:`glider.simulate`; the copy's are the same).
+    position_offset : float
+        Metres added to x and y of the robot's and the copy's start (the same run in exact
+        arithmetic: the model does not depend on the position), to see single precision far from
+        the frame's origin. ``x`` and ``x_copy`` are returned shifted back.
+    heading_turns : int
+        Whole turns added to the starting heading psi of both (the same run in exact arithmetic),
+        to see a heading wound up over a long mission.
 
     Returns
     -------
     dict of str to ndarray
-        ``t``, ``x``, ``x_copy``, ``u``, ``flags``, ``status`` per period.
+        ``t``, ``x``, ``x_copy``, ``u`` (applied), ``u_cmd`` (commanded), ``flags``, ``status``
+        (of the control step, with the applied report's bits) per period.
     """
     from .loops import LoopSpec
     from .model import RK4Plant
@@ -662,27 +943,64 @@ def run_in_loop(library: HostLibrary, scenario: str, params: Params | None = Non
 
     loop = LoopSpec("bc", library.law, "observer") if controller == "bc" else LoopSpec(
         "pid", None, "observer")
-    setup = prepare(scenario, loop, RunOptions(params=params, duration=duration))
+    setup = prepare(scenario, loop, RunOptions(params=params, duration=duration, current=current,
+                                               actuators=actuators))
     exported = np.array(library.vehicle.p[:], dtype=np.float64)
     if not np.array_equal(exported, _rounder(library.dtype == np.float32)(setup.params.array())):
         raise ArgumentError(f"params: {library.path} was exported for another vehicle than "
                             f"{setup.params.name}")
+    conditions = setup.conditions
+    if not conditions.timing.is_default:
+        raise ArgumentError(f"scenario {scenario}: run_in_loop does not model sensor timing "
+                            "(its [sensor_timing]); use a scenario without it")
+    two_phase = not (conditions.actuators.is_ideal and conditions.copy_actuators.is_ideal)
+    field = not conditions.nominal
     pose_fn = function("glider_pose", p=setup.params)
     measure = function("glider_measure")
-    plant, copy = RK4Plant(setup.plant_params, setup.dt, 1), RK4Plant(setup.params, setup.dt, 1)
+    copy = RK4Plant(setup.params, setup.dt, 1)
+    if field:
+        a = setup.arguments
+        plant = function("glider_rk4_in_current", p=setup.plant_params, current=a["current"],
+                         h=np.array([setup.dt]))
+        act = function("glider_actuate", actuators=a["actuators"], p=setup.plant_params)
+        copy_act = function("glider_actuate", actuators=a["copy_actuators"], p=setup.params)
+    else:
+        rk4 = RK4Plant(setup.plant_params, setup.dt, 1)
     z0 = function("glider_observer_start").evaluate(x=setup.start, noise=setup.noise[0],
                                                     init_error=setup.init_error)["z_hat"]
-    x, xc = setup.start.copy(), setup.x_copy.copy()
+    if isinstance(heading_turns, bool) or not isinstance(heading_turns, (int, np.integer)):
+        raise ArgumentError(f"heading_turns must be a whole number of turns, got {heading_turns!r}")
+    if (isinstance(position_offset, bool) or not isinstance(position_offset, (int, float))
+            or not math.isfinite(position_offset)):
+        raise ArgumentError(f"position_offset must be a finite number of metres, got {position_offset!r}")
+    shift = np.r_[position_offset, position_offset, 0, 0, 0, 2 * math.pi * heading_turns, np.zeros(6)]
+    x, xc = setup.start + shift, setup.x_copy + shift
+    position = copy_position = setup.u_copy[0]
     g = library.start(measure.evaluate(x=x, noise=setup.noise[0])["y"], z0[3:6], controller)
     n = setup.n
     rec = {"t": setup.t, "x": np.zeros((n, 12)), "x_copy": np.zeros((n, 12)), "u": np.zeros((n, 3)),
-           "flags": np.zeros((n, len(vector("flags")))), "status": np.zeros(n, dtype=int)}
+           "u_cmd": np.zeros((n, 3)), "flags": np.zeros((n, len(vector("flags")))),
+           "status": np.zeros(n, dtype=int)}
     for k in range(n):
-        ref = pose_fn.evaluate(x=xc, u=setup.u_copy[k])
+        u_copy = setup.u_copy[k]
+        if field:
+            u_copy = copy_position = copy_act.evaluate(position=copy_position, command=u_copy)["next"]
+        ref = pose_fn.evaluate(x=xc, u=u_copy)
         y = measure.evaluate(x=x, noise=setup.noise[k])["y"]
-        out = library.step(g, y, ref["pose"], ref["pose_dot"], ref["pose_ddot"])
-        u = np.array(out.u[:], dtype=np.float64)
-        rec["x"][k], rec["x_copy"][k], rec["u"][k] = x, xc, u
-        rec["flags"][k], rec["status"][k] = out.flags[:], out.status
-        x, xc = plant.advance(x, u), copy.advance(xc, setup.u_copy[k])
+        if two_phase:
+            out = library.control_step(g, y, ref["pose"], ref["pose_dot"], ref["pose_ddot"])
+            command = np.array(out.u[:], dtype=np.float64)
+            u = position = act.evaluate(position=position, command=command)["next"]
+            status = out.status | library.applied(g, u)
+        else:
+            out = library.step(g, y, ref["pose"], ref["pose_dot"], ref["pose_ddot"])
+            u = command = np.array(out.u[:], dtype=np.float64)
+            status = out.status
+        rec["x"][k], rec["x_copy"][k], rec["u"][k], rec["u_cmd"][k] = x - shift, xc - shift, u, command
+        rec["flags"][k], rec["status"][k] = out.flags[:], status
+        if field:
+            x = plant.evaluate(x=x, u=u, t=np.array([k * setup.dt]))["x_next"]
+        else:
+            x = rk4.advance(x, u)
+        xc = copy.advance(xc, u_copy)
     return rec

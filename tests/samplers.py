@@ -50,6 +50,15 @@ def random_robust_state(rng, x):
                            rng.uniform(-0.01, 0.01, 6)]]
 
 
+def random_robust_local(rng, x):
+    """The robust law's measurement-centred memory: as :func:`random_robust_state`, the prediction
+    as its offset from a last state near ``x``."""
+    absolute = random_robust_state(rng, x)
+    last = x + np.r_[rng.uniform(-0.02, 0.02, 3), rng.uniform(-0.01, 0.01, 3),
+                     rng.uniform(-0.005, 0.005, 6)]
+    return np.r_[absolute[:7], absolute[7:] - last, last]
+
+
 def random_current(rng):
     """A current with every part: uniform, tide and a profile of a random number of knots."""
     from glider.field import Current
@@ -148,7 +157,8 @@ def sample_inputs(name: str, signature: dict, rng: np.random.Generator, params, 
         "gradient": lambda: rng.uniform(-0.02, 0.02, 3) * np.r_[1, 1, 0],
         "rate": lambda: rng.uniform(-1e-4, 1e-4, 3) * np.r_[1, 1, 0],
         "robust_gains": lambda: np.r_[rng.uniform(0, 2), rng.uniform(0, 2, 2), float(rng.uniform() < 0.7)],
-        "robust_state": lambda: random_robust_state(rng, x),
+        "robust_state": lambda: (random_robust_local(rng, x) if kinds["robust_state"] == "robust_local"
+                                 else random_robust_state(rng, x)),
         "x_seen": lambda: x + rng.normal(0, 0.005, 12),
         "zeta": lambda: rng.uniform(-0.2, 0.2, 3),
         "F": lambda: rng.uniform(-1, 1, (3, 5)),

@@ -4,6 +4,7 @@ against the package (golden vectors, in the loop), on a Cortex-M4 where the tool
 from __future__ import annotations
 
 import json
+import math
 import re
 import shutil
 import subprocess
@@ -18,6 +19,7 @@ import glider
 from derive import catalog, embedded  # noqa: F401  (catalog declares the functions)
 from derive import export as derive_export
 from derive.registry import REGISTRY, Spec, laws
+from glider._native import function
 from glider.cli import main
 from glider.errors import ArgumentError
 from glider.export import HostLibrary, export_c, export_laws, export_manifest, run_in_loop, source_dir
@@ -90,30 +92,43 @@ def test_unused_parameters_get_a_void_cast_and_minmax_a_ternary():
 # ---- the generated export sources --------------------------------------------------------------
 
 def test_the_export_offers_every_registered_law():
-    """Data-driven: the laws of the export are the registry's (Spec.law), with one signature."""
+    """Data-driven: the laws of the export are the registry's (Spec.law), each with the stateless
+    signature or, for a law with memory (Spec.update), the memory signature and its update."""
     meta = export_manifest()
     assert meta["laws"] == laws() and sorted(meta["laws"]) == export_laws()
-    assert set(laws()) >= {"simplified", "exact"}
+    assert set(laws()) >= {"simplified", "exact", "robust"}
+    assert meta["updates"] == derive_export.updates() == {"robust": "glider_robust_update_local"}
     for law, name in laws().items():
-        assert [a.name for a in REGISTRY[name].inputs] == list(derive_export.LAW_INPUTS), law
-        assert (source_dir() / "f32" / f"{name}.c").is_file()
+        spec = REGISTRY[name]
+        want = derive_export.MEMORY_LAW_INPUTS if spec.update else derive_export.LAW_INPUTS
+        assert tuple(a.name for a in spec.inputs) == want, law
+        for generated in (name, spec.update) if spec.update else (name,):
+            assert (source_dir() / "f32" / f"{generated}.c").is_file()
+    update = REGISTRY["glider_robust_update_local"]
+    assert tuple(a.name for a in update.inputs) == derive_export.UPDATE_INPUTS
 
 
 def test_a_new_law_is_exported_by_its_registration_alone(tmp_path, monkeypatch):
-    """What `--law robust` will need: a Spec registered with law="robust" (here a stand-in with the
-    simplified law's expressions) appears in the export's sources and manifest, nothing else."""
+    """A Spec registered with a new law (here a stand-in with the simplified law's expressions)
+    appears in the export's sources and manifest, nothing else; a law with memory whose update
+    does not have the wrapper's signature is refused."""
     base = REGISTRY["glider_controller"]
-    robust = Spec("glider_controller_robust", base.unit, base.inputs, base.outputs, base.build,
-                  doc="stand-in", law="robust")
-    monkeypatch.setitem(REGISTRY, robust.name, robust)
-    wanted = [*laws().values(), *derive_export.OBSERVER_FUNCTIONS, derive_export.PID_FUNCTION]
-    functions = {n: REGISTRY[n].function() for n in wanted}
+    other = Spec("glider_controller_other", base.unit, base.inputs, base.outputs, base.build,
+                 doc="stand-in", law="other")
+    monkeypatch.setitem(REGISTRY, other.name, other)
+    functions = {n: REGISTRY[n].function() for n in derive_export.exported_functions()}
     text = derive_export.generate_export(tmp_path, functions)
     meta = json.loads(text)
-    assert meta["laws"]["robust"] == "glider_controller_robust"
+    assert meta["laws"]["other"] == "glider_controller_other" and "other" not in meta["updates"]
     for precision in ("f64", "f32"):
-        source = (tmp_path / "export" / precision / "glider_controller_robust.c").read_text()
-        assert "int glider_controller_robust(const casadi_real** arg" in source
+        source = (tmp_path / "export" / precision / "glider_controller_other.c").read_text()
+        assert "int glider_controller_other(const casadi_real** arg" in source
+    robust = REGISTRY["glider_controller_robust_local"]
+    broken = Spec(robust.name, robust.unit, robust.inputs, robust.outputs, robust.build,
+                  law="robust", update="glider_robust_update")   # the absolute form's update
+    monkeypatch.setitem(REGISTRY, robust.name, broken)
+    with pytest.raises(ValueError, match="its update glider_robust_update has the signature"):
+        derive_export.generate_export(tmp_path, functions)
 
 
 def test_edited_or_foreign_sources_are_refused(tmp_path, monkeypatch):
@@ -179,6 +194,68 @@ def test_local_observer_matches_the_observer(name, lib, params, p_vec, rng):
     assert worst <= 1e-12, worst
 
 
+def _local_memory(absolute: np.ndarray, last: np.ndarray) -> np.ndarray:
+    """The measurement-centred memory of the package's robust memory, relative to ``last``."""
+    return np.r_[absolute[:7], absolute[7:] - last, last]
+
+
+def test_local_robust_law_is_the_robust_law(lib, params, p_vec, rng):
+    """The export's robust law (measurement-centred memory) is the package's (absolute memory):
+    the command, the state it sees, and the memory after the period (prediction = last + offset),
+    compiled, double, 1e-12 relative."""
+    law, law_local = lib.function("glider_controller_robust"), lib.function("glider_controller_robust_local")
+    update, update_local = lib.function("glider_robust_update"), lib.function("glider_robust_update_local")
+    worst = {"law": 0.0, "memory": 0.0}
+    for _ in range(200):
+        inputs = sample_inputs("glider_controller_robust", law.signature, rng, params, p_vec)
+        absolute = inputs.pop("robust_state")
+        last = inputs["x"] + rng.uniform(-0.02, 0.02, 12)
+        want = law(robust_state=absolute, **inputs)
+        got = law_local(robust_state=_local_memory(absolute, last), **inputs)
+        for key, value in want.items():
+            worst["law"] = max(worst["law"], relative_error(got[key], value))
+        u = rng.uniform(params.limits.lower, params.limits.upper)
+        common = dict(zeta=want["zeta"], F=want["F"], u=u, robust_gains=inputs["robust_gains"],
+                      p=inputs["p"], dt=inputs["dt"])
+        nxt = update(robust_state=absolute, x_seen=want["x_seen"], **common)["robust_state_next"]
+        nxt_local = update_local(robust_state=_local_memory(absolute, last), x=inputs["x"],
+                                 **common)["robust_state_next"]
+        assert np.array_equal(nxt_local[19:31], inputs["x"] if nxt[0] else np.zeros(12))
+        rebuilt = np.r_[nxt_local[:7], nxt_local[7:19] + nxt_local[19:31]]
+        worst["memory"] = max(worst["memory"], relative_error(rebuilt, nxt))
+    assert max(worst.values()) <= 1e-12, worst
+
+
+def test_local_robust_law_takes_a_heading_that_wraps(params):
+    """The measurement-centred memory keeps psi relative to the last one given: fed the heading
+    wrapped to (-pi, pi] (a compass) instead of continuous, along a spiral that turns several
+    times, the robust law commands the same inputs (1e-9) and keeps the same memory (up to whole
+    turns in psi)."""
+    run = glider.simulate("spiral", "bc-robust", params=params, duration=200.0)
+    assert np.ptp(run.x[:, 5]) > 4 * np.pi           # several turns: the wrap is exercised
+    constants = dict(p=params, gains=glider.BacksteppingGains.default(),
+                     robust_gains=glider.RobustGains.default(), dt=np.array([0.02]))
+    law = function("glider_controller_robust_local", **constants)
+    update = function("glider_robust_update_local", **{k: v for k, v in constants.items()
+                                                       if k != "gains"})
+    memory = {"continuous": np.zeros(31), "wrapped": np.zeros(31)}
+    for k in range(run.x.shape[0]):
+        outs = {}
+        for form in memory:
+            x = run.x[k].copy()
+            if form == "wrapped":
+                x[5] = math.atan2(math.sin(x[5]), math.cos(x[5]))
+            out = law(x=x, pd=run.blocks["pose"][k], dpd=run.blocks["pose_dot"][k],
+                      ddpd=run.blocks["pose_ddot"][k], robust_state=memory[form])
+            memory[form] = update(robust_state=memory[form], x=x, zeta=out["zeta"], F=out["F"],
+                                  u=run.u[k])["robust_state_next"]
+            outs[form] = out
+        assert np.abs(outs["wrapped"]["u"] - outs["continuous"]["u"]).max() <= 1e-9, k
+        turns = (memory["continuous"] - memory["wrapped"]) / (2 * np.pi)
+        assert np.abs(np.delete(turns, 24)).max() * 2 * np.pi <= 1e-9, k
+        assert abs(turns[24] - round(turns[24])) <= 1e-9, k
+
+
 def test_the_measurement_centred_form_rests_on_translation_invariance():
     from derive import observer
 
@@ -191,7 +268,8 @@ def test_the_measurement_centred_form_rests_on_translation_invariance():
 
 # ---- the exported library ---------------------------------------------------------------------
 
-EXPORTS = [("exact", False), ("exact", True), ("simplified", False), ("simplified", True)]
+EXPORTS = [("exact", False), ("exact", True), ("simplified", False), ("simplified", True),
+           ("robust", False), ("robust", True)]
 
 
 @pytest.fixture(scope="module")
@@ -225,6 +303,9 @@ def test_exported_library_passes_its_own_tests(exports, law, single):
     assert f"glider_robot {law} {'float' if single else 'double'} struct" in done.stdout
     assert "import only libm" in done.stdout and "no writable data" in done.stdout
     assert "period  9 status 0" in done.stdout        # the example ran
+    assert done.stdout.count("two-phase  pass") == 2  # glider_control_step + glider_control_applied
+    if law == "robust":                                # its memory is compared, block by block
+        assert done.stdout.count("d_hat") >= 8 and "GROUPS calibration=1 law=31 advance=31" in done.stdout
 
 
 @needs_cc
@@ -274,7 +355,7 @@ def test_export_is_deterministic(tmp_path):
 
 def test_export_errors_are_one_line(tmp_path, capsys):
     cases = [
-        (["--law", "robust"], "--law 'robust'"),
+        (["--law", "nope"], "--law 'nope'"),
         (["--law", "exact", "--vehicle", "rogue"], "--vehicle rogue: a glide vehicle"),
         (["--law", "exact", "--vehicle", "seawing"], "--vehicle seawing: a roll vehicle"),
         (["--law", "exact", "--vehicle", str(tmp_path / "none.toml")], "none.toml: [file]"),
@@ -290,6 +371,10 @@ def test_export_errors_are_one_line(tmp_path, capsys):
     assert "is not a folder" in capsys.readouterr().err
     with pytest.raises(ArgumentError, match="dt"):
         export_c(tmp_path / "x", law="exact", dt=0.0)
+    with pytest.raises(ArgumentError, match="robust_gains: the exact law has no such settings"):
+        export_c(tmp_path / "x", law="exact", robust_gains=glider.RobustGains.default())
+    with pytest.raises(glider.GainError, match="smooth"):
+        export_c(tmp_path / "x", law="robust", robust_gains={"smooth": 0.5})
     assert not (tmp_path / "out").exists() or not any((tmp_path / "out").glob("*.c"))
 
 
@@ -313,7 +398,7 @@ def libraries(exports):
     return {key: HostLibrary(folder) for key, folder in exports.items()}
 
 
-@pytest.mark.parametrize("law", ["exact", "simplified"])
+@pytest.mark.parametrize("law", ["exact", "simplified", "robust"])
 def test_double_library_in_the_loop_is_the_package(libraries, law):
     """The double export in the package's closed loop gives the package's own run."""
     run = run_in_loop(libraries[law, False], "spiral", duration=60.0)
@@ -322,8 +407,27 @@ def test_double_library_in_the_loop_is_the_package(libraries, law):
     assert np.array_equal(run["flags"], package.blocks["flags"])
 
 
+def test_two_phase_step_in_the_loop_is_the_package_with_actuators(libraries, monkeypatch):
+    """The vehicle's actuators (rate limits) and a current: the double robust export run with
+    glider_control_step, then glider_control_applied with the actuators' positions, gives the
+    package's bc-robust+obs run in the field (whose observer and estimator take the applied input).
+    Reporting the command instead (the applied input ignored) does not."""
+    kwargs = dict(duration=60.0, actuators="vehicle", current=(0.05, -0.02, 0.0))
+    lib = libraries["robust", False]
+    run = run_in_loop(lib, "sawtooth", **kwargs)
+    package = glider.simulate("sawtooth", "bc-robust+obs", **kwargs)
+    assert np.abs(run["u"] - run["u_cmd"]).max() > 0.1       # the actuators do lag the command
+    assert np.abs(run["x"] - package.x).max() <= 1e-9
+    assert np.abs(run["u_cmd"] - package.blocks["u_cmd"]).max() <= 1e-9
+    assert np.array_equal(run["flags"], package.blocks["flags"])
+    real = lib.applied
+    monkeypatch.setattr(lib, "applied", lambda g, u: real(g, g.u_pending[:]))
+    wrong = run_in_loop(lib, "sawtooth", **kwargs)
+    assert np.abs(wrong["x"] - package.x).max() > 1e-3
+
+
 @pytest.mark.parametrize("scenario", ["sawtooth", "spiral", "arbitrary"])
-@pytest.mark.parametrize("law", ["exact", "simplified"])
+@pytest.mark.parametrize("law", ["exact", "simplified", "robust"])
 def test_float32_in_the_loop(libraries, scenario, law):
     """float32 controller and observer against float64, the same plant, noise and reference:
     planar RMS difference <= 1 mm, and no flag raised that float64 does not raise."""
@@ -337,30 +441,60 @@ def test_float32_in_the_loop(libraries, scenario, law):
     assert np.abs(r32["x"][:, 2] - r64["x"][:, 2]).max() <= 1e-3
 
 
-@pytest.mark.parametrize("law", ["exact", "simplified"])
+@pytest.mark.parametrize("turns", [100, 1000])
+def test_float32_robust_law_with_a_wound_up_heading(libraries, turns):
+    """A heading wound up over a long spiral mission (100 or 1000 turns added to psi: the same
+    run in exact arithmetic): the float32 robust law stays within 1 mm planar RMS of float64 on
+    the sawtooth, as the exact law does. The robust law's memory in the package's absolute form
+    loses there (0.6 mm at 100 turns, 5.5 mm at 1000, measured): its filter keeps the predicted
+    heading, rounded to the float spacing of psi at every period, and amplifies that rounding by
+    (tau + dt) / dt; the export's measurement-centred memory does not (make bench-embedded)."""
+    r64 = run_in_loop(libraries["robust", False], "sawtooth", heading_turns=turns)
+    r32 = run_in_loop(libraries["robust", True], "sawtooth", heading_turns=turns)
+    planar = np.hypot(*(r32["x"][:, 0:2] - r64["x"][:, 0:2]).T)
+    assert np.sqrt(np.mean(planar**2)) <= 1e-3
+    assert not (r32["status"] != 0).any()
+
+
+@pytest.mark.parametrize("law", ["exact", "simplified", "robust"])
 def test_float32_law_on_random_states(libraries, params, law):
     """Over the envelope (seeded random states and references, a third within eps of the
-    target), the float32 law raises exactly the float64 law's flags and commands the same input
-    to 1e-3 of each actuator's range (measured: 5e-5), the exact law's quadratic root and its
-    no-real-root branch included."""
+    target; for the robust law random memories too), the float32 law raises exactly the float64
+    law's flags and commands the same input to 1e-3 of each actuator's range (measured: 5e-5),
+    the exact law's quadratic root and its no-real-root branch included.
+
+    One exception, for the robust law only (its disturbance estimate shifts the quadratic of row 2
+    further): the no-real-root branch with the vertex far outside the tail's range (|delta_raw| >
+    10 delta_max, 0.5 % of the draws). There the tail angle is the vertex -b / 2a of a quadratic
+    whose curvature a nearly cancels (a 1e-8 change in the f_ij moves it by 1e-2 rad), rp1 is
+    solved at that meaningless unsaturated angle, and float32 commands rp1 within 1e-2 of its
+    range (measured: one draw at 1.6e-3, the rest below 3.2e-5); the flags, and so the saturated
+    m0 and delta, are the same. A property of the exact law's vertex branch, not of the export."""
     from tests.conftest import random_state
-    from tests.samplers import random_reference
+    from tests.samplers import random_reference, random_robust_local
 
     rng = np.random.default_rng(7)
     span = params.limits.upper - params.limits.lower
     lib32, lib64 = libraries[law, True], libraries[law, False]
-    worst, raised = 0.0, np.zeros(8, dtype=bool)
+    worst, worst_vertex, raised = 0.0, 0.0, np.zeros(8, dtype=bool)
     for _ in range(20000):
         x = random_state(rng)
         ref = random_reference(rng, x, near=rng.uniform() < 0.3)
         x, ref = np.float32(x).astype(float), [np.float32(r).astype(float) for r in ref]
-        o32, o64 = lib32.evaluate_law(x, *ref), lib64.evaluate_law(x, *ref)
+        memory = np.float32(random_robust_local(rng, x)).astype(float) if law == "robust" else None
+        o32, o64 = lib32.evaluate_law(x, *ref, memory=memory), lib64.evaluate_law(x, *ref, memory=memory)
         assert list(o32.flags) == list(o64.flags), (x, ref)
         raised |= np.array(o64.flags[:], dtype=bool)
-        worst = max(worst, float(np.max(np.abs(np.array(o32.u[:]) - np.array(o64.u[:])) / span)))
+        error = float(np.max(np.abs(np.array(o32.u[:]) - np.array(o64.u[:])) / span))
+        far_vertex = o64.flags[5] and abs(o64.u_raw[2]) > 10 * params.limits.upper[2]
+        if law == "robust" and far_vertex:
+            worst_vertex = max(worst_vertex, error)
+        else:
+            worst = max(worst, error)
     assert worst <= 1e-3, worst
+    assert worst_vertex <= 1e-2, worst_vertex
     assert raised[:3].all() and raised[6]          # saturation and near_target were exercised
-    assert raised[5] == (law == "exact")           # and the exact law's no-real-root branch
+    assert raised[5] == (law != "simplified")      # and the exact law's no-real-root branch
 
 
 def test_safe_input_and_held_memory_in_the_loop(libraries):
@@ -377,6 +511,39 @@ def test_safe_input_and_held_memory_in_the_loop(libraries):
     assert again.status == good.status == 0 and np.isfinite(list(again.u)).all()
 
 
+def test_robust_memory_restarts_and_the_two_phase_step_in_c(libraries):
+    """The robust export: a NaN measurement gives the safe input, holds the observer and restarts
+    the law's memory (status 1 | 2 | 4); the next period starts it again. The two-phase step:
+    glider_control_applied needs an open period (-5), refuses a non-finite input (-1, the period
+    stays open), and an unreported period is closed with its command by the next control step
+    (the same memory as glider_step)."""
+    lib = libraries["robust", True]
+    y0 = np.r_[0, 0, 1.0, 0, -0.45, 0, 0, 0, 0]
+    ref = (np.r_[0.5, 0, 1.0, -0.45], np.r_[0.25, 0, 0.1, 0], np.zeros(4))
+    g = lib.start(y0, [0.25, 0, 0.01])
+    assert lib.step(g, y0, *ref).status == 0 and g.robust_state[0] == 1
+    before = list(g.r_hat)
+    bad = lib.step(g, np.r_[y0[:5], np.nan, y0[6:]], *ref)
+    assert bad.status == 7 and list(bad.u) == [0.0, 0.0, 0.0] and bad.flags[7] == 1
+    assert list(g.r_hat) == before and not any(g.robust_state)
+    again = lib.step(g, y0, *ref)
+    assert again.status == 0 and g.robust_state[0] == 1 and np.isfinite(list(again.u)).all()
+
+    a, b = lib.start(y0, [0.25, 0, 0.01]), lib.start(y0, [0.25, 0, 0.01])
+    assert lib.applied(a, [0, 0, 0]) == -5
+    for k in range(5):
+        y = y0 + 0.01 * k
+        out_a = lib.control_step(a, y, *ref)
+        if k == 2:
+            assert lib.applied(a, [np.nan, 0, 0]) == -1 and a.pending == 1
+        elif k != 3:
+            assert lib.applied(a, out_a.u[:]) == 0 and a.pending == 0
+        out_b = lib.step(b, y, *ref)
+        assert list(out_a.u) == list(out_b.u)
+    assert lib.applied(a, out_a.u[:]) == -5          # closed once only
+    assert list(a.robust_state) == list(b.robust_state) and list(a.r_hat) == list(b.r_hat)
+
+
 def test_in_the_loop_refuses_another_vehicle(libraries, params):
     with pytest.raises(ArgumentError, match="exported for another vehicle"):
         run_in_loop(libraries["exact", False], "spiral", params=params.replace(m1=5.3), duration=1.0)
@@ -386,15 +553,18 @@ def test_in_the_loop_refuses_another_vehicle(libraries, params):
 
 @needs_cc
 @needs_arm
+@pytest.mark.parametrize("law", ["exact", "robust"])
 @pytest.mark.parametrize("single", [True, False], ids=["f32", "f64"])
-def test_cortex_m4(exports, single):
+def test_cortex_m4(exports, single, law):
     """Cross-compiled for a Cortex-M4F (hard float), the golden vectors pass on the emulated
     mps2-an386; sizes per function and instruction counts are reported."""
-    folder = exports["exact", single]
+    folder = exports[law, single]
     sizes = _make(folder, "m4")
     assert sizes.returncode == 0, sizes.stdout[-2000:] + sizes.stderr[-2000:]
     flash = dict(re.findall(r"SIZE (\w+) flash (\d+)", sizes.stdout))
-    assert int(flash["glider_controller_exact"]) > 1000 and int(flash["wrapper"]) > 100
+    assert int(flash[derive_export.laws()[law]]) > 1000 and int(flash["wrapper"]) > 100
+    if law == "robust":
+        assert int(flash["glider_robust_update_local"]) > 1000
     assert "no writable data" in sizes.stdout
     if single:
         assert "(single precision)" in sizes.stdout
@@ -403,7 +573,8 @@ def test_cortex_m4(exports, single):
     count = _make(folder, "m4-count")
     assert count.returncode == 0, count.stdout[-2000:] + count.stderr[-2000:]
     means = {g: float(m) for g, m in re.findall(r"COUNT (\w+) calls \d+ mean ([\d.]+)", count.stdout)}
-    assert set(means) == {"law", "bc", "pid"} and means["bc"] > means["law"] > 0
+    assert set(means) == {"law", "bc", "pid"} | ({"advance"} if law == "robust" else set())
+    assert means["bc"] > means["law"] > 0
     assert (means["bc"] < 20_000) if single else (means["bc"] > 50_000)   # FPU vs soft double
 
 

@@ -11,6 +11,9 @@
 
 #include "glider_robot.h"
 #include GLIDER_LAW_HEADER
+#if GLIDER_ROBUST
+#include GLIDER_UPDATE_HEADER
+#endif
 #include "glider_observer_estimate_local.h"
 #include "glider_observer_step_local.h"
 #include "glider_pid.h"
@@ -24,7 +27,12 @@
 /* Every generated function takes exactly the buffers passed below (the law's signature is checked
  * by derive/export.py): the pointer arrays are filled completely, without a zeroing memset. */
 #define GLIDER_ASSERT(name, cond) typedef char glider_assert_##name[(cond) ? 1 : -1]
+#if GLIDER_ROBUST
+GLIDER_ASSERT(law_args, GLIDER_LAW_SZ_ARG == 9 && GLIDER_LAW_SZ_RES == 9);
+GLIDER_ASSERT(update_args, GLIDER_UPDATE_SZ_ARG == 8 && GLIDER_UPDATE_SZ_RES == 1);
+#else
 GLIDER_ASSERT(law_args, GLIDER_LAW_SZ_ARG == 6 && GLIDER_LAW_SZ_RES == 8);
+#endif
 GLIDER_ASSERT(estimate_args, glider_observer_estimate_local_SZ_ARG == 4
               && glider_observer_estimate_local_SZ_RES == 1);
 GLIDER_ASSERT(step_args, glider_observer_step_local_SZ_ARG == 7
@@ -70,6 +78,15 @@ static int guard(glider_output *out)
 int glider_config_ok(const glider_config *c)
 {
     if (c == NULL) return 0;
+#if GLIDER_ROBUST
+    {
+        int i;
+        for (i = 0; i < GLIDER_N_ROBUST_GAINS; i++)
+            if (!isfinite(c->robust_gains[i]) || c->robust_gains[i] < 0) return 0;
+        if (c->robust_gains[GLIDER_ROBUST_GAINS_smooth] != 0
+            && c->robust_gains[GLIDER_ROBUST_GAINS_smooth] != 1) return 0;
+    }
+#endif
     return all_finite(c->p, GLIDER_N_PARAMS) && all_finite(c->gains, GLIDER_N_GAINS)
         && all_finite(c->obs_gains, GLIDER_N_OBS_GAINS) && all_finite(c->pid_gains, GLIDER_N_PID_GAINS)
         && isfinite(c->dt) && c->dt > 0;
@@ -92,6 +109,10 @@ int glider_init(glider *g, const glider_config *config, int controller,
     clear(g->r_hat, 3);
     copy(g->r_hat + 3, v0, 3);
     clear(g->pid_state, GLIDER_N_PID_STATE);
+#if GLIDER_ROBUST
+    clear(g->robust_state, GLIDER_N_ROBUST_LOCAL);
+#endif
+    g->pending = 0;
     g->steps = 0;
     return GLIDER_OK;
 }
@@ -133,6 +154,60 @@ int glider_observe(glider *g, const glider_real y[GLIDER_N_MEASUREMENT],
     return GLIDER_OK;
 }
 
+#if GLIDER_ROBUST
+int glider_robust_law(const glider_config *c, const glider_real robust_state[GLIDER_N_ROBUST_LOCAL],
+                      const glider_real x[GLIDER_N_STATE], const glider_reference *ref,
+                      glider_output *out)
+{
+    const glider_real *arg[GLIDER_LAW_SZ_ARG];
+    glider_real *res[GLIDER_LAW_SZ_RES];
+    if (c == NULL || robust_state == NULL || x == NULL || ref == NULL || out == NULL)
+        return GLIDER_EINVAL;
+    arg[0] = x;
+    arg[1] = ref->pose;
+    arg[2] = ref->pose_dot;
+    arg[3] = ref->pose_ddot;
+    arg[4] = c->gains;
+    arg[5] = c->robust_gains;
+    arg[6] = c->p;
+    arg[7] = robust_state;
+    arg[8] = &c->dt;
+    res[0] = out->u;
+    res[1] = out->u_raw;
+    res[2] = out->errors;
+    res[3] = out->rates;
+    res[4] = out->zeta;
+    res[5] = out->lyapunov;
+    res[6] = out->F;
+    res[7] = out->flags;
+    res[8] = out->x_seen;
+    if (GLIDER_LAW_FN(arg, res, 0, 0, 0)) return GLIDER_EGENERATED;
+    return guard(out);
+}
+
+int glider_robust_advance(const glider_config *c, glider_real robust_state[GLIDER_N_ROBUST_LOCAL],
+                          const glider_real x[GLIDER_N_STATE], const glider_real zeta[GLIDER_N_ZETA],
+                          const glider_real F[15], const glider_real u_applied[GLIDER_N_INPUT])
+{
+    const glider_real *arg[GLIDER_UPDATE_SZ_ARG];
+    glider_real *res[GLIDER_UPDATE_SZ_RES];
+    glider_real next[GLIDER_N_ROBUST_LOCAL];
+    if (c == NULL || robust_state == NULL || x == NULL || zeta == NULL || F == NULL
+        || u_applied == NULL) return GLIDER_EINVAL;
+    arg[0] = robust_state;
+    arg[1] = x;
+    arg[2] = zeta;
+    arg[3] = F;
+    arg[4] = u_applied;
+    arg[5] = c->robust_gains;
+    arg[6] = c->p;
+    arg[7] = &c->dt;
+    res[0] = next;
+    if (GLIDER_UPDATE_FN(arg, res, 0, 0, 0)) return GLIDER_EGENERATED;
+    copy(robust_state, next, GLIDER_N_ROBUST_LOCAL);  /* finite: the update restarts otherwise */
+    return next[GLIDER_ROBUST_LOCAL_started] != 0 ? GLIDER_OK : GLIDER_MEMORY_RESTARTED;
+}
+#else
 int glider_law(const glider_config *c, const glider_real x[GLIDER_N_STATE],
                const glider_reference *ref, glider_output *out)
 {
@@ -156,6 +231,7 @@ int glider_law(const glider_config *c, const glider_real x[GLIDER_N_STATE],
     if (GLIDER_LAW_FN(arg, res, 0, 0, 0)) return GLIDER_EGENERATED;
     return guard(out);
 }
+#endif
 
 int glider_pid_law(const glider_config *c, glider_real pid_state[GLIDER_N_PID_STATE],
                    const glider_real x[GLIDER_N_STATE], const glider_reference *ref,
@@ -191,23 +267,77 @@ int glider_pid_law(const glider_config *c, glider_real pid_state[GLIDER_N_PID_ST
     return status;
 }
 
+int glider_control_applied(glider *g, const glider_real u_applied[GLIDER_N_INPUT])
+{
+    glider_real u[GLIDER_N_INPUT];
+    int status;
+    if (g == NULL || g->config == NULL || u_applied == NULL) return GLIDER_EINVAL;
+    if (!g->pending) return GLIDER_ENOSTEP;
+    if (!all_finite(u_applied, GLIDER_N_INPUT)) return GLIDER_EINVAL;
+    copy(u, u_applied, GLIDER_N_INPUT);
+    status = glider_observe(g, g->y_pending, u);
+    if (status < 0) return status;
+#if GLIDER_ROBUST
+    if (g->controller == GLIDER_BACKSTEPPING) {
+        int advanced = glider_robust_advance(g->config, g->robust_state, g->x_pending,
+                                             g->zeta_pending, g->F_pending, u);
+        if (advanced < 0) return advanced;
+        status |= advanced;
+    }
+#endif
+    g->pending = 0;
+    return status;
+}
+
+int glider_control_step(glider *g, const glider_real y[GLIDER_N_MEASUREMENT],
+                        const glider_reference *ref, glider_output *out)
+{
+    int status = GLIDER_OK, done;
+    if (g == NULL || g->config == NULL || y == NULL || ref == NULL || out == NULL)
+        return GLIDER_EINVAL;
+    if (g->pending) {  /* the last period was not reported: its command was applied */
+        done = glider_control_applied(g, g->u_pending);
+        if (done < 0) return done;
+        status |= done;
+    }
+    done = glider_estimate(g, y, out->x_hat);
+    if (done < 0) return done;
+    if (g->controller == GLIDER_PID) {
+        done = glider_pid_law(g->config, g->pid_state, out->x_hat, ref, out);
+#if GLIDER_ROBUST
+        copy(out->x_seen, out->x_hat, GLIDER_N_STATE);
+#endif
+    } else {
+#if GLIDER_ROBUST
+        done = glider_robust_law(g->config, g->robust_state, out->x_hat, ref, out);
+#else
+        done = glider_law(g->config, out->x_hat, ref, out);
+#endif
+    }
+    if (done < 0) return done;
+    status |= done;
+    copy(g->y_pending, y, GLIDER_N_MEASUREMENT);
+    copy(g->u_pending, out->u, GLIDER_N_INPUT);
+#if GLIDER_ROBUST
+    copy(g->x_pending, out->x_hat, GLIDER_N_STATE);
+    copy(g->zeta_pending, out->zeta, GLIDER_N_ZETA);
+    copy(g->F_pending, out->F, 15);
+#endif
+    g->pending = 1;
+    g->steps++;
+    out->status = status;
+    return status;
+}
+
 int glider_step(glider *g, const glider_real y[GLIDER_N_MEASUREMENT], const glider_reference *ref,
                 glider_output *out)
 {
-    int status, observed;
-    if (g == NULL || g->config == NULL || y == NULL || ref == NULL || out == NULL)
-        return GLIDER_EINVAL;
-    status = glider_estimate(g, y, out->x_hat);
+    int status, applied;
+    status = glider_control_step(g, y, ref, out);
     if (status < 0) return status;
-    if (g->controller == GLIDER_PID)
-        status = glider_pid_law(g->config, g->pid_state, out->x_hat, ref, out);
-    else
-        status = glider_law(g->config, out->x_hat, ref, out);
-    if (status < 0) return status;
-    observed = glider_observe(g, y, out->u);
-    if (observed < 0) return observed;
-    g->steps++;
-    out->status = status | observed;
+    applied = glider_control_applied(g, out->u);
+    if (applied < 0) return applied;
+    out->status = status | applied;
     return out->status;
 }
 

@@ -23,7 +23,8 @@ MATH    := -fno-math-errno -fno-tree-loop-distribute-patterns
 CFLAGS  := $(STRICT) $(OPT) $(MATH) -I. -Itest
 LIB_SRC := $(sort $(wildcard glider_*.c))
 GEN_FN  := $(basename $(filter-out glider_robot.c glider_vehicle.c,$(LIB_SRC)))
-WRAPPER_FN := glider_init glider_step glider_estimate glider_observe glider_law glider_pid_law \
+WRAPPER_FN := glider_init glider_step glider_control_step glider_control_applied glider_estimate \
+              glider_observe glider_law glider_robust_law glider_robust_advance glider_pid_law \
               glider_config_ok glider_build glider_sizeof
 SINGLE  := $(shell sed -n 's/^\#define GLIDER_SINGLE \([01]\).*/\1/p' glider_robot_config.h)
 FLOATCHECK := $(if $(filter 1,$(SINGLE)),float,)

@@ -6,9 +6,25 @@
  *
  * What it does, once per control period (50 Hz by default), for one vehicle:
  *   1. the velocity observer's estimate of the state from the measurement (glider_estimate),
- *   2. the backstepping law (glider_law) or the PID baseline (glider_pid_law) -> the command,
- *   3. the observer's RK4 step over the period with that command (glider_observe).
- * glider_step() does the three in this order, which is the order of the simulation's closed loop.
+ *   2. the backstepping law or the PID baseline (glider_pid_law) -> the command,
+ *   3. after the period, with the input the actuators applied over it: the observer's RK4 step
+ *      (glider_observe) and, for the robust law, the update of its memory (glider_robust_advance).
+ * Two ways to run it, the same values when the actuators apply the command:
+ *   - glider_step(): 1, 2, 3 with the command taken as applied (the order of the simulation's
+ *     closed loop);
+ *   - the two-phase step, for actuators that lag, rate-limit or saturate: glider_control_step() at
+ *     the tick (1, 2), write the command to the actuators, and once the period is over (before the
+ *     next tick) glider_control_applied() with the positions the actuators held over it (3). If
+ *     glider_control_applied() is not called, the next glider_control_step() takes the command as
+ *     applied first (as the package's BacksteppingController.step does).
+ * The law is the export's (GLIDER_LAW_NAME in glider_robot_config.h). The robust law
+ * (GLIDER_ROBUST 1) has memory (a disturbance estimator on the zeta-chain and a model-based
+ * measurement filter; the package's docs/robust.md): it lives in the instance
+ * (glider.robust_state), its settings in the config (robust_gains), and its estimator is fed the
+ * applied input, so a command that saturates or that the actuators cannot follow does not wind
+ * its disturbance estimate up. A heading in any range works (the robust law keeps its memory of
+ * psi relative to the last one given, so a heading that wraps at +-pi or winds up over many turns
+ * costs nothing); keep the positions in a local frame as said below.
  *
  * Conventions. SI units throughout (m, s, kg, rad). Vectors are plain arrays in the orders below
  * (GLIDER_<VECTOR>_<name> is the index of an entry). The state is
@@ -30,7 +46,8 @@
  * Safety. A law meets a non-finite value (a NaN measurement, an overflow): its command is then the
  * safe input (neutral trim, u = 0 within the limits), flags[GLIDER_FLAGS_non_finite] = 1 and the
  * call returns GLIDER_SAFE_INPUT. The observer's and the PID's memory is never overwritten with a
- * non-finite value (GLIDER_MEMORY_HELD: the previous one is kept).
+ * non-finite value (GLIDER_MEMORY_HELD: the previous one is kept); the robust law's memory starts
+ * over instead (GLIDER_MEMORY_RESTARTED: its first period then uses the state as given).
  */
 #ifndef GLIDER_ROBOT_H
 #define GLIDER_ROBOT_H
@@ -163,6 +180,14 @@ enum {
     GLIDER_PID_GAINS_psi_e_ki = 7,
     GLIDER_PID_GAINS_psi_e_kd = 8
 };
+/* robust_gains[4]: w_d tau_angle tau_rate smooth */
+#define GLIDER_N_ROBUST_GAINS 4
+enum {
+    GLIDER_ROBUST_GAINS_w_d = 0,
+    GLIDER_ROBUST_GAINS_tau_angle = 1,
+    GLIDER_ROBUST_GAINS_tau_rate = 2,
+    GLIDER_ROBUST_GAINS_smooth = 3
+};
 /* pid_state[7]: int_z_e int_xi int_psi_e prev_z_e prev_xi prev_psi_e started */
 #define GLIDER_N_PID_STATE 7
 enum {
@@ -190,6 +215,41 @@ enum {
     GLIDER_ANCHOR_x_anchor = 0,
     GLIDER_ANCHOR_y_anchor = 1,
     GLIDER_ANCHOR_z_anchor = 2
+};
+/* robust_local[31]: started d_hat1 d_hat2 d_hat3 zeta_hat1 zeta_hat2 zeta_hat3 dx_pred dy_pred dz_pred dphi_pred dtheta_pred dpsi_pred dv1_pred dv2_pred dv3_pred dw1_pred dw2_pred dw3_pred x_last y_last z_last phi_last theta_last psi_last v1_last v2_last v3_last w1_last w2_last w3_last */
+#define GLIDER_N_ROBUST_LOCAL 31
+enum {
+    GLIDER_ROBUST_LOCAL_started = 0,
+    GLIDER_ROBUST_LOCAL_d_hat1 = 1,
+    GLIDER_ROBUST_LOCAL_d_hat2 = 2,
+    GLIDER_ROBUST_LOCAL_d_hat3 = 3,
+    GLIDER_ROBUST_LOCAL_zeta_hat1 = 4,
+    GLIDER_ROBUST_LOCAL_zeta_hat2 = 5,
+    GLIDER_ROBUST_LOCAL_zeta_hat3 = 6,
+    GLIDER_ROBUST_LOCAL_dx_pred = 7,
+    GLIDER_ROBUST_LOCAL_dy_pred = 8,
+    GLIDER_ROBUST_LOCAL_dz_pred = 9,
+    GLIDER_ROBUST_LOCAL_dphi_pred = 10,
+    GLIDER_ROBUST_LOCAL_dtheta_pred = 11,
+    GLIDER_ROBUST_LOCAL_dpsi_pred = 12,
+    GLIDER_ROBUST_LOCAL_dv1_pred = 13,
+    GLIDER_ROBUST_LOCAL_dv2_pred = 14,
+    GLIDER_ROBUST_LOCAL_dv3_pred = 15,
+    GLIDER_ROBUST_LOCAL_dw1_pred = 16,
+    GLIDER_ROBUST_LOCAL_dw2_pred = 17,
+    GLIDER_ROBUST_LOCAL_dw3_pred = 18,
+    GLIDER_ROBUST_LOCAL_x_last = 19,
+    GLIDER_ROBUST_LOCAL_y_last = 20,
+    GLIDER_ROBUST_LOCAL_z_last = 21,
+    GLIDER_ROBUST_LOCAL_phi_last = 22,
+    GLIDER_ROBUST_LOCAL_theta_last = 23,
+    GLIDER_ROBUST_LOCAL_psi_last = 24,
+    GLIDER_ROBUST_LOCAL_v1_last = 25,
+    GLIDER_ROBUST_LOCAL_v2_last = 26,
+    GLIDER_ROBUST_LOCAL_v3_last = 27,
+    GLIDER_ROBUST_LOCAL_w1_last = 28,
+    GLIDER_ROBUST_LOCAL_w2_last = 29,
+    GLIDER_ROBUST_LOCAL_w3_last = 30
 };
 /* errors[5]: rho_e psi_e z_e theta_e xi */
 #define GLIDER_N_ERRORS 5
@@ -240,11 +300,17 @@ enum {
     GLIDER_OK = 0,
     GLIDER_SAFE_INPUT = 1,   /**< bit: the command is the safe input (a non-finite value met) */
     GLIDER_MEMORY_HELD = 2,  /**< bit: the observer's or PID's next state was not finite: kept */
-    GLIDER_EINVAL = -1,      /**< a NULL pointer, an unknown controller or a non-finite start */
-    GLIDER_ECONFIG = -2,     /**< a config with a non-finite entry or dt <= 0 */
+    GLIDER_MEMORY_RESTARTED = 4, /**< bit: the robust law's next memory was not finite: it starts
+                                      over (started = 0) */
+    GLIDER_EINVAL = -1,      /**< a NULL pointer, an unknown controller, a non-finite start or
+                                  applied input */
+    GLIDER_ECONFIG = -2,     /**< a config with a non-finite entry or dt <= 0 (robust: a negative
+                                  setting, smooth not 0 or 1) */
     GLIDER_EBAKED = -3,      /**< a baked build (GLIDER_BAKED=1) given a config other than
                                   glider_vehicle (its values are compiled in) */
-    GLIDER_EGENERATED = -4   /**< a generated function reported an error (never expected) */
+    GLIDER_EGENERATED = -4,  /**< a generated function reported an error (never expected) */
+    GLIDER_ENOSTEP = -5      /**< glider_control_applied without a glider_control_step before it
+                                  (nothing changed) */
 };
 
 /** Which controller glider_step runs. */
@@ -261,8 +327,17 @@ typedef struct glider_config {
                                                     dead_reckoning (0/1: x, y not measured) */
     glider_real pid_gains[GLIDER_N_PID_GAINS]; /**< kp, ki (1/s), kd (s) of z_e -> m0, xi -> rp1,
                                                     psi_e -> delta */
-    glider_real dt;                          /**< control period (s): the observer's RK4 step and
-                                                  the PID's sample time */
+#if GLIDER_ROBUST
+    glider_real robust_gains[GLIDER_N_ROBUST_GAINS]; /**< the robust law's settings: w_d (1/s, the
+                                                    disturbance estimator's bandwidth; 0: none),
+                                                    tau_angle, tau_rate (s, the measurement
+                                                    filter's time constants for depth and the
+                                                    angles, for the velocities and rates; 0:
+                                                    none), smooth (1: the smooth look-behind, 0:
+                                                    the paper's switch at eps) */
+#endif
+    glider_real dt;                          /**< control period (s): the observer's RK4 step, the
+                                                  PID's sample time, the robust law's period */
 } glider_config;
 
 /** The exported vehicle's values (glider_vehicle.c; const, so in flash). */
@@ -287,8 +362,14 @@ typedef struct glider_output {
     glider_real F[15];                      /**< 3x5 column-major table f_i1..f_i4, f_i5 of the
                                                  law (backstepping; 0 for PID) */
     glider_real flags[GLIDER_N_FLAGS];      /**< 1 raised, 0 not (GLIDER_FLAGS_*) */
-    glider_real x_hat[GLIDER_N_STATE];      /**< the state the controller saw (glider_step) */
-    int status;                             /**< what glider_step returned */
+    glider_real x_hat[GLIDER_N_STATE];      /**< the state the controller was given: the
+                                                 observer's estimate (glider_step,
+                                                 glider_control_step) */
+#if GLIDER_ROBUST
+    glider_real x_seen[GLIDER_N_STATE];     /**< the robust law's filtered state, the one its
+                                                 inversion used (backstepping; x_hat for PID) */
+#endif
+    int status;                             /**< what glider_step / glider_control_step returned */
 } glider_output;
 
 /** One vehicle's controller: its configuration and memory. Allocate it statically (or on the
@@ -299,7 +380,24 @@ typedef struct glider {
     glider_real r_hat[GLIDER_N_OBSERVER_LOCAL];   /**< observer: [p_hat - anchor (m), v_hat (m/s)] */
     glider_real anchor[GLIDER_N_ANCHOR];          /**< the measured position r_hat is relative to */
     glider_real pid_state[GLIDER_N_PID_STATE];    /**< PID integrals, previous errors, started */
-    unsigned long steps;                          /**< periods run by glider_step */
+#if GLIDER_ROBUST
+    glider_real robust_state[GLIDER_N_ROBUST_LOCAL]; /**< the robust law's memory (GLIDER_ROBUST_LOCAL_*):
+                                                    started (0/1), disturbance estimate d_hat
+                                                    (per s of each zeta), the estimator's zeta,
+                                                    the model's prediction of this period's state
+                                                    as its offset from the state the law was given
+                                                    last period, and that state */
+#endif
+    /* The period glider_control_step ran and glider_control_applied has not closed yet. */
+    int pending;                                  /**< 1 between the two calls */
+    glider_real y_pending[GLIDER_N_MEASUREMENT];  /**< its measurement (the observer's step) */
+    glider_real u_pending[GLIDER_N_INPUT];        /**< its command (taken if none is reported) */
+#if GLIDER_ROBUST
+    glider_real x_pending[GLIDER_N_STATE];        /**< the state the law was given */
+    glider_real zeta_pending[GLIDER_N_ZETA];      /**< the law's zeta */
+    glider_real F_pending[15];                    /**< the law's coefficient table */
+#endif
+    unsigned long steps;                          /**< periods run (control steps) */
 } glider;
 
 /**
@@ -312,12 +410,36 @@ int glider_init(glider *g, const glider_config *config, int controller,
                 const glider_real y0[GLIDER_N_MEASUREMENT], const glider_real v0[3]);
 
 /**
- * One control period: estimate -> controller -> observer step with the command. y: this period's
- * measurement; ref: the reference now. out receives the command and the diagnostics. Returns a
- * combination of GLIDER_SAFE_INPUT and GLIDER_MEMORY_HELD (>= 0), or a negative error.
+ * One control period: estimate -> controller -> observer step (and the robust law's memory) with
+ * the command taken as applied. y: this period's measurement; ref: the reference now. out receives
+ * the command and the diagnostics. Returns a combination of GLIDER_SAFE_INPUT, GLIDER_MEMORY_HELD
+ * and GLIDER_MEMORY_RESTARTED (>= 0), or a negative error. The same as glider_control_step
+ * followed by glider_control_applied(g, out->u).
  */
 int glider_step(glider *g, const glider_real y[GLIDER_N_MEASUREMENT], const glider_reference *ref,
                 glider_output *out);
+
+/**
+ * The two-phase step, phase 1, at the tick: (if the last period is still open, close it with its
+ * command as applied,) estimate -> controller. y: this period's measurement; ref: the reference
+ * now; out receives the command (write out->u to the actuators) and the diagnostics. The period
+ * stays open until glider_control_applied. Returns as glider_step (the status bits of closing the
+ * last period included), or a negative error.
+ */
+int glider_control_step(glider *g, const glider_real y[GLIDER_N_MEASUREMENT],
+                        const glider_reference *ref, glider_output *out);
+
+/**
+ * The two-phase step, phase 2, after the period: u_applied is the input the actuators held over
+ * the period that glider_control_step opened [m0 (kg), rp1 (m), delta (rad)] (measured, or the
+ * command through the actuators' model). The observer steps over the period with it and, for the
+ * robust law, its estimator and its prediction of the next state take it. Call it once per
+ * glider_control_step, before the next one. Returns GLIDER_OK, GLIDER_MEMORY_HELD and/or
+ * GLIDER_MEMORY_RESTARTED; GLIDER_ENOSTEP without an open period; GLIDER_EINVAL for a NULL or
+ * non-finite u_applied (nothing changes: the period stays open, and the next glider_control_step
+ * closes it with the command).
+ */
+int glider_control_applied(glider *g, const glider_real u_applied[GLIDER_N_INPUT]);
 
 /** The observer's estimate of the state from the measurement y (x_hat[12]). Returns GLIDER_OK. */
 int glider_estimate(const glider *g, const glider_real y[GLIDER_N_MEASUREMENT],
@@ -328,10 +450,29 @@ int glider_estimate(const glider *g, const glider_real y[GLIDER_N_MEASUREMENT],
 int glider_observe(glider *g, const glider_real y[GLIDER_N_MEASUREMENT],
                    const glider_real u[GLIDER_N_INPUT]);
 
+#if GLIDER_ROBUST
+/** The robust law's command at the state x it is given, from its memory robust_state (read
+ *  only; zeros: a fresh start) and the reference. out->x_seen is the filtered state it used.
+ *  Returns GLIDER_OK or GLIDER_SAFE_INPUT (out->x_hat and out->status are not written). */
+int glider_robust_law(const glider_config *config,
+                      const glider_real robust_state[GLIDER_N_ROBUST_LOCAL],
+                      const glider_real x[GLIDER_N_STATE], const glider_reference *ref,
+                      glider_output *out);
+
+/** The robust law's memory after the period, in place: x, zeta and F are what glider_robust_law
+ *  was given and gave (x, out->zeta, out->F), u_applied the input the actuators applied over the
+ *  period. Returns GLIDER_OK or GLIDER_MEMORY_RESTARTED (a non-finite value: zeros, a fresh
+ *  start). */
+int glider_robust_advance(const glider_config *config,
+                          glider_real robust_state[GLIDER_N_ROBUST_LOCAL],
+                          const glider_real x[GLIDER_N_STATE], const glider_real zeta[GLIDER_N_ZETA],
+                          const glider_real F[15], const glider_real u_applied[GLIDER_N_INPUT]);
+#else
 /** The backstepping law (stateless) at the state x seen and the reference. Returns GLIDER_OK or
  *  GLIDER_SAFE_INPUT (out->x_hat and out->status are not written). */
 int glider_law(const glider_config *config, const glider_real x[GLIDER_N_STATE],
                const glider_reference *ref, glider_output *out);
+#endif
 
 /** The PID baseline for one period; pid_state is its memory (zeros to start). Returns GLIDER_OK,
  *  GLIDER_SAFE_INPUT and/or GLIDER_MEMORY_HELD. */
@@ -339,10 +480,12 @@ int glider_pid_law(const glider_config *config, glider_real pid_state[GLIDER_N_P
                    const glider_real x[GLIDER_N_STATE], const glider_reference *ref,
                    glider_output *out);
 
-/** 1 if every entry of config is finite and dt > 0, else 0. */
+/** 1 if every entry of config is finite and dt > 0 (robust: its settings >= 0, smooth 0 or 1),
+ *  else 0. */
 int glider_config_ok(const glider_config *config);
 
-/** The library's build: "exact double struct" and the like (law, precision, parameters). */
+/** The library's build: "exact double struct", "robust float baked" and the like (law,
+ *  precision, parameters). */
 const char *glider_build(void);
 
 /** sizeof of the structs, for bindings that check their layout (ctypes, FFI). */

@@ -6,10 +6,14 @@
  * GENERATED FILE - DO NOT EDIT BY HAND (derive/templates/export/test/test_golden.c).
  *
  * 1. law cases: glider_law on independent (state, reference) pairs from closed-loop runs of the
- *    package, a non-finite state among them (the safe input);
+ *    package, a non-finite state among them (the safe input); for the robust law
+ *    glider_robust_law with the memory it had there, then glider_robust_advance with an applied
+ *    input (the command or another);
  * 2. sequences: glider_step over consecutive periods (backstepping, and the PID), with a
  *    non-finite measurement in the middle (the safe input, the memory held), compared period by
- *    period; run once each, then again interleaved on two instances (reentrancy);
+ *    period; run once each, then again interleaved on two instances (reentrancy); and the
+ *    two-phase step (glider_control_step, glider_control_applied with the actuators' positions,
+ *    some periods unreported, one non-finite: refused);
  * 3. the bound: per output block, max |got - want| <= rtol * max |want| + atol (flags and the
  *    status exactly, NaN where the package gives NaN); see golden_vectors.h for rtol, atol.
  * On the target, bench_mark() brackets every call (instruction counts, tools/counts.awk).
@@ -97,10 +101,64 @@ static void reference_of(glider_reference *ref, const double *r)
     load(ref->pose_ddot, r + 8, 4);
 }
 
+#if GLIDER_ROBUST
+#define N_LAW_BLOCKS 15
+#define LAW_WIDTH 88
+static const char *const law_names[] = {"u", "u_raw", "errors", "rates", "zeta", "lyapunov", "F",
+                                        "flags", "x_seen", "started", "d_hat", "zeta_hat",
+                                        "d_pred", "last", "status"};
+static const int law_sizes[] = {3, 3, 5, 5, 3, 2, 15, 8, 12, 1, 3, 3, 12, 12, 1};
+static const int law_exact[] = {0, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0, 0, 0, 0, 1};
+#else
+#define N_LAW_BLOCKS 8
+#define LAW_WIDTH 44
 static const char *const law_names[] = {"u", "u_raw", "errors", "rates", "zeta", "lyapunov", "F",
                                         "flags"};
 static const int law_sizes[] = {3, 3, 5, 5, 3, 2, 15, 8};
 static const int law_exact[] = {0, 0, 0, 0, 0, 0, 0, 1};
+#endif
+
+static void law_row(double *got, const glider_output *out)
+{
+    unload(got, out->u, 3);
+    unload(got + 3, out->u_raw, 3);
+    unload(got + 6, out->errors, 5);
+    unload(got + 11, out->rates, 5);
+    unload(got + 16, out->zeta, 3);
+    unload(got + 19, out->lyapunov, 2);
+    unload(got + 21, out->F, 15);
+    unload(got + 36, out->flags, 8);
+}
+
+#if GLIDER_ROBUST
+/* glider_robust_advance, bracketed by bench_mark() when counted (a group of its own). */
+static int advance(glider_real *memory, const glider_real *x, const glider_output *out,
+                   const glider_real *u, int counted)
+{
+    int status;
+    if (counted) bench_mark();
+    status = glider_robust_advance(&glider_vehicle, memory, x, out->zeta, out->F, u);
+    if (counted) bench_mark();
+    return status;
+}
+
+/* The instruction count of glider_robust_advance alone: the law cases again (not compared). */
+static void count_advance(void)
+{
+    glider_output out;
+    glider_real x[GLIDER_N_STATE], memory[GLIDER_N_ROBUST_LOCAL], u[GLIDER_N_INPUT];
+    glider_reference ref;
+    int k;
+    for (k = 0; k < GOLDEN_N_LAW; k++) {
+        load(x, golden_law_in[k], GLIDER_N_STATE);
+        reference_of(&ref, golden_law_in[k] + GLIDER_N_STATE);
+        load(memory, golden_law_in[k] + 24, GLIDER_N_ROBUST_LOCAL);
+        load(u, golden_law_in[k] + 24 + GLIDER_N_ROBUST_LOCAL, GLIDER_N_INPUT);
+        (void)glider_robust_law(&glider_vehicle, memory, x, &ref, &out);
+        (void)advance(memory, x, &out, u, 1);
+    }
+}
+#endif
 
 static long test_law(void)
 {
@@ -108,36 +166,58 @@ static long test_law(void)
     glider_output out;
     glider_real x[GLIDER_N_STATE];
     glider_reference ref;
-    double got[44];
+    double got[LAW_WIDTH];
     int k;
     for (k = 0; k < GOLDEN_N_LAW; k++) {
+#if GLIDER_ROBUST
+        glider_real memory[GLIDER_N_ROBUST_LOCAL], u[GLIDER_N_INPUT];
+        int status;
+        load(x, golden_law_in[k], GLIDER_N_STATE);
+        reference_of(&ref, golden_law_in[k] + GLIDER_N_STATE);
+        load(memory, golden_law_in[k] + 24, GLIDER_N_ROBUST_LOCAL);
+        load(u, golden_law_in[k] + 24 + GLIDER_N_ROBUST_LOCAL, GLIDER_N_INPUT);
+        bench_mark();
+        status = glider_robust_law(&glider_vehicle, memory, x, &ref, &out);
+        bench_mark();
+        status |= advance(memory, x, &out, u, 0);
+        law_row(got, &out);
+        unload(got + 44, out.x_seen, 12);
+        unload(got + 56, memory, GLIDER_N_ROBUST_LOCAL);
+        got[87] = (double)status;
+#else
         load(x, golden_law_in[k], GLIDER_N_STATE);
         reference_of(&ref, golden_law_in[k] + GLIDER_N_STATE);
         bench_mark();
         (void)glider_law(&glider_vehicle, x, &ref, &out);
         bench_mark();
-        unload(got, out.u, 3);
-        unload(got + 3, out.u_raw, 3);
-        unload(got + 6, out.errors, 5);
-        unload(got + 11, out.rates, 5);
-        unload(got + 16, out.zeta, 3);
-        unload(got + 19, out.lyapunov, 2);
-        unload(got + 21, out.F, 15);
-        unload(got + 36, out.flags, 8);
-        compare(&c, k, got, golden_law_out[k], 8, law_sizes, law_names, law_exact);
+        law_row(got, &out);
+#endif
+        compare(&c, k, got, golden_law_out[k], N_LAW_BLOCKS, law_sizes, law_names, law_exact);
     }
-    report(&c, 8, law_names);
+    report(&c, N_LAW_BLOCKS, law_names);
     return c.failures;
 }
 
 /* The sequences: per period u[3], x_hat[12], flags[8], the memory after the period (observer
- * r_hat[6] and anchor[3], PID state[7]) and the status. */
+ * r_hat[6] and anchor[3], PID state[7]), the status, what glider_control_applied returned (the
+ * two-phase step; 0 otherwise), and for the robust law x_seen[12] and its memory after the period
+ * (golden_vectors.h, GOLDEN_SEQ_WIDTH). */
+#if GLIDER_ROBUST
+#define N_SEQ_BLOCKS 14
 static const char *const seq_names[] = {"u", "x_hat", "flags", "r_hat", "anchor", "pid_state",
-                                        "status"};
-static const int seq_sizes[] = {3, 12, 8, 6, 3, 7, 1};
-static const int seq_exact[] = {0, 0, 1, 0, 0, 0, 1};
+                                        "status", "applied", "x_seen", "started", "d_hat",
+                                        "zeta_hat", "d_pred", "last"};
+static const int seq_sizes[] = {3, 12, 8, 6, 3, 7, 1, 1, 12, 1, 3, 3, 12, 12};
+static const int seq_exact[] = {0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 0, 0, 0, 0};
+#else
+#define N_SEQ_BLOCKS 8
+static const char *const seq_names[] = {"u", "x_hat", "flags", "r_hat", "anchor", "pid_state",
+                                        "status", "applied"};
+static const int seq_sizes[] = {3, 12, 8, 6, 3, 7, 1, 1};
+static const int seq_exact[] = {0, 0, 1, 0, 0, 0, 1, 1};
+#endif
 
-static void seq_row(double *got, const glider *g, const glider_output *out, int status)
+static void seq_row(double *got, const glider *g, const glider_output *out, int status, int applied)
 {
     unload(got, out->u, 3);
     unload(got + 3, out->x_hat, 12);
@@ -146,6 +226,11 @@ static void seq_row(double *got, const glider *g, const glider_output *out, int 
     unload(got + 29, g->anchor, 3);
     unload(got + 32, g->pid_state, 7);
     got[39] = (double)status;
+    got[40] = (double)applied;
+#if GLIDER_ROBUST
+    unload(got + 41, out->x_seen, 12);
+    unload(got + 53, g->robust_state, GLIDER_N_ROBUST_LOCAL);
+#endif
 }
 
 static int start(glider *g, int controller, const double *init)
@@ -164,7 +249,7 @@ static long test_sequences(int interleaved)
     glider_output out;
     glider_reference ref;
     glider_real y[GLIDER_N_MEASUREMENT];
-    double got[40];
+    double got[GOLDEN_SEQ_WIDTH];
     int k, status;
     if (start(&a, GLIDER_BACKSTEPPING, golden_bc_init) || start(&b, GLIDER_PID, golden_pid_init)) {
         printf("glider_init failed\n");
@@ -176,14 +261,14 @@ static long test_sequences(int interleaved)
         bench_mark();
         status = glider_step(&a, y, &ref, &out);
         bench_mark();
-        seq_row(got, &a, &out, status);
-        compare(&cb, k, got, golden_bc_out[k], 7, seq_sizes, seq_names, seq_exact);
+        seq_row(got, &a, &out, status, 0);
+        compare(&cb, k, got, golden_bc_out[k], N_SEQ_BLOCKS, seq_sizes, seq_names, seq_exact);
         if (interleaved && k < GOLDEN_N_PID) {
             load(y, golden_pid_y[k], GLIDER_N_MEASUREMENT);
             reference_of(&ref, golden_pid_ref[k]);
             status = glider_step(&b, y, &ref, &out);
-            seq_row(got, &b, &out, status);
-            compare(&cp, k, got, golden_pid_out[k], 7, seq_sizes, seq_names, seq_exact);
+            seq_row(got, &b, &out, status, 0);
+            compare(&cp, k, got, golden_pid_out[k], N_SEQ_BLOCKS, seq_sizes, seq_names, seq_exact);
         }
     }
     for (k = interleaved ? GOLDEN_N_BC : 0; k < GOLDEN_N_PID; k++) {
@@ -192,12 +277,46 @@ static long test_sequences(int interleaved)
         bench_mark();
         status = glider_step(&b, y, &ref, &out);
         bench_mark();
-        seq_row(got, &b, &out, status);
-        compare(&cp, k, got, golden_pid_out[k], 7, seq_sizes, seq_names, seq_exact);
+        seq_row(got, &b, &out, status, 0);
+        compare(&cp, k, got, golden_pid_out[k], N_SEQ_BLOCKS, seq_sizes, seq_names, seq_exact);
     }
-    report(&cb, 7, seq_names);
-    report(&cp, 7, seq_names);
+    report(&cb, N_SEQ_BLOCKS, seq_names);
+    report(&cp, N_SEQ_BLOCKS, seq_names);
     return cb.failures + cp.failures;
+}
+
+/* The two-phase step: glider_control_step at the tick, glider_control_applied after the period
+ * with the actuators' positions (not every period: the next step then takes the command). */
+static long test_two_phase(void)
+{
+    check c = {"two-phase", {0}, 0};
+    glider g;
+    glider_output out;
+    glider_reference ref;
+    glider_real y[GLIDER_N_MEASUREMENT], u[GLIDER_N_INPUT] = {0};
+    double got[GOLDEN_SEQ_WIDTH];
+    int k, status, applied;
+    if (start(&g, GLIDER_BACKSTEPPING, golden_two_init)) {
+        printf("glider_init failed\n");
+        return 1;
+    }
+    c.failures += glider_control_applied(&g, u) != GLIDER_ENOSTEP;   /* nothing to close yet */
+    for (k = 0; k < GOLDEN_N_TWO; k++) {
+        load(y, golden_two_y[k], GLIDER_N_MEASUREMENT);
+        reference_of(&ref, golden_two_ref[k]);
+        status = glider_control_step(&g, y, &ref, &out);
+        applied = 0;
+        if (golden_two_applied[k][0] != 0) {
+            load(u, golden_two_applied[k] + 1, GLIDER_N_INPUT);
+            applied = glider_control_applied(&g, u);
+        }
+        seq_row(got, &g, &out, status, applied);
+        compare(&c, k, got, golden_two_out[k], N_SEQ_BLOCKS, seq_sizes, seq_names, seq_exact);
+    }
+    if (g.pending) c.failures += glider_control_applied(&g, out.u) < 0;
+    c.failures += glider_control_applied(&g, out.u) != GLIDER_ENOSTEP;  /* closed: once only */
+    report(&c, N_SEQ_BLOCKS, seq_names);
+    return c.failures;
 }
 
 static long test_errors(void)
@@ -215,6 +334,16 @@ static long test_errors(void)
     failures += glider_init(&g, &bad, GLIDER_BACKSTEPPING, y0, v0) != GLIDER_ECONFIG;
 #endif
     failures += glider_step(NULL, y0, NULL, NULL) != GLIDER_EINVAL;
+    failures += glider_control_applied(NULL, v0) != GLIDER_EINVAL;
+#if GLIDER_ROBUST
+    bad = glider_vehicle;
+    bad.robust_gains[GLIDER_ROBUST_GAINS_smooth] = (glider_real)0.5;
+    failures += glider_config_ok(&bad) != 0;
+    bad.robust_gains[GLIDER_ROBUST_GAINS_smooth] = 0;
+    bad.robust_gains[GLIDER_ROBUST_GAINS_tau_rate] = -1;
+    failures += glider_config_ok(&bad) != 0;
+#endif
+    failures += glider_config_ok(&glider_vehicle) != 1;
     printf("%-10s %s\n", "errors", failures ? "FAIL" : "pass");
     return failures;
 }
@@ -222,14 +351,24 @@ static long test_errors(void)
 int main(void)
 {
     long failures = 0;
-    printf("glider_robot %s: %d law cases, %d + %d periods; bound rtol %.1g atol %.1g\n",
-           glider_build(), GOLDEN_N_LAW, GOLDEN_N_BC, GOLDEN_N_PID, golden_rtol, golden_atol);
+    printf("glider_robot %s: %d law cases, %d + %d + %d periods; bound rtol %.1g atol %.1g\n",
+           glider_build(), GOLDEN_N_LAW, GOLDEN_N_BC, GOLDEN_N_PID, GOLDEN_N_TWO, golden_rtol,
+           golden_atol);
+#if GLIDER_ROBUST
+    printf("GROUPS calibration=1 law=%d advance=%d bc=%d pid=%d\n", GOLDEN_N_LAW, GOLDEN_N_LAW,
+           GOLDEN_N_BC, GOLDEN_N_PID);
+#else
     printf("GROUPS calibration=1 law=%d bc=%d pid=%d\n", GOLDEN_N_LAW, GOLDEN_N_BC, GOLDEN_N_PID);
+#endif
     bench_mark();  /* calibration pair: the cost of bench_mark itself */
     bench_mark();
     failures += test_law();
+#if GLIDER_ROBUST
+    count_advance();
+#endif
     failures += test_sequences(0);
     failures += test_sequences(1);
+    failures += test_two_phase();
     failures += test_errors();
     if (ON_TARGET) {
         glider g;

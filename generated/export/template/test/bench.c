@@ -26,7 +26,18 @@ static void load(glider_real *to, const double *from, int n)
     for (i = 0; i < n; i++) to[i] = (glider_real)from[i];
 }
 
+#if GLIDER_ROBUST
+static glider_real memory[GLIDER_N_ROBUST_LOCAL], memory_work[GLIDER_N_ROBUST_LOCAL], u_applied[3];
+static void call_law(void) { (void)glider_robust_law(&glider_vehicle, memory, x, &ref, &out); }
+static void call_advance(void)
+{
+    int i;
+    for (i = 0; i < GLIDER_N_ROBUST_LOCAL; i++) memory_work[i] = memory[i];
+    (void)glider_robust_advance(&glider_vehicle, memory_work, x, out.zeta, out.F, u_applied);
+}
+#else
 static void call_law(void) { (void)glider_law(&glider_vehicle, x, &ref, &out); }
+#endif
 static void call_pid(void) { (void)glider_pid_law(&glider_vehicle, pid_state, x, &ref, &out); }
 static void call_estimate(void) { (void)glider_estimate(&g, y, x); }
 static void call_observe(void) { (void)glider_observe(&g, y, out.u); }
@@ -61,12 +72,23 @@ int main(void)
     load(ref.pose, golden_law_in[0] + 12, 4);
     load(ref.pose_dot, golden_law_in[0] + 16, 4);
     load(ref.pose_ddot, golden_law_in[0] + 20, 4);
+#if GLIDER_ROBUST
+    load(memory, golden_law_in[1] + 24, GLIDER_N_ROBUST_LOCAL);  /* a started memory */
+    load(x, golden_law_in[1], GLIDER_N_STATE);
+    load(ref.pose, golden_law_in[1] + 12, 4);
+    load(ref.pose_dot, golden_law_in[1] + 16, 4);
+    load(ref.pose_ddot, golden_law_in[1] + 20, 4);
+    load(u_applied, golden_law_in[1] + 24 + GLIDER_N_ROBUST_LOCAL, 3);
+#endif
     load(y, golden_bc_y[0], GLIDER_N_MEASUREMENT);
     load(v0, golden_bc_init + GLIDER_N_MEASUREMENT, 3);
     if (glider_init(&g, NULL, GLIDER_BACKSTEPPING, y, v0) != GLIDER_OK) return 1;
     printf("glider_robot %s, %d calls per run, median of %d runs (ns per call)\n", glider_build(),
            N_CALLS, N_RUNS);
-    bench("glider_law", call_law);
+    bench("glider_law", call_law);  /* glider_robust_law for the robust law */
+#if GLIDER_ROBUST
+    bench("glider_robust_advance", call_advance);
+#endif
     bench("glider_pid_law", call_pid);
     bench("glider_estimate", call_estimate);
     bench("glider_observe", call_observe);
