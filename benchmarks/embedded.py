@@ -1,6 +1,6 @@
 """`make bench-embedded`: the numbers of the README's "On the robot" section.
 
-For the exported library (``glider export c``), both laws, double and float32:
+For the exported library (``glider export c``), the three laws, double and float32:
 
 1. nanoseconds per call on this machine (``make bench`` in the export: struct and baked);
 2. on a Cortex-M4F where the tools exist: flash and stack per function, the example firmware's size
@@ -9,7 +9,13 @@ For the exported library (``glider export c``), both laws, double and float32:
    (plant, copy, sensor noise in double) on the three scenarios: planar RMS difference, flags;
 4. why the observer is measurement-centred: the same float32 comparison with the package's
    absolute-position observer (generated here in float32 from derive/) and the centred one, with
-   the scenarios shifted 0 m, 1 km and 10 km from the origin.
+   the scenarios shifted 0 m, 1 km and 10 km from the origin;
+5. why the robust law's memory is measurement-centred: the float32 comparison with the package's
+   absolute memory (glider_controller_robust, glider_robust_update, generated here in float32)
+   and the exported one, with the heading wound up 0, 100 and 1000 turns and the scenarios 1 km
+   from the origin;
+6. the robust law in the loop with the vehicle's actuators (rate limits: the two-phase step, the
+   applied input reported): float32 against float64.
 
 Not a test: it asserts nothing. Prints markdown and writes JSON.
 """
@@ -39,7 +45,7 @@ from glider.model import RK4Plant
 from glider.prepare import RunOptions, prepare
 
 SCENARIOS = ("sawtooth", "spiral", "arbitrary")
-LAWS = ("exact", "simplified")
+LAWS = ("exact", "simplified", "robust")
 ARM = all(shutil.which(t) for t in ("arm-none-eabi-gcc", "arm-none-eabi-size", "qemu-system-arm"))
 
 
@@ -87,16 +93,16 @@ def m4_numbers(folder: Path, baked: bool) -> dict:
     }
 
 
-def in_the_loop(libraries: dict) -> list[dict]:
+def in_the_loop(libraries: dict, actuators=None, laws=LAWS) -> list[dict]:
     rows = []
     for scenario in SCENARIOS:
-        for law in LAWS:
-            r64 = run_in_loop(libraries[law, False], scenario)
-            r32 = run_in_loop(libraries[law, True], scenario)
+        for law in laws:
+            r64 = run_in_loop(libraries[law, False], scenario, actuators=actuators)
+            r32 = run_in_loop(libraries[law, True], scenario, actuators=actuators)
             planar = np.hypot(*(r32["x"][:, 0:2] - r64["x"][:, 0:2]).T)
             names = glider._manifest.vector("flags")
             rows.append({
-                "scenario": scenario, "law": law,
+                "scenario": scenario, "law": law, "actuators": actuators or "ideal",
                 "planar_rms_mm": 1e3 * float(np.sqrt(np.mean(planar**2))),
                 "planar_max_mm": 1e3 * float(planar.max()),
                 "depth_max_mm": 1e3 * float(np.abs(r32["x"][:, 2] - r64["x"][:, 2]).max()),
@@ -202,6 +208,83 @@ def _loop(lib, absolute, dtype, scenario: str, form: str, offset: float) -> np.n
     return xs
 
 
+def absolute_robust_library(export: Path, tmp: Path, precision: str) -> Path:
+    """The package's robust law with its absolute memory, in ``precision``, with the export's
+    build settings (and its headers: ``export`` must be of that precision)."""
+    sources = []
+    sub = tmp / f"robust_{precision}"
+    sub.mkdir(exist_ok=True)
+    for name in ("glider_controller_robust", "glider_robust_update"):
+        spec = REGISTRY[name]
+        for filename, text in function_sources(spec, spec.function(), precision).items():
+            (sub / filename).write_text(text)
+            if filename.endswith(".c"):
+                sources.append(str(sub / filename))
+    so = sub / "absolute_robust.so"
+    subprocess.run(["cc", "-std=c99", "-O2", "-fno-math-errno", "-fPIC", "-shared", "-I", str(export),
+                    "-DGLIDER_BAKED=0", *sources, "-lm", "-o", str(so)], check=True)
+    return so
+
+
+def robust_forms(exports: dict, libraries: dict, tmp: Path, turns=(0, 100, 1000),
+                 offsets=(1e3,)) -> list[dict]:
+    """float32 against float64 (the double export) for the two forms of the robust law's memory,
+    the heading wound up by ``turns`` or the scenario moved ``offsets`` (m) from the origin."""
+    single = ctypes.CDLL(str(libraries["robust", True].path))
+    absolute = ctypes.CDLL(str(absolute_robust_library(exports["robust", True], tmp, "f32")))
+    rows = []
+    cases = [{"heading_turns": n} for n in turns] + [{"position_offset": d} for d in offsets]
+    for case in cases:
+        for scenario in SCENARIOS:
+            ref = run_in_loop(libraries["robust", False], scenario, **case)["x"]
+            row = {"case": case, "scenario": scenario}
+            x_abs = _robust_loop(single, absolute, scenario, case)
+            x_local = run_in_loop(libraries["robust", True], scenario, **case)["x"]
+            for form, x in (("absolute", x_abs), ("local", x_local)):
+                planar = np.hypot(*(x[:, 0:2] - ref[:, 0:2]).T)
+                row[form] = 1e3 * float(np.sqrt(np.mean(planar**2)))
+            rows.append(row)
+    return rows
+
+
+def _robust_loop(lib, absolute, scenario: str, case: dict) -> np.ndarray:
+    """The package's closed loop (bc-robust+obs) in float32 with the robust law's absolute memory
+    (raw calls; the observer is the export's), shifted like ``run_in_loop``."""
+    dtype = np.float32
+    setup = prepare(scenario, LoopSpec("bc", "robust", "observer"), RunOptions())
+    a = setup.arguments
+    n_p, n_state = a["p"].size, len(glider._manifest.vector("robust_state"))
+    law = _Raw(absolute, "glider_controller_robust", [12, 4, 4, 4, 9, 4, n_p, n_state, 1],
+               [3, 3, 5, 5, 3, 2, 15, 8, 12], dtype)
+    update = _Raw(absolute, "glider_robust_update", [n_state, 12, 3, 15, 3, 4, n_p, 1], [n_state], dtype)
+    estimate = _Raw(lib, "glider_observer_estimate_local", [6, 3, 9, 4], [12], dtype)
+    step = _Raw(lib, "glider_observer_step_local", [6, 3, 9, 3, n_p, 4, 1], [6], dtype)
+    pose, measure = function("glider_pose", p=setup.params), function("glider_measure")
+    plant, copy = RK4Plant(setup.plant_params, setup.dt, 1), RK4Plant(setup.params, setup.dt, 1)
+    offset = case.get("position_offset", 0.0)
+    shift = np.r_[offset, offset, 0, 0, 0, 2 * np.pi * case.get("heading_turns", 0), np.zeros(6)]
+    x, xc = setup.start + shift, setup.x_copy + shift
+    z = function("glider_observer_start").evaluate(x=setup.start, noise=setup.noise[0],
+                                                   init_error=setup.init_error)["z_hat"]
+    y0 = measure.evaluate(x=x, noise=setup.noise[0])["y"]
+    anchor, r_hat = y0[0:3].astype(dtype).astype(np.float64), np.r_[np.zeros(3), z[3:6]]
+    memory = np.zeros(n_state)
+    xs = np.zeros((setup.n, 12))
+    for k in range(setup.n):
+        ref = pose.evaluate(x=xc, u=setup.u_copy[k])
+        y = measure.evaluate(x=x, noise=setup.noise[k])["y"]
+        (x_hat,) = estimate(r_hat, anchor, y, a["obs_gains"])
+        out = law(x_hat, ref["pose"], ref["pose_dot"], ref["pose_ddot"], a["gains"], a["robust_gains"],
+                  a["p"], memory, setup.dt)
+        u = out[0]
+        (memory,) = update(memory, out[8], out[4], out[6], u, a["robust_gains"], a["p"], setup.dt)
+        xs[k] = x - shift
+        (r_hat,) = step(r_hat, anchor, y, u, a["p"], a["obs_gains"], setup.dt)
+        anchor = y[0:3].astype(dtype).astype(np.float64)
+        x, xc = plant.advance(x, u), copy.advance(xc, setup.u_copy[k])
+    return xs
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", type=Path, default=Path("out/embedded.json"))
@@ -216,13 +299,16 @@ def main() -> int:
         m4 = {}
         if ARM:
             for (law, single), folder in exports.items():
-                for baked in (False, True) if law == "exact" else (False,):
+                for baked in (False, True) if law in ("exact", "robust") else (False,):
                     key = f"{law} {'float' if single else 'double'} {'baked' if baked else 'struct'}"
                     m4[key] = m4_numbers(folder, baked)
         loop = in_the_loop(libraries)
+        loop_actuators = in_the_loop(libraries, actuators="vehicle", laws=("robust",))
         forms = observer_forms(exports, tmp)
+        robust = robust_forms(exports, libraries, tmp)
     result = {"machine": _machine(), "host_ns_per_call": timings, "m4": m4, "in_the_loop": loop,
-              "observer_forms": forms, "seconds": time.time() - started}
+              "in_the_loop_actuators": loop_actuators, "observer_forms": forms,
+              "robust_forms": robust, "seconds": time.time() - started}
     _print(result)
     args.json.parent.mkdir(parents=True, exist_ok=True)
     args.json.write_text(json.dumps(result, indent=1) + "\n")
@@ -239,21 +325,27 @@ def _machine() -> str:
 def _print(r: dict) -> None:
     print(f"Machine: {r['machine']}\n\nHost, ns per call (median over 5 alternated runs, each the "
           "median of 7 x 20000 calls):\n")
-    calls = ("glider_step", "glider_law", "glider_estimate", "glider_observe", "glider_pid_law")
+    calls = ("glider_step", "glider_law", "glider_robust_advance", "glider_estimate",
+             "glider_observe", "glider_pid_law")
     print("| build | " + " | ".join(calls) + " |\n|---|" + "---:|" * len(calls))
     for build, values in r["host_ns_per_call"].items():
-        print(f"| {build} | " + " | ".join(f"{values[c]:.0f}" for c in calls) + " |")
+        print(f"| {build} | " + " | ".join(f"{values[c]:.0f}" if c in values else "-" for c in calls)
+              + " |")
     if r["m4"]:
         print("\nCortex-M4F (emulated mps2-an386): instructions per call (mean, min-max over the "
               "golden cases), flash per function (bytes kept in the linked firmware), stack:\n")
-        print("| build | glider_step | glider_law | PID step | flash law / observer step / estimate "
-              "/ PID / wrapper / config | stack peak glider_step | example firmware text/data/bss |")
-        print("|---|---:|---:|---:|---:|---:|---:|")
+        print("| build | glider_step | glider_law | robust update | PID step | flash law / update / "
+              "observer step / estimate / PID / wrapper / config | stack peak glider_step | example "
+              "firmware text/data/bss |")
+        print("|---|---:|---:|---:|---:|---:|---:|---:|")
         for build, m in r["m4"].items():
             i, f, fw = m["instructions"], m["flash"], m["firmware"]
             law_fn = next(k for k in f if k.startswith("glider_controller"))
+            update = f"{f['glider_robust_update_local']:,}" if "glider_robust_update_local" in f else "-"
+            advance = f"{i['advance']['mean']:,.0f}" if "advance" in i else "-"
             print(f"| {build} | {i['bc']['mean']:,.0f} ({i['bc']['min']:,}-{i['bc']['max']:,}) | "
-                  f"{i['law']['mean']:,.0f} | {i['pid']['mean']:,.0f} | {f[law_fn]:,} / "
+                  f"{i['law']['mean']:,.0f} | {advance} | "
+                  f"{i['pid']['mean']:,.0f} | {f[law_fn]:,} / {update} / "
                   f"{f['glider_observer_step_local']:,} / {f['glider_observer_estimate_local']:,} / "
                   f"{f['glider_pid']:,} / {f['wrapper']:,} / {f['glider_vehicle']:,} | "
                   f"{m['stack_peak_step']:,} B | {fw.get('text', 0):,} / {fw.get('data', 0)} / "
@@ -264,9 +356,10 @@ def _print(r: dict) -> None:
     print("\nfloat32 against float64 in the loop (300 s, with the observer and sensor noise):\n")
     print("| scenario | law | planar RMS diff (mm) | planar max (mm) | depth max (mm) | flags raised "
           "(float64) | float32: new flags / periods whose flags differ |\n|---|---|---:|---:|---:|---|---|")
-    for row in r["in_the_loop"]:
+    for row in r["in_the_loop"] + r["in_the_loop_actuators"]:
         raised = ", ".join(f"{k} {v}" for k, v in row["flags_f64"].items())
-        print(f"| {row['scenario']} | {row['law']} | {row['planar_rms_mm']:.4f} | "
+        law = row["law"] + (", vehicle actuators (two-phase)" if row["actuators"] != "ideal" else "")
+        print(f"| {row['scenario']} | {law} | {row['planar_rms_mm']:.4f} | "
               f"{row['planar_max_mm']:.4f} | {row['depth_max_mm']:.4f} | {raised} | "
               f"{', '.join(row['new_flags']) or 'none'} / {row['periods_flags_differ']} |")
     print("\nThe observer's form in float32 (exact law), planar RMS difference to float64 (mm), "
@@ -276,6 +369,13 @@ def _print(r: dict) -> None:
     for row in r["observer_forms"]:
         print(f"| {row['offset_m']:,.0f} m | {row['scenario']} | {row['absolute']:.3f} | "
               f"{row['local']:.3f} |")
+    print("\nThe robust law's memory in float32, planar RMS difference to float64 (mm), the heading "
+          "wound up or the scenario moved from the origin:\n")
+    print("| case | scenario | absolute memory (the package's form) | measurement-centred "
+          "(exported) |\n|---|---|---:|---:|")
+    for row in r["robust_forms"]:
+        case = ", ".join(f"{k} {v:g}" for k, v in row["case"].items())
+        print(f"| {case} | {row['scenario']} | {row['absolute']:.4f} | {row['local']:.4f} |")
 
 
 if __name__ == "__main__":
