@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import casadi as ca
 
-from . import closed_loop, field, model, observer, pid, robust, tracking
+from . import closed_loop, field, mission, model, observer, pid, robust, tracking
 from .registry import APPENDICES, Arg, Spec, register
 from .symbols import CONFIGURATIONS, GLIDE, PAPER, Configuration
 
@@ -197,6 +197,9 @@ CONSTANT_DOCS = {
     "robust_gains": "the robust law's estimator bandwidth, filter time constants, smooth switch",
     "copy_actuators": "the virtual copy's actuators",
     "sensor_timing": "per channel: sample every N periods, latency (samples), quantum",
+    "mission": "waypoints, capture radius, yo band, surfacing rule, GPS wait, aborts, guidance",
+    "navigation": "the navigation filter's noise model (GPS, velocity, heading, current walks)",
+    "energy": "the energy account's coefficients (pump, movable mass, tail, hotel, surface)",
 }
 
 
@@ -275,11 +278,16 @@ CLOSED_LOOP = "glider_closed_loop"
 
 def _step_inputs(variant: closed_loop.Variant) -> list[Arg]:
     cfg = variant.configuration
+    noise = (Arg("noise", kind="mission_noise", doc="measurement noise and the GPS fix's error "
+                 "(north, east; m) this period") if variant.mission else
+             NOISE.renamed("noise", "measurement noise this period (observer feedback)"))
     return [
         Arg("s", closed_loop.size(variant.state_layout),
             doc="step state [" + ", ".join(n for n, _ in variant.state_layout) + "]"),
-        Arg("u_copy", kind=cfg.input_kind, doc="the virtual copy's commanded input this period"),
-        NOISE.renamed("noise", "measurement noise this period (observer feedback)"),
+        Arg("u_copy", kind=cfg.input_kind,
+            doc=("unused (guidance computes the copy's input)" if variant.mission
+                 else "the virtual copy's commanded input this period")),
+        noise,
         *(Arg(name, kind=kind, doc=CONSTANT_DOCS[name]) for name, kind in variant.constants),
         DT,
     ]
@@ -305,3 +313,54 @@ def _rollout_appendix(functions: dict[str, ca.Function]) -> str:
 
 
 APPENDICES[CLOSED_LOOP] = _rollout_appendix
+
+MISSION_UNIT = "glider_mission"
+NAV = Arg("nav", kind="nav_state", doc="navigation filter: [x y (m), c, s (m/s)] and covariance")
+NAVS = Arg("navigation", kind="nav_settings", doc=CONSTANT_DOCS["navigation"])
+MEAN = Arg("mean", 6, doc="filter mean [x y (m), c_north c_east, s_north s_east (m/s)]")
+V_BODY = Arg("v_body", 3, doc="through-water body velocity (m/s), the observer's")
+ATT = Arg("attitude", 3, doc="Euler angles [phi theta psi] (rad)")
+SURF = Arg("surface", 1, doc="1 at the surface, 0 underwater")
+register(Spec("glider_nav_process", MISSION_UNIT, [MEAN, V_BODY, ATT, SURF, DT],
+              [MEAN.renamed("mean_next", "the filter's mean after the period")],
+              lambda m, v, a, s, dt: [mission.nav_process(m, v, a, s, dt)],
+              doc="The navigation filter's process model over one period."))
+register(Spec("glider_nav_jacobians", MISSION_UNIT, [MEAN, V_BODY, ATT, SURF, DT],
+              [Arg("F", 6, 6, doc="d mean_next / d mean"), Arg("G_v", 6, 3, doc="d mean_next / d v_body"),
+               Arg("G_a", 6, 3, doc="d mean_next / d attitude"), Arg("H", 2, 6, doc="d fix / d mean")],
+              lambda m, v, a, s, dt: mission.nav_jacobians(m, v, a, s, dt),
+              doc="Jacobians of the navigation filter's process and GPS measurement (AD)."))
+register(Spec("glider_nav_predict", MISSION_UNIT, [NAV, V_BODY, ATT, SURF, NAVS, DT],
+              [NAV.renamed("nav_next", "the filter after the prediction")],
+              lambda n, v, a, s, g, dt: [mission.nav_predict(n, v, a, s, g, dt)],
+              doc="The navigation filter's prediction (extended Kalman filter) over one period."))
+register(Spec("glider_nav_update", MISSION_UNIT,
+              [NAV, Arg("fix", 2, doc="GPS fix [north east] (m, local frame)"), NAVS],
+              [NAV.renamed("nav_next", "the filter after the fix")],
+              lambda n, f, g: [mission.nav_update(n, f, g)],
+              doc="The navigation filter's update with a GPS fix."))
+MISSION_ARG = Arg("mission", kind="mission", doc=CONSTANT_DOCS["mission"])
+register(Spec("glider_guidance", MISSION_UNIT,
+              [X.renamed("x_copy", "the virtual copy's state"), Arg("phase", 1, doc="1 ascent, 2 descent"),
+               Arg("target", 2, doc="waypoint [north east] (m)"),
+               Arg("position", 2, doc="estimated position [north east] (m)"),
+               Arg("current_estimate", 2, doc="estimated current [north east] (m/s)"), MISSION_ARG],
+              [U.renamed("u_copy", "the copy's commanded input"),
+               Arg("psi_d", 1, doc="the heading steered to (rad)")],
+              lambda xc, ph, tg, po, cu, m: list(mission.guidance(xc, ph, tg, po, cu, m)),
+              doc="Guidance: the virtual copy's input toward a waypoint within the yo."))
+for _variant in closed_loop.MISSION_VARIANTS:
+    register(Spec(_variant.step, MISSION_UNIT, _step_inputs(_variant),
+                  [Arg("s_next", closed_loop.size(_variant.state_layout),
+                       doc="step state after the period"),
+                   Arg("out", closed_loop.size(_variant.record),
+                       doc="record of the period (manifest: rollout)")],
+                  _step(_variant), doc=f"One period of a mission, {_variant.name}."))
+
+
+def _mission_appendix(functions: dict[str, ca.Function]) -> str:
+    return "\n".join(closed_loop.rollout_source(v, functions[v.step])
+                     for v in closed_loop.MISSION_VARIANTS)
+
+
+APPENDICES[MISSION_UNIT] = _mission_appendix

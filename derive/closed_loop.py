@@ -33,21 +33,27 @@ from .tracking import controller, vertical_controller
 LAWS = {"paper": ("bc_simplified", "bc_exact", "bc_robust", "pid"), "glide": ("bc_vertical",)}
 """The control laws a generated loop can close, per configuration: backstepping (paper's, exact or
 robust law) or the PID for the paper's inputs; the vertical-plane law for glide-only vehicles."""
+MISSION_LAWS = ("bc_exact", "bc_robust")
+"""The laws a mission loop can fly (on the dead-reckoned estimate, in the field)."""
 FEEDBACK = ("state", "observer")
 """Full state, or the observer's estimate from the measurements (dead reckoning is a runtime
 switch of the observer gains)."""
 
-def record_layout(cfg: Configuration, field: bool = False) -> tuple[tuple[str, str], ...]:
+def record_layout(cfg: Configuration, field: bool = False,
+                  mission: bool = False) -> tuple[tuple[str, str], ...]:
     """The per-period record: block name and the named vector it holds (``x_hat``: what the law
     saw; the inputs are the configuration's). In the field, ``u`` is the input the actuators
     applied, ``u_cmd`` what the law commanded, ``water`` the current at the vehicle, ``u_copy``
-    the input the virtual copy's actuators applied."""
+    the input the virtual copy's actuators applied. A mission adds ``nav``, the navigation
+    filter after this period's fix (if any), and ``mission``, the mission's state after this
+    period's decisions."""
     base = (("x", "state"), ("u", cfg.input_kind), ("u_raw", cfg.input_kind),
             ("errors", "errors"), ("zeta", "zeta"), ("lyapunov", "lyapunov"), ("flags", "flags"),
             ("pose", "pose"), ("pose_dot", "pose"), ("pose_ddot", "pose"), ("x_hat", "state"),
             ("x_copy", "state"))
-    return base + ((("u_cmd", cfg.input_kind), ("water", "water"), ("u_copy", cfg.input_kind))
-                   if field else ())
+    base += ((("u_cmd", cfg.input_kind), ("water", "water"), ("u_copy", cfg.input_kind))
+             if field else ())
+    return base + ((("nav", "nav_state"), ("mission", "mission_state")) if mission else ())
 
 
 RECORD = record_layout(PAPER)
@@ -79,10 +85,15 @@ class Variant:
     feedback: str
     config: str = "paper"
     field: bool = False
+    mission: bool = False
 
     def __post_init__(self) -> None:
         if self.field and self.config != "paper":
             raise ValueError("field conditions are derived for the paper configuration only")
+        if self.mission and (not self.field or self.feedback != "observer"
+                             or self.law not in MISSION_LAWS):
+            raise ValueError(f"a mission loop flies in the field with the observer and one of "
+                             f"{MISSION_LAWS}, got {self}")
         if self.law not in LAWS.get(self.config, ()) or self.feedback not in FEEDBACK:
             raise ValueError(f"no closed loop for law {self.law!r} with feedback {self.feedback!r} "
                              f"on configuration {self.config!r}")
@@ -96,6 +107,8 @@ class Variant:
     def name(self) -> str:
         """``[<config>_]<law>_<feedback>``, e.g. ``bc_exact_observer``, ``glide_bc_vertical_state``:
         the suffix of its generated functions."""
+        if self.mission:
+            return f"mission_{self.law}"
         prefix = "" if self.config == "paper" else f"{self.config}_"
         return f"{prefix}{self.law}_{self.feedback}" + ("_field" if self.field else "")
 
@@ -112,7 +125,12 @@ class Variant:
     @property
     def record(self) -> tuple[tuple[str, str], ...]:
         """The per-period record of this loop."""
-        return record_layout(self.configuration, self.field)
+        return record_layout(self.configuration, self.field, self.mission)
+
+    @property
+    def noise_kind(self) -> str:
+        """The per-period noise vector: the measurement's, and for a mission the GPS fix's too."""
+        return "mission_noise" if self.mission else "measurement"
 
     @property
     def constants(self) -> tuple[tuple[str, str], ...]:
@@ -126,6 +144,8 @@ class Variant:
         if self.field:
             base += (("current", "current"), ("actuators", "actuators"),
                      ("copy_actuators", "actuators"), ("sensor_timing", "sensor_timing"))
+        if self.mission:
+            base += (("mission", "mission"), ("navigation", "nav_settings"), ("energy", "energy"))
         return base
 
     @property
@@ -151,12 +171,18 @@ class Variant:
             layout.append(("actuator", inputs))
         if self.field:
             layout.append(("clock", "clock"))
+        if self.mission:
+            layout += [("nav_state", "nav_state"), ("mission_state", "mission_state")]
         return tuple(layout)
 
 
 VARIANTS = tuple(Variant(law, feedback, "paper", field) for field in (False, True)
                  for law in LAWS["paper"] for feedback in FEEDBACK) + (
     Variant("bc_vertical", "state", "glide"),)
+"""The closed loops of scenario runs (``glider_closed_loop.c``)."""
+MISSION_VARIANTS = tuple(Variant(law, "observer", "paper", True, True) for law in MISSION_LAWS)
+"""The mission loops (``glider_mission.c``, ``derive/mission.py``)."""
+ALL_VARIANTS = VARIANTS + MISSION_VARIANTS
 
 
 @cache
@@ -175,7 +201,12 @@ def _symbolic(name: str) -> ca.Function:
 
 def closed_loop_step(variant: Variant, s: ca.SX, u_copy: ca.SX, noise: ca.SX, *args: ca.SX):
     """One control period (see the module docstring): ``(s_next, record)``. ``args`` are the
-    variant's constants (:attr:`Variant.constants`) followed by ``dt``."""
+    variant's constants (:attr:`Variant.constants`) followed by ``dt``. A mission loop's period is
+    :func:`derive.mission.mission_step`."""
+    if variant.mission:
+        from .mission import mission_step
+
+        return mission_step(variant, s, u_copy, noise, *args)
     cfg = variant.configuration
     c = dict(zip([name for name, _ in variant.constants], args[:-1], strict=True))
     dt = args[-1]
@@ -262,6 +293,11 @@ def _layout_text(layout) -> str:
     return ", ".join(f"{name} ({len(VECTORS[kind])})" for name, kind in layout)
 
 
+MISSION_EXIT = ("\n    if (s[{done}] > 0.5) {{ *reason = 5; return k + 1; }}",
+                " 5 the mission ended in step k - 1 (whose record is the last).")
+"""What a mission's rollout adds to the template: it stops when the mission is over."""
+
+
 def rollout_source(variant: Variant, function: ca.Function) -> str:
     """C source of the variant's rollout loop, from the template file."""
     record = variant.record
@@ -277,4 +313,20 @@ def rollout_source(variant: Variant, function: ca.Function) -> str:
         state_layout=_layout_text(variant.state_layout), record_layout=_layout_text(record),
         sz_arg=int(function.sz_arg()), sz_res=int(function.sz_res()),
         sz_w=int(function.sz_w()), sz_iw=int(function.sz_iw()),
-        pose_at=offset(record, "pose"), u_raw_at=offset(record, "u_raw"))
+        pose_at=offset(record, "pose"), u_raw_at=offset(record, "u_raw"),
+        n_noise=len(VECTORS[variant.noise_kind]),
+        u_stride=0 if variant.mission else len(variant.configuration.inputs),
+        u_copy_doc=("(ignored: guidance computes the copy's input)" if variant.mission
+                    else "per step, column k for step k"),
+        u_copy_size=f"{len(variant.configuration.inputs)}{'' if variant.mission else ' n'}",
+        noise_doc=("the measurement noise and the GPS fix's error (north, east; m) per step"
+                   if variant.mission else
+                   "the measurement noise per step (observer variants; ignored otherwise)"),
+        mission_exit=MISSION_EXIT[0].format(done=_mission_done_at(variant)) if variant.mission else "",
+        mission_reason=MISSION_EXIT[1] if variant.mission else "")
+
+
+def _mission_done_at(variant: Variant) -> int:
+    from .symbols import MISSION_STATE
+
+    return offset(variant.state_layout, "mission_state") + MISSION_STATE.index("done")

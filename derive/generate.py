@@ -18,7 +18,7 @@ from pathlib import Path
 import casadi as ca
 
 from . import catalog  # noqa: F401  (declares the functions)
-from .closed_loop import VARIANTS, record_layout, size
+from .closed_loop import ALL_VARIANTS, record_layout, size
 from .registry import APPENDICES, REGISTRY, Arg, Spec
 from .symbols import CONFIGURATIONS, VECTORS
 
@@ -87,8 +87,9 @@ def header_source(specs: list[Spec], functions: dict[str, ca.Function]) -> str:
                      + f"int {spec.name}{CALL};\n"
                      f"int {spec.name}_work(casadi_int* sz_arg, casadi_int* sz_res, "
                      "casadi_int* sz_iw, casadi_int* sz_w);\n")
-    parts.append("/* Whole runs: see the comment above each definition in glider_closed_loop.c. */")
-    for variant in VARIANTS:
+    parts.append("/* Whole runs: see the comment above each definition in glider_closed_loop.c and "
+                 "glider_mission.c. */")
+    for variant in ALL_VARIANTS:
         constants = ", ".join(f"const casadi_real* {n}" for n, _ in variant.constants)
         parts.append(f"long long int {variant.rollout}(long long int n, casadi_real* s, "
                      f"const casadi_real* u_copy,\n    const casadi_real* noise, {constants},\n"
@@ -149,8 +150,9 @@ def generate(outdir: Path) -> dict:
                                   "n_state": size(v.state_layout),
                                   "state_layout": [list(block) for block in v.state_layout],
                                   "record": [list(block) for block in v.record],
-                                  "n_out": size(v.record)}
-                         for v in VARIANTS},
+                                  "n_out": size(v.record), "mission": v.mission,
+                                  "noise": v.noise_kind}
+                         for v in ALL_VARIANTS},
         },
     }
     (outdir / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n", encoding="ascii")

@@ -170,6 +170,67 @@ SENSOR_TIMING = (tuple(f"every_{g}" for g in SENSOR_GROUPS) + tuple(f"latency_{g
 MAX_LATENCY = 4
 """The longest latency a sensor may have, in its own samples."""
 
+MAX_WAYPOINTS = 16
+"""The most waypoints a mission may have (the generated code's fixed size)."""
+MISSION = (tuple(f"wp_north_{i}" for i in range(MAX_WAYPOINTS))
+           + tuple(f"wp_east_{i}" for i in range(MAX_WAYPOINTS))
+           + ("n_waypoints", "capture_radius", "min_depth", "max_depth", "surface_depth",
+              "inflexion_lead", "every_yos", "every_seconds", "at_waypoints", "gps_wait",
+              "gps_interval", "abort_depth", "max_time", "m0_yo", "rp1_yo", "heading_gain",
+              "rate_gain", "delta_max"))
+"""A mission (``docs/model.md``, section 10): waypoints in the local frame (north = x, east = y;
+m) and how many are used; the capture radius (m); the yo band (m, depth positive); the depth at
+which a climb to the surface ends (m) and the lead time of the inflexions (s); the surfacing rule
+(after every this many yos, 0: never; after this many seconds underwater, 0: never; at each
+waypoint, 0/1); the wait at the surface and the interval between GPS fixes there (s); the aborts
+(depth, m; time, s); the virtual copy's buoyancy and movable-mass setting of a dive (kg, m; a
+climb uses the opposite signs) and its heading loop (tail per rad of heading error, tail per
+rad/s of turn rate, the largest tail angle, rad)."""
+
+NAV_SETTINGS = ("gps_sigma", "velocity_sigma", "heading_sigma", "current_q", "surface_q")
+"""The navigation filter's noise model: a GPS fix's error (m, per axis), the through-water
+velocity's error (m/s, per body axis), the heading's error (rad), and the random walks of the
+depth-averaged and the surface current (m^2/s^3)."""
+NAV_MEAN = ("x_nav", "y_nav", "c_north", "c_east", "s_north", "s_east")
+"""The navigation filter's estimate: position (m, local frame), the current underwater and at
+the surface (m/s, north and east)."""
+NAV_STATE = NAV_MEAN + tuple(f"P_{i}_{j}" for i in range(len(NAV_MEAN))
+                             for j in range(i, len(NAV_MEAN)))
+"""The navigation filter's memory: its estimate and the upper triangle of its covariance, row by
+row."""
+
+MISSION_PHASES = {"ascent": 1, "descent": 2, "surfacing": 3}
+"""The mission's phases, numbered as OceanGliders' PHASE vocabulary (OG1)."""
+MISSION_STATE = (
+    "phase", "waypoint", "yos", "to_surface", "arrived", "t_surface", "t_dive", "next_fix",
+    "segment", "profile", "fixes", "done", "status",
+    "gps_north", "gps_east", "t_fix", "fit_n", "fit_t", "fit_tt", "fit_north", "fit_t_north",
+    "fit_east", "fit_t_east", "dive_north", "dive_east", "tw_dive_north", "tw_dive_east",
+    "tw_surface_north", "tw_surface_east", "dac_north", "dac_east", "time_uv", "north_uv",
+    "east_uv", "true_dac_north", "true_dac_east", "water_north", "water_east", "distance",
+    "error_north", "error_east", "error_distance", "capture_distance", "energy_pump",
+    "energy_mass", "energy_tail", "energy_hotel")
+"""The mission's memory (``docs/model.md``, section 10): phase (OG1 number), target waypoint,
+yos in this segment, whether this climb ends at the surface, whether the target was captured
+underwater; when the surface phase and the segment began and the next fix is due (s); segments
+(reported), profiles and fixes so far; done (0/1) and status (0 running, 1 complete, 2 aborted at
+the depth limit, 3 aborted at the time limit); the last fix and its time; the sums of the least-
+squares line through this surface wait's fixes (count, time from the surfacing and its square,
+positions and their products with time); the position and the observer's through-water position
+at the dive, and the through-water position at the surfacing; the last segment's depth-averaged
+current (DAC, m/s) with its time and position, and the true time-mean current at the vehicle
+over it; the running integral of the true current and the true distance underwater; the true
+minus estimated position just before the segment's first fix and the distance travelled
+underwater then (m); the true distance to the last confirmed waypoint (m); the energy used by the
+pump, the movable mass, the tail and the hotel load (J)."""
+
+ENERGY = ("pump_efficiency", "pump_pressure", "mass_energy", "tail_energy", "hotel_power",
+          "surface_power")
+"""The energy account's coefficients (the vehicle file's ``[energy]``): the buoyancy pump's
+efficiency (-) and the pressure it works against beyond the depth's (Pa), the movable mass's and
+the tail's energy per unit of travel (J/m, J/rad), the hotel load (W) and the extra load at the
+surface (GPS, W)."""
+
 VECTORS = {
     "state": STATE, "input": INPUT, "params": PARAMS, "pose": POSE, "gains": GAINS,
     "steady": STEADY, "errors": ERRORS, "rates": RATES, "zeta": ZETA, "lyapunov": LYAPUNOV,
@@ -180,6 +241,9 @@ VECTORS = {
     "sensor_buffer": tuple(f"{n}_{k}" for n in MEASUREMENT for k in range(MAX_LATENCY + 1)),
     "water": ("water_north", "water_east", "water_down"),
     "clock": ("step",),
+    "mission": MISSION, "nav_settings": NAV_SETTINGS, "nav_state": NAV_STATE,
+    "mission_state": MISSION_STATE, "energy": ENERGY,
+    "mission_noise": MEASUREMENT + ("gps_north", "gps_east"),
 }
 for _cfg in CONFIGURATIONS.values():
     VECTORS[_cfg.input_kind] = _cfg.inputs

@@ -974,7 +974,141 @@ int glider_step_pid_observer_field_work(casadi_int* sz_arg, casadi_int* sz_res, 
 int glider_step_glide_bc_vertical_state(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_glide_bc_vertical_state_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
 
-/* Whole runs: see the comment above each definition in glider_closed_loop.c. */
+/*
+ * glider_nav_process: The navigation filter's process model over one period.
+ * Inputs (arg[i], dense, column-major):
+ *   0. mean[6]: filter mean [x y (m), c_north c_east, s_north s_east (m/s)]
+ *   1. v_body[3]: through-water body velocity (m/s), the observer's
+ *   2. attitude[3]: Euler angles [phi theta psi] (rad)
+ *   3. surface[1]: 1 at the surface, 0 underwater
+ *   4. dt[1]: control period (s)
+ * Outputs (res[i]):
+ *   0. mean_next[6]: the filter's mean after the period
+ * Cost: 66 CasADi instructions. Work: sz_arg 5, sz_res 1, sz_iw 0, sz_w 17. Returns 0 on success.
+ */
+int glider_nav_process(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int glider_nav_process_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
+
+/*
+ * glider_nav_jacobians: Jacobians of the navigation filter's process and GPS measurement (AD).
+ * Inputs (arg[i], dense, column-major):
+ *   0. mean[6]: filter mean [x y (m), c_north c_east, s_north s_east (m/s)]
+ *   1. v_body[3]: through-water body velocity (m/s), the observer's
+ *   2. attitude[3]: Euler angles [phi theta psi] (rad)
+ *   3. surface[1]: 1 at the surface, 0 underwater
+ *   4. dt[1]: control period (s)
+ * Outputs (res[i]):
+ *   0. F[6x6]: d mean_next / d mean
+ *   1. G_v[6x3]: d mean_next / d v_body
+ *   2. G_a[6x3]: d mean_next / d attitude
+ *   3. H[2x6]: d fix / d mean
+ * Cost: 192 CasADi instructions. Work: sz_arg 5, sz_res 4, sz_iw 0, sz_w 22. Returns 0 on success.
+ */
+int glider_nav_jacobians(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int glider_nav_jacobians_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
+
+/*
+ * glider_nav_predict: The navigation filter's prediction (extended Kalman filter) over one period.
+ * Inputs (arg[i], dense, column-major):
+ *   0. nav[27] (vector 'nav_state'): navigation filter: [x y (m), c, s (m/s)] and covariance
+ *   1. v_body[3]: through-water body velocity (m/s), the observer's
+ *   2. attitude[3]: Euler angles [phi theta psi] (rad)
+ *   3. surface[1]: 1 at the surface, 0 underwater
+ *   4. navigation[5] (vector 'nav_settings'): the navigation filter's noise model (GPS, velocity, heading, current walks)
+ *   5. dt[1]: control period (s)
+ * Outputs (res[i]):
+ *   0. nav_next[27] (vector 'nav_state'): the filter after the prediction
+ * Cost: 250 CasADi instructions. Work: sz_arg 6, sz_res 1, sz_iw 0, sz_w 39. Returns 0 on success.
+ */
+int glider_nav_predict(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int glider_nav_predict_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
+
+/*
+ * glider_nav_update: The navigation filter's update with a GPS fix.
+ * Inputs (arg[i], dense, column-major):
+ *   0. nav[27] (vector 'nav_state'): navigation filter: [x y (m), c, s (m/s)] and covariance
+ *   1. fix[2]: GPS fix [north east] (m, local frame)
+ *   2. navigation[5] (vector 'nav_settings'): the navigation filter's noise model (GPS, velocity, heading, current walks)
+ * Outputs (res[i]):
+ *   0. nav_next[27] (vector 'nav_state'): the filter after the fix
+ * Cost: 431 CasADi instructions. Work: sz_arg 3, sz_res 1, sz_iw 0, sz_w 38. Returns 0 on success.
+ */
+int glider_nav_update(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int glider_nav_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
+
+/*
+ * glider_guidance: Guidance: the virtual copy's input toward a waypoint within the yo.
+ * Inputs (arg[i], dense, column-major):
+ *   0. x_copy[12] (vector 'state'): the virtual copy's state
+ *   1. phase[1]: 1 ascent, 2 descent
+ *   2. target[2]: waypoint [north east] (m)
+ *   3. position[2]: estimated position [north east] (m)
+ *   4. current_estimate[2]: estimated current [north east] (m/s)
+ *   5. mission[50] (vector 'mission'): waypoints, capture radius, yo band, surfacing rule, GPS wait, aborts, guidance
+ * Outputs (res[i]):
+ *   0. u_copy[3] (vector 'input'): the copy's commanded input
+ *   1. psi_d[1]: the heading steered to (rad)
+ * Cost: 135 CasADi instructions. Work: sz_arg 6, sz_res 2, sz_iw 0, sz_w 18. Returns 0 on success.
+ */
+int glider_guidance(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int glider_guidance_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
+
+/*
+ * glider_step_mission_bc_exact: One period of a mission, mission_bc_exact.
+ * Inputs (arg[i], dense, column-major):
+ *   0. s[156]: step state [x, actuator, x_copy, copy_actuator, observer_state, sensor_buffer, clock, nav_state, mission_state]
+ *   1. u_copy[3] (vector 'input'): unused (guidance computes the copy's input)
+ *   2. noise[11] (vector 'mission_noise'): measurement noise and the GPS fix's error (north, east; m) this period
+ *   3. p_plant[34] (vector 'params'): the plant's parameters (may differ from p: mismatch)
+ *   4. p[34] (vector 'params'): the parameters known to the copy, the law and the observer
+ *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
+ *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
+ *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
+ *   8. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
+ *   9. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
+ *   10. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
+ *   11. sensor_timing[12] (vector 'sensor_timing'): per channel: sample every N periods, latency (samples), quantum
+ *   12. mission[50] (vector 'mission'): waypoints, capture radius, yo band, surfacing rule, GPS wait, aborts, guidance
+ *   13. navigation[5] (vector 'nav_settings'): the navigation filter's noise model (GPS, velocity, heading, current walks)
+ *   14. energy[6] (vector 'energy'): the energy account's coefficients (pump, movable mass, tail, hotel, surface)
+ *   15. dt[1]: control period (s)
+ * Outputs (res[i]):
+ *   0. s_next[156]: step state after the period
+ *   1. out[155]: record of the period (manifest: rollout)
+ * Cost: 6924 CasADi instructions. Work: sz_arg 16, sz_res 2, sz_iw 0, sz_w 456. Returns 0 on success.
+ */
+int glider_step_mission_bc_exact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
+
+/*
+ * glider_step_mission_bc_robust: One period of a mission, mission_bc_robust.
+ * Inputs (arg[i], dense, column-major):
+ *   0. s[175]: step state [x, actuator, x_copy, copy_actuator, robust_state, observer_state, sensor_buffer, clock, nav_state, mission_state]
+ *   1. u_copy[3] (vector 'input'): unused (guidance computes the copy's input)
+ *   2. noise[11] (vector 'mission_noise'): measurement noise and the GPS fix's error (north, east; m) this period
+ *   3. p_plant[34] (vector 'params'): the plant's parameters (may differ from p: mismatch)
+ *   4. p[34] (vector 'params'): the parameters known to the copy, the law and the observer
+ *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
+ *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
+ *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
+ *   8. robust_gains[4] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch
+ *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
+ *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
+ *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
+ *   12. sensor_timing[12] (vector 'sensor_timing'): per channel: sample every N periods, latency (samples), quantum
+ *   13. mission[50] (vector 'mission'): waypoints, capture radius, yo band, surfacing rule, GPS wait, aborts, guidance
+ *   14. navigation[5] (vector 'nav_settings'): the navigation filter's noise model (GPS, velocity, heading, current walks)
+ *   15. energy[6] (vector 'energy'): the energy account's coefficients (pump, movable mass, tail, hotel, surface)
+ *   16. dt[1]: control period (s)
+ * Outputs (res[i]):
+ *   0. s_next[175]: step state after the period
+ *   1. out[155]: record of the period (manifest: rollout)
+ * Cost: 8358 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 506. Returns 0 on success.
+ */
+int glider_step_mission_bc_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int glider_step_mission_bc_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
+
+/* Whole runs: see the comment above each definition in glider_closed_loop.c and glider_mission.c. */
 long long int glider_rollout_bc_simplified_state(long long int n, casadi_real* s, const casadi_real* u_copy,
     const casadi_real* noise, const casadi_real* p_plant, const casadi_real* p, const casadi_real* gains, const casadi_real* pid_gains, const casadi_real* obs_gains,
     casadi_real dt, long long int every, casadi_real* out, casadi_real* w, casadi_int* iw, int* reason);
@@ -1025,6 +1159,12 @@ long long int glider_rollout_pid_observer_field(long long int n, casadi_real* s,
     casadi_real dt, long long int every, casadi_real* out, casadi_real* w, casadi_int* iw, int* reason);
 long long int glider_rollout_glide_bc_vertical_state(long long int n, casadi_real* s, const casadi_real* u_copy,
     const casadi_real* noise, const casadi_real* p_plant, const casadi_real* p, const casadi_real* gains, const casadi_real* pid_gains, const casadi_real* obs_gains,
+    casadi_real dt, long long int every, casadi_real* out, casadi_real* w, casadi_int* iw, int* reason);
+long long int glider_rollout_mission_bc_exact(long long int n, casadi_real* s, const casadi_real* u_copy,
+    const casadi_real* noise, const casadi_real* p_plant, const casadi_real* p, const casadi_real* gains, const casadi_real* pid_gains, const casadi_real* obs_gains, const casadi_real* current, const casadi_real* actuators, const casadi_real* copy_actuators, const casadi_real* sensor_timing, const casadi_real* mission, const casadi_real* navigation, const casadi_real* energy,
+    casadi_real dt, long long int every, casadi_real* out, casadi_real* w, casadi_int* iw, int* reason);
+long long int glider_rollout_mission_bc_robust(long long int n, casadi_real* s, const casadi_real* u_copy,
+    const casadi_real* noise, const casadi_real* p_plant, const casadi_real* p, const casadi_real* gains, const casadi_real* pid_gains, const casadi_real* obs_gains, const casadi_real* robust_gains, const casadi_real* current, const casadi_real* actuators, const casadi_real* copy_actuators, const casadi_real* sensor_timing, const casadi_real* mission, const casadi_real* navigation, const casadi_real* energy,
     casadi_real dt, long long int every, casadi_real* out, casadi_real* w, casadi_int* iw, int* reason);
 
 #endif

@@ -32,6 +32,7 @@ REASONS = {
     2: "the plant state became non-finite",
     3: "the virtual copy became non-finite",
     4: "a generated function reported an error",
+    5: "the mission ended",
 }
 
 
@@ -142,6 +143,8 @@ class Rollout:
         self.layout = [tuple(b) for b in meta["record"]]
         self.constants = [name for name, _ in meta["constants"]]
         self.n_input = len(vector(configuration(self.config)["inputs"]))
+        self.n_noise = len(vector(meta.get("noise", "measurement")))
+        self.per_step_copy = not meta.get("mission", False)
         self.n_instructions = int(step["n_instructions"])
         self._sz_w = step["sz_w"] + self.n_state + self.n_out
         self._sz_iw = max(step["sz_iw"], 1)
@@ -162,9 +165,10 @@ class Rollout:
         s0 : ndarray
             The step state (the variant's layout).
         u_copy : ndarray (n, n_inputs)
-            The copy's input per period.
+            The copy's input per period (a mission loop: one unused ``(n_inputs,)`` vector, since
+            its guidance computes the copy's input).
         noise : ndarray (n, 9)
-            Measurement noise per period.
+            Measurement noise per period (a mission loop: ``(n, 11)``, the GPS fix's error too).
         dt : float
             Control period (s).
         out : ndarray (>= ceil(n / every), n_out), optional
@@ -186,11 +190,13 @@ class Rollout:
         if missing or extra:
             raise ArgumentError(f"rollout {self.variant} needs the constants {self.constants} "
                                 f"(missing {missing}, unknown {extra})")
-        n = np.shape(u_copy)[0]
+        n = np.shape(u_copy)[0] if self.per_step_copy else np.shape(noise)[0]
         s = np.array(s0, dtype=np.float64)
         arrays = [np.ascontiguousarray(a, dtype=np.float64)
                   for a in (u_copy, noise, *(constants[k] for k in self.constants))]
-        expected = {"s0": (self.n_state,), "u_copy": (n, self.n_input), "noise": (n, 9),
+        expected = {"s0": (self.n_state,),
+                    "u_copy": (n, self.n_input) if self.per_step_copy else (self.n_input,),
+                    "noise": (n, self.n_noise),
                     **{name: (self._sizes[name],) for name in self.constants}}
         for (name, shape), array in zip(expected.items(), [s, *arrays], strict=True):
             if array.shape != shape:

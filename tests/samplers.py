@@ -38,8 +38,65 @@ def step_state(rng: np.random.Generator, x: np.ndarray, layout, actuator=None) -
         "pid_state": np.r_[rng.uniform(-0.5, 0.5, 6), [float(rng.uniform() < 0.8)]],
         "observer_state": np.r_[x[0:3] + rng.uniform(-0.1, 0.1, 3), x[6:9] * rng.uniform(0.3, 1.7, 3)],
         "robust_state": random_robust_state(rng, x),
+        "nav_state": random_nav_state(rng, x),
+        "mission_state": random_mission_state(rng, x),
     }
     return np.concatenate([blocks[name] for name, _ in layout])
+
+
+def random_nav_state(rng, x):
+    """The navigation filter near ``x``: position, the two currents and a positive-definite
+    covariance (upper triangle, row by row)."""
+    mean = np.r_[x[0:2] + rng.normal(0, 5, 2), rng.uniform(-0.15, 0.15, 4)]
+    a = rng.normal(0, 1, (6, 6)) * np.r_[3, 3, 0.02, 0.02, 0.02, 0.02]
+    cov = a @ a.T + np.diag([1, 1, 1e-4, 1e-4, 1e-4, 1e-4])
+    return np.r_[mean, [cov[i, j] for i in range(6) for j in range(i, 6)]]
+
+
+def random_mission(rng):
+    """A mission vector: 1-16 waypoints within 500 m, a yo band, the surfacing rules, aborts and
+    guidance around the packaged values."""
+    from glider._manifest import vector
+
+    n = int(rng.integers(1, 17))
+    values = {f"wp_north_{i}": rng.uniform(-500, 500) for i in range(16)}
+    values.update({f"wp_east_{i}": rng.uniform(-500, 500) for i in range(16)})
+    values.update(n_waypoints=n, capture_radius=rng.uniform(5, 50), min_depth=rng.uniform(0.8, 3),
+                  max_depth=rng.uniform(5, 30), surface_depth=rng.uniform(0.2, 0.7),
+                  inflexion_lead=rng.uniform(0, 3), every_yos=float(rng.integers(0, 5)),
+                  every_seconds=rng.choice([0.0, rng.uniform(100, 3000)]),
+                  at_waypoints=float(rng.uniform() < 0.5), gps_wait=rng.uniform(20, 200),
+                  gps_interval=rng.uniform(1, 20), abort_depth=rng.uniform(10, 40),
+                  max_time=rng.uniform(500, 20000), m0_yo=rng.uniform(0.02, 0.08),
+                  rp1_yo=rng.uniform(0.002, 0.006), heading_gain=rng.uniform(0.3, 2),
+                  rate_gain=rng.uniform(0, 1), delta_max=rng.uniform(0.2, 0.8))
+    return np.array([values[k] for k in vector("mission")])
+
+
+def random_mission_state(rng, x):
+    """A mission state: any phase, waypoint, counters and times consistent with a clock below
+    1000 periods."""
+    from glider._manifest import vector
+
+    values = dict.fromkeys(vector("mission_state"), 0.0)
+    values.update({k: rng.uniform(-300, 300) for k in ("gps_north", "gps_east", "dive_north",
+                                                          "dive_east", "tw_dive_north", "tw_dive_east",
+                                                          "tw_surface_north", "tw_surface_east",
+                                                          "north_uv", "east_uv")})
+    n_fit = float(rng.integers(0, 12))
+    values.update(phase=float(rng.integers(1, 4)), waypoint=float(rng.integers(0, 17)),
+                  yos=float(rng.integers(0, 6)), to_surface=float(rng.uniform() < 0.3),
+                  arrived=float(rng.uniform() < 0.3), t_surface=rng.uniform(0, 20),
+                  t_dive=rng.uniform(-100, 20), next_fix=rng.uniform(0, 30),
+                  segment=float(rng.integers(0, 5)), profile=float(rng.integers(0, 50)),
+                  fixes=float(rng.integers(0, 50)), status=float(rng.integers(0, 4)),
+                  fit_n=n_fit, fit_t=n_fit * 5, fit_tt=n_fit * 40, fit_north=n_fit * 3,
+                  fit_t_north=n_fit * 10, fit_east=n_fit * 2, fit_t_east=n_fit * 7,
+                  water_north=rng.uniform(-20, 20), water_east=rng.uniform(-20, 20),
+                  distance=rng.uniform(0, 500), energy_pump=rng.uniform(0, 1e4),
+                  energy_mass=rng.uniform(0, 1e4), energy_tail=rng.uniform(0, 1e3),
+                  energy_hotel=rng.uniform(0, 1e4))
+    return np.array([values[k] for k in vector("mission_state")])
 
 
 def random_robust_state(rng, x):
@@ -94,6 +151,7 @@ def sample_inputs(name: str, signature: dict, rng: np.random.Generator, params, 
     x = random_state(rng)
     pd, dpd, ddpd = random_reference(rng, x, near=rng.uniform() < 0.2)
     variants = {v["step"]: v for v in manifest()["rollout"]["variants"].values()}
+    mission_steps = {v["step"] for v in variants.values() if v.get("mission")}
     kinds = {a["name"]: a["kind"] or "" for a in signature["inputs"]}
 
     def vehicle_vector():
@@ -124,7 +182,8 @@ def sample_inputs(name: str, signature: dict, rng: np.random.Generator, params, 
                                 vehicle_input("u_copy") if "u_copy" in kinds else None),
         "pid_state": lambda: np.r_[rng.uniform(-0.5, 0.5, 6), [float(rng.uniform() < 0.8)]],
         "u_copy": lambda: vehicle_input("u_copy"),
-        "noise": lambda: rng.normal(0, 0.01, 9),
+        "noise": lambda: rng.normal(0, 0.01, 9) if name not in mission_steps else np.r_[
+            rng.normal(0, 0.01, 9), rng.normal(0, 3, 2)],
         "init_error": lambda: np.array([rng.uniform(0.0, 0.8)]),
         "p_plant": vehicle_vector,
         "pid_gains": lambda: np.array([10, 0.01, 0.0, 0.083, 0.036, 0.042, 1.0, 0.001, 0.1])
@@ -136,7 +195,6 @@ def sample_inputs(name: str, signature: dict, rng: np.random.Generator, params, 
         "actuators": lambda: random_actuators(rng).array(0.02),
         "copy_actuators": lambda: random_actuators(rng).array(0.02),
         "sensor_timing": lambda: random_timing(rng),
-        "position": lambda: vehicle_input("position"),
         "command": lambda: vehicle_input("command"),
         "buffer": lambda: np.repeat(np.concatenate([x[0:6], x[9:12]]), 5) + rng.normal(0, 0.01, 45),
         "step": lambda: np.array([float(rng.integers(0, 1000))]),
@@ -150,6 +208,20 @@ def sample_inputs(name: str, signature: dict, rng: np.random.Generator, params, 
         "x_seen": lambda: x + rng.normal(0, 0.005, 12),
         "zeta": lambda: rng.uniform(-0.2, 0.2, 3),
         "F": lambda: rng.uniform(-1, 1, (3, 5)),
+        "nav": lambda: random_nav_state(rng, x),
+        "mean": lambda: random_nav_state(rng, x)[:6],
+        "v_body": lambda: x[6:9] * rng.uniform(0.5, 1.5, 3),
+        "attitude": lambda: x[3:6],
+        "surface": lambda: np.array([float(rng.uniform() < 0.3)]),
+        "navigation": lambda: np.array([3.0, 0.005, 0.0087, 1e-8, 1e-7]) * rng.uniform(0.5, 2, 5),
+        "fix": lambda: x[0:2] + rng.normal(0, 5, 2),
+        "mission": lambda: random_mission(rng),
+        "energy": lambda: np.array([0.3, 2e4, 500, 0.5, 0.5, 1.0]) * rng.uniform(0.5, 2, 6),
+        "x_copy": lambda: x,
+        "phase": lambda: np.array([float(rng.integers(1, 3))]),
+        "target": lambda: x[0:2] + rng.uniform(-300, 300, 2),
+        "position": lambda: x[0:2] + rng.normal(0, 5, 2) if "target" in kinds else vehicle_input("position"),
+        "current_estimate": lambda: rng.uniform(-0.15, 0.15, 2),
     }
     values = {}
     for arg in signature["inputs"]:
