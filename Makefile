@@ -14,7 +14,7 @@ all: test
 $(STAMP): pyproject.toml setup.py generated/manifest.json $(wildcard generated/*.c)
 	test -x $(PY) || $(PYTHON3) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e ".[dev]"
+	$(PY) -m pip install --quiet -e ".[dev,netcdf]"
 	touch $@
 
 setup: $(STAMP)

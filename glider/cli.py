@@ -1,4 +1,5 @@
-"""Command line: ``glider run`` (the main job), ``simulate``, ``sweep``, ``steady``, ``tune-pid``.
+"""Command line: ``glider run`` (the main job), ``simulate``, ``mission``, ``sweep``, ``steady``,
+``vehicles``, ``tune-pid``.
 
 It answers like a tool: a user's mistake prints one line, ``glider: error: ...``, and exits 2
 (usage: bad arguments, files, ``--out``); a failure (a run that diverged, no steady state) exits
@@ -24,6 +25,7 @@ from .errors import (
     DataFileError,
     GainError,
     GliderError,
+    MissingExtraError,
     OutputBusyError,
     UnknownNameError,
 )
@@ -39,7 +41,7 @@ INPUT_UNITS = {"m0": ("kg", "{:+.3f}", 1.0), "rp1": ("mm", "{:+.1f}", 1e3),
                "delta": ("rad", "{:+.2f}", 1.0), "gamma": ("rad", "{:+.3f}", 1.0)}
 """Column unit, format and scale of each input in the steady-state table."""
 USAGE_ERRORS = (ArgumentError, ArgumentTypeError, DataFileError, GainError, UnknownNameError,
-                OutputBusyError)
+                OutputBusyError, MissingExtraError)
 """Exceptions that mean the user asked for something that cannot be done as asked (exit 2)."""
 EXIT_USAGE, EXIT_FAILURE, EXIT_INTERRUPTED = 2, 1, 130
 Outcome = namedtuple("Outcome", "scenario controller status message")
@@ -165,6 +167,56 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     print(markdown_table(rows))
     print(f"wrote {figure} and run data in {out.path}/runs/")
     return _diverged(results, args.allow_diverged)
+
+
+def _cmd_mission(args: argparse.Namespace) -> int:
+    from .field import Current, read_profile_csv
+    from .mission import load_mission, prepare_mission, run_mission
+    from .plots import mission_figure, save_figure
+
+    mission = load_mission(args.file)
+    if args.seed is not None:
+        from dataclasses import replace
+
+        mission = replace(mission, seed=args.seed)
+    if not args.no_netcdf:
+        from .netcdf import _engine, xarray_module
+
+        xarray_module()
+        _engine()
+    params = load_params(args.params or mission.vehicle or None)
+    current = None
+    if args.current is not None or args.current_profile is not None:
+        profile = read_profile_csv(args.current_profile) if args.current_profile else ()
+        current = Current(args.current or (0.0, 0.0, 0.0), profile=profile)
+    setup = prepare_mission(mission, params, current=current)
+    inputs = {"mission": mission.source, "vehicle": params.source,
+              "current_profile": args.current_profile}
+    with OutputDir(args.out, args.command, inputs) as out:
+        result = run_mission(setup, progress=not args.no_progress)
+        text = [f"# Mission {mission.name}", "", f"{mission.description}", "",
+                f"Status: {result.status}; {result.duration / 3600:.2f} h flown in "
+                f"{result.seconds:.2f} s; {sum(w['reached'] for w in result.waypoints)} of "
+                f"{len(result.waypoints)} waypoints reached; {int(result.last('fixes'))} GPS fixes.",
+                "", "## Segments", "", result.segment_table(), "", "## Waypoints", "",
+                result.waypoint_table(), "", "## Energy (stand-in coefficients)", "",
+                result.energy_table(), ""]
+        write_text(out.target("mission.md"), "\n".join(text))
+        write_text(out.target("mission.json"), json.dumps(
+            {"summary": result.summary, "segments": result.segments, "waypoints": result.waypoints},
+            indent=1, default=float) + "\n")
+        figure = save_figure(mission_figure(result), out.target("mission.png"))
+        written = [figure]
+        if not args.no_netcdf:
+            from .netcdf import write_netcdf
+
+            written.append(write_netcdf(result, out.target("mission.nc")))
+    print("\n".join(text[4:]))
+    print(f"wrote {', '.join(str(p) for p in written)} and mission.md, mission.json in {out.path}/")
+    if result.status != "complete":
+        print(f"glider: error: mission {mission.name} did not complete: {result.status}", file=sys.stderr)
+        return EXIT_FAILURE
+    return 0
 
 
 def _cmd_vehicles(args: argparse.Namespace) -> int:
@@ -336,6 +388,22 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--out", default="out", help="output folder")
     sim.add_argument("--allow-diverged", action="store_true", help="exit 0 even if a run diverged")
     sim.set_defaults(func=_cmd_simulate)
+
+    mission = sub.add_parser("mission", parents=[common],
+                             help="fly a mission file: yo dive cycles between waypoints, GPS at the "
+                                  "surface, DAC; NetCDF, figure and tables")
+    mission.add_argument("file", metavar="FILE",
+                         help="mission TOML file or packaged name (lake-survey, lake-survey-shear)")
+    mission.add_argument("--out", default="out/mission", help="output folder (default: out/mission)")
+    mission.add_argument("--seed", type=_positive_int, default=None,
+                         help="seed of the sensor and GPS noise (default: the mission's)")
+    mission.add_argument("--current", type=_vector3, default=None, metavar="N,E,D",
+                         help="uniform current (m/s), replacing the mission's")
+    mission.add_argument("--current-profile", default=None, metavar="CSV",
+                         help="depth profile of the current (CSV with depth, east, north columns)")
+    mission.add_argument("--no-netcdf", action="store_true",
+                         help="skip the NetCDF file (which needs the 'netcdf' extra)")
+    mission.set_defaults(func=_cmd_mission)
 
     steady = sub.add_parser("steady", parents=[common],
                             help="steady glide or spiral for one constant input")

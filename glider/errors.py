@@ -4,7 +4,7 @@
 - :class:`DataFileError` is a problem in a data file (vehicle, scenario, sweep, gain file); it
   carries ``path`` and ``key`` and its message reads ``"<path>: [<key>] <problem>"``.
   :class:`ParameterError`, :class:`ScenarioError`, :class:`SweepSpecError`,
-  :class:`GainFileError` and :class:`RunFileError` say which kind of file.
+  :class:`GainFileError`, :class:`RunFileError` and :class:`MissionError` say which kind of file.
 - :class:`GainError` is a gain given through the API that breaks a design condition.
 - :class:`SteadyStateError`, :class:`StaleLibraryError` as named.
 - Bad arguments are :class:`ArgumentError` (also a ``ValueError``) or :class:`ArgumentTypeError`
@@ -68,6 +68,10 @@ class RunFileError(DataFileError):
     """A saved run (``.npz``) that is incomplete or inconsistent."""
 
 
+class MissionError(DataFileError):
+    """An invalid mission file (or an unknown mission name)."""
+
+
 class GainError(GliderError, ValueError):
     """Controller or observer gains that violate their design conditions; names the gain."""
 
@@ -78,6 +82,11 @@ class SteadyStateError(GliderError, RuntimeError):
 
 class MissingLibraryError(GliderError, ImportError):
     """The compiled library is not built (the package was not installed with its build step)."""
+
+
+class MissingExtraError(GliderError, ImportError):
+    """An optional dependency (one of the package's extras, such as ``netcdf``) is not installed;
+    the message says how to install it."""
 
 
 class StaleLibraryError(GliderError, ImportError):

@@ -51,7 +51,10 @@ COEFFICIENT_NAMES = {
     "K_q1": "K_p", "K_q2": "K_q", "K_q3": "K_r",
 }
 """Coefficient-form name -> dimensional name, for a bodies vehicle given as ``q S C``."""
-SECTIONS = {"model", "parameters", "limits", "provenance", "published", "actuators"}
+SECTIONS = {"model", "parameters", "limits", "provenance", "published", "actuators", "energy"}
+ENERGY_KEYS = {"pump_efficiency": "-", "pump_pressure": "Pa", "mass_energy": "J/m",
+               "tail_energy": "J/rad", "hotel_power": "W", "surface_power": "W"}
+"""The ``[energy]`` table's entries (the energy account of a mission) and their units."""
 
 
 @dataclass(frozen=True)
@@ -108,6 +111,10 @@ class Params(NamedVector):
         Published steady states the vehicle is checked against (from the file).
     actuators : tuple of (float, float) or None
         The file's actuator dynamics, ``(rate, tau)`` per input (units/s, s), or None.
+    energy : tuple of (str, float) or None
+        The file's energy coefficients (``[energy]``: pump efficiency, the pump's pressure beyond
+        the depth's (Pa), movable-mass and tail energy per travel (J/m, J/rad), hotel and surface
+        load (W)), or None.
     """
 
     configuration: str
@@ -117,6 +124,7 @@ class Params(NamedVector):
     name: str = ""
     published: tuple = field(default=(), compare=False, hash=False)
     actuators: tuple | None = None
+    energy: tuple | None = None
 
     def __getattr__(self, name: str) -> float:
         values = self.__dict__.get("values", ())
@@ -178,7 +186,7 @@ class Params(NamedVector):
             raise ArgumentError(f"vehicle {self.name!r} has no parameter {unknown[0]!r}")
         values = tuple((k, float(changes.get(k, v))) for k, v in self.values)
         return Params(self.configuration, values, self.limits, self.source, self.name,
-                      self.published, self.actuators)
+                      self.published, self.actuators, self.energy)
 
 
 def _entry_number(path: Path, key: str, entry: object, field_name: str) -> float:
@@ -292,6 +300,7 @@ def parse_params(data: dict, path: Path | str = "<memory>", name: str = "") -> P
             raise ParameterError(path, f"limits.{key}", f"range [{lo}, {hi}] must contain 0")
         bounds.append((lo, hi))
     actuators = _actuators(path, data.get("actuators"), inputs)
+    energy = _energy(path, data.get("energy"))
     published = data.get("published", [])
     if not isinstance(published, list) or not all(isinstance(row, dict) for row in published):
         raise ParameterError(path, "published", "must be a list of [[published]] tables")
@@ -299,7 +308,30 @@ def parse_params(data: dict, path: Path | str = "<memory>", name: str = "") -> P
         raise ParameterError(path, "parameters.m_rb", "the rigid-body mass cannot exceed the total "
                              "masses m1, m2, m3 (the rest is added mass)")
     return Params(config, tuple((k, raw[k]) for k in names), Limits(tuple(inputs), tuple(bounds)),
-                  str(path), name or path.stem, tuple(published), actuators)
+                  str(path), name or path.stem, tuple(published), actuators, energy)
+
+
+def _energy(path: Path, table: object) -> tuple | None:
+    """The ``[energy]`` table as ``(name, value)`` pairs in :data:`ENERGY_KEYS` order, or None
+    without the table. The efficiency is in (0, 1]; the rest are non-negative."""
+    if table is None:
+        return None
+    if not isinstance(table, dict):
+        raise ParameterError(path, "energy", "must be a table of name = { value, unit, note }")
+    for key in table:
+        if key not in ENERGY_KEYS:
+            raise ParameterError(path, f"energy.{key}", f"unknown entry (allowed: {sorted(ENERGY_KEYS)})")
+    out = []
+    for key in ENERGY_KEYS:
+        if key not in table:
+            raise ParameterError(path, f"energy.{key}", "missing")
+        value = _entry_number(path, f"energy.{key}", table[key], "value")
+        if key == "pump_efficiency" and not 0 < value <= 1:
+            raise ParameterError(path, f"energy.{key}", f"must be in (0, 1], got {value}")
+        if value < 0:
+            raise ParameterError(path, f"energy.{key}", f"must be non-negative, got {value}")
+        out.append((key, value))
+    return tuple(out)
 
 
 def _actuators(path: Path, table: object, inputs: tuple[str, ...]) -> tuple | None:

@@ -231,3 +231,123 @@ def field_figure(rows: Sequence[dict]) -> Figure:
                  "actuator dynamics (5 g/s, 1 mm/s, 2 rad/s), and both with the observer",
                  fontsize=12)
     return fig
+
+
+def mission_figure(result) -> Figure:
+    """A mission at a glance: the map, depth against time, the position estimate's error and the
+    energy.
+
+    (a) Map (east right, north up; m from the frame's origin): the waypoints with their capture
+    circles, the true track and the navigation estimate (dead-reckoned underwater), the GPS
+    fixes, the surfacings, and per segment the depth-averaged current reported (red) and the true
+    time-mean current (black) as arrows. (b) Depth against time with the yo band, the surface
+    waits and the fixes. (c) The estimate's horizontal error against time, with 5 % of the
+    distance travelled underwater. (d) The energy used so far by consumer.
+
+    Parameters
+    ----------
+    result : MissionResult
+        A flown mission.
+    """
+    m = result.mission
+    fig = Figure(figsize=(16, 10), constrained_layout=True)
+    grid = fig.add_gridspec(3, 2, width_ratios=(1.15, 1))
+    ax = fig.add_subplot(grid[:, 0])
+    t_min = result.t / 60
+    true_n, true_e = result["x.x"], result["x.y"]
+    est_n, est_e = result["nav.x_nav"], result["nav.y_nav"]
+    for k, (north, east) in enumerate(m.waypoints):
+        ax.add_patch(_circle((east, north), m.capture_radius))
+        ax.annotate(f"WP{k + 1}", (east, north), xytext=(6, 6), textcoords="offset points",
+                    fontsize=11, weight="bold", color="tab:green")
+    wp = np.array(m.waypoints)
+    ax.plot(wp[:, 1], wp[:, 0], "+", color="tab:green", ms=12, mew=2, label="waypoints (capture circles)")
+    ax.plot(true_e, true_n, "-", color="k", lw=1.2, label="true track")
+    ax.plot(est_e, est_n, "--", color="tab:blue", lw=1.2, label="estimate (dead-reckoned underwater)")
+    fixes = result.fixes
+    ax.plot(fixes["east"], fixes["north"], ".", color="tab:orange", ms=4, label="GPS fixes")
+    segs = result.segments
+    surf_e = [np.interp(s["surface"], result.t, true_e) for s in segs]
+    surf_n = [np.interp(s["surface"], result.t, true_n) for s in segs]
+    ax.plot(surf_e, surf_n, "^", color="tab:purple", ms=9, label="surfacings")
+    ax.plot([m.start[1]], [m.start[0]], "s", color="k", ms=8, label="deployment")
+    span = max(np.ptp(true_e), np.ptp(true_n), 1.0)
+    scale = 0.15 * span / 0.1            # an arrow of 10 cm/s is 15 % of the map
+    for s in segs:
+        for (north, east), color in (((s["dac_north"], s["dac_east"]), "tab:red"),
+                                     ((s["true_north"], s["true_east"]), "k")):
+            ax.annotate("", xy=(s["east_uv"] + scale * east, s["north_uv"] + scale * north),
+                        xytext=(s["east_uv"], s["north_uv"]),
+                        arrowprops={"arrowstyle": "->", "color": color, "lw": 2 if color == "k" else 1.5,
+                                    "alpha": 0.6 if color == "k" else 1.0})
+        ax.annotate(str(s["segment"]), (s["east_uv"], s["north_uv"]), xytext=(-12, -12),
+                    textcoords="offset points", fontsize=9, color="tab:red")
+    x0, y0 = min(true_e.min(), wp[:, 1].min()), max(true_n.max(), wp[:, 0].max())
+    ax.annotate("", xy=(x0 + scale * 0.1, y0 + 0.08 * span), xytext=(x0, y0 + 0.08 * span),
+                arrowprops={"arrowstyle": "->", "color": "0.3", "lw": 1.5})
+    ax.text(x0, y0 + 0.095 * span, "current: 10 cm/s", fontsize=9, color="0.3")
+    ax.plot([], [], color="tab:red", label="DAC reported per segment (numbered)")
+    ax.plot([], [], color="k", alpha=0.6, lw=2, label="true time-mean current per segment")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("east (m)")
+    ax.set_ylabel("north (m)")
+    ax.set_title(f"(a) map: {m.name}, {result.status}, {result.duration / 3600:.2f} h", fontsize=11)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="center", fontsize=8, framealpha=0.9)
+
+    surface = result["mission.phase"] == 3
+    ax = fig.add_subplot(grid[0, 1])
+    ax.plot(t_min, result["x.z"], color="k", lw=0.8, label="depth (true)")
+    ax.axhspan(m.min_depth, m.max_depth, color="tab:blue", alpha=0.08, label="yo band")
+    ax.axhline(m.abort_depth, color="tab:red", ls=":", lw=1, label="abort depth")
+    _shade(ax, t_min, surface, "at the surface")
+    ax.plot(fixes["t"] / 60, np.zeros_like(fixes["t"]), "|", color="tab:orange", ms=8, label="GPS fixes")
+    ax.set_ylim(m.abort_depth + 1, -1)
+    ax.set_xlabel("t (min)")
+    ax.set_ylabel("depth (m)")
+    ax.set_title("(b) depth against time", fontsize=11)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right", fontsize=8, ncol=5)
+
+    ax = fig.add_subplot(grid[1, 1])
+    error = np.hypot(true_n - est_n, true_e - est_e)
+    ax.semilogy(t_min, np.maximum(error, 1e-3), color="tab:blue", lw=1, label="|true - estimate|")
+    bound = 0.05 * result["mission.distance"]
+    ax.semilogy(t_min, np.where(surface, np.nan, np.maximum(bound, 1e-3)), color="tab:red", lw=1,
+                ls="--", label="5 % of the distance underwater")
+    ax.semilogy([s["surface"] / 60 for s in segs], [max(s["error"], 1e-3) for s in segs], "v",
+                color="tab:purple", ms=8, label="just before the first fix")
+    _shade(ax, t_min, surface, None)
+    ax.set_xlabel("t (min)")
+    ax.set_ylabel("position error (m)")
+    ax.set_title("(c) the navigation estimate's error", fontsize=11)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(loc="lower right", fontsize=8, ncol=3)
+
+    ax = fig.add_subplot(grid[2, 1])
+    parts = [("pump", "buoyancy pump"), ("mass", "movable mass"), ("tail", "tail"),
+             ("hotel", "hotel and surface")]
+    ax.stackplot(t_min, *[result[f"mission.energy_{k}"] / 1000 for k, _ in parts],
+                 labels=[label for _, label in parts], alpha=0.8)
+    _shade(ax, t_min, surface, None)
+    ax.set_xlabel("t (min)")
+    ax.set_ylabel("energy used (kJ)")
+    ax.set_title(f"(d) energy: {result.energy['total'] / 1000:.1f} kJ "
+                 "(stand-in coefficients, vehicle file [energy])", fontsize=11)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper left", fontsize=8)
+    return fig
+
+
+def _circle(center, radius):
+    from matplotlib.patches import Circle
+
+    return Circle(center, radius, fill=False, color="tab:green", ls="--", lw=1)
+
+
+def _shade(ax, t, mask, label) -> None:
+    """Shade the spans of ``t`` where ``mask`` holds."""
+    edges = np.flatnonzero(np.diff(np.r_[0, mask.astype(int), 0]))
+    for k, (a, b) in enumerate(zip(edges[::2], edges[1::2], strict=True)):
+        ax.axvspan(t[a], t[min(b, t.size - 1)], color="tab:orange", alpha=0.15,
+                   label=label if k == 0 else None, lw=0)
