@@ -11,7 +11,8 @@ of the loop state, so the whole mission runs in the generated rollout. Per perio
    depth-averaged current of the segment that ended at its surfacing, as gliders report it:
    ``(position at the surfacing - position at the dive - through-water displacement) / time
    underwater``, the two positions from the least-squares line (constant drift) through the
-   fixes of each surface wait;
+   fixes of each surface wait, the displacement the trapezoidal integral of the observer's
+   velocity rotated by the measured attitude;
 4. guidance: the virtual copy's input (buoyancy and movable mass of a dive or a climb, the tail
    from a heading loop toward the waypoint with the estimated current's crab angle);
 5. the tracking law on the dead-reckoned estimate (the observer's through-water position, measured
@@ -329,7 +330,13 @@ def mission_step(variant, s: ca.SX, u_copy_input: ca.SX, noise: ca.SX, *args: ca
         new[key] = ca.if_else(surfaced, 0, ms[key]) + ca.if_else(fix, value, 0)
     line = surface_line(*(new[k] for k in sums), tau)
     surfaced_at, dived_at = line[0:2], line[2:4]
-    through_water = z_hat[0:2]
+    rate = (rotation_zyx(y[3], y[4], y[5]) @ z_hat[3:6])[0:2]
+    flown_before = ms["moved"] > 0.5
+    through_water = ca.vertcat(ms["tw_north"], ms["tw_east"]) + ca.if_else(
+        flown_before, 0.5 * dt * (ca.vertcat(ms["tw_rate_north"], ms["tw_rate_east"]) + rate), 0)
+    for i, key in enumerate(("north", "east")):
+        new[f"tw_{key}"] = through_water[i]
+        new[f"tw_rate_{key}"] = rate[i]
     for i, key in enumerate(("north", "east")):
         new[f"tw_surface_{key}"] = ca.if_else(surfaced, through_water[i], ms[f"tw_surface_{key}"])
         new[f"error_{key}"] = ca.if_else(surfaced, x[i] - prior[i], ms[f"error_{key}"])
@@ -386,6 +393,7 @@ def mission_step(variant, s: ca.SX, u_copy_input: ca.SX, noise: ca.SX, *args: ca
     water = field.water(c["current"], x[2], t)[0]
     ground = rotation_zyx(x[3], x[4], x[5]) @ x[6:9]
     moving = ca.logic_not(frozen)
+    new["moved"] = ca.if_else(moving, 1, 0)
     for i, key in enumerate(("north", "east")):
         new[f"water_{key}"] = ca.if_else(wait_over, 0, ms[f"water_{key}"]) + ca.if_else(
             moving, dt * water[i], 0)

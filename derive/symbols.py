@@ -205,7 +205,8 @@ MISSION_STATE = (
     "phase", "waypoint", "yos", "to_surface", "arrived", "t_surface", "t_dive", "next_fix",
     "segment", "profile", "fixes", "done", "status",
     "gps_north", "gps_east", "t_fix", "fit_n", "fit_t", "fit_tt", "fit_north", "fit_t_north",
-    "fit_east", "fit_t_east", "dive_north", "dive_east", "tw_dive_north", "tw_dive_east",
+    "fit_east", "fit_t_east", "tw_north", "tw_east", "tw_rate_north", "tw_rate_east", "moved",
+    "dive_north", "dive_east", "tw_dive_north", "tw_dive_east",
     "tw_surface_north", "tw_surface_east", "dac_north", "dac_east", "time_uv", "north_uv",
     "east_uv", "true_dac_north", "true_dac_east", "water_north", "water_east", "distance",
     "error_north", "error_east", "error_distance", "capture_distance", "energy_pump",
@@ -214,15 +215,17 @@ MISSION_STATE = (
 yos in this segment, whether this climb ends at the surface, whether the target was captured
 underwater; when the surface phase and the segment began and the next fix is due (s); segments
 (reported), profiles and fixes so far; done (0/1) and status (0 running, 1 complete, 2 aborted at
-the depth limit, 3 aborted at the time limit); the last fix and its time; the sums of the least-
-squares line through this surface wait's fixes (count, time from the surfacing and its square,
-positions and their products with time); the position and the observer's through-water position
-at the dive, and the through-water position at the surfacing; the last segment's depth-averaged
-current (DAC, m/s) with its time and position, and the true time-mean current at the vehicle
-over it; the running integral of the true current and the true distance underwater; the true
-minus estimated position just before the segment's first fix and the distance travelled
-underwater then (m); the true distance to the last confirmed waypoint (m); the energy used by the
-pump, the movable mass, the tail and the hotel load (J)."""
+the depth limit, 3 aborted at the time limit); the last fix and its time; the sums of the
+least-squares line through this surface wait's fixes (count, time from the surfacing and its
+square, positions and their products with time); the through-water position (the observer's
+velocity rotated by the measured attitude, integrated by the trapezoidal rule over the periods
+flown), its rate at the last period and whether that period was flown (0/1); the position and the
+through-water position at the dive, and the through-water position at the surfacing; the last
+segment's depth-averaged current (DAC, m/s) with its time and position, and the true time-mean
+current at the vehicle over it; the running integral of the true current and the true distance
+underwater; the true minus estimated position just before the segment's first fix and the
+distance travelled underwater then (m); the true distance to the last confirmed waypoint (m); the
+energy used by the pump, the movable mass, the tail and the hotel load (J)."""
 
 ENERGY = ("pump_efficiency", "pump_pressure", "mass_energy", "tail_energy", "hotel_power",
           "surface_power")

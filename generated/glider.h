@@ -1056,7 +1056,7 @@ int glider_guidance_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_
 /*
  * glider_step_mission_bc_exact: One period of a mission, mission_bc_exact.
  * Inputs (arg[i], dense, column-major):
- *   0. s[156]: step state [x, actuator, x_copy, copy_actuator, observer_state, sensor_buffer, clock, nav_state, mission_state]
+ *   0. s[161]: step state [x, actuator, x_copy, copy_actuator, observer_state, sensor_buffer, clock, nav_state, mission_state]
  *   1. u_copy[3] (vector 'input'): unused (guidance computes the copy's input)
  *   2. noise[11] (vector 'mission_noise'): measurement noise and the GPS fix's error (north, east; m) this period
  *   3. p_plant[34] (vector 'params'): the plant's parameters (may differ from p: mismatch)
@@ -1073,9 +1073,9 @@ int glider_guidance_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_
  *   14. energy[6] (vector 'energy'): the energy account's coefficients (pump, movable mass, tail, hotel, surface)
  *   15. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. s_next[156]: step state after the period
- *   1. out[155]: record of the period (manifest: rollout)
- * Cost: 6924 CasADi instructions. Work: sz_arg 16, sz_res 2, sz_iw 0, sz_w 456. Returns 0 on success.
+ *   0. s_next[161]: step state after the period
+ *   1. out[160]: record of the period (manifest: rollout)
+ * Cost: 6949 CasADi instructions. Work: sz_arg 16, sz_res 2, sz_iw 0, sz_w 456. Returns 0 on success.
  */
 int glider_step_mission_bc_exact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -1083,7 +1083,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
 /*
  * glider_step_mission_bc_robust: One period of a mission, mission_bc_robust.
  * Inputs (arg[i], dense, column-major):
- *   0. s[175]: step state [x, actuator, x_copy, copy_actuator, robust_state, observer_state, sensor_buffer, clock, nav_state, mission_state]
+ *   0. s[180]: step state [x, actuator, x_copy, copy_actuator, robust_state, observer_state, sensor_buffer, clock, nav_state, mission_state]
  *   1. u_copy[3] (vector 'input'): unused (guidance computes the copy's input)
  *   2. noise[11] (vector 'mission_noise'): measurement noise and the GPS fix's error (north, east; m) this period
  *   3. p_plant[34] (vector 'params'): the plant's parameters (may differ from p: mismatch)
@@ -1101,9 +1101,9 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  *   15. energy[6] (vector 'energy'): the energy account's coefficients (pump, movable mass, tail, hotel, surface)
  *   16. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. s_next[175]: step state after the period
- *   1. out[155]: record of the period (manifest: rollout)
- * Cost: 8358 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 506. Returns 0 on success.
+ *   0. s_next[180]: step state after the period
+ *   1. out[160]: record of the period (manifest: rollout)
+ * Cost: 8383 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 506. Returns 0 on success.
  */
 int glider_step_mission_bc_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);

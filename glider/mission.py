@@ -613,16 +613,21 @@ def prepare_mission(mission: Mission | str | Path, params: Params | None = None,
 
 def _initial_state(m: Mission, p: Params, meta: dict, sensors: SensorModel,
                    sigma: np.ndarray) -> np.ndarray:
-    """The loop's state at deployment: the copy and the vehicle in the steady dive glide at the
-    surface depth, heading for the first waypoint, at the surface (waiting for fixes)."""
+    """The loop's state at deployment: the copy and the vehicle in the steady dive glide through
+    the water at the surface depth, heading for the first waypoint, at the surface (waiting for
+    fixes). The vehicle's body velocity is over ground (the plant's form), so it is the glide's
+    plus the water's; the observer starts from ``1 - observer_init_error`` times the glide's
+    through-water velocity, which is what it estimates."""
     u0 = np.array([m.guidance["m0"], m.guidance["rp1"], 0.0])
-    x0 = np.array(copy_start(p, tuple(u0)))
-    x0[0], x0[1], x0[2] = m.start[0], m.start[1], m.surface_depth
+    copy = np.array(copy_start(p, tuple(u0)))
+    copy[0], copy[1], copy[2] = m.start[0], m.start[1], m.surface_depth
     first = m.waypoints[0]
-    x0[5] = math.atan2(first[1] - m.start[1], first[0] - m.start[0])
+    copy[5] = math.atan2(first[1] - m.start[1], first[0] - m.start[0])
+    water = function("glider_water", current=m.current).evaluate(depth=m.surface_depth, t=0.0)["water"]
+    x0 = copy.copy()
+    x0[6:9] = copy[6:9] + _rotation(copy[3], copy[4], copy[5]).T @ water
+    z_hat = np.concatenate([x0[0:3], (1 - m.observer_init_error) * copy[6:9]])
     noise0 = np.zeros(9)
-    z_hat = function("glider_observer_start").evaluate(x=x0, noise=noise0,
-                                                       init_error=m.observer_init_error)["z_hat"]
     y0 = function("glider_measure").evaluate(x=x0, noise=noise0)["y"]
     nav = m.navigation
     mean = np.array([m.start[0], m.start[1], 0, 0, 0, 0], dtype=float)
@@ -631,12 +636,21 @@ def _initial_state(m: Mission, p: Params, meta: dict, sensors: SensorModel,
     upper = [cov[i, j] for i in range(6) for j in range(i, 6)]
     mission_state = dict.fromkeys(vector("mission_state"), 0.0)
     mission_state.update(phase=3.0, dive_north=m.start[0], dive_east=m.start[1])
-    blocks = {"x": x0, "actuator": u0, "x_copy": x0.copy(), "copy_actuator": u0,
+    blocks = {"x": x0, "actuator": u0, "x_copy": copy, "copy_actuator": u0,
               "robust_state": np.zeros(len(vector("robust_state"))), "observer_state": z_hat,
               "sensor_buffer": np.repeat(y0, len(vector("sensor_buffer")) // y0.size),
               "clock": np.zeros(1), "nav_state": np.concatenate([mean, upper]),
               "mission_state": np.array([mission_state[n] for n in vector("mission_state")])}
     return np.concatenate([blocks[name] for name, _ in meta["state_layout"]])
+
+
+def _rotation(phi: float, theta: float, psi: float) -> np.ndarray:
+    """``Rz(psi) Ry(theta) Rx(phi)``: body to inertial."""
+    cf, sf, ct, st, cp, sp = (math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta),
+                              math.cos(psi), math.sin(psi))
+    return np.array([[cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf],
+                     [sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf],
+                     [-st, ct * sf, ct * cf]])
 
 
 @dataclass
