@@ -1,0 +1,515 @@
+"""Missions: the navigation filter's Jacobians and equations, the DAC as gliders report it, the
+surface pause, the energy account, the generated rollout against its step, the example missions'
+targets, mission-file errors, the NetCDF file and the command line."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import glider
+from glider._manifest import layout_sizes, loop_variant, vector
+from glider._native import function
+from glider.cli import main
+from glider.errors import MissingExtraError, MissionError, ParameterError
+from glider.field import Current
+from glider.mission import (
+    geodetic_from_local,
+    load_mission,
+    local_from_geodetic,
+    parse_mission,
+    prepare_mission,
+    run_mission,
+)
+from glider.observer import SensorModel
+from tests.reference_model import _rx, _ry, _rz
+
+SHORT = {
+    "name": "short", "capture_radius": 15.0,
+    "waypoints": [{"north": 150.0, "east": 0.0}],
+    "yo": {"min_depth": 1.0, "max_depth": 6.0},
+    "surfacing": {"at_waypoints": True, "gps_wait": 30.0, "gps_interval": 10.0, "gps_noise": 3.0},
+    "limits": {"max_depth": 10.0, "max_time": 2000.0},
+    "current": {"uniform": [0.02, 0.05, 0.0]},
+    "run": {"seed": 4},
+}
+"""A short mission (one waypoint 150 m away) for the tests that look at single periods."""
+NOISE_FREE = SensorModel.noise_free()
+
+
+def short(**changes) -> glider.mission.Mission:
+    data = json.loads(json.dumps(SHORT))
+    for key, value in changes.items():
+        section, _, name = key.partition("__")
+        if name:
+            data[section][name] = value
+        else:
+            data[section] = value
+    return parse_mission(data, "short.toml")
+
+
+def rotation(att):
+    return _rz(att[2]) @ _ry(att[1]) @ _rx(att[0])
+
+
+def _nav_point(rng):
+    mean = np.r_[rng.uniform(-300, 300, 2), rng.uniform(-0.15, 0.15, 4)]
+    v = np.r_[rng.uniform(0.1, 0.4), rng.uniform(-0.05, 0.05, 2)]
+    att = np.r_[rng.uniform(-0.3, 0.3), rng.uniform(-0.8, 0.8), rng.uniform(-np.pi, np.pi)]
+    return mean, v, att, float(rng.uniform() < 0.4), rng.uniform(0.01, 0.2)
+
+
+def test_the_navigation_filters_jacobians_match_finite_differences(rng):
+    """F = df/dmean, G_v = df/dv_body, G_a = df/dattitude of the generated process model, and H of
+    the fix, against central differences of the generated process (1e-7 relative), 200 points."""
+    process = function("glider_nav_process")
+    jacobians = function("glider_nav_jacobians")
+
+    def f(mean, v, att, surface, dt):
+        return process.evaluate(mean=mean, v_body=v, attitude=att, surface=surface, dt=dt)["mean_next"]
+
+    worst = 0.0
+    for _ in range(200):
+        mean, v, att, surface, dt = _nav_point(rng)
+        got = jacobians.evaluate(mean=mean, v_body=v, attitude=att, surface=surface, dt=dt)
+        for key, arg in (("F", 0), ("G_v", 1), ("G_a", 2)):
+            point = [mean, v, att]
+            columns = []
+            for j in range(point[arg].size):
+                step = 1e-6 * max(1.0, abs(point[arg][j]))
+                up = [p.copy() for p in point]
+                down = [p.copy() for p in point]
+                up[arg][j] += step
+                down[arg][j] -= step
+                columns.append((f(*up, surface, dt) - f(*down, surface, dt)) / (2 * step))
+            fd = np.column_stack(columns)
+            worst = max(worst, np.abs(got[key] - fd).max() / max(1.0, np.abs(fd).max()))
+        assert np.array_equal(got["H"], np.eye(2, 6))
+    assert worst <= 1e-7, worst
+
+
+def _unpack(nav):
+    mean, cov, k = nav[:6], np.zeros((6, 6)), 6
+    for i in range(6):
+        for j in range(i, 6):
+            cov[i, j] = cov[j, i] = nav[k]
+            k += 1
+    return mean, cov
+
+
+def _nav_step(mean, v_body, attitude, surface, dt):
+    """The filter's mean over a period, written again: underwater the position moves with the
+    rotated through-water velocity plus the current, at the surface with the surface current."""
+    drift = (1 - surface) * ((rotation(attitude) @ v_body)[:2] + mean[2:4]) + surface * mean[4:6]
+    return np.r_[mean[:2] + dt * drift, mean[2:]]
+
+
+def _fd(fun, x0, step=1e-6):
+    """Central differences of ``fun`` at ``x0``, column by column."""
+    cols = []
+    for j in range(x0.size):
+        e = np.zeros(x0.size)
+        e[j] = step
+        cols.append((fun(x0 + e) - fun(x0 - e)) / (2 * step))
+    return np.column_stack(cols)
+
+
+def test_the_navigation_filters_equations_against_numpy(rng):
+    """The generated prediction and fix update are the extended Kalman filter's equations,
+    written again here with NumPy: the mean by the process model, ``F P F^T + G_v S_v G_v^T +
+    G_a S_a G_a^T + Q`` (the Jacobians by finite differences of the mean's map, not the generated
+    ones), and the update with ``K = P H^T (H P H^T + R)^-1`` (one 2-D update, Joseph form)."""
+    predict, update = function("glider_nav_predict"), function("glider_nav_update")
+    sigma = np.array([3.0, 0.005, 0.0087, 1e-8, 1e-7])
+    g_sig, v_sig, h_sig, q_c, q_s = sigma
+    for _ in range(100):
+        mean, v, att, surface, dt = _nav_point(rng)
+        a = rng.normal(0, 1, (6, 6)) * np.r_[3, 3, 0.02, 0.02, 0.02, 0.02]
+        cov = a @ a.T + np.diag([1, 1, 1e-4, 1e-4, 1e-4, 1e-4])
+        nav = np.r_[mean, [cov[i, j] for i in range(6) for j in range(i, 6)]]
+        f_mat = _fd(lambda m, v=v, a=att, s=surface, d=dt: _nav_step(m, v, a, s, d), mean)
+        g_v = _fd(lambda vb, m=mean, a=att, s=surface, d=dt: _nav_step(m, vb, a, s, d), v)
+        g_a = _fd(lambda at, m=mean, v=v, s=surface, d=dt: _nav_step(m, v, at, s, d), att)
+        q = np.diag([0, 0, q_c * dt, q_c * dt, q_s * dt, q_s * dt])
+        expected_cov = (f_mat @ cov @ f_mat.T + v_sig**2 * g_v @ g_v.T
+                        + h_sig**2 * np.outer(g_a[:, 2], g_a[:, 2]) + q)
+        got_mean, got_cov = _unpack(predict.evaluate(nav=nav, v_body=v, attitude=att, surface=surface,
+                                                     navigation=sigma, dt=dt)["nav_next"])
+        np.testing.assert_allclose(got_mean, _nav_step(mean, v, att, surface, dt), rtol=1e-12,
+                                   atol=1e-12)
+        np.testing.assert_allclose(got_cov, expected_cov, rtol=1e-6, atol=1e-9 * np.abs(cov).max())
+
+        fix = mean[:2] + rng.normal(0, 5, 2)
+        h = np.eye(2, 6)
+        gain = cov @ h.T @ np.linalg.inv(h @ cov @ h.T + g_sig**2 * np.eye(2))
+        keep = np.eye(6) - gain @ h
+        got_mean, got_cov = _unpack(update.evaluate(nav=nav, fix=fix, navigation=sigma)["nav_next"])
+        np.testing.assert_allclose(got_mean, mean + gain @ (fix - mean[:2]), rtol=1e-10, atol=1e-10)
+        np.testing.assert_allclose(got_cov, keep @ cov @ keep.T + g_sig**2 * gain @ gain.T,
+                                   rtol=1e-8, atol=1e-10 * np.abs(cov).max())
+
+
+def _line(times, positions, at):
+    slope, intercept = np.polyfit(times, positions, 1)
+    return intercept + slope * at
+
+
+def test_the_dac_is_exact_on_a_noise_free_straight_segment_in_a_uniform_current():
+    """A straight first segment (no current estimate yet: the glider holds its heading and drifts),
+    no sensor or GPS noise, the observer started exact, a uniform current of (3, 8) cm/s, the
+    example's yo band (1-10 m). The reported DAC is the formula recomputed here from the recorded fixes (a
+    least-squares line through each surface wait's fixes) and the recorded through-water
+    displacement (1e-12), and it is the current within 1e-4 m/s: what is left is the velocity
+    observer's own mean error over the yos (it sees the along-track velocity through depth alone;
+    the error comes at the inflexions, so it grows with their number), about 5e-5 m/s along the
+    track and 1e-6 across it; the true time-mean current at the vehicle is the current (1e-12)."""
+    c = np.array([0.03, 0.08])
+    m = short(current={"uniform": [0.03, 0.08, 0.0]}, surfacing__gps_noise=0.0,
+              yo={"min_depth": 1.0, "max_depth": 10.0},
+              run={"observer_init_error": 0.0, "record_period": 0.05},
+              waypoints=[{"north": 300.0, "east": 0.0}], limits={"max_depth": 15.0, "max_time": 3000.0})
+    r = run_mission(m, sensors=NOISE_FREE)
+    assert r.status == "complete"
+    seg = r.segments[0]
+    assert seg["duration"] > 1000
+    during = (r.t >= seg["dive"]) & (r.t <= seg["surface"] - 60)   # before the climb's last turn
+    track = np.column_stack([r["x.x"][during], r["x.y"][during]])
+    chord = (track[-1] - track[0]) / np.linalg.norm(track[-1] - track[0])
+    off = (track - track[0]) @ np.array([-chord[1], chord[0]])
+    assert np.abs(off).max() < 1.0                        # straight over ground, within 1 m
+    np.testing.assert_allclose([seg["true_north"], seg["true_east"]], c, rtol=0, atol=1e-12)
+    fixes = r.fixes
+    before = fixes["t"] <= seg["dive"] + 1e-9
+    after = (fixes["t"] >= seg["surface"] - 1e-9) & (fixes["t"] <= seg["surface"] + m.gps_wait + 1e-9)
+    dive = [_line(fixes["t"][before], fixes[k][before], seg["dive"]) for k in ("north", "east")]
+    surface = [_line(fixes["t"][after], fixes[k][after], seg["surface"]) for k in ("north", "east")]
+    t, rows = r.events
+    names = vector("mission_state")
+    k_dive, k_surface = (int(np.argmin(np.abs(t - x))) for x in (seg["dive"], seg["surface"]))
+    tw = [rows[k_surface, names.index(f"tw_{k}")] - rows[k_dive, names.index(f"tw_{k}")]
+          for k in ("north", "east")]
+    formula = (np.array(surface) - np.array(dive) - np.array(tw)) / seg["duration"]
+    np.testing.assert_allclose([seg["dac_north"], seg["dac_east"]], formula, rtol=0, atol=1e-12)
+    error = np.array([seg["dac_north"], seg["dac_east"]]) - c
+    assert np.abs(error).max() <= 1e-4, error
+    assert abs(error[1]) <= 1e-5, error                  # across the track: nothing left
+
+
+def test_the_surface_pause():
+    """At the surface the flight is paused (depth, attitude, velocities held), the vehicle drifts
+    with the water (exactly dt times the current per period), and GPS fixes come every
+    gps_interval from the surfacing to the dive, both included."""
+    m = short(run={"record_period": 0.05, "seed": 4})
+    r = run_mission(m)
+    surface = r["mission.phase"] == 3
+    assert surface[0]                                   # the deployment's wait
+    rises = np.flatnonzero(np.diff(surface.astype(int)) == 1) + 1
+    falls = np.flatnonzero(np.diff(surface.astype(int)) == -1) + 1
+    start = rises[0]                                    # the first surfacing after the deployment
+    stop = falls[falls > start][0] - 1                  # its last period at the surface
+    assert stop - start == round(m.gps_wait / m.dt) - 1
+    held = r.blocks["x"][start + 1:stop + 1, 2:12]
+    assert np.array_equal(held, np.repeat(held[:1], len(held), axis=0))
+    drift = np.diff(r.blocks["x"][start:stop + 1, 0:2], axis=0)
+    np.testing.assert_allclose(drift, np.tile(0.05 * np.array([0.02, 0.05]), (len(drift), 1)),
+                               rtol=0, atol=1e-12)
+    fixes = r.fixes["t"]
+    t0, t1 = r.t[start], r.t[stop + 1] if stop + 1 < r.t.size else r.duration
+    during = fixes[(fixes >= t0 - 1e-9) & (fixes <= t1 + 1e-9)]
+    np.testing.assert_allclose(np.diff(during), m.gps_interval, atol=1e-9)
+    assert during[0] == pytest.approx(t0) and during.size == round(m.gps_wait / m.gps_interval) + 1
+
+
+def test_the_energy_account():
+    """The hotel energy is the hotel load over the mission plus the surface load at the surface;
+    the pump's is the buoyancy gained times the pressure (depth plus the pump's own) over the
+    water's density and the efficiency; the movable mass's and the tail's their travel times their
+    energy per unit. Recomputed from the records of every period."""
+    m = short(run={"record_period": 0.05, "seed": 4}, limits={"max_depth": 10.0, "max_time": 900.0})
+    r = run_mission(m)
+    e = dict(r.params.energy)
+    surface = r["mission.phase"] == 3
+    dt = m.dt
+    hotel = dt * (e["hotel_power"] * r.t.size + e["surface_power"] * surface.sum())
+    assert r.energy["hotel"] == pytest.approx(hotel, rel=1e-9)
+    u = np.vstack([r.setup.initial[12:15], r.blocks["u"]])
+    depth = r["x.z"]
+    rho, g = r.params.rho, r.params.g
+    gained = np.clip(u[:-1, 0] - u[1:, 0], 0, None)
+    pump = np.sum(gained / rho * (rho * g * np.clip(depth, 0, None) + e["pump_pressure"])
+                  / e["pump_efficiency"])
+    mass = e["mass_energy"] * np.abs(np.diff(u[:, 1])).sum()
+    tail = e["tail_energy"] * np.abs(np.diff(u[:, 2])).sum()
+    final = r.energy
+    assert final["pump"] == pytest.approx(pump, rel=1e-9)
+    assert final["mass"] == pytest.approx(mass, rel=1e-9)
+    assert final["tail"] == pytest.approx(tail, rel=1e-9)
+    assert final["total"] == pytest.approx(pump + mass + tail + hotel, rel=1e-9)
+
+
+def test_the_rollout_is_its_step_and_chunking_changes_nothing():
+    """The generated mission loop equals its step function called period by period (bitwise), and
+    the chunked run used for the progress bar equals one call (bitwise)."""
+    m = short(run={"record_period": 0.05, "seed": 2}, limits={"max_depth": 10.0, "max_time": 400.0})
+    setup = prepare_mission(m)
+    one = run_mission(setup, chunks=1)
+    many = run_mission(setup, chunks=37)
+    assert one.steps == many.steps
+    for key in one.blocks:
+        assert np.array_equal(one.blocks[key], many.blocks[key]), key
+    step = function(f"glider_step_{setup.variant}", **setup.arguments, dt=m.dt)
+    rng = np.random.default_rng(m.seed)
+    noise = setup.noise(rng, 3000)
+    s = setup.initial.copy()
+    sizes = layout_sizes(loop_variant(setup.variant)["record"])
+    for k in range(3000):
+        out = step.evaluate(s=s, u_copy=np.zeros(3), noise=noise[k])
+        expected = np.concatenate([one.blocks[name][k] for name, _ in sizes])
+        assert np.array_equal(out["out"], expected), k
+        s = out["s_next"]
+
+
+@pytest.mark.parametrize("name", ["lake-survey", "lake-survey-shear"])
+def test_the_example_missions_meet_their_targets(name):
+    """The packaged lake survey (seeded), in the uniform 10 cm/s current and in the sheared one:
+    every waypoint reached (the true distance at the confirming fix within the capture radius),
+    the DAC within 1 cm/s of the true time-mean current on every segment after the first, and the
+    position error just before each fix within 5 % of the distance travelled underwater after the
+    first segment. The first segment flies without a current estimate, so its error before the
+    fix is the current over the speed (above 30 %): the target cannot hold there."""
+    r = run_mission(name)
+    assert r.status == "complete"
+    assert all(w["reached"] for w in r.waypoints), r.waypoint_table()
+    segments = r.segments
+    assert len(segments) >= 4
+    for s in segments[1:]:
+        assert s["dac_error"] <= 0.01, r.segment_table()
+        assert s["error_percent"] <= 5.0, r.segment_table()
+    assert segments[0]["error_percent"] > 30
+    assert 1.8 * 3600 <= r.duration <= 2.6 * 3600
+
+
+def test_a_mission_that_runs_out_of_time_surfaces_and_ends():
+    m = short(limits={"max_depth": 10.0, "max_time": 200.0})
+    r = run_mission(m)
+    assert r.status == "aborted: time limit"
+    assert r["mission.phase"][-1] == 3 and r.duration < 200 + 200
+    assert not any(w["reached"] for w in r.waypoints)
+
+
+BAD_FILES = [
+    ("extra = 1\n", "[extra] unknown key"),
+    ("", "[yo] table is missing", "yo"),
+    ("", "[yo.max_depth] must be more than 1 m below", ("yo", "max_depth", 1.5)),
+    ("", "[waypoints[0]] needs either north and east", ("waypoints", [{"north": 1.0}])),
+    ("", "[waypoints[0]] is given in lat/lon: the file needs a [frame]",
+     ("waypoints", [{"lat": 46.0, "lon": 6.0}])),
+    ("", "[run.law] must be one of", ("run", "law", "pid")),
+    ("", "[surfacing.gps_wait] must be a whole number of gps_interval", ("surfacing", "gps_wait", 25.0)),
+    ("", "[surfacing.surface_depth] must be shallower", ("surfacing", "surface_depth", 1.2)),
+    ("", "[limits.max_depth] must be more than 0.5 m below", ("limits", "max_depth", 6.2)),
+    ("", "[surfacing] needs a surfacing rule", ("surfacing", "at_waypoints", False)),
+    ("", "[waypoints] has 17 waypoints; at most 16", ("waypoints", [{"north": 1.0, "east": 2.0}] * 17)),
+    ("", "[surfacing.every_yos] must be a whole number", ("surfacing", "every_yos", 1.5)),
+    ("", "[current.speed] unknown key", ("current", "speed", 0.1)),
+    ("", "[capture_radius] must be positive", ("capture_radius", None, -3.0)),
+    ("", "[run.record_period] must not exceed surfacing.gps_interval", ("run", "record_period", 20.0)),
+    ("", "[guidance.gain] unknown key", ("guidance", "gain", 1.0)),
+    ("", "[run.robust.tau] unknown setting", ("run", "robust", {"tau": 1.0})),
+    ("", "[name] must be a non-empty string", ("name", None, "")),
+    ("", "[start_time] must be an ISO 8601", ("start_time", None, "yesterday")),
+]
+
+
+def _toml(data: dict) -> str:
+    lines, tables = [], []
+    for key, value in data.items():
+        if isinstance(value, dict):
+            tables.append((key, value))
+        elif isinstance(value, list) and value and isinstance(value[0], dict):
+            continue
+        else:
+            lines.append(f"{key} = {json.dumps(value)}")
+    for key, value in tables:
+        lines.append(f"[{key}]")
+        for k, v in value.items():
+            lines.append(f"{k} = {_inline(v)}")
+    for key, value in data.items():
+        if isinstance(value, list) and value and isinstance(value[0], dict):
+            for item in value:
+                lines.append(f"[[{key}]]")
+                lines += [f"{k} = {_inline(v)}" for k, v in item.items()]
+    return "\n".join(lines) + "\n"
+
+
+def _inline(value) -> str:
+    if isinstance(value, dict):
+        return "{ " + ", ".join(f"{k} = {_inline(v)}" for k, v in value.items()) + " }"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return json.dumps(value)
+
+
+@pytest.mark.parametrize("case", BAD_FILES, ids=[c[1][:40] for c in BAD_FILES])
+def test_mission_file_errors_name_the_file_and_the_key(tmp_path, case):
+    prefix, message, *change = case
+    data = json.loads(json.dumps(SHORT))
+    if change:
+        change = change[0]
+        if isinstance(change, str):
+            del data[change]
+        elif len(change) == 2:
+            data[change[0]] = change[1]
+        elif change[1] is None:
+            data[change[0]] = change[2]
+        else:
+            data.setdefault(change[0], {})[change[1]] = change[2]
+    path = tmp_path / "bad.toml"
+    path.write_text(prefix + _toml(data))
+    with pytest.raises(MissionError) as info:
+        load_mission(path)
+    assert str(info.value).startswith(f"{path}: [") and message in str(info.value), str(info.value)
+    assert "\n" not in str(info.value)
+
+
+def test_mission_files_that_cannot_be_read(tmp_path):
+    path = tmp_path / "broken.toml"
+    path.write_text("name = \n")
+    with pytest.raises(MissionError, match=r"broken.toml: \[toml\] not valid TOML"):
+        load_mission(path)
+    with pytest.raises(MissionError, match=r"missing.toml: \[file\] does not exist"):
+        load_mission(tmp_path / "missing.toml")
+    with pytest.raises(MissionError, match=r"no such mission \(packaged: \['lake-survey'"):
+        load_mission("lake-tour")
+
+
+def test_the_local_frame_and_lat_lon():
+    """Lat/lon and local metres (WGS84 radii at the origin) are inverse to each other; a
+    thousandth of a degree at 46.45 N is 111.160 m north (meridional radius 6 369 048 m) and
+    76.833 m east (prime-vertical radius times cos(lat), 4 402 475 m); a waypoint given in lat/lon
+    lands where its metres say."""
+    origin = (46.45, 6.60)
+    north, east = local_from_geodetic(46.451, 6.601, origin)
+    assert north == pytest.approx(111.160, abs=0.001) and east == pytest.approx(76.833, abs=0.001)
+    lat, lon = geodetic_from_local(np.array([north]), np.array([east]), origin)
+    assert lat[0] == pytest.approx(46.451, abs=1e-12) and lon[0] == pytest.approx(6.601, abs=1e-12)
+    data = json.loads(json.dumps(SHORT))
+    data["frame"] = {"lat": 46.45, "lon": 6.60}
+    data["waypoints"] = [{"lat": 46.451, "lon": 6.601}]
+    assert parse_mission(data).waypoints[0] == pytest.approx((north, east))
+
+
+def test_the_vehicle_files_energy_table(tmp_path):
+    text = Path(glider.load_params().source).read_text()
+    for old, new, message in [
+        ("pump_efficiency = { value = 0.3,", "pump_efficiency = { value = 1.3,",
+         r"\[energy.pump_efficiency\] must be in"),
+        ("hotel_power     = { value = 0.5,", "hotel_power     = { value = -0.5,",
+         r"\[energy.hotel_power\] must be non"),
+        ("tail_energy ", "tale_energy ", r"\[energy.tale_energy\] unknown entry"),
+    ]:
+        assert old in text
+        path = tmp_path / "vehicle.toml"
+        path.write_text(text.replace(old, new))
+        with pytest.raises(ParameterError, match=message):
+            glider.load_params(path)
+
+
+@pytest.fixture(scope="module")
+def flown():
+    return run_mission(short(run={"seed": 3}))
+
+
+def test_the_netcdf_file(tmp_path, flown):
+    """The file opens with xarray and carries the IOOS glider DAC variables and attributes (and
+    OG1's phase and GPS variables), with the values of the run."""
+    xr = pytest.importorskip("xarray")
+    from glider.netcdf import QC_MEANINGS, write_netcdf
+
+    path = write_netcdf(flown, tmp_path / "mission.nc")
+    ds = xr.open_dataset(path)
+    for name in ("trajectory", "time", "lat", "lon", "depth", "pressure", "profile_id", "u", "v",
+                 "time_uv", "lat_uv", "lon_uv", "phase", "dead_reckoning", "platform", "time_qc",
+                 "lat_qc", "lon_qc", "depth_qc", "pressure_qc", "u_qc", "v_qc", "time_uv_qc",
+                 "lat_uv_qc", "lon_uv_qc", "time_gps", "lat_gps", "lon_gps", "lat_true", "lon_true",
+                 "u_true", "v_true", "position_error_before_fix", "segment_energy"):
+        assert name in ds.variables, name
+    assert ds.attrs["featureType"] == "trajectory"
+    assert ds.attrs["format_version"] == "IOOS_Glider_NetCDF_v2.0.nc"
+    assert "CF-1.8" in ds.attrs["Conventions"] and "ACDD-1.3" in ds.attrs["Conventions"]
+    assert ds["trajectory"].attrs["cf_role"] == "trajectory_id"
+    assert str(ds["trajectory"].values) == "short_20250602T0800"
+    assert ds["u"].attrs["standard_name"] == "eastward_sea_water_velocity"
+    assert ds["v"].attrs["units"] == "m s-1" and ds["u"].attrs["ancillary_variables"] == "u_qc"
+    assert ds["lat_qc"].attrs["flag_meanings"] == QC_MEANINGS
+    assert ds["time"].attrs["standard_name"] == "time" and ds["lat"].attrs["units"] == "degrees_north"
+    assert list(ds["phase"].attrs["flag_values"]) == [1, 2, 3]
+    segments = flown.segments
+    np.testing.assert_allclose(ds["u"].values, [s["dac_east"] for s in segments])
+    np.testing.assert_allclose(ds["v"].values, [s["dac_north"] for s in segments])
+    assert ds.sizes["time"] == flown.t.size and ds.sizes["gps"] == flown.fixes["t"].size
+    phase = ds["phase"].values
+    np.testing.assert_array_equal(ds["dead_reckoning"].values, (phase != 3).astype(float))
+    lat, lon = geodetic_from_local(flown["nav.x_nav"], flown["nav.y_nav"], flown.mission.origin)
+    np.testing.assert_allclose(ds["lat"].values, lat)
+    np.testing.assert_allclose(ds["lon"].values, lon)
+    start = np.datetime64("2025-06-02T08:00:00")
+    assert ds["time"].values[0] == start
+    assert set(np.unique(ds["lat_qc"].values)) <= {1.0, 2.0}
+    ds.close()
+
+
+def test_netcdf_without_xarray_is_a_one_line_error(tmp_path, monkeypatch, flown, capsys):
+    """Without the extra the package works, and asking for NetCDF says what to install, in one
+    line (the command line before running anything, exit 2)."""
+    monkeypatch.setitem(sys.modules, "xarray", None)
+    from glider.netcdf import write_netcdf
+
+    with pytest.raises(MissingExtraError, match=r"pip install 'glider\[netcdf\]'"):
+        write_netcdf(flown, tmp_path / "x.nc")
+    assert not (tmp_path / "x.nc").exists()
+    code = main(["mission", "lake-survey", "--out", str(tmp_path / "out"), "--no-progress"])
+    err = capsys.readouterr().err
+    assert code == 2 and err.startswith("glider: error: writing NetCDF needs xarray")
+    assert err.count("\n") == 1
+    assert not (tmp_path / "out" / "mission.md").exists()
+
+
+def test_the_command_line(tmp_path):
+    """`glider mission FILE --out DIR` writes the NetCDF file, the figure, the tables and the
+    run's manifest; a mission that does not complete exits 1 (its outputs still written)."""
+    path = tmp_path / "short.toml"
+    path.write_text(_toml(SHORT))
+    out = tmp_path / "out"
+    run = subprocess.run([sys.executable, "-m", "glider", "mission", str(path), "--out", str(out),
+                          "--no-progress"], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    for name in ("mission.nc", "mission.png", "mission.md", "mission.json", "glider-run.json"):
+        assert (out / name).is_file(), name
+    assert "| segment |" in run.stdout and "within the radius" in run.stdout
+    report = json.loads((out / "mission.json").read_text())
+    assert report["summary"]["status"] == "complete"
+    data = json.loads(json.dumps(SHORT))
+    data["limits"]["max_time"] = 150.0
+    path.write_text(_toml(data))
+    run = subprocess.run([sys.executable, "-m", "glider", "mission", str(path), "--out", str(out),
+                          "--no-progress", "--no-netcdf"], capture_output=True, text=True)
+    assert run.returncode == 1 and "did not complete: aborted: time limit" in run.stderr
+    assert (out / "mission.md").is_file() and not (out / "mission.nc").exists()
+
+
+def test_missions_need_the_paper_configuration_and_an_energy_table():
+    with pytest.raises(glider.ArgumentError, match="paper configuration"):
+        prepare_mission(short(), glider.load_params("rogue"))
+    plain = replace(glider.load_params(), energy=None)
+    with pytest.raises(glider.ArgumentError, match=r"no \[energy\] table"):
+        prepare_mission(short(), plain)
+    r = run_mission(short(limits={"max_depth": 10.0, "max_time": 300.0}),
+                    current=Current(uniform=(0.0, 0.0, 0.0)))
+    assert r.mission.current.is_still
