@@ -63,6 +63,9 @@ CAPTURE_FRACTION = 0.5
 """When the mission surfaces at waypoints, the climb to the surface starts once the estimate is
 within this fraction of the capture radius (and the fix at the surface confirms the capture within
 the whole radius), so that surfacing at the circle's edge does not leave the fix's noise to decide."""
+CONFIRM_SIGMAS = 2.0
+"""A capture is confirmed at the surface when the filter's position after the fix is within the
+capture radius by this many standard deviations of its position error (about 95 %)."""
 CRAB_LIMIT = 0.95
 """The crab angle's sine is clamped here: a cross current faster than the vehicle is only
 partly cancelled."""
@@ -357,8 +360,10 @@ def mission_step(variant, s: ca.SX, u_copy_input: ca.SX, noise: ca.SX, *args: ca
         new[f"tw_dive_{key}"] = ca.if_else(wait_over, through_water[i], ms[f"tw_dive_{key}"])
     new["time_uv"] = ca.if_else(report, 0.5 * (ms["t_surface"] + ms["t_dive"]), ms["time_uv"])
     new["segment"] = ms["segment"] + ca.if_else(report, 1, 0)
+    spread = ca.sqrt(symmetric(nav[N_NAV:])[0, 0] + symmetric(nav[N_NAV:])[1, 1])
     confirmed = ca.logic_and(ca.logic_and(surfaced, wp_index < n_wp),
-                             ca.norm_2(nav[0:2] - target) <= mission["capture_radius"])
+                             ca.norm_2(nav[0:2] - target) + CONFIRM_SIGMAS * spread
+                             <= mission["capture_radius"])
     new["waypoint"] = wp_index + ca.if_else(confirmed, 1, 0)
     new["capture_distance"] = ca.if_else(confirmed, true_to_target, new["capture_distance"])
     new["arrived"] = ca.if_else(ca.logic_or(surfaced, advance), 0, ca.if_else(arrived, 1, 0))

@@ -1075,7 +1075,7 @@ int glider_guidance_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_
  * Outputs (res[i]):
  *   0. s_next[161]: step state after the period
  *   1. out[160]: record of the period (manifest: rollout)
- * Cost: 6949 CasADi instructions. Work: sz_arg 16, sz_res 2, sz_iw 0, sz_w 456. Returns 0 on success.
+ * Cost: 6953 CasADi instructions. Work: sz_arg 16, sz_res 2, sz_iw 0, sz_w 459. Returns 0 on success.
  */
 int glider_step_mission_bc_exact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -1103,7 +1103,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  * Outputs (res[i]):
  *   0. s_next[180]: step state after the period
  *   1. out[160]: record of the period (manifest: rollout)
- * Cost: 8383 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 506. Returns 0 on success.
+ * Cost: 8387 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 509. Returns 0 on success.
  */
 int glider_step_mission_bc_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);

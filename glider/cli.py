@@ -179,7 +179,7 @@ def _cmd_mission(args: argparse.Namespace) -> int:
         from dataclasses import replace
 
         mission = replace(mission, seed=args.seed)
-    if not args.no_netcdf:
+    if not args.no_netcdf and not args.compare:
         from .netcdf import _engine, xarray_module
 
         xarray_module()
@@ -189,9 +189,22 @@ def _cmd_mission(args: argparse.Namespace) -> int:
     if args.current is not None or args.current_profile is not None:
         profile = read_profile_csv(args.current_profile) if args.current_profile else ()
         current = Current(args.current or (0.0, 0.0, 0.0), profile=profile)
-    setup = prepare_mission(mission, params, current=current)
     inputs = {"mission": mission.source, "vehicle": params.source,
               "current_profile": args.current_profile}
+    if args.compare:
+        from .mission import rules_table, with_rules
+
+        variants = {spec: with_rules(mission, spec) for spec in args.compare}
+        with OutputDir(args.out, args.command, inputs) as out:
+            results = {spec: run_mission(prepare_mission(m, params, current=current),
+                                         progress=not args.no_progress)
+                       for spec, m in variants.items()}
+            table = rules_table(results)
+            write_text(out.target("surfacing.md"), f"# Surfacing rules: {mission.name}\n\n{table}\n")
+        print(table)
+        print(f"wrote {out.path}/surfacing.md")
+        return 0
+    setup = prepare_mission(mission, params, current=current)
     with OutputDir(args.out, args.command, inputs) as out:
         result = run_mission(setup, progress=not args.no_progress)
         text = [f"# Mission {mission.name}", "", f"{mission.description}", "",
@@ -403,6 +416,10 @@ def build_parser() -> argparse.ArgumentParser:
                          help="depth profile of the current (CSV with depth, east, north columns)")
     mission.add_argument("--no-netcdf", action="store_true",
                          help="skip the NetCDF file (which needs the 'netcdf' extra)")
+    mission.add_argument("--compare", nargs="+", default=None, metavar="RULES",
+                         help="fly the mission once per surfacing rule and compare endurance and "
+                              "error (surfacing.md): each RULES is '+'-joined every_yos=N, "
+                              "every_seconds=T, at_waypoints")
     mission.set_defaults(func=_cmd_mission)
 
     steady = sub.add_parser("steady", parents=[common],

@@ -135,7 +135,8 @@ class Mission:
     every_seconds : float
         Surface after this long underwater (s; 0: no such rule).
     at_waypoints : bool
-        Surface at each waypoint (the capture is then confirmed by the fix).
+        Surface at each waypoint (the climb starts within half the radius; the fix confirms the
+        capture when the filter's position is inside the radius by two standard deviations).
     gps_wait, gps_interval : float
         Time at the surface and between its GPS fixes (s; the wait is a whole number of intervals).
     gps_noise : float
@@ -901,6 +902,66 @@ class MissionResult:
         from .plots import mission_figure
 
         return mission_figure(self)
+
+
+RULE_KEYS = {"every_yos": int, "every_seconds": float, "at_waypoints": bool}
+"""The surfacing rules a comparison may set."""
+
+
+def with_rules(mission: Mission, spec: str) -> Mission:
+    """The mission with another surfacing rule: ``spec`` is ``+``-joined rules, each
+    ``every_yos=N``, ``every_seconds=T`` or ``at_waypoints`` (the rules not named are off), e.g.
+    ``"every_yos=4+at_waypoints"``.
+
+    Parameters
+    ----------
+    mission : Mission
+        The mission.
+    spec : str
+        The rules.
+    """
+    rules = {"every_yos": 0, "every_seconds": 0.0, "at_waypoints": False}
+    for part in filter(None, spec.split("+")):
+        key, _, value = part.partition("=")
+        if key not in RULE_KEYS:
+            raise ArgumentError(f"unknown surfacing rule {key!r} in {spec!r} (rules: {sorted(RULE_KEYS)})")
+        try:
+            rules[key] = True if RULE_KEYS[key] is bool else RULE_KEYS[key](value)
+        except ValueError:
+            raise ArgumentError(f"surfacing rule {part!r} needs a number: {key}=N") from None
+        if RULE_KEYS[key] is not bool and (rules[key] < 0 or (key == "every_yos" and rules[key] == 0)):
+            raise ArgumentError(f"surfacing rule {part!r} must be positive")
+    if not any(rules.values()):
+        raise ArgumentError(f"{spec!r} names no surfacing rule")
+    return replace(mission, **rules)
+
+
+def rules_table(results: dict[str, MissionResult]) -> str:
+    """A markdown table comparing missions flown with different surfacing rules: endurance
+    (time, energy, energy per km) against error (DAC, dead reckoning before the fixes).
+
+    Parameters
+    ----------
+    results : dict of str to MissionResult
+        The runs by their rule.
+    """
+    lines = ["| surfacing rule | status | time (h) | segments | waypoints | DAC error after the first, "
+             "max (cm/s) | error before a fix after the first, max / mean (%) | energy (kJ) | "
+             "energy per km (kJ/km) | pump (%) |", "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for rule, r in results.items():
+        segs = r.segments
+        later = segs[1:]
+        distance = sum(s["distance"] for s in segs)
+        e = r.energy
+        dac = max((s["dac_error"] for s in later), default=math.nan)
+        errs = [s["error_percent"] for s in later]
+        lines.append(
+            f"| {rule} | {r.status} | {r.duration / 3600:.2f} | {len(segs)} | "
+            f"{sum(w['reached'] for w in r.waypoints)} / {len(r.waypoints)} | {100 * dac:.2f} | "
+            f"{max(errs, default=math.nan):.2f} / {np.mean(errs) if errs else math.nan:.2f} | "
+            f"{e['total'] / 1000:.1f} | {e['total'] / distance if distance else math.nan:.1f} | "
+            f"{100 * e['pump'] / e['total']:.0f} |")
+    return "\n".join(lines)
 
 
 def run_mission(mission: Mission | MissionSetup | str | Path, params: Params | None = None,
