@@ -41,6 +41,11 @@ test: lint check-generated pytest
 run: $(STAMP)
 	$(VENV)/bin/glider run --out $(OUT)
 	$(VENV)/bin/glider vehicles --out $(OUT)/vehicles
+	$(VENV)/bin/glider mission lake-survey --out $(OUT)/missions/lake-survey
+	$(VENV)/bin/glider mission lake-survey-shear --out $(OUT)/missions/lake-survey-shear
+	$(VENV)/bin/glider mission lake-survey --out $(OUT)/missions/surfacing --compare at_waypoints \
+	  every_yos=4+at_waypoints every_yos=8+at_waypoints every_seconds=1800+at_waypoints \
+	  every_yos=2+at_waypoints
 
 bench: $(STAMP)
 	PYTHONPATH=. $(PY) benchmarks/bench.py --json $(OUT)/bench.json

@@ -265,6 +265,41 @@ def bench_batch(params) -> dict:
             "rollouts_per_s_2_threads": 1000 / two, "rollouts_per_s_1_thread": 200 / one}
 
 
+def bench_mission() -> dict:
+    """The two-hour lake survey (glider/data/missions/lake-survey.toml, 20 Hz control) end to end
+    through glider.mission.run_mission (preparation, noise, the chunked generated rollout, the
+    records), and its rollout's C per period; the same mission at the paper's 50 Hz for
+    reference. Medians after a warm-up."""
+    from dataclasses import replace
+
+    from glider.mission import load_mission, prepare_mission, run_mission
+
+    mission = load_mission("lake-survey")
+    out = {}
+    for label, m in (("20 Hz", mission), ("50 Hz", replace(mission, dt=0.02))):
+        setup = prepare_mission(m)
+        result = run_mission(setup)
+        times = []
+        for _ in range(REPEATS if label == "20 Hz" else 3):
+            t0 = time.perf_counter()
+            run_mission(m)
+            times.append(time.perf_counter() - t0)
+        loop = Rollout(setup.variant)
+        noise = setup.noise(np.random.default_rng(0), result.steps)
+        records = np.empty((-(-result.steps // setup.every), loop.n_out))
+        c_times = []
+        for _ in range(3):
+            t0 = time.perf_counter()
+            loop.run(setup.initial, np.zeros(3), noise, m.dt, out=records, every=setup.every,
+                     **setup.arguments)
+            c_times.append(time.perf_counter() - t0)
+        out[label] = {"dt": m.dt, "mission_hours": result.duration / 3600, "steps": result.steps,
+                      "end_to_end_s": statistics.median(times), "c_only_s": statistics.median(c_times),
+                      "ns_per_period_c": statistics.median(c_times) / result.steps * 1e9,
+                      "step_instructions": loop.n_instructions, "status": result.status}
+    return out
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", type=Path, default=Path("out/bench.json"))
@@ -281,6 +316,7 @@ def main() -> int:
     runs.update(ns_per_instruction=ns_per_instruction, bound_s=bound_s)
     field = bench_field(params)
     batch = bench_batch(params)
+    missions = bench_mission()
 
     print(f"Machine: {machine()}\n")
     print("Per call (median of 7 runs after warm-up):\n")
@@ -310,11 +346,18 @@ def main() -> int:
     print(f"\nBatch: 1000 perturbed spiral rollouts on 2 threads in {batch['seconds_2_threads']:.1f} s "
           f"({batch['rollouts_per_s_2_threads']:.0f}/s; 1 thread: "
           f"{batch['rollouts_per_s_1_thread']:.0f}/s).")
+    print("\nMission: the two-hour lake survey (glider/data/missions/lake-survey.toml), end to end "
+          "(median after warm-up):\n\n| control rate | mission (h) | periods | end to end (s) | "
+          "C rollout (s) | ns per period | instructions per period |\n|---|---:|---:|---:|---:|---:|---:|")
+    for label, mm in missions.items():
+        print(f"| {label} | {mm['mission_hours']:.2f} | {mm['steps']} | {mm['end_to_end_s']:.2f} | "
+              f"{mm['c_only_s']:.2f} | {mm['ns_per_period_c']:,.0f} | {mm['step_instructions']} |")
     print(f"NumPy/SciPy baseline vs rollout over 15 s: max state difference "
           f"{r['numpy_vs_rollout_max_state_difference_15s']:.2e}")
     args.json.parent.mkdir(parents=True, exist_ok=True)
     args.json.write_text(json.dumps({"machine": machine(), "calls": calls, "runs": runs,
-                                     "field": field, "batch": batch}, indent=1) + "\n")
+                                     "field": field, "batch": batch, "missions": missions},
+                                    indent=1) + "\n")
     print(f"\nwrote {args.json} in {time.time() - started:.0f} s")
     return 0
 
