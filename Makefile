@@ -9,12 +9,12 @@ OUT     ?= results
 
 all: test
 
-# A fresh venv with the package (compiled from generated/) and the dev tools; rebuilt when the
-# generated C, the build script or the dependencies change.
+# A fresh venv with the package (compiled from generated/), the dev tools and the optional Dask
+# extra (tested too); rebuilt when the generated C, the build script or the dependencies change.
 $(STAMP): pyproject.toml setup.py generated/manifest.json $(wildcard generated/*.c)
 	test -x $(PY) || $(PYTHON3) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e ".[dev]"
+	$(PY) -m pip install --quiet -e ".[dev,cluster]"
 	touch $@
 
 setup: $(STAMP)

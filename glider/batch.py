@@ -1,7 +1,8 @@
-"""Batch runs: many rollouts over perturbed starts and plant parameters, on both cores.
+"""Batch runs: many rollouts over perturbed starts and plant parameters.
 
 Each rollout is one call into generated C, which releases the GIL, so a thread per core runs them
-in parallel. The perturbations come from a sweep file (TOML, data only)::
+in parallel; :mod:`glider.campaign` runs the same batches on a Dask cluster and stores them as they
+finish (:mod:`glider.store`). The perturbations come from a sweep file (TOML, data only)::
 
     scenario = "spiral"
     runs = 1000
@@ -13,16 +14,21 @@ in parallel. The perturbations come from a sweep file (TOML, data only)::
     x = 0.5
     [params_rel_std]              # log-normal factor exp(N(0, s)) on the plant's parameters;
     m1 = 0.05                     # the law, the observer and the copy keep the nominal ones
+
+Everything about one run lives in three functions, shared by every engine: :func:`make_case` (the
+draws, from the case's own seed), :func:`case_options` (the case as run options) and
+:func:`case_metrics` (the numbers kept per run: the store has one variable per key).
 """
 
 from __future__ import annotations
 
-import itertools
+import functools
 import math
+import os
+import socket
 import threading
 import time
 from collections.abc import Iterator
-from concurrent.futures import ALL_COMPLETED, FIRST_COMPLETED, ThreadPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -31,10 +37,10 @@ import numpy as np
 from ._data import read_toml
 from ._manifest import manifest, vector
 from .engines import layout_of, run_rollout
-from .errors import ArgumentError, DataFileError, SweepSpecError
+from .errors import ArgumentError, DataFileError, GliderError, SweepSpecError
 from .field import Current
 from .loops import LoopSpec
-from .metrics import tracking_summary
+from .metrics import TRANSIENT, error_components, tracking_summary
 from .observer import SensorModel
 from .params import Params, load_params
 from .prepare import RunOptions, memory_limit, prepare
@@ -194,12 +200,17 @@ class Case:
         The plant's (perturbed) parameters.
     current : Current or None
         The case's current (None: the spec's, or still water).
+    inputs : dict of str to float
+        Every random draw of the case, by name (``offset.<state>``: the added start offset;
+        ``factor.<parameter>``: the plant's factor; ``current.speed`` (m/s), ``current.heading``
+        (rad)); the store keeps them beside the metrics, the report correlates them.
     """
 
     index: int
     start: np.ndarray
     plant_params: Params
     current: Current | None = None
+    inputs: dict[str, float] = field(default_factory=dict)
 
 
 def case_seed(seed: int, index: int) -> np.random.SeedSequence:
@@ -219,6 +230,9 @@ def case_seed(seed: int, index: int) -> np.random.SeedSequence:
 def make_case(spec: SweepSpec, params: Params, x_start: np.ndarray, index: int) -> Case:
     """Case ``index`` of the sweep (its start perturbation and plant parameters).
 
+    Every draw is recorded in :attr:`Case.inputs` (a new perturbation should record its draws
+    there too: the store and the report read them from it).
+
     Parameters
     ----------
     spec : SweepSpec
@@ -233,17 +247,33 @@ def make_case(spec: SweepSpec, params: Params, x_start: np.ndarray, index: int) 
     rng = np.random.default_rng(case_seed(spec.seed, index))
     states = vector("state")
     start = np.array(x_start, dtype=float)
+    inputs = {}
     for name, std in spec.start_offset_std.items():
-        start[states.index(name)] += std * rng.standard_normal()
+        offset = inputs[f"offset.{name}"] = std * rng.standard_normal()
+        start[states.index(name)] += offset
     factors = {name: math.exp(std * rng.standard_normal())
                for name, std in spec.params_rel_std.items()}
+    inputs.update({f"factor.{name}": f for name, f in factors.items()})
     plant = params.replace(**{k: getattr(params, k) * f for k, f in factors.items()})
     current = spec.current
     if spec.current_speed is not None:
-        speed = rng.uniform(*spec.current_speed)
-        heading = rng.uniform(0.0, 2 * math.pi)
+        speed = inputs["current.speed"] = rng.uniform(*spec.current_speed)
+        heading = inputs["current.heading"] = rng.uniform(0.0, 2 * math.pi)
         current = Current((speed * math.cos(heading), speed * math.sin(heading), 0.0))
-    return Case(index, start, plant, current)
+    return Case(index, start, plant, current, {k: float(v) for k, v in inputs.items()})
+
+
+def nominal_start(params: Params, scenario: Scenario) -> np.ndarray:
+    """The robot's nominal start: the copy's start plus the scenario's offset.
+
+    Parameters
+    ----------
+    params : Params
+        The nominal vehicle.
+    scenario : Scenario
+        The loaded scenario.
+    """
+    return copy_start(params, tuple(scenario.inputs(0.0))) + scenario.start_offset
 
 
 def iter_cases(spec: SweepSpec, params: Params, scenario: Scenario | None = None) -> Iterator[Case]:
@@ -258,10 +288,271 @@ def iter_cases(spec: SweepSpec, params: Params, scenario: Scenario | None = None
     scenario : Scenario, optional
         The loaded scenario (default: loaded from the spec).
     """
-    scen = scenario or load_scenario(spec.scenario)
-    x_start = copy_start(params, tuple(scen.inputs(0.0))) + scen.start_offset
+    x_start = nominal_start(params, scenario or load_scenario(spec.scenario))
     for index in range(spec.runs):
         yield make_case(spec, params, x_start, index)
+
+
+def case_options(spec: SweepSpec, params: Params, case: Case) -> RunOptions:
+    """How case ``case`` runs: the nominal vehicle for the law, the observer and the copy, the
+    case's plant, start and current, and sensor noise seeded by the case.
+
+    Parameters
+    ----------
+    spec : SweepSpec
+        The sweep.
+    params : Params
+        The nominal vehicle.
+    case : Case
+        The case.
+    """
+    return RunOptions(params=params, plant_params=case.plant_params, start=case.start,
+                      duration=spec.duration, current=case.current, actuators=spec.actuators,
+                      sensors=SensorModel.default(seed=spec.seed * 100_003 + case.index))
+
+
+METRICS = {
+    "final_rho_e": ("final planar error rho_e", "m"),
+    "rms_after_rho_e": (f"planar error rho_e RMS after {TRANSIENT:g} s", "m"),
+    "rms_after_z_e": (f"depth error z_e RMS after {TRANSIENT:g} s", "m"),
+    "diverged": ("diverged (1) or not (0)", ""),
+}
+"""Description and unit of the keys of :func:`case_metrics` (for the store's attributes and the
+report's axes; a key without an entry is still stored and reported, under its own name)."""
+
+
+def case_metrics(case: Case, result: SimulationResult) -> dict[str, float]:
+    """The numbers a sweep keeps of one run: the store has one variable per key, and the report
+    a row per key (see :data:`METRICS`).
+
+    Parameters
+    ----------
+    case : Case
+        The case that ran.
+    result : SimulationResult
+        Its run.
+
+    Returns
+    -------
+    dict of str to float
+        ``final_rho_e``, ``rms_after_rho_e``, ``rms_after_z_e`` (m; NaN for a diverged run) and
+        ``diverged`` (1.0 or 0.0). Every run must give the same keys.
+    """
+    summary = tracking_summary(result)
+    if result.status != "ok":
+        summary = dict.fromkeys(summary, math.nan)
+    return {**summary, "diverged": float(result.status != "ok")}
+
+
+TRAJECTORY_SIGNALS = ("x", "y", "z", "x_e", "y_e", "z_e", "rho_e")
+"""The signals of a stored trajectory: the robot's position and its tracking errors (m)."""
+
+
+def case_trajectory(result: SimulationResult, every: int, rows: int) -> np.ndarray:
+    """A run's position and errors every ``every`` periods, NaN after a divergence.
+
+    Parameters
+    ----------
+    result : SimulationResult
+        The run.
+    every : int
+        Periods between kept samples.
+    rows : int
+        Samples of a whole run (``ceil(periods / every)``).
+
+    Returns
+    -------
+    ndarray (rows, len(TRAJECTORY_SIGNALS))
+    """
+    out = np.full((rows, len(TRAJECTORY_SIGNALS)), math.nan)
+    kept = slice(0, None, every)
+    comps = error_components(result)[kept]
+    values = np.column_stack([result.x[kept, :3], comps[:, [0, 1, 2, 4]]])
+    out[:len(values)] = values
+    return out
+
+
+@functools.cache
+def library_version() -> dict[str, str]:
+    """What must agree between the processes of one campaign, and between a store and the
+    campaign that resumes it, for the results to be reproducible: the package's version and code
+    (SHA-256 of its Python and data files), the generated code (its manifest's SHA-256) and NumPy
+    (its random streams)."""
+    import hashlib
+
+    from ._manifest import PACKAGE_DIR, manifest_text
+    from ._version import __version__
+
+    code = hashlib.sha256()
+    files = sorted([*PACKAGE_DIR.glob("*.py"), *PACKAGE_DIR.glob("data/**/*.toml"),
+                    *PACKAGE_DIR.glob("data/**/*.csv")])
+    for path in files:
+        code.update(path.relative_to(PACKAGE_DIR).as_posix().encode() + b"\0" + path.read_bytes())
+    return {"glider": __version__, "code": code.hexdigest(), "numpy": np.__version__,
+            "generated": hashlib.sha256(manifest_text().encode("ascii")).hexdigest()}
+
+
+@dataclass
+class BatchResult:
+    """The runs of cases ``start`` to ``stop - 1``, every loop, as one engine task returns them.
+
+    Attributes
+    ----------
+    start, stop : int
+        The cases (``stop`` excluded).
+    metrics : dict of str to ndarray (cases, loops)
+        :func:`case_metrics` of every run, by key.
+    input_names : tuple of str
+        The keys of :attr:`Case.inputs`.
+    inputs : ndarray (cases, inputs)
+        The cases' draws.
+    trajectory : ndarray (cases, loops, times, signals) or None
+        Decimated trajectories, if asked for.
+    seconds : float
+        Time spent computing (s), in the process that ran it.
+    worker : str
+        ``host:pid`` of that process.
+    versions : dict
+        :func:`library_version` there.
+    """
+
+    start: int
+    stop: int
+    metrics: dict[str, np.ndarray]
+    input_names: tuple[str, ...]
+    inputs: np.ndarray
+    trajectory: np.ndarray | None = None
+    seconds: float = 0.0
+    worker: str = ""
+    versions: dict = field(default_factory=dict)
+
+
+class CaseRunner:
+    """Runs the cases of one sweep in this process, for any engine: the scenario is loaded, the
+    vehicle checked and the nominal start solved once; each thread reuses one record buffer.
+
+    Parameters
+    ----------
+    spec : SweepSpec
+        The sweep.
+    params : Params
+        The nominal vehicle.
+    trajectory_every : float or None
+        Keep each run's position and errors every this many seconds (None: metrics only).
+    """
+
+    def __init__(self, spec: SweepSpec, params: Params, trajectory_every: float | None = None) -> None:
+        check_vehicle(spec, params)
+        self.spec, self.params = spec, params
+        self.scenario = load_scenario(spec.scenario)
+        self.x_start = nominal_start(params, self.scenario)
+        self.trajectory_every = trajectory_every
+        self._local = threading.local()
+
+    def case(self, index: int) -> Case:
+        """Case ``index`` of the sweep.
+
+        Parameters
+        ----------
+        index : int
+            The case.
+        """
+        return make_case(self.spec, self.params, self.x_start, index)
+
+    def run(self, loop: LoopSpec, case: Case) -> SimulationResult:
+        """One rollout (its records are views of this thread's buffer, valid until its next run).
+
+        Parameters
+        ----------
+        loop : LoopSpec
+            The loop.
+        case : Case
+            The case.
+        """
+        setup = prepare(self.scenario, loop, case_options(self.spec, self.params, case))
+        out = getattr(self._local, "out", None)
+        width = sum(len(vector(kind)) for _, kind in layout_of(setup))
+        if out is None or out.shape != (setup.n, width):
+            out = self._local.out = np.empty((setup.n, width))
+        return SimulationResult.from_records(setup, run_rollout(setup, out=out), "rollout")
+
+    def batch(self, start: int, stop: int, cancel: threading.Event | None = None) -> BatchResult:
+        """Every loop on cases ``start`` to ``stop - 1``.
+
+        Parameters
+        ----------
+        start, stop : int
+            The cases (``stop`` excluded).
+        cancel : threading.Event, optional
+            Checked between runs: when set, the batch stops (:class:`KeyboardInterrupt`).
+        """
+        started = time.perf_counter()
+        loops, n = self.spec.loops, stop - start
+        metrics, names, inputs, trajectory, every = None, None, None, None, None
+        for row, index in enumerate(range(start, stop)):
+            case = self.case(index)
+            if names is None:
+                names = tuple(case.inputs)
+                inputs = np.full((n, len(names)), math.nan)
+            elif tuple(case.inputs) != names:
+                raise GliderError(f"case {index} draws {sorted(case.inputs)}, case {start} "
+                                  f"{sorted(names)}: every case must draw the same inputs")
+            inputs[row] = [case.inputs[k] for k in names]
+            for col, loop in enumerate(loops):
+                if cancel is not None and cancel.is_set():
+                    raise KeyboardInterrupt
+                result = self.run(loop, case)
+                values = case_metrics(case, result)
+                if metrics is None:
+                    metrics = {key: np.full((n, len(loops)), math.nan) for key in values}
+                elif values.keys() != metrics.keys():
+                    raise GliderError(f"case_metrics gave {sorted(values)} for case {index}, "
+                                      f"{sorted(metrics)} before: every run must give the same keys")
+                for key, value in values.items():
+                    metrics[key][row, col] = value
+                if self.trajectory_every is not None:
+                    if trajectory is None:
+                        every = trajectory_step(self.trajectory_every, result.settings["dt"])
+                        rows = -(-(int(round(result.settings["duration"] / result.settings["dt"])) + 1)
+                                 // every)
+                        trajectory = np.full((n, len(loops), rows, len(TRAJECTORY_SIGNALS)), math.nan)
+                    trajectory[row, col] = case_trajectory(result, every, trajectory.shape[2])
+        return BatchResult(start, stop, metrics, names, inputs, trajectory,
+                           time.perf_counter() - started, f"{socket.gethostname()}:{os.getpid()}",
+                           library_version())
+
+
+def trajectory_step(every: float, dt: float) -> int:
+    """Periods between kept trajectory samples: ``every`` seconds at the control period ``dt``.
+
+    Parameters
+    ----------
+    every : float
+        Seconds between samples (a positive multiple of ``dt``).
+    dt : float
+        The control period (s).
+    """
+    steps = int(round(every / dt))
+    if steps < 1 or not math.isclose(steps * dt, every, rel_tol=1e-9, abs_tol=1e-12):
+        raise ArgumentError(f"trajectory_every must be a positive multiple of the control period "
+                            f"({dt:g} s), got {every!r}")
+    return steps
+
+
+def check_vehicle(spec: SweepSpec, params: Params) -> None:
+    """Raise :class:`ArgumentError` if the sweep perturbs a parameter the vehicle lacks.
+
+    Parameters
+    ----------
+    spec : SweepSpec
+        The sweep.
+    params : Params
+        The nominal vehicle.
+    """
+    unknown = sorted(set(spec.params_rel_std) - set(params.names()))
+    if unknown:
+        raise ArgumentError(f"params_rel_std.{unknown[0]}: vehicle {params.name} has no such "
+                            "parameter")
 
 
 @dataclass
@@ -279,6 +570,10 @@ class SweepResult:
         Diverged runs per loop.
     seconds : float
         Wall time (s).
+    metrics : dict of str to dict of LoopSpec to ndarray
+        Every key of :func:`case_metrics`, per loop and case.
+    store : Path or None
+        The campaign folder the results were stored in (:func:`glider.store.open_store`).
     """
 
     spec: SweepSpec
@@ -287,6 +582,30 @@ class SweepResult:
     rms_depth_after: dict[LoopSpec, np.ndarray]
     diverged: dict[LoopSpec, int]
     seconds: float
+    metrics: dict[str, dict[LoopSpec, np.ndarray]] = field(default_factory=dict)
+    store: Path | None = None
+
+    @classmethod
+    def from_metrics(cls, spec: SweepSpec, metrics: dict[str, np.ndarray], seconds: float,
+                     store: Path | None = None) -> SweepResult:
+        """A result from the metric arrays (cases, loops) by key.
+
+        Parameters
+        ----------
+        spec : SweepSpec
+            The sweep.
+        metrics : dict of str to ndarray (cases, loops)
+            Every key of :func:`case_metrics`.
+        seconds : float
+            Wall time (s).
+        store : Path, optional
+            Where they are stored.
+        """
+        per_loop = {key: {loop: np.asarray(a[:, j]) for j, loop in enumerate(spec.loops)}
+                    for key, a in metrics.items()}
+        diverged = {loop: int(np.nansum(per_loop["diverged"][loop])) for loop in spec.loops}
+        return cls(spec, per_loop["final_rho_e"], per_loop["rms_after_rho_e"],
+                   per_loop["rms_after_z_e"], diverged, seconds, per_loop, store)
 
     def table(self) -> str:
         """Markdown table of the distributions (median, 90th percentile, max)."""
@@ -313,11 +632,16 @@ class SweepResult:
 
 
 def run_sweep(spec: SweepSpec, params: Params | None = None, workers: int = 2,
-              progress: bool = True) -> SweepResult:
-    """Run every (loop, case) rollout, ``workers`` threads in parallel.
+              progress: bool = True, *, client=None, store: str | Path | None = None,
+              batch_size: int | None = None, resume: bool = False, overwrite: bool = False,
+              trajectory_every: float | None = None) -> SweepResult:
+    """Run every (loop, case) rollout: on ``workers`` threads, or on a Dask cluster.
 
-    Cases are made lazily and at most a few per worker are in flight, so memory does not grow with
-    the number of runs beyond the per-run metrics (checked against the memory limit first).
+    The cases are run in batches (tasks of seconds of work, :func:`glider.campaign.run_campaign`);
+    each case is made from its own seed, so the results are the same bitwise whatever the engine,
+    the workers and the batch size. Cases are made lazily and a few batches per worker are in
+    flight, so memory does not grow with the number of runs beyond the per-run metrics (checked
+    against the memory limit first).
 
     Parameters
     ----------
@@ -326,67 +650,50 @@ def run_sweep(spec: SweepSpec, params: Params | None = None, workers: int = 2,
     params : Params, optional
         The nominal vehicle (default: packaged).
     workers : int
-        Threads (each rollout releases the GIL).
+        Threads (each rollout releases the GIL); ignored with ``client``.
     progress : bool
         Show a progress bar.
+    client : distributed.Client, optional
+        Run the batches on this Dask cluster instead (``pip install glider[cluster]``).
+    store : str or Path, optional
+        A campaign folder to store the results in as they finish (:mod:`glider.store`); the
+        returned arrays are read back from it.
+    batch_size : int, optional
+        Cases per task (default: :func:`glider.campaign.default_batch_size`).
+    resume : bool
+        With ``store``: continue the campaign there, computing only its missing batches.
+    overwrite : bool
+        With ``store``: replace a campaign already there.
+    trajectory_every : float, optional
+        With ``store``: also keep each run's position and errors every this many seconds.
     """
+    from .campaign import MemorySink, run_campaign
+
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise ArgumentError(f"workers must be a positive integer, got {workers!r}")
-    need = 3 * 8 * spec.runs * len(spec.loops)
+    need = len(METRICS) * 8 * spec.runs * len(spec.loops)
     if need > memory_limit():
         raise ArgumentError(f"a sweep of {spec.runs} runs x {len(spec.loops)} loops keeps "
                             f"{need / 2**30:.1f} GiB of metrics, more than the "
-                            f"{memory_limit() / 2**30:.1f} GiB allowed")
+                            f"{memory_limit() / 2**30:.1f} GiB allowed (glider sweep streams them "
+                            "to a store instead)")
     params = params or load_params()
-    unknown = sorted(set(spec.params_rel_std) - set(params.names()))
-    if unknown:
-        raise ArgumentError(f"params_rel_std.{unknown[0]}: vehicle {params.name} has no such "
-                            "parameter")
-    scenario = load_scenario(spec.scenario)
-    local = threading.local()
+    check_vehicle(spec, params)
+    if store is None:
+        if resume or overwrite or trajectory_every is not None:
+            raise ArgumentError("resume, overwrite and trajectory_every need a store")
+        sink = MemorySink(spec)
+        started = time.perf_counter()
+        run_campaign(spec, sink, params=params, workers=workers, client=client,
+                     batch_size=batch_size, progress=progress)
+        return SweepResult.from_metrics(spec, sink.metrics, time.perf_counter() - started)
+    from .store import open_store
 
-    def one(loop: LoopSpec, case: Case):
-        options = RunOptions(params=params, plant_params=case.plant_params, start=case.start,
-                             duration=spec.duration, current=case.current,
-                             actuators=spec.actuators,
-                             sensors=SensorModel.default(seed=spec.seed * 100_003 + case.index))
-        setup = prepare(scenario, loop, options)
-        out = getattr(local, "out", None)
-        width = sum(len(vector(kind)) for _, kind in layout_of(setup))
-        if out is None or out.shape != (setup.n, width):
-            out = local.out = np.empty((setup.n, width))
-        result = SimulationResult.from_records(setup, run_rollout(setup, out=out), "rollout")
-        if result.status != "ok":
-            return loop, case.index, math.nan, math.nan, math.nan
-        s = tracking_summary(result)
-        return loop, case.index, s["final_rho_e"], s["rms_after_rho_e"], s["rms_after_z_e"]
-
-    final = {loop: np.full(spec.runs, math.nan) for loop in spec.loops}
-    rms = {loop: np.full(spec.runs, math.nan) for loop in spec.loops}
-    depth = {loop: np.full(spec.runs, math.nan) for loop in spec.loops}
-    jobs = ((loop, case) for case in iter_cases(spec, params, scenario) for loop in spec.loops)
-    bar = None
-    if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=spec.runs * len(spec.loops), desc=f"sweep {spec.scenario}", unit="run")
     started = time.perf_counter()
-    with ThreadPoolExecutor(max_workers=workers) as pool:
-        pending = set()
-        for job in itertools.chain(jobs, [None]):
-            if job is not None:
-                pending.add(pool.submit(one, *job))
-            if len(pending) >= 4 * workers or job is None:
-                done, pending = wait(pending, return_when=FIRST_COMPLETED if job else ALL_COMPLETED)
-                for future in done:
-                    loop, index, f, r, d = future.result()
-                    final[loop][index], rms[loop][index], depth[loop][index] = f, r, d
-                    if bar is not None:
-                        bar.update()
+    folder = run_campaign(spec, store, params=params, workers=workers, client=client,
+                          batch_size=batch_size, resume=resume, overwrite=overwrite,
+                          trajectory_every=trajectory_every, progress=progress)
     seconds = time.perf_counter() - started
-    if bar is not None:
-        bar.close()
-    diverged = {loop: int(np.isnan(final[loop]).sum()) for loop in spec.loops}
-    return SweepResult(spec, final, rms, depth, diverged, seconds)
-
-
+    data = open_store(folder)
+    metrics = {key: data[key].values for key in data.attrs["glider_campaign"]["metrics"]}
+    return SweepResult.from_metrics(spec, metrics, seconds, folder)

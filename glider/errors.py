@@ -6,7 +6,8 @@
   :class:`ParameterError`, :class:`ScenarioError`, :class:`SweepSpecError`,
   :class:`GainFileError` and :class:`RunFileError` say which kind of file.
 - :class:`GainError` is a gain given through the API that breaks a design condition.
-- :class:`SteadyStateError`, :class:`StaleLibraryError` as named.
+- :class:`SteadyStateError`, :class:`StaleLibraryError`, :class:`OutputBusyError`,
+  :class:`StoreError` as named.
 - Bad arguments are :class:`ArgumentError` (also a ``ValueError``) or :class:`ArgumentTypeError`
   (also a ``TypeError``), naming the argument; unknown names :class:`UnknownNameError` (a
   ``KeyError``).
@@ -86,6 +87,10 @@ class StaleLibraryError(GliderError, ImportError):
 
 class OutputBusyError(GliderError):
     """Another glider run holds the output folder."""
+
+
+class StoreError(GliderError):
+    """A campaign store that is missing, unfinished, or not the campaign asked for."""
 
 
 class GliderWarning(UserWarning):

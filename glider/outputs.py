@@ -48,13 +48,20 @@ class OutputDir:
         The command line (recorded in the manifest).
     inputs : dict of str to path, optional
         Input files whose SHA-256 the manifest records (vehicle, scenario, sweep files).
+    admit : callable, optional
+        Called with the folder once it is locked and before anything in it is removed; raising
+        refuses the run and leaves the folder as it was (a campaign store checks what it holds).
     """
 
-    def __init__(self, path: str | Path, command: list[str], inputs: dict | None = None) -> None:
+    def __init__(self, path: str | Path, command: list[str], inputs: dict | None = None,
+                 admit=None) -> None:
         self.path = Path(path)
+        self.admit = admit
         self.command = list(command)
         self.inputs = {k: Path(v) for k, v in (inputs or {}).items() if v is not None}
         self.files: list[str] = []
+        self.extra: dict = {}
+        """More entries for the manifest (e.g. a campaign store's digest), set while running."""
         self._lock_fd: int | None = None
 
     def __enter__(self) -> OutputDir:
@@ -73,6 +80,8 @@ class OutputDir:
                                   "finish or choose another --out") from None
         self._lock_fd = fd
         try:
+            if self.admit is not None:
+                self.admit(self.path)
             self._clear_previous()
             self._journal()
         except BaseException:
@@ -136,6 +145,7 @@ class OutputDir:
             "inputs": {k: {"path": str(p), "sha256": sha256(p)} for k, p in self.inputs.items()
                        if p.is_file()},
             "files": {f: sha256(self.path / f) for f in sorted(written)},
+            **self.extra,
         }
         write_text(self.path / RUN_MANIFEST, json.dumps(record, indent=1, sort_keys=True) + "\n")
         (self.path / JOURNAL).unlink(missing_ok=True)
