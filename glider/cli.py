@@ -1,4 +1,5 @@
-"""Command line: ``glider run`` (the main job), ``simulate``, ``sweep``, ``steady``, ``tune-pid``.
+"""Command line: ``glider run`` (the main job), ``simulate``, ``sweep``, ``report``, ``steady``,
+``vehicles``, ``tune-pid``.
 
 It answers like a tool: a user's mistake prints one line, ``glider: error: ...``, and exits 2
 (usage: bad arguments, files, ``--out``); a failure (a run that diverged, no steady state) exits
@@ -25,6 +26,7 @@ from .errors import (
     GainError,
     GliderError,
     OutputBusyError,
+    StoreError,
     UnknownNameError,
 )
 from .model import steady_state
@@ -39,7 +41,7 @@ INPUT_UNITS = {"m0": ("kg", "{:+.3f}", 1.0), "rp1": ("mm", "{:+.1f}", 1e3),
                "delta": ("rad", "{:+.2f}", 1.0), "gamma": ("rad", "{:+.3f}", 1.0)}
 """Column unit, format and scale of each input in the steady-state table."""
 USAGE_ERRORS = (ArgumentError, ArgumentTypeError, DataFileError, GainError, UnknownNameError,
-                OutputBusyError)
+                OutputBusyError, StoreError)
 """Exceptions that mean the user asked for something that cannot be done as asked (exit 2)."""
 EXIT_USAGE, EXIT_FAILURE, EXIT_INTERRUPTED = 2, 1, 130
 Outcome = namedtuple("Outcome", "scenario controller status message")
@@ -221,29 +223,67 @@ def _cmd_tune(args: argparse.Namespace) -> int:
 
 
 def _cmd_sweep(args: argparse.Namespace) -> int:
-    from .batch import load_sweep_spec, run_sweep
-    from .plots import save_figure
+    import time
+
+    from .batch import SweepResult, load_sweep_spec
+    from .campaign import close, connect, engine_name, run_campaign
+    from .report import write_report
+    from .store import open_store
 
     spec = load_sweep_spec(args.spec)
     params = load_params(args.params)
-    with OutputDir(args.out, args.command, {"vehicle": params.source, "sweep": args.spec}) as out:
-        result = run_sweep(spec, params=params, workers=args.workers, progress=not args.no_progress)
-        table = result.table()
-        write_text(out.target("sweep.md"), table + "\n")
-        write_text(out.target("sweep.json"), json.dumps({
-            "spec": str(args.spec), "seconds": result.seconds, "workers": args.workers,
-            **{key: {loop.label: v.tolist() for loop, v in getattr(result, key).items()}
-               for key in ("final_planar_error", "rms_planar_after", "rms_depth_after")},
-        }) + "\n")
-        figure = save_figure(result.figure(), out.target("sweep.png"))
-    n = sum(v.size for v in result.final_planar_error.values())
-    print(table)
-    print(f"{n} rollouts in {result.seconds:.1f} s on {args.workers} threads; wrote {figure}")
+    computed, summary = [], {}
+
+    def report(out) -> None:
+        data = open_store(out.path)
+        summary["files"] = write_report(data, out)
+        summary["result"] = SweepResult.from_metrics(
+            spec, {k: data[k].values for k in data.attrs["glider_campaign"]["metrics"]}, 0.0)
+
+    client = connect(args.scheduler, args.workers) if args.scheduler else None
+    try:
+        engine = engine_name(client) if client else f"{args.workers} threads"
+        started = time.perf_counter()
+        run_campaign(spec, args.out, params=params, workers=args.workers, client=client,
+                     batch_size=args.batch_size, resume=args.resume, overwrite=args.overwrite,
+                     trajectory_every=args.trajectories, progress=not args.no_progress,
+                     command=args.command, inputs={"vehicle": params.source, "sweep": args.spec},
+                     report=report, on_batch=lambda r: computed.append(r.stop - r.start))
+        seconds = time.perf_counter() - started
+    finally:
+        if client is not None:
+            close(client)
+    result = summary["result"]
+    n = spec.runs * len(spec.loops)
+    done = sum(computed) * len(spec.loops)
+    print(result.table())
+    print(f"{done} of {n} rollouts computed in {seconds:.1f} s on {engine}"
+          f"{'' if done == n else ' (the others were stored already)'}; wrote {args.out}/campaign.zarr "
+          f"and {', '.join(p.name for p in summary['files'])}")
     diverged = sum(result.diverged.values())
     if diverged and not args.allow_diverged:
         print(f"glider: error: {diverged} of {n} runs diverged (--allow-diverged to exit 0 "
               "anyway)", file=sys.stderr)
         return EXIT_FAILURE
+    return 0
+
+
+def _cmd_report(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from .report import write_report
+    from .store import STORE_NAME, open_store
+
+    data = open_store(args.store, partial=args.partial)
+    folder = Path(args.store)
+    folder = folder.parent if folder.name.endswith(".zarr") else folder
+    target = Path(args.out) if args.out else folder / "report"
+    with OutputDir(target, args.command, {}) as out:
+        out.extra["campaign"] = {"store": str(folder / STORE_NAME),
+                                 "digest": data.attrs["glider_campaign"].get("digest")}
+        files = write_report(data, out)
+    print(files[0].read_text(encoding="utf-8"))
+    print(f"wrote {', '.join(p.name for p in files)} in {target}/")
     return 0
 
 
@@ -254,6 +294,13 @@ def _positive_int(text: str) -> int:
         raise argparse.ArgumentTypeError(f"must be a positive integer, got {text!r}") from None
     if value < 1:
         raise argparse.ArgumentTypeError(f"must be a positive integer, got {value}")
+    return value
+
+
+def _positive_number(text: str) -> float:
+    value = _number(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"must be positive, got {text!r}")
     return value
 
 
@@ -347,13 +394,39 @@ def build_parser() -> argparse.ArgumentParser:
     steady.set_defaults(func=_cmd_steady)
 
     sweep = sub.add_parser("sweep", parents=[common],
-                           help="batch of perturbed rollouts from a sweep file, on both cores")
+                           help="a Monte Carlo campaign from a sweep file, stored as it runs "
+                                "(threads or Dask), resumable")
     sweep.add_argument("--spec", required=True, help="sweep TOML file (see docs/sweep_spiral.toml)")
-    sweep.add_argument("--workers", type=_positive_int, default=2, help="threads (default: 2)")
-    sweep.add_argument("--out", default="results/sweep", help="output folder")
+    sweep.add_argument("--out", default="results/sweep",
+                       help="campaign folder: the store campaign.zarr and the report (default: "
+                            "results/sweep)")
+    sweep.add_argument("--workers", type=_positive_int, default=2,
+                       help="threads, or worker processes with --scheduler local (default: 2)")
+    sweep.add_argument("--scheduler", default=None, metavar="local|tcp://HOST:PORT",
+                       help="run on Dask: 'local' starts a LocalCluster of --workers processes, an "
+                            "address uses a running cluster (pip install 'glider[cluster]')")
+    sweep.add_argument("--batch-size", type=_positive_int, default=None, metavar="CASES",
+                       help="cases per task (default: about 200 rollouts; a resumed store keeps its own)")
+    again = sweep.add_mutually_exclusive_group()
+    again.add_argument("--resume", action="store_true",
+                       help="continue the campaign in --out: compute only its missing batches")
+    again.add_argument("--overwrite", action="store_true",
+                       help="replace a campaign already in --out")
+    sweep.add_argument("--trajectories", type=_positive_number, default=None, metavar="SECONDS",
+                       help="also store every run's position and errors every SECONDS (large)")
     sweep.add_argument("--allow-diverged", action="store_true",
                        help="exit 0 even if a run diverged")
     sweep.set_defaults(func=_cmd_sweep)
+
+    report = sub.add_parser("report", help="tables and figures of a stored campaign, without "
+                                           "rerunning it")
+    report.add_argument("store", metavar="STORE", help="a campaign folder (or its campaign.zarr)")
+    report.add_argument("--out", default=None, help="output folder (default: STORE/report)")
+    report.add_argument("--partial", action="store_true",
+                        help="report an unfinished campaign's stored cases (said so in the titles)")
+    report.add_argument("--debug", action="store_true", default=argparse.SUPPRESS,
+                        help="show tracebacks on errors")
+    report.set_defaults(func=_cmd_report)
 
     vehicles = sub.add_parser("vehicles", parents=[common],
                               help="the real vehicles: published steady states against the model, "
@@ -397,6 +470,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise
         out = getattr(args, "out", None)
         where = f"; {out} is incomplete (see {JOURNAL} there)" if out else ""
+        if args.command_name == "sweep":
+            where += "; rerun with --resume to compute only what is missing"
         print(f"glider: interrupted{where}", file=sys.stderr)
         return EXIT_INTERRUPTED
     except (GliderError, OSError) as exc:
