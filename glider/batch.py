@@ -29,7 +29,7 @@ import socket
 import threading
 import time
 from collections.abc import Iterator
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -43,7 +43,7 @@ from .loops import LoopSpec
 from .metrics import TRANSIENT, error_components, tracking_summary
 from .observer import SensorModel
 from .params import Params, load_params
-from .prepare import RunOptions, memory_limit, prepare
+from .prepare import RunOptions, memory_limit, positive_seconds, prepare
 from .reference import copy_start
 from .results import SimulationResult
 from .scenario import Scenario, load_scenario
@@ -446,6 +446,8 @@ class CaseRunner:
         self.spec, self.params = spec, params
         self.scenario = load_scenario(spec.scenario)
         self.x_start = nominal_start(params, self.scenario)
+        if spec.duration is not None:   # once, so that every run shares this scenario object
+            self.scenario = replace(self.scenario, duration=positive_seconds(spec.duration, "duration"))
         self.trajectory_every = trajectory_every
         self._local = threading.local()
 
@@ -459,7 +461,7 @@ class CaseRunner:
         """
         return make_case(self.spec, self.params, self.x_start, index)
 
-    def run(self, loop: LoopSpec, case: Case) -> SimulationResult:
+    def run(self, loop: LoopSpec, case: Case, options: RunOptions | None = None) -> SimulationResult:
         """One rollout (its records are views of this thread's buffer, valid until its next run).
 
         Parameters
@@ -468,8 +470,13 @@ class CaseRunner:
             The loop.
         case : Case
             The case.
+        options : RunOptions, optional
+            :func:`case_options` of the case, if made already (the loops of a case share it, and
+            with it their sensor noise).
         """
-        setup = prepare(self.scenario, loop, case_options(self.spec, self.params, case))
+        options = options or case_options(self.spec, self.params, case)
+        setup = self._local.last = prepare(self.scenario, loop, options,
+                                           reuse=getattr(self._local, "last", None))
         out = getattr(self._local, "out", None)
         width = sum(len(vector(kind)) for _, kind in layout_of(setup))
         if out is None or out.shape != (setup.n, width):
@@ -498,10 +505,11 @@ class CaseRunner:
                 raise GliderError(f"case {index} draws {sorted(case.inputs)}, case {start} "
                                   f"{sorted(names)}: every case must draw the same inputs")
             inputs[row] = [case.inputs[k] for k in names]
+            options = case_options(self.spec, self.params, case)
             for col, loop in enumerate(loops):
                 if cancel is not None and cancel.is_set():
                     raise KeyboardInterrupt
-                result = self.run(loop, case)
+                result = self.run(loop, case, options)
                 values = case_metrics(case, result)
                 if metrics is None:
                     metrics = {key: np.full((n, len(loops)), math.nan) for key in values}
@@ -522,7 +530,7 @@ class CaseRunner:
                            library_version())
 
 
-def trajectory_step(every: float, dt: float) -> int:
+def trajectory_step(every: float, dt: float, name: str = "trajectory_every") -> int:
     """Periods between kept trajectory samples: ``every`` seconds at the control period ``dt``.
 
     Parameters
@@ -531,10 +539,14 @@ def trajectory_step(every: float, dt: float) -> int:
         Seconds between samples (a positive multiple of ``dt``).
     dt : float
         The control period (s).
+    name : str
+        The argument, for messages.
     """
+    if isinstance(every, bool) or not isinstance(every, (int, float)) or not math.isfinite(every):
+        raise ArgumentError(f"{name} must be a number of seconds, got {every!r}")
     steps = int(round(every / dt))
     if steps < 1 or not math.isclose(steps * dt, every, rel_tol=1e-9, abs_tol=1e-12):
-        raise ArgumentError(f"trajectory_every must be a positive multiple of the control period "
+        raise ArgumentError(f"{name} must be a positive multiple of the control period "
                             f"({dt:g} s), got {every!r}")
     return steps
 

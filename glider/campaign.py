@@ -14,8 +14,9 @@ Engines:
 - local threads (the default): the rollouts release the GIL;
 - Dask distributed (``pip install glider[cluster]``): ``client=`` a ``distributed.Client``;
   :func:`connect` makes one from ``"local"`` (a LocalCluster of worker processes) or a scheduler
-  address. The campaign's plan is sent to every worker once; at most a few tasks per worker
-  thread are in flight; a worker that dies has its tasks rerun elsewhere by the scheduler.
+  address. Each task carries the campaign's plan (about 1.5 kB: the sweep and the vehicle) and
+  each worker process keeps one runner per campaign; at most a few tasks per worker thread are in
+  flight; a worker that dies has its tasks rerun elsewhere by the scheduler.
 
 The results are the same bitwise whatever the engine, the number of workers and the batch size
 (tests/test_campaign.py).
@@ -31,7 +32,7 @@ import uuid
 from collections import OrderedDict
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -77,12 +78,15 @@ class Plan:
         Cases per task.
     trajectory_every : float or None
         Seconds between stored trajectory samples (None: metrics only).
+    token : str
+        Names the campaign run: a process keeps one runner per token.
     """
 
     spec: SweepSpec
     params: Params
     batch_size: int
     trajectory_every: float | None = None
+    token: str = field(default_factory=lambda: uuid.uuid4().hex)
 
     @property
     def batches(self) -> int:
@@ -112,19 +116,19 @@ class Plan:
         return (stop - start) * len(self.spec.loops)
 
 
-_RUNNERS: OrderedDict[int, tuple[Plan, CaseRunner]] = OrderedDict()
+_RUNNERS: OrderedDict[str, CaseRunner] = OrderedDict()
 _RUNNERS_LOCK = threading.Lock()
 
 
 def _runner(plan: Plan) -> CaseRunner:
-    """This process's runner of ``plan`` (made on the first task, kept for the next ones)."""
+    """This process's runner of ``plan`` (made on its first task here, kept for the next ones)."""
     with _RUNNERS_LOCK:
-        entry = _RUNNERS.get(id(plan))
-        if entry is None or entry[0] is not plan:
-            entry = _RUNNERS[id(plan)] = (plan, CaseRunner(plan.spec, plan.params, plan.trajectory_every))
+        runner = _RUNNERS.get(plan.token)
+        if runner is None:
+            runner = _RUNNERS[plan.token] = CaseRunner(plan.spec, plan.params, plan.trajectory_every)
             while len(_RUNNERS) > 2:
                 _RUNNERS.popitem(last=False)
-        return entry[1]
+        return runner
 
 
 def run_batch(plan: Plan, batch: int, cancel: threading.Event | None = None) -> BatchResult:
@@ -192,8 +196,6 @@ def _threads(plan: Plan, batches: Iterable[int], workers: int) -> Iterator[Batch
 def _dask(plan: Plan, batches: Iterable[int], client) -> Iterator[BatchResult]:
     from distributed import as_completed
 
-    token = uuid.uuid4().hex[:12]
-    shared = client.scatter(plan, broadcast=True, hash=False)
     threads = max(1, sum(client.nthreads().values()))
     todo = iter(batches)
     running = as_completed()
@@ -201,7 +203,7 @@ def _dask(plan: Plan, batches: Iterable[int], client) -> Iterator[BatchResult]:
 
     def submit(count: int) -> None:
         for batch in itertools.islice(todo, count):
-            future = client.submit(run_batch, shared, batch, key=f"glider-batch-{token}-{batch}",
+            future = client.submit(run_batch, plan, batch, key=f"glider-batch-{plan.token}-{batch}",
                                    pure=False, retries=1)
             futures.add(future)
             running.add(future)
@@ -217,7 +219,6 @@ def _dask(plan: Plan, batches: Iterable[int], client) -> Iterator[BatchResult]:
     finally:
         if futures:
             client.cancel(list(futures))
-        shared.release()
 
 
 def execute(plan: Plan, batches: Iterable[int], write: Callable[[BatchResult], None],

@@ -225,13 +225,16 @@ def _cmd_tune(args: argparse.Namespace) -> int:
 def _cmd_sweep(args: argparse.Namespace) -> int:
     import time
 
-    from .batch import SweepResult, load_sweep_spec
+    from .batch import SweepResult, load_sweep_spec, trajectory_step
     from .campaign import close, connect, engine_name, run_campaign
+    from .prepare import DEFAULT_DT
     from .report import write_report
     from .store import open_store
 
     spec = load_sweep_spec(args.spec)
     params = load_params(args.params)
+    if args.trajectories is not None:
+        trajectory_step(args.trajectories, DEFAULT_DT, "--trajectories")
     computed, summary = [], {}
 
     def report(out) -> None:

@@ -47,15 +47,18 @@ def tracking_summary(result, transient: float = TRANSIENT) -> dict[str, float]:
     -------
     dict
         ``final_rho_e`` (m), ``rms_after_rho_e`` (m), ``rms_after_z_e`` (m); NaN where the run has
-        no such samples.
+        no such samples. The same numbers, bitwise, as from :func:`error_components`, computed
+        on the samples they need only (the records are in time order).
     """
     nan = float("nan")
     if result.t.size == 0:
         return {"final_rho_e": nan, "rms_after_rho_e": nan, "rms_after_z_e": nan}
-    comps = error_components(result)
-    after = result.t > transient
-    return {"final_rho_e": float(comps[-1, 4]), "rms_after_rho_e": _rms(comps[after, 4]),
-            "rms_after_z_e": _rms(comps[after, 2])}
+    x, pose = result.x, result.reference.pose
+    after = slice(int(np.searchsorted(result.t, transient, side="right")), None)
+    rho = np.hypot(x[after, 0] - pose[after, 0], x[after, 1] - pose[after, 1])
+    final = np.hypot(x[-1:, 0] - pose[-1:, 0], x[-1:, 1] - pose[-1:, 1])
+    return {"final_rho_e": float(final[0]), "rms_after_rho_e": _rms(rho),
+            "rms_after_z_e": _rms(x[after, 2] - pose[after, 2])}
 
 
 def compute_metrics(result, transient: float = TRANSIENT) -> dict:

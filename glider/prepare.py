@@ -204,6 +204,8 @@ class RunSetup:
         The current, the actuators and the sensor timing of the run.
     arguments : dict
         The constant vectors of the generated loop, by argument name.
+    sensors : SensorModel or None
+        The sensor model the noise was drawn from.
     """
 
     scenario: Scenario
@@ -228,6 +230,7 @@ class RunSetup:
     variant: str | None = None
     conditions: FieldConditions = None
     arguments: dict = field(default_factory=dict)
+    sensors: SensorModel | None = None
 
     @property
     def n(self) -> int:
@@ -310,12 +313,15 @@ class FieldConditions:
 def _scenario(scenario: str | Scenario, duration: float | None) -> Scenario:
     scen = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
     if duration is not None:
-        scen = replace(scen, duration=positive_seconds(duration, "duration"))
+        duration = positive_seconds(duration, "duration")
+        if duration != scen.duration:
+            scen = replace(scen, duration=duration)
     return scen
 
 
 def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions = RunOptions(),
-            controller: Controller | None = None, feedback: str | None = None) -> RunSetup:
+            controller: Controller | None = None, feedback: str | None = None,
+            reuse: RunSetup | None = None) -> RunSetup:
     """Validate and prepare one run of ``loop`` (or of a user's ``controller``, with ``feedback``).
 
     Parameters
@@ -330,6 +336,11 @@ def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions
         A user's controller object (run by the per-step engine).
     feedback : str, optional
         The feedback for a user's controller (default ``"state"``).
+    reuse : RunSetup, optional
+        An earlier setup (a batch's previous run): its time grid and the copy's input schedule
+        are shared if it has the same scenario object, vehicle object and period, and its noise
+        if it drew it from the same ``SensorModel`` object; shared arrays become read-only. The
+        setup is the same, bitwise, as without it.
     """
     o = options
     dt = positive_seconds(o.dt, "dt")
@@ -396,13 +407,20 @@ def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions
             f"a {scen.duration:g} s run at dt = {dt:g} s ({n} periods) needs {need / 2**30:.1f} GiB, "
             f"more than the {limit / 2**30:.1f} GiB allowed: shorten it, record less often "
             f"(record_every), or raise {MEMORY_LIMIT_ENV}")
-    t = np.arange(n) * dt
-    u_copy = scen.inputs_at(t)
+    if reuse is not None and reuse.scenario is scen and reuse.params is params and reuse.dt == dt:
+        t, u_copy = _shared(reuse.t), _shared(reuse.u_copy)
+    else:
+        t = np.arange(n) * dt
+        u_copy = scen.inputs_at(t)
     x_copy = copy_start(params, tuple(u_copy[0]))
     start = x_copy + scen.start_offset if o.start is None else as_vector(o.start, 12, "start").copy()
     noise = np.zeros((n, 9))
     if fb != "state":
-        noise = sensors.noise(n)
+        if (reuse is not None and reuse.observed and reuse.sensors is sensors
+                and reuse.noise.shape == noise.shape):
+            noise = _shared(reuse.noise)
+        else:
+            noise = sensors.noise(n)
     arguments = {"p_plant": plant.array(), "p": params.array(), "gains": gains.array(),
                  "pid_gains": pid_gains.array() if pid_gains else np.zeros(len(vector("pid_gains"))),
                  "obs_gains": observer_gains.array(), "current": conditions.current.array(),
@@ -414,4 +432,10 @@ def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions
                     observer_gains=observer_gains, dt=dt, substeps=int(o.substeps), t=t,
                     u_copy=u_copy, x_copy=np.array(x_copy), start=start, noise=noise,
                     init_error=float(init_error), record_every=every, variant=variant,
-                    conditions=conditions, arguments=arguments)
+                    conditions=conditions, arguments=arguments, sensors=sensors)
+
+
+def _shared(array: np.ndarray) -> np.ndarray:
+    """``array``, now read-only: it is shared between setups."""
+    array.setflags(write=False)
+    return array

@@ -97,7 +97,16 @@ def _store_path(path: str | Path) -> Path:
 
 def _short(value) -> str:
     text = json.dumps(value, sort_keys=True)
-    return text if len(text) <= 120 else text[:117] + "..."
+    return text if len(text) <= 100 else text[:97] + "..."
+
+
+def _difference(stored, asked, key: str) -> tuple[str, object, object]:
+    """The first dotted key where two records differ, and both values there."""
+    if isinstance(stored, dict) and isinstance(asked, dict):
+        for name in sorted(set(stored) | set(asked)):
+            if stored.get(name) != asked.get(name):
+                return _difference(stored.get(name), asked.get(name), f"{key}.{name}")
+    return key, stored, asked
 
 
 class CampaignStore:
@@ -169,9 +178,10 @@ class CampaignStore:
             else:
                 for key in UNCHANGING:
                     if record.get(key) != meta[key]:
-                        raise StoreError(f"{folder} holds another campaign: its {key} is "
-                                         f"{_short(record.get(key))}, asked {_short(meta[key])} "
-                                         "(--overwrite to replace it)")
+                        where, was, now = _difference(record.get(key), meta[key], key)
+                        raise StoreError(f"{folder} holds another campaign: its {where} is "
+                                         f"{_short(was)}, asked {_short(now)} (--overwrite to "
+                                         "replace it)")
                 if batch_size is not None and batch_size != record["batch_size"]:
                     raise StoreError(f"{folder} is stored in batches of {record['batch_size']} cases, "
                                      f"asked {batch_size}: resume without --batch-size")
