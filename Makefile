@@ -5,7 +5,7 @@ PY      := $(VENV)/bin/python
 STAMP   := $(VENV)/.installed-stamp
 OUT     ?= results
 
-.PHONY: all setup generate check-generated lint pytest test run bench clean
+.PHONY: all setup generate check-generated lint pytest test run bench bench-campaign clean
 
 all: test
 
@@ -44,6 +44,10 @@ run: $(STAMP)
 
 bench: $(STAMP)
 	PYTHONPATH=. $(PY) benchmarks/bench.py --json $(OUT)/bench.json
+
+# A 10^5-rollout campaign on threads and on a LocalCluster, then killed and resumed (~45 min).
+bench-campaign: $(STAMP)
+	PYTHONPATH=. $(PY) benchmarks/campaign.py --json $(OUT)/bench_campaign.json
 
 clean:
 	rm -rf build glider/*.so *.egg-info .pytest_cache .ruff_cache

@@ -265,6 +265,104 @@ def bench_batch(params) -> dict:
             "rollouts_per_s_2_threads": 1000 / two, "rollouts_per_s_1_thread": 200 / one}
 
 
+def _noop(x):
+    return x
+
+
+def bench_engines(params, runs: int = 600, repeats: int = 3) -> dict:
+    """The same campaign (``runs`` spiral rollouts, paper's law) on 2 threads and on a
+    LocalCluster of 2 worker processes, alternated, medians; the Dask per-task overhead (no-op
+    tasks, and the campaign's wall time against its workers' compute time)."""
+    from glider.campaign import MemorySink, close, connect, default_batch_size, run_campaign
+
+    spec = SweepSpec(scenario="spiral", runs=runs, seed=1, loops=(LoopSpec("bc", "simplified"),),
+                     start_offset_std={"x": 0.5, "y": 0.5, "z": 0.2, "psi": 0.3},
+                     params_rel_std={"m1": 0.05, "C_D0": 0.1})
+    client = connect("local", 2)
+    try:
+        client.gather(client.map(_noop, range(100), pure=False))
+        t0 = time.perf_counter()
+        client.gather(client.map(_noop, range(2000), pure=False))
+        noop = (time.perf_counter() - t0) / 2000
+        timings = {"threads": [], "dask": []}
+        compute = []
+        for i in range(2 * repeats + 2):
+            engine = "dask" if i % 2 else "threads"
+            seconds = []
+            t0 = time.perf_counter()
+            run_campaign(spec, MemorySink(spec), params=params, workers=2, progress=False,
+                         client=client if engine == "dask" else None,
+                         on_batch=lambda r, s=seconds: s.append(r.seconds))
+            if i >= 2:  # the first pair warms both up
+                timings[engine].append(time.perf_counter() - t0)
+                if engine == "dask":
+                    compute.append(sum(seconds))
+    finally:
+        close(client)
+    threads, dask = (statistics.median(timings[k]) for k in ("threads", "dask"))
+    batches = -(-runs // default_batch_size(spec))
+    return {"runs": runs, "batch_size": default_batch_size(spec), "batches": batches,
+            "threads_s": threads, "dask_s": dask, "threads_per_s": runs / threads,
+            "dask_per_s": runs / dask, "dask_vs_threads": threads / dask,
+            "noop_task_ms": 1e3 * noop,
+            "dask_overhead_per_task_ms": 1e3 * (2 * dask - statistics.median(compute)) / batches}
+
+
+def bench_case_overhead(params, cases: int = 60) -> dict:
+    """Python time per rollout around the C call, in a batch: as the sweep did before campaigns
+    (prepare everything for every run, summary from the full error arrays) and now
+    (glider.batch.CaseRunner: shared schedules and noise, summary on the samples it needs)."""
+    from glider.batch import CaseRunner, case_options
+    from glider.engines import run_rollout
+    from glider.metrics import error_components
+    from glider.prepare import prepare
+    from glider.results import SimulationResult
+
+    c_time = [0.0]
+    original = Rollout.run
+
+    def timed(self, *args, **kwargs):
+        t0 = time.perf_counter()
+        out = original(self, *args, **kwargs)
+        c_time[0] += time.perf_counter() - t0
+        return out
+
+    out = {}
+    Rollout.run = timed
+    try:
+        for name, loops in (("state", (LoopSpec("bc", "simplified"),)),
+                            ("observer", (LoopSpec("bc", "simplified", "observer"),
+                                          LoopSpec("bc", "exact", "observer"),
+                                          LoopSpec("pid", None, "observer", "paper")))):
+            spec = SweepSpec(scenario="spiral", runs=cases, seed=1, loops=loops,
+                             start_offset_std={"x": 0.5}, params_rel_std={"m1": 0.05})
+            runner = CaseRunner(spec, params)
+
+            def before(runner=runner, spec=spec, loops=loops):
+                for index in range(cases):
+                    case = runner.case(index)
+                    for loop in loops:
+                        setup = prepare(runner.scenario, loop, case_options(spec, params, case))
+                        result = SimulationResult.from_records(setup, run_rollout(setup), "rollout")
+                        comps = error_components(result)
+                        after = result.t > 150.0
+                        [comps[-1, 4], np.sqrt(np.mean(comps[after, 4] ** 2)),
+                         np.sqrt(np.mean(comps[after, 2] ** 2))]
+
+            for label, fn in (("before", before), ("now", lambda r=runner: r.batch(0, cases))):
+                per_run = []
+                fn()
+                for _ in range(3):
+                    c_time[0] = 0.0
+                    t0 = time.perf_counter()
+                    fn()
+                    per_run.append((time.perf_counter() - t0 - c_time[0]) / (cases * len(loops)))
+                out[f"{name}_{label}_ms"] = 1e3 * statistics.median(per_run)
+    finally:
+        Rollout.run = original
+    return out
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", type=Path, default=Path("out/bench.json"))
@@ -281,6 +379,8 @@ def main() -> int:
     runs.update(ns_per_instruction=ns_per_instruction, bound_s=bound_s)
     field = bench_field(params)
     batch = bench_batch(params)
+    engines = bench_engines(params)
+    overhead = bench_case_overhead(params)
 
     print(f"Machine: {machine()}\n")
     print("Per call (median of 7 runs after warm-up):\n")
@@ -310,11 +410,22 @@ def main() -> int:
     print(f"\nBatch: 1000 perturbed spiral rollouts on 2 threads in {batch['seconds_2_threads']:.1f} s "
           f"({batch['rollouts_per_s_2_threads']:.0f}/s; 1 thread: "
           f"{batch['rollouts_per_s_1_thread']:.0f}/s).")
+    e = engines
+    print(f"\nEngines: {e['runs']} spiral rollouts in tasks of {e['batch_size']} (median of 3, "
+          f"alternated): 2 threads {e['threads_per_s']:.1f}/s, LocalCluster of 2 worker processes "
+          f"{e['dask_per_s']:.1f}/s ({100 * e['dask_vs_threads']:.0f} % of threads); Dask overhead "
+          f"{e['noop_task_ms']:.2f} ms per no-op task, {e['dask_overhead_per_task_ms']:.0f} ms per "
+          "campaign task (wall x workers - compute, start and tail included).")
+    o = overhead
+    print(f"Python per rollout around the C call: state feedback {o['state_before_ms']:.2f} ms before "
+          f"campaigns, {o['state_now_ms']:.2f} ms now; three observer loops {o['observer_before_ms']:.2f}"
+          f" -> {o['observer_now_ms']:.2f} ms.")
     print(f"NumPy/SciPy baseline vs rollout over 15 s: max state difference "
           f"{r['numpy_vs_rollout_max_state_difference_15s']:.2e}")
     args.json.parent.mkdir(parents=True, exist_ok=True)
     args.json.write_text(json.dumps({"machine": machine(), "calls": calls, "runs": runs,
-                                     "field": field, "batch": batch}, indent=1) + "\n")
+                                     "field": field, "batch": batch, "engines": engines,
+                                     "case_overhead": overhead}, indent=1) + "\n")
     print(f"\nwrote {args.json} in {time.time() - started:.0f} s")
     return 0
 
