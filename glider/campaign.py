@@ -196,25 +196,26 @@ def _threads(plan: Plan, batches: Iterable[int], workers: int) -> Iterator[Batch
 def _dask(plan: Plan, batches: Iterable[int], client) -> Iterator[BatchResult]:
     from distributed import as_completed
 
-    threads = max(1, sum(client.nthreads().values()))
     todo = iter(batches)
     running = as_completed()
     futures = set()
 
-    def submit(count: int) -> None:
-        for batch in itertools.islice(todo, count):
+    def top_up() -> None:
+        """Keep IN_FLIGHT tasks per worker thread submitted (workers may join or leave)."""
+        threads = max(1, sum(client.nthreads().values()))
+        for batch in itertools.islice(todo, max(0, IN_FLIGHT * threads - len(futures))):
             future = client.submit(run_batch, plan, batch, key=f"glider-batch-{plan.token}-{batch}",
                                    pure=False, retries=1)
             futures.add(future)
             running.add(future)
 
     try:
-        submit(IN_FLIGHT * threads)
+        top_up()
         for future in running:
             result = future.result()
             futures.discard(future)
             future.release()
-            submit(1)
+            top_up()
             yield result
     finally:
         if futures:

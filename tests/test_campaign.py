@@ -29,7 +29,7 @@ from glider.loops import LoopSpec
 from glider.metrics import error_components, tracking_summary
 from glider.outputs import JOURNAL, RUN_MANIFEST, OutputDir
 from glider.scenario import load_scenario
-from glider.store import STORE_NAME, open_store, read_record, store_digest
+from glider.store import STORE_NAME, done_cases, open_store, read_record, store_digest
 
 ROOT = Path(__file__).resolve().parents[1]
 LOOPS = (LoopSpec("bc", "exact"), LoopSpec("bc", "exact", "observer"),
@@ -291,7 +291,10 @@ def test_an_interrupted_campaign_is_unfinished_and_resumes(tmp_path, params):
     assert read_record(folder)["complete"] is False and (folder / JOURNAL).is_file()
     partial = open_store(folder, partial=True)
     assert int(partial["batch_done"].sum()) == 2
-    assert np.isnan(partial["final_rho_e"].values[6:]).all()
+    stored = done_cases(partial)
+    assert stored.sum() == 6 and set(np.flatnonzero(stored) // 3) == {r.start // 3 for r in count}
+    assert np.isnan(partial["final_rho_e"].values[~stored]).all()
+    assert np.isfinite(partial["final_rho_e"].values[stored]).all()
     computed = []
     run_campaign(spec, folder, params=params, resume=True, progress=False,
                  on_batch=lambda r: computed.append(r.start))
