@@ -5,16 +5,16 @@ PY      := $(VENV)/bin/python
 STAMP   := $(VENV)/.installed-stamp
 OUT     ?= results
 
-.PHONY: all setup generate check-generated lint pytest test run bench bench-embedded clean
+.PHONY: all setup generate check-generated lint pytest test run bench bench-embedded bench-campaign clean
 
 all: test
 
-# A fresh venv with the package (compiled from generated/) and the dev tools; rebuilt when the
-# generated C, the build script or the dependencies change.
+# A fresh venv with the package (compiled from generated/), the dev tools and the optional Dask
+# extra (tested too); rebuilt when the generated C, the build script or the dependencies change.
 $(STAMP): pyproject.toml setup.py generated/manifest.json $(wildcard generated/*.c)
 	test -x $(PY) || $(PYTHON3) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e ".[dev,netcdf]"
+	$(PY) -m pip install --quiet -e ".[dev,netcdf,cluster]"
 	touch $@
 
 setup: $(STAMP)
@@ -54,6 +54,10 @@ bench: $(STAMP) bench-embedded
 # (where gcc-arm-none-eabi and qemu-system-arm exist), float32 in the loop.
 bench-embedded: $(STAMP)
 	PYTHONPATH=. $(PY) benchmarks/embedded.py --json $(OUT)/embedded.json
+
+# A 10^5-rollout campaign on threads and on a LocalCluster, then killed and resumed (~45 min).
+bench-campaign: $(STAMP)
+	PYTHONPATH=. $(PY) benchmarks/campaign.py --json $(OUT)/bench_campaign.json
 
 clean:
 	rm -rf build glider/*.so *.egg-info .pytest_cache .ruff_cache
