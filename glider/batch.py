@@ -10,10 +10,20 @@ finish (:mod:`glider.store`). The perturbations come from a sweep file (TOML, da
     controllers = ["bc-simplified", "bc-exact", "pid-paper"]   # loop labels (glider.loops)
     feedback = "observer"         # optional: given to every label without feedback of its own
                                   # (observer / dead-reckoning: packaged noise, seeded per case)
+    actuators = "vehicle"         # optional: the vehicle file's actuator dynamics ("ideal")
+    copy_rate_fraction = 0.5      # optional: the copy's actuator rates, a fraction of the vehicle's
     [start_offset_std]            # Gaussian, added to the scenario's start offset (state units)
     x = 0.5
     [params_rel_std]              # log-normal factor exp(N(0, s)) on the plant's parameters;
     m1 = 0.05                     # the law, the observer and the copy keep the nominal ones
+    [params_follow]               # optional: scaled by the factor drawn for another parameter
+    m_rb = "m1"
+    [current]                     # optional: a current table (glider.field), or a random one:
+    random_speed = [0.0, 0.05]    #   speed ~ U(min, max) m/s, direction ~ U(0, 2 pi), per case
+    [robust_gains]                # optional: the bc-robust loops' settings (0 switches one off)
+    w_d = 0.0
+
+``docs/robust_campaign/*.toml`` use all but ``[robust_gains]``.
 
 Everything about one run lives in three functions, shared by every engine: :func:`make_case` (the
 draws, from the case's own seed), :func:`case_options` (the case as run options) and
@@ -29,18 +39,19 @@ import socket
 import threading
 import time
 from collections.abc import Iterator
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 
 import numpy as np
 
 from ._data import read_toml
 from ._manifest import manifest, vector
+from .control import RobustGains
 from .engines import layout_of, run_rollout
-from .errors import ArgumentError, DataFileError, GliderError, SweepSpecError
-from .field import Current
+from .errors import ArgumentError, DataFileError, GainError, GliderError, SweepSpecError
+from .field import Actuators, Current
 from .loops import LoopSpec
-from .metrics import TRANSIENT, error_components, tracking_summary
+from .metrics import TRANSIENT, error_components, total_variation_per_s, tracking_summary
 from .observer import SensorModel
 from .params import Params, load_params
 from .prepare import RunOptions, memory_limit, positive_seconds, prepare
@@ -49,8 +60,8 @@ from .results import SimulationResult
 from .scenario import Scenario, load_scenario
 
 SPEC_FIELDS = {"scenario", "runs", "seed", "duration", "controllers", "feedback", "actuators",
-               "current",
-               "start_offset_std", "params_rel_std"}
+               "copy_rate_fraction", "current", "start_offset_std", "params_rel_std", "params_follow",
+               "robust_gains"}
 DEFAULT_LOOPS = ("bc-simplified", "bc-exact", "pid-paper")
 
 
@@ -81,6 +92,16 @@ class SweepSpec:
     current_speed : tuple of float or None
         ``(min, max)``: each case gets a uniform current of speed ~ U(min, max) (m/s) in a
         direction ~ U(0, 2 pi), from its own seed.
+    copy_rate_fraction : float or None
+        With ``actuators = "vehicle"``: the virtual copy flies the vehicle's actuator lags with
+        its rate limits times this fraction (a reference that leaves the robot rate to spare);
+        None: the copy flies the plant's actuator model.
+    params_follow : dict of str to str
+        ``name -> other``: the plant's ``name`` is scaled by the factor drawn for ``other`` (a
+        parameter physically tied to another, e.g. the rigid-body mass ``m_rb`` to ``m1``).
+    robust_gains : dict of str to float
+        Settings of the robust law (:class:`~glider.control.RobustGains`) that differ from the
+        packaged ones, for the ``bc-robust`` loops (an ablation switches an addition off with 0).
     """
 
     scenario: str
@@ -93,6 +114,9 @@ class SweepSpec:
     actuators: str = "ideal"
     current: Current | None = None
     current_speed: tuple[float, float] | None = None
+    copy_rate_fraction: float | None = None
+    params_follow: dict[str, str] = field(default_factory=dict)
+    robust_gains: dict[str, float] = field(default_factory=dict)
 
 
 def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
@@ -170,9 +194,38 @@ def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
                 current = Current.from_table(table, where)
             except DataFileError as exc:
                 raise SweepSpecError(where, exc.key, exc.problem) from None
+    fraction = data.get("copy_rate_fraction")
+    if fraction is not None:
+        if isinstance(fraction, bool) or not isinstance(fraction, (int, float)) \
+                or not 0 < fraction <= 1:
+            fail("copy_rate_fraction", f"must be a number in (0, 1], got {fraction!r}")
+        if actuators != "vehicle":
+            fail("copy_rate_fraction", "needs actuators = 'vehicle'")
+        fraction = float(fraction)
+    follow = data.get("params_follow", {})
+    if not isinstance(follow, dict):
+        fail("params_follow", "must be a table")
+    for name, other in follow.items():
+        if name not in every_parameter:
+            fail(f"params_follow.{name}", "unknown parameter")
+        if name in tables["params_rel_std"]:
+            fail(f"params_follow.{name}", "is drawn in params_rel_std already")
+        if other not in tables["params_rel_std"]:
+            fail(f"params_follow.{name}", f"must name a parameter of params_rel_std, got {other!r}")
+    robust = data.get("robust_gains", {})
+    if not isinstance(robust, dict):
+        fail("robust_gains", "must be a table")
+    names = [f.name for f in fields(RobustGains)]
+    for name in robust:
+        if name not in names:
+            fail(f"robust_gains.{name}", f"unknown setting (allowed: {names})")
+    try:
+        RobustGains(**{**vars(RobustGains.default()), **robust}).validate()
+    except GainError as exc:
+        fail("robust_gains", str(exc))
     return SweepSpec(str(data["scenario"]), runs, seed, None if duration is None else float(duration),
                      tuple(loops), tables["start_offset_std"], tables["params_rel_std"], actuators,
-                     current, speed)
+                     current, speed, fraction, dict(follow), {k: float(v) for k, v in robust.items()})
 
 
 def load_sweep_spec(path: str | Path) -> SweepSpec:
@@ -227,6 +280,23 @@ def case_seed(seed: int, index: int) -> np.random.SeedSequence:
     return np.random.SeedSequence([seed, index])
 
 
+def perturbed_plant(params: Params, factors: dict[str, float], follow: dict[str, str]) -> Params:
+    """The plant of a case: each parameter of ``factors`` scaled by its factor, each of
+    ``follow`` by the factor of the parameter it names.
+
+    Parameters
+    ----------
+    params : Params
+        The nominal vehicle.
+    factors : dict of str to float
+        The drawn factors, by parameter.
+    follow : dict of str to str
+        :attr:`SweepSpec.params_follow`.
+    """
+    factors = {**factors, **{name: factors[other] for name, other in follow.items()}}
+    return params.replace(**{k: getattr(params, k) * f for k, f in factors.items()})
+
+
 def make_case(spec: SweepSpec, params: Params, x_start: np.ndarray, index: int) -> Case:
     """Case ``index`` of the sweep (its start perturbation and plant parameters).
 
@@ -254,7 +324,7 @@ def make_case(spec: SweepSpec, params: Params, x_start: np.ndarray, index: int) 
     factors = {name: math.exp(std * rng.standard_normal())
                for name, std in spec.params_rel_std.items()}
     inputs.update({f"factor.{name}": f for name, f in factors.items()})
-    plant = params.replace(**{k: getattr(params, k) * f for k, f in factors.items()})
+    plant = perturbed_plant(params, factors, spec.params_follow)
     current = spec.current
     if spec.current_speed is not None:
         speed = inputs["current.speed"] = rng.uniform(*spec.current_speed)
@@ -306,8 +376,15 @@ def case_options(spec: SweepSpec, params: Params, case: Case) -> RunOptions:
     case : Case
         The case.
     """
+    copy = None
+    if spec.copy_rate_fraction is not None:
+        vehicle = Actuators.of(params)
+        copy = Actuators(tuple(r * spec.copy_rate_fraction for r in vehicle.rate), vehicle.tau)
     return RunOptions(params=params, plant_params=case.plant_params, start=case.start,
                       duration=spec.duration, current=case.current, actuators=spec.actuators,
+                      copy_actuators=copy,
+                      robust_gains={**vars(RobustGains.default()), **spec.robust_gains}
+                      if spec.robust_gains else None,
                       sensors=SensorModel.default(seed=spec.seed * 100_003 + case.index))
 
 
@@ -315,10 +392,17 @@ METRICS = {
     "final_rho_e": ("final planar error rho_e", "m"),
     "rms_after_rho_e": (f"planar error rho_e RMS after {TRANSIENT:g} s", "m"),
     "rms_after_z_e": (f"depth error z_e RMS after {TRANSIENT:g} s", "m"),
+    "tv_m0": ("total variation per second of the commanded buoyancy mass m0", "kg/s"),
+    "tv_rp1": ("total variation per second of the commanded movable-mass position rp1", "m/s"),
+    "tv_delta": ("total variation per second of the commanded tail angle delta", "rad/s"),
     "diverged": ("diverged (1) or not (0)", ""),
 }
-"""Description and unit of the keys of :func:`case_metrics` (for the store's attributes and the
-report's axes; a key without an entry is still stored and reported, under its own name)."""
+"""Description and unit of the keys of :func:`case_metrics` on the stand-in vehicle, in their
+order (for the store's attributes and the report's axes; a key without an entry is still stored
+and reported, under its own name). A roll-steered vehicle has ``tv_gamma`` for ``tv_delta``."""
+DESCRIPTIONS = {**METRICS, "tv_gamma": ("total variation per second of the commanded roll angle gamma",
+                                        "rad/s")}
+""":data:`METRICS` and the keys other vehicles give."""
 
 
 def case_metrics(case: Case, result: SimulationResult) -> dict[str, float]:
@@ -335,10 +419,14 @@ def case_metrics(case: Case, result: SimulationResult) -> dict[str, float]:
     Returns
     -------
     dict of str to float
-        ``final_rho_e``, ``rms_after_rho_e``, ``rms_after_z_e`` (m; NaN for a diverged run) and
+        ``final_rho_e``, ``rms_after_rho_e``, ``rms_after_z_e`` (m), ``tv_<input>`` for each
+        of the vehicle's inputs (:func:`~glider.metrics.total_variation_per_s` of the law's
+        command, before the actuators: what they are asked to do; NaN for a diverged run) and
         ``diverged`` (1.0 or 0.0). Every run must give the same keys.
     """
     summary = tracking_summary(result)
+    tv = total_variation_per_s(result.t, result.blocks.get("u_cmd", result.blocks["u"]))
+    summary.update({f"tv_{name}": float(v) for name, v in zip(result.input_names, tv, strict=True)})
     if result.status != "ok":
         summary = dict.fromkeys(summary, math.nan)
     return {**summary, "diverged": float(result.status != "ok")}

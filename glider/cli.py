@@ -369,7 +369,12 @@ def _cmd_report(args: argparse.Namespace) -> int:
     with OutputDir(target, args.command, {}) as out:
         out.extra["campaign"] = {"store": str(folder / STORE_NAME),
                                  "digest": data.attrs["glider_campaign"].get("digest")}
-        files = write_report(data, out)
+        feasible = None
+        if args.feasibility:
+            from .feasibility import campaign_feasibility
+
+            feasible = campaign_feasibility(data)
+        files = write_report(data, out, feasible=feasible)
     print(files[0].read_text(encoding="utf-8"))
     print(f"wrote {', '.join(p.name for p in files)} in {target}/")
     return 0
@@ -532,6 +537,10 @@ def build_parser() -> argparse.ArgumentParser:
     report.add_argument("--out", default=None, help="output folder (default: STORE/report)")
     report.add_argument("--partial", action="store_true",
                         help="report an unfinished campaign's stored cases (said so in the titles)")
+    report.add_argument("--feasibility", action="store_true",
+                        help="decide per case whether the plant can trim to the reference (steady-state "
+                             "solver, about 60 ms a case) and give the percentiles of feasible and "
+                             "infeasible cases apart")
     report.add_argument("--debug", action="store_true", default=argparse.SUPPRESS,
                         help="show tracebacks on errors")
     report.set_defaults(func=_cmd_report)

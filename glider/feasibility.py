@@ -147,3 +147,47 @@ def feasible(plant: Params, params: Params, scenario: Scenario) -> tuple[bool, l
     """
     trims = [closest_trim(plant, params, u) for u in steady_conditions(scenario)]
     return all(t.feasible for t in trims), trims
+
+
+def campaign_feasibility(data, params: Params | None = None) -> np.ndarray:
+    """Per case of a stored campaign, whether its plant is :func:`feasible` for the campaign's
+    scenario (the plant rebuilt from the stored factors; the current is not part of a trim).
+
+    Parameters
+    ----------
+    data : xarray.Dataset
+        From :func:`glider.store.open_store`.
+    params : Params or None
+        The nominal vehicle; default: the campaign's vehicle by name, which must still hold the
+        values the campaign was run with.
+
+    Returns
+    -------
+    ndarray of bool (runs,)
+        False for cases not stored.
+    """
+    from .batch import perturbed_plant
+    from .params import load_params
+    from .scenario import load_scenario
+    from .store import ATTRIBUTE, done_cases
+
+    record = data.attrs[ATTRIBUTE]
+    vehicle = record["vehicle"]
+    if params is None:
+        params = load_params(vehicle["name"])
+    own = dict(params.values)
+    changed = sorted(k for k, v in vehicle["values"].items() if own.get(k) != v)
+    if changed:
+        raise GliderError(f"vehicle {params.name!r} differs from the campaign's in {changed[:5]}: "
+                          "give the vehicle the campaign was run with")
+    scenario = load_scenario(record["spec"]["scenario"])
+    follow = record["spec"].get("params_follow") or {}
+    names = [str(n) for n in data["input"].values] if "input" in data.coords else []
+    inputs = np.asarray(data["inputs"].values) if names else np.zeros((record["runs"], 0))
+    done = done_cases(data)
+    out = np.zeros(record["runs"], bool)
+    for case in np.flatnonzero(done):
+        factors = {n[len("factor."):]: float(v) for n, v in zip(names, inputs[case], strict=True)
+                   if n.startswith("factor.")}
+        out[case] = feasible(perturbed_plant(params, factors, follow), params, scenario)[0]
+    return out

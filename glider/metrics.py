@@ -89,8 +89,7 @@ def compute_metrics(result, transient: float = TRANSIENT) -> dict:
                                  for name in inputs])
     after = result.t > transient
     nan = float("nan")
-    span = float(result.t[-1] - result.t[0]) if result.t.size > 1 else nan
-    tv = np.abs(np.diff(result.u, axis=0)).sum(axis=0) / span if result.t.size > 1 else np.full(3, nan)
+    tv = total_variation_per_s(result.t, result.u)
     last = comps[-1] if len(comps) else np.full(len(COMPONENTS), nan)
     extra = {}
     if result.settings.get("feedback", "state") != "state":
@@ -105,6 +104,22 @@ def compute_metrics(result, transient: float = TRANSIENT) -> dict:
         "saturated_fraction": dict(zip(inputs, map(_mean, saturated.T), strict=True)),
         "total_variation_per_s": dict(zip(inputs, map(float, tv), strict=True)),
     }
+
+
+def total_variation_per_s(t: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """Sum of |u_k+1 - u_k| per second of run, per column of ``u`` (NaN for fewer than two
+    samples): how fast an input is moved on average (chattering shows as a large value).
+
+    Parameters
+    ----------
+    t : ndarray (N,)
+        Time (s).
+    u : ndarray (N, m)
+        The input, sampled at ``t``.
+    """
+    if t.size < 2:
+        return np.full(u.shape[1], float("nan"))
+    return np.abs(np.diff(u, axis=0)).sum(axis=0) / float(t[-1] - t[0])
 
 
 def velocity_error_metrics(result, settle: float = 20.0) -> dict:

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import json
 import math
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -68,15 +69,17 @@ def _style(label: str) -> dict:
             "linestyle": style.get("linestyle", "-")}
 
 
-def percentiles(data) -> list[dict]:
+def percentiles(data, cases: np.ndarray | None = None) -> list[dict]:
     """Per metric and loop: stored runs, diverged runs, percentiles and max of the others.
 
     Parameters
     ----------
     data : xarray.Dataset
         From :func:`glider.store.open_store` (partial stores: the stored cases only).
+    cases : ndarray of bool or None
+        Only these cases (e.g. the feasible ones, :func:`glider.feasibility.campaign_feasibility`).
     """
-    done = done_cases(data)
+    done = done_cases(data) if cases is None else done_cases(data) & np.asarray(cases, bool)
     rows = []
     for key in metric_names(data):
         for j, label in enumerate(data["loop"].values.tolist()):
@@ -96,15 +99,17 @@ def _fmt(value: float) -> str:
     return "-" if not math.isfinite(value) else f"{value:.4g}"
 
 
-def percentile_table(data) -> str:
+def percentile_table(data, cases: np.ndarray | None = None) -> str:
     """Markdown: one table per metric, a row per loop.
 
     Parameters
     ----------
     data : xarray.Dataset
         From :func:`glider.store.open_store`.
+    cases : ndarray of bool or None
+        Only these cases.
     """
-    rows = percentiles(data)
+    rows = percentiles(data, cases)
     out = []
     for key in metric_names(data):
         out += [f"**{_label(data, key)}**", "",
@@ -224,9 +229,13 @@ def cdf_figure(data) -> Figure:
     """
     keys = metric_names(data)
     done = done_cases(data)
-    fig = Figure(figsize=(5.2 * max(1, len(keys)), 4.6), constrained_layout=True)
-    axes = np.atleast_1d(fig.subplots(1, max(1, len(keys))))
-    for ax, key in zip(axes, keys, strict=False):
+    cols = min(3, max(1, len(keys)))
+    rows = -(-max(1, len(keys)) // cols)
+    fig = Figure(figsize=(5.4 * cols, 4.3 * rows), constrained_layout=True)
+    axes = np.atleast_1d(fig.subplots(rows, cols)).ravel()
+    for ax in axes[len(keys):]:
+        ax.set_visible(False)
+    for i, (ax, key) in enumerate(zip(axes, keys, strict=False)):
         spans = []
         for j, label in enumerate(data["loop"].values.tolist()):
             values = _values(data, key, j, done)
@@ -246,12 +255,12 @@ def cdf_figure(data) -> Figure:
         for level in (0.5, 0.9):
             ax.axhline(level, color="0.6", lw=0.8, ls=":")
         ax.set_ylim(0, 1.0)
-        ax.set_xlabel(_label(data, key))
+        ax.set_xlabel("\n".join(textwrap.wrap(_label(data, key), 48)))
         ax.set_ylabel("fraction of runs at or below")
         ax.grid(alpha=0.3)
-        if spans:
+        if spans and i == 0:
             ax.legend(fontsize=8, loc="best")
-        else:
+        elif not spans:
             ax.text(0.5, 0.5, "no finite values (every run diverged)", ha="center",
                     transform=ax.transAxes)
     fig.suptitle(_title(data) + " (dotted: median and 90th percentile)")
@@ -320,7 +329,7 @@ def _strict(value):
     return value
 
 
-def write_report(data, out, prefix: str = "sweep") -> list[Path]:
+def write_report(data, out, prefix: str = "sweep", feasible: np.ndarray | None = None) -> list[Path]:
     """Write ``<prefix>.md`` (percentile and sensitivity tables), ``<prefix>.json`` (the same
     numbers), ``<prefix>_cdf.png`` and ``<prefix>_sensitivity.png`` into an output folder.
 
@@ -332,6 +341,10 @@ def write_report(data, out, prefix: str = "sweep") -> list[Path]:
         The (open) output folder.
     prefix : str
         File name prefix.
+    feasible : ndarray of bool or None
+        Per case, whether the plant can trim to the reference
+        (:func:`glider.feasibility.campaign_feasibility`): adds the percentiles over the
+        feasible and the infeasible cases apart.
 
     Returns
     -------
@@ -339,12 +352,24 @@ def write_report(data, out, prefix: str = "sweep") -> list[Path]:
         The files written.
     """
     sens = sensitivity(data)
-    text = "\n".join([f"# {_title(data)}", "", "## Percentiles", "", percentile_table(data),
-                      "## Sensitivity", "", sensitivity_table(data, sens)])
+    parts = [f"# {_title(data)}", "", "## Percentiles", "", percentile_table(data)]
+    numbers = {"campaign": _record(data), "percentiles": percentiles(data)}
+    if feasible is not None:
+        feasible = np.asarray(feasible, bool)
+        done = done_cases(data)
+        parts += ["## Feasible and infeasible plants", "",
+                  f"{int((feasible & done).sum())} of {int(done.sum())} stored cases have a trim within "
+                  "the input limits that matches every steady segment of the reference "
+                  "(glider.feasibility); the others are infeasible.", "",
+                  "### Over the feasible cases", "", percentile_table(data, feasible),
+                  "### Over the infeasible cases", "", percentile_table(data, ~feasible)]
+        numbers.update(feasible=feasible.tolist(), percentiles_feasible=percentiles(data, feasible),
+                       percentiles_infeasible=percentiles(data, ~feasible))
+    parts += ["## Sensitivity", "", sensitivity_table(data, sens)]
+    numbers["sensitivity"] = sens
+    text = "\n".join(parts)
     files = [write_text(out.target(f"{prefix}.md"), text),
-             write_text(out.target(f"{prefix}.json"),
-                        json.dumps(_strict({"campaign": _record(data), "percentiles": percentiles(data),
-                                            "sensitivity": sens}), indent=1) + "\n"),
+             write_text(out.target(f"{prefix}.json"), json.dumps(_strict(numbers), indent=1) + "\n"),
              save_figure(cdf_figure(data), out.target(f"{prefix}_cdf.png"))]
     figure = sensitivity_figure(data, sens)
     if figure is not None:

@@ -15,7 +15,7 @@ The store's schema follows the data, not code here:
   :attr:`glider.batch.Case.inputs`), ``batch``; with trajectories also ``time`` (s) and
   ``signal`` (:data:`glider.batch.TRAJECTORY_SIGNALS`);
 - one float64 variable ``(case, loop)`` per key of :func:`glider.batch.case_metrics`, with its
-  ``long_name`` and ``units`` (:data:`glider.batch.METRICS`); NaN where not yet computed;
+  ``long_name`` and ``units`` (:data:`glider.batch.DESCRIPTIONS`); NaN where not yet computed;
 - ``inputs (case, input)``: every case's draws; ``trajectory (case, loop, time, signal)`` if asked
   for; ``batch_done (batch)``: 1 once a batch's chunks are all written (written after them);
 - attribute ``glider_campaign``: the sweep, the vehicle, the versions, the batch size, the
@@ -39,7 +39,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .batch import METRICS, TRAJECTORY_SIGNALS, BatchResult, SweepSpec, library_version
+from .batch import DESCRIPTIONS, TRAJECTORY_SIGNALS, BatchResult, SweepSpec, library_version
 from .errors import StoreError
 from .loops import LoopSpec
 from .params import Params
@@ -224,7 +224,7 @@ class CampaignStore:
         xr.Dataset(coords=coords).to_zarr(tmp, mode="w-", consolidated=False)
         group = zarr.open_group(tmp, mode="r+")
         for key in first.metrics:
-            long_name, units = METRICS.get(key, (key, ""))
+            long_name, units = DESCRIPTIONS.get(key, (key, ""))
             group.create_array(key, shape=(runs, loops), chunks=(size, loops), dtype="f8",
                                fill_value=math.nan, dimension_names=("case", "loop"),
                                attributes={"long_name": long_name, "units": units})

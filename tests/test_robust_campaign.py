@@ -1,0 +1,140 @@
+"""The sweep's pieces that the robust-tracking campaign (docs/robust_campaign/) needs: the copy at a
+fraction of the actuator rates, tied parameters, the robust law's settings per campaign, the
+commanded inputs' total variation per run, and feasibility apart in the report."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import glider
+from glider.batch import (
+    DESCRIPTIONS,
+    METRICS,
+    case_metrics,
+    case_options,
+    iter_cases,
+    load_sweep_spec,
+    make_case,
+    nominal_start,
+    parse_sweep_spec,
+    run_sweep,
+)
+from glider.control import RobustGains
+from glider.feasibility import campaign_feasibility, feasible
+from glider.field import Actuators
+from glider.loops import LoopSpec
+from glider.metrics import total_variation_per_s
+from glider.outputs import OutputDir
+from glider.report import write_report
+from glider.scenario import load_scenario
+from glider.store import open_store
+
+ROOT = Path(__file__).resolve().parent.parent
+BASE = {"scenario": "spiral", "runs": 3, "seed": 2}
+
+
+@pytest.mark.parametrize("scenario", ["spiral", "sawtooth", "arbitrary"])
+def test_the_campaign_specs_load_and_say_what_the_issue_asks(scenario, params):
+    spec = load_sweep_spec(ROOT / "docs" / "robust_campaign" / f"{scenario}.toml")
+    assert spec.runs == 1000 and spec.scenario == scenario and spec.actuators == "vehicle"
+    assert {lp.label for lp in spec.loops} == {"bc-robust+obs", "bc-exact+obs", "pid-paper+obs",
+                                               "pid-retuned+obs"}
+    assert spec.current_speed == (0.0, 0.05) and spec.params_follow == {"m_rb": "m1"}
+    masses = {"m1", "m2", "m3", "mbar", "m_w", "J1", "J2", "J3"}
+    assert masses <= set(spec.params_rel_std) and set(spec.params_rel_std.values()) == {0.1}
+    assert {"C_D0", "C_L_a", "C_M_a", "C_MY_d", "K_q2"} <= set(spec.params_rel_std)
+
+
+def test_bad_fields_name_the_file_and_key():
+    for bad, key in (({"copy_rate_fraction": 0.5}, "copy_rate_fraction"),  # needs vehicle actuators
+                     ({"actuators": "vehicle", "copy_rate_fraction": 1.5}, "copy_rate_fraction"),
+                     ({"params_follow": {"m_rb": "m1"}}, "params_follow.m_rb"),  # m1 not drawn
+                     ({"params_rel_std": {"m1": 0.1}, "params_follow": {"nope": "m1"}},
+                      "params_follow.nope"),
+                     ({"params_rel_std": {"m1": 0.1, "m_rb": 0.1}, "params_follow": {"m_rb": "m1"}},
+                      "params_follow.m_rb"),
+                     ({"robust_gains": {"w_x": 1.0}}, "robust_gains.w_x"),
+                     ({"robust_gains": {"w_d": -1.0}}, "robust_gains")):
+        with pytest.raises(glider.SweepSpecError, match=rf"spec\.toml.*\[{key}\]"):
+            parse_sweep_spec({**BASE, **bad}, "spec.toml")
+
+
+def test_a_tied_parameter_takes_the_factor_of_the_one_it_follows(params):
+    spec = parse_sweep_spec({**BASE, "runs": 5, "params_rel_std": {"m1": 0.1, "m3": 0.1},
+                             "params_follow": {"m_rb": "m1"}})
+    for case in iter_cases(spec, params):
+        f = case.inputs["factor.m1"]
+        assert case.plant_params.m1 == params.m1 * f and case.plant_params.m_rb == params.m_rb * f
+        assert case.plant_params.m3 == params.m3 * case.inputs["factor.m3"]
+        assert "factor.m_rb" not in case.inputs
+    assert len({c.inputs["factor.m1"] for c in iter_cases(spec, params)}) == 5
+
+
+def test_the_copy_flies_a_fraction_of_the_vehicle_rates_and_the_robust_settings_reach_the_law(params):
+    spec = parse_sweep_spec({**BASE, "actuators": "vehicle", "copy_rate_fraction": 0.25,
+                             "robust_gains": {"w_d": 0.0}})
+    case = make_case(spec, params, nominal_start(params, load_scenario("spiral")), 0)
+    options = case_options(spec, params, case)
+    vehicle = Actuators.of(params)
+    assert options.copy_actuators.rate == tuple(0.25 * r for r in vehicle.rate)
+    assert options.copy_actuators.tau == vehicle.tau
+    assert options.robust_gains == {**vars(RobustGains.default()), "w_d": 0.0}
+    assert case_options(dataclasses.replace(spec, robust_gains={}), params, case).robust_gains is None
+    # the setting is the one the run used: all off in the sweep is the exact law, bitwise
+    off = dataclasses.replace(spec, duration=60.0, robust_gains=dict(vars(RobustGains.off())),
+                              loops=(LoopSpec.from_label("bc-robust"), LoopSpec.from_label("bc-exact")))
+    result = run_sweep(off, params, workers=1, progress=False)
+    robust, exact = off.loops
+    for key in ("final_rho_e", "tv_m0", "tv_delta"):
+        np.testing.assert_array_equal(result.metrics[key][robust], result.metrics[key][exact])
+    default = run_sweep(dataclasses.replace(off, robust_gains={}), params, workers=1, progress=False)
+    assert not np.array_equal(default.metrics["tv_delta"][robust], result.metrics["tv_delta"][robust])
+
+
+def test_case_metrics_keep_the_commanded_inputs_total_variation(params):
+    """With slow actuators the command moves more than the applied input: the metric is the
+    command's, by the one formula of glider.metrics."""
+    spec = parse_sweep_spec({**BASE, "duration": 60.0, "actuators": "vehicle",
+                             "controllers": ["bc-exact+obs"]})
+    case = make_case(spec, params, nominal_start(params, load_scenario("spiral")), 1)
+    options = case_options(spec, params, case)
+    result = glider.simulate("spiral", spec.loops[0], params=params, duration=spec.duration,
+                             plant_params=case.plant_params, start=case.start, current=case.current,
+                             actuators="vehicle", sensors=options.sensors)
+    m = case_metrics(case, result)
+    assert list(m) == list(METRICS)
+    command = result.blocks["u_cmd"]
+    expected = total_variation_per_s(result.t, command)
+    assert [m["tv_m0"], m["tv_rp1"], m["tv_delta"]] == expected.tolist()
+    span = result.t[-1] - result.t[0]
+    np.testing.assert_allclose(expected[2], np.abs(np.diff(command[:, 2])).sum() / span)
+    assert m["tv_delta"] > total_variation_per_s(result.t, result.u)[2]
+    assert set(METRICS) < set(DESCRIPTIONS)
+
+
+def test_feasibility_apart_in_the_report(params, tmp_path):
+    """campaign_feasibility rebuilds each stored case's plant and decides as feasible() does on
+    make_case's plant; the report then gives the feasible and infeasible cases' percentiles."""
+    spec = parse_sweep_spec({**BASE, "runs": 6, "seed": 3, "duration": 20.0, "controllers": ["bc-exact"],
+                             "params_rel_std": {"m1": 0.1, "m3": 0.25, "mbar": 0.25},
+                             "params_follow": {"m_rb": "m1"}})
+    run_sweep(spec, params, workers=1, progress=False, store=tmp_path / "c")
+    data = open_store(tmp_path / "c")
+    got = campaign_feasibility(data)
+    scenario = load_scenario("spiral")
+    expected = [feasible(c.plant_params, params, scenario)[0] for c in iter_cases(spec, params)]
+    assert got.tolist() == expected
+    assert 0 < sum(expected) < 6  # m3 and mbar off by 25 %: a plant that cannot trim to the spiral
+    with OutputDir(tmp_path / "r", "test", {}) as out:
+        files = write_report(data, out, feasible=got)
+    text = files[0].read_text()
+    assert f"{sum(expected)} of 6 stored cases" in text
+    assert "Over the infeasible cases" in text
+    other = params.replace(m3=params.m3 * 1.01)
+    with pytest.raises(glider.GliderError, match="m3"):
+        campaign_feasibility(data, other)
+    assert np.isfinite(data["tv_delta"].values).all()
