@@ -270,7 +270,8 @@ def cdf_figure(data) -> Figure:
 def sensitivity_figure(data, rows: list[dict] | None = None) -> Figure | None:
     """Which perturbed input explains each metric: per metric (rows of panels), Spearman's rank
     correlation (left) and the first-order index (right) of every input, a bar per loop, inputs
-    sorted by their strongest correlation. None if nothing was perturbed.
+    sorted by their strongest correlation; the tracking errors only (the inputs' total variation,
+    ``tv_*``, is in the tables). None if nothing was perturbed.
 
     Parameters
     ----------
@@ -282,7 +283,7 @@ def sensitivity_figure(data, rows: list[dict] | None = None) -> Figure | None:
     rows = sensitivity(data) if rows is None else rows
     if not rows:
         return None
-    keys = metric_names(data)
+    keys = [k for k in metric_names(data) if not k.startswith("tv_")] or metric_names(data)
     loops = data["loop"].values.tolist()
     n_inputs = len({r["input"] for r in rows})
     fig = Figure(figsize=(13, max(3.0, 0.32 * n_inputs * len(loops) ** 0.5 + 1.2) * len(keys)),

@@ -38,7 +38,8 @@
  *
  * Memory. Nothing is allocated and there is no writable global: every call works on the structs it
  * is given (reentrant; any number of instances). The calls use the stack only: `make m4-test`
- * reports the peak of one glider_step (on a Cortex-M4F about 0.6 KB in float, 1.3 KB in double).
+ * reports the peak of one glider_step (on a Cortex-M4F about 0.6 KB in float and 1.3 KB in double
+ * for the exact law, 0.9 and 1.7 KB for the robust law).
  * Parameters and gains live in a glider_config, passed at glider_init and read through the
  * instance; glider_vehicle is the exported vehicle's (const, in flash). A build with GLIDER_BAKED=1
  * compiles those values into the code as constants instead (README.md, "Parameters").
