@@ -267,11 +267,16 @@ def cdf_figure(data) -> Figure:
     return fig
 
 
+FIGURE_INPUTS = 12
+"""Inputs per metric in the sensitivity figure (the strongest by rank correlation)."""
+
+
 def sensitivity_figure(data, rows: list[dict] | None = None) -> Figure | None:
     """Which perturbed input explains each metric: per metric (rows of panels), Spearman's rank
     correlation (left) and the first-order index (right) of every input, a bar per loop, inputs
     sorted by their strongest correlation; the tracking errors only (the inputs' total variation,
-    ``tv_*``, is in the tables). None if nothing was perturbed.
+    ``tv_*``, is in the tables) and at most :data:`FIGURE_INPUTS` inputs per metric, the strongest
+    (every input is in :func:`sensitivity_table`). None if nothing was perturbed.
 
     Parameters
     ----------
@@ -285,14 +290,14 @@ def sensitivity_figure(data, rows: list[dict] | None = None) -> Figure | None:
         return None
     keys = [k for k in metric_names(data) if not k.startswith("tv_")] or metric_names(data)
     loops = data["loop"].values.tolist()
-    n_inputs = len({r["input"] for r in rows})
+    n_inputs = min(FIGURE_INPUTS, len({r["input"] for r in rows}))
     fig = Figure(figsize=(13, max(3.0, 0.32 * n_inputs * len(loops) ** 0.5 + 1.2) * len(keys)),
                  constrained_layout=True)
     axes = fig.subplots(len(keys), 2, squeeze=False)
     height = 0.8 / len(loops)
     noise = 2 / math.sqrt(max(1, int(done_cases(data).sum())))
     for row, key in enumerate(keys):
-        names = _ordered_inputs(rows, key)
+        names = _ordered_inputs(rows, key)[:FIGURE_INPUTS]
         by = {(r["input"], r["loop"]): r for r in rows if r["metric"] == key}
         for col, (stat, xlabel) in enumerate((("spearman", "Spearman rank correlation rho"),
                                               ("first_order", "first-order index S1 (share of variance)"))):
@@ -311,11 +316,13 @@ def sensitivity_figure(data, rows: list[dict] | None = None) -> Figure | None:
             ax.set_xlabel(xlabel)
             ax.set_title(_label(data, key), fontsize=10)
             ax.grid(alpha=0.3, axis="x")
-            if row == 0 and col == 0:
-                ax.legend(fontsize=8, loc="lower left")
-    fig.suptitle(_title(data) + ": which draw explains each metric (diverged runs left out;\n"
-                 "rho: monotone effect and its sign; S1: share of the metric's variance the draw "
-                 "alone explains)")
+            if row == 0 and col == 1:  # S1 is mostly small: the right of its panel is free
+                ax.legend(fontsize=8, loc="lower right")
+    shown = (f"; the {FIGURE_INPUTS} strongest of {len({r['input'] for r in rows})} draws, all in the "
+             "tables" if len({r["input"] for r in rows}) > FIGURE_INPUTS else "")
+    fig.suptitle(_title(data) + ": which draw explains each metric (diverged runs left out"
+                 f"{shown};\nrho: monotone effect and its sign; S1: share of the metric's variance the "
+                 "draw alone explains)")
     return fig
 
 
