@@ -46,12 +46,12 @@ import numpy as np
 
 from ._data import read_toml
 from ._manifest import manifest, vector
-from .control import RobustGains
+from .control import RobustGains, resolve_robust_gains
 from .engines import layout_of, run_rollout
 from .errors import ArgumentError, DataFileError, GainError, GliderError, SweepSpecError
 from .field import Actuators, Current
 from .loops import LoopSpec
-from .metrics import TRANSIENT, error_components, total_variation_per_s, tracking_summary
+from .metrics import TRANSIENT, total_variation_per_s, tracking_summary
 from .observer import SensorModel
 from .params import Params, load_params
 from .prepare import RunOptions, memory_limit, positive_seconds, prepare
@@ -220,7 +220,7 @@ def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
         if name not in names:
             fail(f"robust_gains.{name}", f"unknown setting (allowed: {names})")
     try:
-        RobustGains(**{**vars(RobustGains.default()), **robust}).validate()
+        resolve_robust_gains(robust)
     except GainError as exc:
         fail("robust_gains", str(exc))
     return SweepSpec(str(data["scenario"]), runs, seed, None if duration is None else float(duration),
@@ -454,8 +454,9 @@ def case_trajectory(result: SimulationResult, every: int, rows: int) -> np.ndarr
     """
     out = np.full((rows, len(TRAJECTORY_SIGNALS)), math.nan)
     kept = slice(0, None, every)
-    comps = error_components(result)[kept]
-    values = np.column_stack([result.x[kept, :3], comps[:, [0, 1, 2, 4]]])
+    x = result.x[kept, :3]  # error_components' x_e, y_e, z_e and rho_e, on the kept samples only
+    err = x - result.reference.pose[kept, :3]
+    values = np.column_stack([x, err, np.hypot(err[:, 0], err[:, 1])])
     out[:len(values)] = values
     return out
 

@@ -348,11 +348,15 @@ def _cmd_export(args: argparse.Namespace) -> int:
 
 
 def _law_help() -> str:
+    """The laws the export offers, for the help text: read from its manifest without checking the
+    files' hashes (``glider export c`` checks them; every other command only builds this help)."""
     try:
-        from .export import export_laws
+        import json
 
-        return ", ".join(export_laws())
-    except (GliderError, OSError):
+        from .export import source_dir
+
+        return ", ".join(sorted(json.loads((source_dir() / "manifest.json").read_text())["laws"]))
+    except (GliderError, OSError, ValueError, KeyError):
         return "the laws the derivation registers"
 
 

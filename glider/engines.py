@@ -17,7 +17,7 @@ from functools import cache
 
 import numpy as np
 
-from ._manifest import config_function, configuration, layout_sizes, loop_variant, signature, vector
+from ._manifest import config_function, configuration, loop_variant, signature, vector
 from ._native import function, library
 from .control import BacksteppingController, Controller, ReferencePoint
 from .errors import ArgumentError
@@ -34,17 +34,6 @@ REASONS = {
     4: "a generated function reported an error",
     5: "the mission ended",
 }
-
-
-def record_layout(config: str = "paper") -> list[tuple[str, int]]:
-    """``[(block, size)]`` of the per-period record of a configuration's still-water loops.
-
-    Parameters
-    ----------
-    config : str
-        ``paper``, ``glide`` or ``roll``.
-    """
-    return layout_sizes(configuration(config)["record"])
 
 
 def record_kinds(config: str = "paper") -> dict[str, str]:
@@ -268,7 +257,6 @@ class _Field:
 
     def __init__(self, setup: RunSetup) -> None:
         a = setup.arguments
-        self.dt = setup.dt
         self.actuate = function("glider_actuate", actuators=a["actuators"], p=setup.plant_params)
         self.actuate_copy = function("glider_actuate", actuators=a["copy_actuators"],
                                      p=setup.params)
@@ -276,18 +264,7 @@ class _Field:
         self.rk4 = function("glider_rk4_in_current", p=setup.plant_params, current=a["current"],
                             h=setup.dt)
         self.water = function("glider_water", current=a["current"])
-        layout = loop_variant(setup.variant)["state_layout"] if setup.variant else None
-        initial = setup.initial_state() if layout else None
-        self.buffer = None
-        if setup.observed:
-            at = 0
-            for name, kind in layout or []:
-                if name == "sensor_buffer":
-                    self.buffer = initial[at:at + len(vector(kind))].copy()
-                at += len(vector(kind))
-            if self.buffer is None:
-                y0 = function("glider_measure").evaluate(x=setup.start, noise=setup.noise[0])["y"]
-                self.buffer = np.repeat(y0, len(vector("sensor_buffer")) // y0.size)
+        self.buffer = setup.initial_sensor_buffer() if setup.observed else None
 
     def seen(self, x: np.ndarray, noise: np.ndarray, k: int) -> np.ndarray:
         out = self.sense.evaluate(x=x, noise=noise, buffer=self.buffer, step=float(k))

@@ -33,6 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import engines
 from ._data import packaged_toml, read_toml
 from ._manifest import PACKAGE_DIR, REBUILD, manifest, vector
 from ._native import function
@@ -389,25 +390,21 @@ def _runs(params: Params, law: str, gains, obs_gains, pid_gains, robust_gains, d
     """Closed-loop runs of the package on the vehicle's packaged scenarios (the golden inputs)."""
     from .loops import LoopSpec
     from .prepare import RunOptions, prepare
+    from .results import SimulationResult
     from .scenario import packaged_scenarios
-    from .simulate import simulate
 
     scenarios = packaged_scenarios(params)
     if not scenarios:
         raise ArgumentError(f"--vehicle {params.name}: no packaged scenario fits its inputs")
     runs = {}
     for loop in (LoopSpec("bc", law, "observer"), LoopSpec("pid", None, "observer", pid_gains.name)):
-        for name in scenarios:
-            kwargs = {"params": params, "gains": gains, "observer_gains": obs_gains, "dt": dt}
-            if loop.controller == "pid":
-                kwargs["pid_gains"] = pid_gains
-            elif law == "robust":
-                kwargs["robust_gains"] = robust_gains
-            result = simulate(name, loop, **kwargs)
-            setup = prepare(name, loop, RunOptions(params=params, gains=gains, dt=dt,
-                                                   observer_gains=obs_gains,
-                                                   pid_gains=kwargs.get("pid_gains"),
-                                                   robust_gains=kwargs.get("robust_gains")))
+        pid = loop.controller == "pid"
+        for name in scenarios[:1] if pid else scenarios:  # the PID's sequence uses the first only
+            setup = prepare(name, loop, RunOptions(
+                params=params, gains=gains, dt=dt, observer_gains=obs_gains,
+                pid_gains=pid_gains if pid else None,
+                robust_gains=robust_gains if not pid and law == "robust" else None))
+            result = SimulationResult.from_records(setup, *engines.run(setup))
             runs[loop.controller, name] = (result, setup)
     return scenarios, runs
 
@@ -941,6 +938,11 @@ def run_in_loop(library: HostLibrary, scenario: str, params: Params | None = Non
     from .model import RK4Plant
     from .prepare import RunOptions, prepare
 
+    if isinstance(heading_turns, bool) or not isinstance(heading_turns, (int, np.integer)):
+        raise ArgumentError(f"heading_turns must be a whole number of turns, got {heading_turns!r}")
+    if (isinstance(position_offset, bool) or not isinstance(position_offset, (int, float))
+            or not math.isfinite(position_offset)):
+        raise ArgumentError(f"position_offset must be a finite number of metres, got {position_offset!r}")
     loop = LoopSpec("bc", library.law, "observer") if controller == "bc" else LoopSpec(
         "pid", None, "observer")
     setup = prepare(scenario, loop, RunOptions(params=params, duration=duration, current=current,
@@ -958,21 +960,13 @@ def run_in_loop(library: HostLibrary, scenario: str, params: Params | None = Non
     pose_fn = function("glider_pose", p=setup.params)
     measure = function("glider_measure")
     copy = RK4Plant(setup.params, setup.dt, 1)
-    if field:
-        a = setup.arguments
-        plant = function("glider_rk4_in_current", p=setup.plant_params, current=a["current"],
-                         h=np.array([setup.dt]))
-        act = function("glider_actuate", actuators=a["actuators"], p=setup.plant_params)
-        copy_act = function("glider_actuate", actuators=a["copy_actuators"], p=setup.params)
+    if field:  # the per-step engine's field pieces: actuators and the plant in a current
+        pieces = engines._Field(setup)
+        plant, act, copy_act = pieces.rk4, pieces.actuate, pieces.actuate_copy
     else:
         rk4 = RK4Plant(setup.plant_params, setup.dt, 1)
     z0 = function("glider_observer_start").evaluate(x=setup.start, noise=setup.noise[0],
                                                     init_error=setup.init_error)["z_hat"]
-    if isinstance(heading_turns, bool) or not isinstance(heading_turns, (int, np.integer)):
-        raise ArgumentError(f"heading_turns must be a whole number of turns, got {heading_turns!r}")
-    if (isinstance(position_offset, bool) or not isinstance(position_offset, (int, float))
-            or not math.isfinite(position_offset)):
-        raise ArgumentError(f"position_offset must be a finite number of metres, got {position_offset!r}")
     shift = np.r_[position_offset, position_offset, 0, 0, 0, 2 * math.pi * heading_turns, np.zeros(6)]
     x, xc = setup.start + shift, setup.x_copy + shift
     position = copy_position = setup.u_copy[0]

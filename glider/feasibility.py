@@ -44,6 +44,9 @@ class Trim:
         Its horizontal speed, sink rate and turn rate.
     feasible : bool
         Whether each matches within :data:`TOLERANCE`.
+    margin : float
+        The largest fraction of an input's half-range the trim uses away from the centre of its
+        limits (1: at a limit).
     """
 
     reference_inputs: np.ndarray
@@ -51,12 +54,7 @@ class Trim:
     inputs: np.ndarray
     achieved: np.ndarray
     feasible: bool
-
-    @property
-    def margin(self) -> float:
-        """The largest fraction of an input's half-range the trim uses away from the centre of
-        its limits (1: at a limit)."""
-        return float(self._margin)
+    margin: float
 
 
 def steady_conditions(scenario: Scenario) -> list[np.ndarray]:
@@ -122,10 +120,8 @@ def closest_trim(plant: Params, params: Params, u_ref: np.ndarray) -> Trim:
     inputs = best.x * scale
     achieved = best.fun * tol + target
     centre = (upper + lower) / 2
-    trim = Trim(np.array(u_ref, dtype=float), target, inputs, achieved,
-                bool(np.all(np.abs(best.fun) <= 1.0)))
-    object.__setattr__(trim, "_margin", float(np.max(np.abs(inputs - centre) / scale)))
-    return trim
+    return Trim(np.array(u_ref, dtype=float), target, inputs, achieved,
+                bool(np.all(np.abs(best.fun) <= 1.0)), float(np.max(np.abs(inputs - centre) / scale)))
 
 
 def feasible(plant: Params, params: Params, scenario: Scenario) -> tuple[bool, list[Trim]]:

@@ -31,9 +31,9 @@ from ._data import packaged_path, packaged_toml, read_toml
 from ._manifest import layout_sizes, loop_variant, vector
 from ._native import function
 from .control import resolve_gains, resolve_robust_gains
-from .engines import rollout
+from .engines import _split, rollout
 from .errors import ArgumentError, DataFileError, MissionError
-from .field import Current, SensorTiming, resolve_actuators
+from .field import Current, resolve_actuators
 from .observer import ObserverGains, SensorModel
 from .params import Params, load_params
 from .reference import copy_start
@@ -590,7 +590,7 @@ def prepare_mission(mission: Mission | str | Path, params: Params | None = None,
     variant = LAWS[m.law]
     dt = m.dt
     acts = resolve_actuators(m.actuators, p)
-    timing = sensors.timing if not sensors.timing.is_default else SensorTiming()
+    timing = sensors.timing
     obs_gains = replace((observer_gains or ObserverGains.default()).validate(), dead_reckoning=True)
     arguments = {
         "p_plant": p.array(), "p": p.array(), "gains": resolve_gains(None).array(),
@@ -1024,14 +1024,11 @@ def run_mission(mission: Mission | MissionSetup | str | Path, params: Params | N
         bar.close()
     seconds = time.perf_counter() - started
     kept = -(-steps // every)
-    blocks, at = {}, 0
-    for name, size in layout_sizes(meta["record"]):
-        blocks[name] = out[:kept, at:at + size]
-        at += size
+    blocks = _split(out, kept, meta["record"])
     final, at = {}, 0
     for name, size in layout_sizes(meta["state_layout"]):
         final[name] = s[at:at + size].copy()
         at += size
     t = np.arange(kept) * every * m.dt
-    return MissionResult(m, setup.params, t, blocks, dict((k, v) for k, v in meta["record"]),
+    return MissionResult(m, setup.params, t, blocks, dict(meta["record"]),
                          final, steps, reason, seconds, setup)

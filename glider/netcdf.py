@@ -310,8 +310,7 @@ def mission_dataset(result: MissionResult):
 
     ds = xr.Dataset({k: xr.Variable(*v) for k, v in data.items()})
     e = result.energy
-    north_all = np.r_[result["x.x"], result["nav.x_nav"]]
-    lat_all, lon_all = geodetic_from_local(north_all, np.r_[result["x.y"], result["nav.y_nav"]], origin)
+    lat_all, lon_all = np.r_[lat_true, lat], np.r_[lon_true, lon]
     ds.attrs = {
         "Conventions": "CF-1.8, ACDD-1.3",
         "format_version": "IOOS_Glider_NetCDF_v2.0.nc",

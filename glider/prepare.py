@@ -255,13 +255,18 @@ class RunSetup:
                   "pid_state": np.zeros(len(vector("pid_state"))), "actuator": self.u_copy[0],
                   "copy_actuator": self.u_copy[0], "clock": np.zeros(1),
                   "robust_state": np.zeros(len(vector("robust_state")))}
+        layout = loop_variant(self.variant)["state_layout"]
         if self.observed:
             blocks["observer_state"] = function("glider_observer_start").evaluate(
                 x=self.start, noise=self.noise[0], init_error=self.init_error)["z_hat"]
-            y0 = function("glider_measure").evaluate(x=self.start, noise=self.noise[0])["y"]
-            blocks["sensor_buffer"] = np.repeat(y0, len(vector("sensor_buffer")) // y0.size)
-        layout = loop_variant(self.variant)["state_layout"]
+            if any(name == "sensor_buffer" for name, _ in layout):  # field loops only
+                blocks["sensor_buffer"] = self.initial_sensor_buffer()
         return np.concatenate([blocks[name] for name, _ in layout])
+
+    def initial_sensor_buffer(self) -> np.ndarray:
+        """The field loops' sensor buffer at t = 0: every slot holds the first measurement."""
+        y0 = function("glider_measure").evaluate(x=self.start, noise=self.noise[0])["y"]
+        return np.repeat(y0, len(vector("sensor_buffer")) // y0.size)
 
     def settings(self, engine: str) -> dict:
         """How the run was made (stored with the result).

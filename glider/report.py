@@ -51,7 +51,7 @@ def metric_names(data) -> list[str]:
 
 
 def _values(data, key: str, loop: int, done: np.ndarray) -> np.ndarray:
-    return np.asarray(data[key].isel(loop=loop).values)[done]
+    return np.asarray(data[key].values[:, loop])[done]  # the whole variable: read once, cached
 
 
 def _label(data, key: str) -> str:
