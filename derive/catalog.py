@@ -385,6 +385,10 @@ register(Spec("glider_nav_update", MISSION_UNIT,
               [NAV.renamed("nav_next", "the filter after the fix")],
               lambda n, f, g: [mission.nav_update(n, f, g)],
               doc="The navigation filter's update with a GPS fix."))
+register(Spec("glider_nav_seed_current", MISSION_UNIT, [NAV, NAVS],
+              [NAV.renamed("nav_next", "the filter with the first dive's current prior")],
+              lambda n, g: [mission.nav_seed_current(n, g)],
+              doc="The first dive's depth-averaged current from the deployment's surface drift."))
 MISSION_ARG = Arg("mission", kind="mission", doc=CONSTANT_DOCS["mission"])
 register(Spec("glider_guidance", MISSION_UNIT,
               [X.renamed("x_copy", "the virtual copy's state"), Arg("phase", 1, doc="1 ascent, 2 descent"),

@@ -61,11 +61,11 @@ SPEED_FLOOR = 0.05
 """m/s; the crab angle's speed is floored here (a copy at rest has no crab angle to take)."""
 CAPTURE_FRACTION = 0.5
 """When the mission surfaces at waypoints, the climb to the surface starts once the estimate is
-within this fraction of the capture radius (and the fix at the surface confirms the capture within
-the whole radius), so that surfacing at the circle's edge does not leave the fix's noise to decide."""
+within this fraction of the capture radius (and a fix of the surface wait confirms the capture
+within the whole radius), so that surfacing at the circle's edge does not leave the fix's noise to decide."""
 CONFIRM_SIGMAS = 2.0
-"""A capture is confirmed at the surface when the filter's position after the fix is within the
-capture radius by this many standard deviations of its position error (about 95 %)."""
+"""A capture is confirmed at a fix of the surface wait when the filter's position after it is within
+the capture radius by this many standard deviations of its position error (about 95 %)."""
 CRAB_LIMIT = 0.95
 """The crab angle's sine is clamped here: a cross current faster than the vehicle is only
 partly cancelled."""
@@ -153,6 +153,27 @@ def nav_update(nav: ca.SX, fix: ca.SX, settings: ca.SX) -> ca.SX:
     for axis in range(2):
         h = h_full[axis, :]
         innovation = fix[axis] - gps_measurement(mean)[axis]
+        gain = cov @ h.T / (h @ cov @ h.T + r)
+        mean = mean + gain * innovation
+        keep = ca.SX.eye(N_NAV) - gain @ h
+        cov = keep @ cov @ keep.T + r * (gain @ gain.T)
+    return ca.vertcat(mean, upper_triangle(cov))
+
+
+def nav_seed_current(nav: ca.SX, settings: ca.SX) -> ca.SX:
+    """The first dive's depth-averaged current, from the surface drift the filter estimated
+    during the deployment's wait: the pseudo-measurement ``c - s = 0`` with an error of
+    ``shear_sigma`` per axis (the surface current is not the depth mean in a sheared current),
+    fused like a fix (two scalar updates, ``H = [0 0 I -I]``, Joseph's form). The filter weighs it
+    by what it knows: after a long wait ``s`` is sharp and ``c`` takes it; after a short one it
+    takes only part of a noisy drift."""
+    s = named(settings, NAV_SETTINGS)
+    mean, cov = nav[0:N_NAV], symmetric(nav[N_NAV:])
+    r = s["shear_sigma"] ** 2
+    for axis in range(2):
+        h = ca.SX.zeros(1, N_NAV)
+        h[0, 2 + axis], h[0, 4 + axis] = 1, -1
+        innovation = 0 - h @ mean
         gain = cov @ h.T / (h @ cov @ h.T + r)
         mean = mean + gain * innovation
         keep = ca.SX.eye(N_NAV) - gain @ h
@@ -300,27 +321,21 @@ def mission_step(variant, s: ca.SX, u_copy_input: ca.SX, noise: ca.SX, *args: ca
     top = ca.logic_and(ca.logic_and(asc, ca.logic_not(to_surface)), ahead <= mission["min_depth"])
     surfaced = ca.logic_and(ca.logic_and(asc, to_surface),
                             ca.logic_or(depth <= mission["surface_depth"], xc[2] <= 0))
-    wait_over = ca.logic_and(surf, t - ms["t_surface"] >= mission["gps_wait"])
+    deployed = ms["profile"] > 0                          # past the deployment's wait
+    wait = ca.if_else(deployed, mission["gps_wait"], mission["deploy_wait"])
+    wait_over = ca.logic_and(surf, t - ms["t_surface"] >= wait)
     fix = ca.logic_or(surfaced, ca.logic_and(surf, t >= ms["next_fix"]))
-    done = ca.logic_and(wait_over, ca.logic_or(wp_index >= n_wp, status >= 2))
-    new_phase = ca.if_else(go_up, ASCENT, ca.if_else(top, DESCENT, ca.if_else(
-        surfaced, SURFACING, ca.if_else(ca.logic_and(wait_over, ca.logic_not(done)), DESCENT,
-                                        phase))))
-    frozen = new_phase == SURFACING
-    new["phase"] = new_phase
-    new["profile"] = ms["profile"] + ca.if_else(ca.logic_or(ca.logic_or(go_up, top),
-                                                            ca.logic_and(wait_over,
-                                                                         ca.logic_not(done))), 1, 0)
     new["yos"] = ca.if_else(wait_over, 0, ms["yos"] + ca.if_else(top, 1, 0))
     new["to_surface"] = ca.if_else(wait_over, 0, ca.if_else(to_surface, 1, 0))
     new["t_surface"] = ca.if_else(surfaced, t, ms["t_surface"])
-    new["done"] = ca.if_else(done, 1, ms["done"])
-    new["status"] = ca.if_else(ca.logic_and(done, status == 0), 1, status)
 
     # 3. the fix: the filter's update; the line through the wait's fixes; at the end of the wait
     #    the depth-averaged current of the segment that ended at its surfacing
     prior = nav
     nav = ca.if_else(fix, nav_update(nav, gps, c["navigation"]), nav)
+    seed = ca.logic_and(ca.logic_and(wait_over, ca.logic_not(deployed)),
+                        named(c["navigation"], NAV_SETTINGS)["surface_prior"] > 0.5)
+    nav = ca.if_else(seed, nav_seed_current(nav, c["navigation"]), nav)
     new["fixes"] = ms["fixes"] + ca.if_else(fix, 1, 0)
     new["gps_north"] = ca.if_else(fix, gps[0], ms["gps_north"])
     new["gps_east"] = ca.if_else(fix, gps[1], ms["gps_east"])
@@ -344,7 +359,7 @@ def mission_step(variant, s: ca.SX, u_copy_input: ca.SX, noise: ca.SX, *args: ca
         new[f"tw_surface_{key}"] = ca.if_else(surfaced, through_water[i], ms[f"tw_surface_{key}"])
         new[f"error_{key}"] = ca.if_else(surfaced, x[i] - prior[i], ms[f"error_{key}"])
     new["error_distance"] = ca.if_else(surfaced, ms["distance"], ms["error_distance"])
-    report = ca.logic_and(wait_over, ms["profile"] > 0)     # not at the deployment's wait
+    report = ca.logic_and(wait_over, deployed)             # not at the deployment's wait
     underwater = ms["t_surface"] - ms["t_dive"]
     span = ca.if_else(underwater > 0, underwater, 1)
     dive_at = ca.vertcat(ms["dive_north"], ms["dive_east"])
@@ -360,12 +375,26 @@ def mission_step(variant, s: ca.SX, u_copy_input: ca.SX, noise: ca.SX, *args: ca
         new[f"tw_dive_{key}"] = ca.if_else(wait_over, through_water[i], ms[f"tw_dive_{key}"])
     new["time_uv"] = ca.if_else(report, 0.5 * (ms["t_surface"] + ms["t_dive"]), ms["time_uv"])
     new["segment"] = ms["segment"] + ca.if_else(report, 1, 0)
+    #    at each fix of the wait, the capture's confirmation (once per wait), then the mission's end
     spread = ca.sqrt(symmetric(nav[N_NAV:])[0, 0] + symmetric(nav[N_NAV:])[1, 1])
-    confirmed = ca.logic_and(ca.logic_and(surfaced, wp_index < n_wp),
+    open_wait = ca.logic_or(surfaced, ms["confirmed"] < 0.5)
+    confirmed = ca.logic_and(ca.logic_and(ca.logic_and(fix, open_wait), wp_index < n_wp),
                              ca.norm_2(nav[0:2] - target) + CONFIRM_SIGMAS * spread
                              <= mission["capture_radius"])
+    new["confirmed"] = ca.if_else(confirmed, 1, ca.if_else(surfaced, 0, ms["confirmed"]))
     new["waypoint"] = wp_index + ca.if_else(confirmed, 1, 0)
     new["capture_distance"] = ca.if_else(confirmed, true_to_target, new["capture_distance"])
+    done = ca.logic_and(wait_over, ca.logic_or(new["waypoint"] >= n_wp, status >= 2))
+    new_phase = ca.if_else(go_up, ASCENT, ca.if_else(top, DESCENT, ca.if_else(
+        surfaced, SURFACING, ca.if_else(ca.logic_and(wait_over, ca.logic_not(done)), DESCENT,
+                                        phase))))
+    frozen = new_phase == SURFACING
+    new["phase"] = new_phase
+    new["profile"] = ms["profile"] + ca.if_else(ca.logic_or(ca.logic_or(go_up, top),
+                                                            ca.logic_and(wait_over,
+                                                                         ca.logic_not(done))), 1, 0)
+    new["done"] = ca.if_else(done, 1, ms["done"])
+    new["status"] = ca.if_else(ca.logic_and(done, status == 0), 1, status)
     new["arrived"] = ca.if_else(ca.logic_or(surfaced, advance), 0, ca.if_else(arrived, 1, 0))
     new["t_dive"] = ca.if_else(wait_over, t, ms["t_dive"])
 

@@ -192,21 +192,25 @@ MISSION = (tuple(f"wp_north_{i}" for i in range(MAX_WAYPOINTS))
            + tuple(f"wp_east_{i}" for i in range(MAX_WAYPOINTS))
            + ("n_waypoints", "capture_radius", "min_depth", "max_depth", "surface_depth",
               "inflexion_lead", "every_yos", "every_seconds", "at_waypoints", "gps_wait",
-              "gps_interval", "abort_depth", "max_time", "m0_yo", "rp1_yo", "heading_gain",
+              "gps_interval", "deploy_wait", "abort_depth", "max_time", "m0_yo", "rp1_yo", "heading_gain",
               "rate_gain", "delta_max"))
 """A mission (``docs/model.md``, section 10): waypoints in the local frame (north = x, east = y;
 m) and how many are used; the capture radius (m); the yo band (m, depth positive); the depth at
 which a climb to the surface ends (m) and the lead time of the inflexions (s); the surfacing rule
 (after every this many yos, 0: never; after this many seconds underwater, 0: never; at each
-waypoint, 0/1); the wait at the surface and the interval between GPS fixes there (s); the aborts
+waypoint, 0/1); the wait at the surface, the interval between GPS fixes there and the wait at
+the deployment, before the first dive (s); the aborts
 (depth, m; time, s); the virtual copy's buoyancy and movable-mass setting of a dive (kg, m; a
 climb uses the opposite signs) and its heading loop (tail per rad of heading error, tail per
 rad/s of turn rate, the largest tail angle, rad)."""
 
-NAV_SETTINGS = ("gps_sigma", "velocity_sigma", "heading_sigma", "current_q", "surface_q")
+NAV_SETTINGS = ("gps_sigma", "velocity_sigma", "heading_sigma", "current_q", "surface_q",
+                "surface_prior", "shear_sigma")
 """The navigation filter's noise model: a GPS fix's error (m, per axis), the through-water
 velocity's error (m/s, per body axis), the heading's error (rad), and the random walks of the
-depth-averaged and the surface current (m^2/s^3)."""
+depth-averaged and the surface current (m^2/s^3); whether the first dive's depth-averaged current
+starts from the surface drift of the deployment's wait (0/1), and the error added to it then (the
+shear between the surface and the depth mean; m/s per axis)."""
 NAV_MEAN = ("x_nav", "y_nav", "c_north", "c_east", "s_north", "s_east")
 """The navigation filter's estimate: position (m, local frame), the current underwater and at
 the surface (m/s, north and east)."""
@@ -226,7 +230,7 @@ MISSION_STATE = (
     "tw_surface_north", "tw_surface_east", "dac_north", "dac_east", "time_uv", "north_uv",
     "east_uv", "true_dac_north", "true_dac_east", "water_north", "water_east", "distance",
     "error_north", "error_east", "error_distance", "capture_distance", "energy_pump",
-    "energy_mass", "energy_tail", "energy_hotel")
+    "energy_mass", "energy_tail", "energy_hotel", "confirmed")
 """The mission's memory (``docs/model.md``, section 10): phase (OG1 number), target waypoint,
 yos in this segment, whether this climb ends at the surface, whether the target was captured
 underwater; when the surface phase and the segment began and the next fix is due (s); segments
@@ -241,7 +245,8 @@ segment's depth-averaged current (DAC, m/s) with its time and position, and the 
 current at the vehicle over it; the running integral of the true current and the true distance
 underwater; the true minus estimated position just before the segment's first fix and the
 distance travelled underwater then (m); the true distance to the last confirmed waypoint (m); the
-energy used by the pump, the movable mass, the tail and the hotel load (J)."""
+energy used by the pump, the movable mass, the tail and the hotel load (J); whether a fix of
+this surface wait has confirmed a capture (0/1)."""
 
 ENERGY = ("pump_efficiency", "pump_pressure", "mass_energy", "tail_energy", "hotel_power",
           "surface_power")

@@ -1090,7 +1090,7 @@ int glider_nav_jacobians_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int
  *   1. v_body[3]: through-water body velocity (m/s), the observer's
  *   2. attitude[3]: Euler angles [phi theta psi] (rad)
  *   3. surface[1]: 1 at the surface, 0 underwater
- *   4. navigation[5] (vector 'nav_settings'): the navigation filter's noise model (GPS, velocity, heading, current walks)
+ *   4. navigation[7] (vector 'nav_settings'): the navigation filter's noise model (GPS, velocity, heading, current walks)
  *   5. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. nav_next[27] (vector 'nav_state'): the filter after the prediction
@@ -1104,13 +1104,25 @@ int glider_nav_predict_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* 
  * Inputs (arg[i], dense, column-major):
  *   0. nav[27] (vector 'nav_state'): navigation filter: [x y (m), c, s (m/s)] and covariance
  *   1. fix[2]: GPS fix [north east] (m, local frame)
- *   2. navigation[5] (vector 'nav_settings'): the navigation filter's noise model (GPS, velocity, heading, current walks)
+ *   2. navigation[7] (vector 'nav_settings'): the navigation filter's noise model (GPS, velocity, heading, current walks)
  * Outputs (res[i]):
  *   0. nav_next[27] (vector 'nav_state'): the filter after the fix
  * Cost: 431 CasADi instructions. Work: sz_arg 3, sz_res 1, sz_iw 0, sz_w 38. Returns 0 on success.
  */
 int glider_nav_update(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_nav_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
+
+/*
+ * glider_nav_seed_current: The first dive's depth-averaged current from the deployment's surface drift.
+ * Inputs (arg[i], dense, column-major):
+ *   0. nav[27] (vector 'nav_state'): navigation filter: [x y (m), c, s (m/s)] and covariance
+ *   1. navigation[7] (vector 'nav_settings'): the navigation filter's noise model (GPS, velocity, heading, current walks)
+ * Outputs (res[i]):
+ *   0. nav_next[27] (vector 'nav_state'): the filter with the first dive's current prior
+ * Cost: 652 CasADi instructions. Work: sz_arg 2, sz_res 1, sz_iw 0, sz_w 56. Returns 0 on success.
+ */
+int glider_nav_seed_current(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int glider_nav_seed_current_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
 
 /*
  * glider_guidance: Guidance: the virtual copy's input toward a waypoint within the yo.
@@ -1120,7 +1132,7 @@ int glider_nav_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* s
  *   2. target[2]: waypoint [north east] (m)
  *   3. position[2]: estimated position [north east] (m)
  *   4. current_estimate[2]: estimated current [north east] (m/s)
- *   5. mission[50] (vector 'mission'): waypoints, capture radius, yo band, surfacing rule, GPS wait, aborts, guidance
+ *   5. mission[51] (vector 'mission'): waypoints, capture radius, yo band, surfacing rule, GPS wait, aborts, guidance
  * Outputs (res[i]):
  *   0. u_copy[3] (vector 'input'): the copy's commanded input
  *   1. psi_d[1]: the heading steered to (rad)
@@ -1132,7 +1144,7 @@ int glider_guidance_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_
 /*
  * glider_step_mission_bc_exact: One period of a mission, mission_bc_exact.
  * Inputs (arg[i], dense, column-major):
- *   0. s[161]: step state [x, actuator, x_copy, copy_actuator, observer_state, sensor_buffer, clock, nav_state, mission_state]
+ *   0. s[162]: step state [x, actuator, x_copy, copy_actuator, observer_state, sensor_buffer, clock, nav_state, mission_state]
  *   1. u_copy[3] (vector 'input'): unused (guidance computes the copy's input)
  *   2. noise[11] (vector 'mission_noise'): measurement noise and the GPS fix's error (north, east; m) this period
  *   3. p_plant[34] (vector 'params'): the plant's parameters (may differ from p: mismatch)
@@ -1144,14 +1156,14 @@ int glider_guidance_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_
  *   9. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   10. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
  *   11. sensor_timing[12] (vector 'sensor_timing'): per channel: sample every N periods, latency (samples), quantum
- *   12. mission[50] (vector 'mission'): waypoints, capture radius, yo band, surfacing rule, GPS wait, aborts, guidance
- *   13. navigation[5] (vector 'nav_settings'): the navigation filter's noise model (GPS, velocity, heading, current walks)
+ *   12. mission[51] (vector 'mission'): waypoints, capture radius, yo band, surfacing rule, GPS wait, aborts, guidance
+ *   13. navigation[7] (vector 'nav_settings'): the navigation filter's noise model (GPS, velocity, heading, current walks)
  *   14. energy[6] (vector 'energy'): the energy account's coefficients (pump, movable mass, tail, hotel, surface)
  *   15. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. s_next[161]: step state after the period
- *   1. out[160]: record of the period (manifest: rollout)
- * Cost: 6953 CasADi instructions. Work: sz_arg 16, sz_res 2, sz_iw 0, sz_w 459. Returns 0 on success.
+ *   0. s_next[162]: step state after the period
+ *   1. out[161]: record of the period (manifest: rollout)
+ * Cost: 7652 CasADi instructions. Work: sz_arg 16, sz_res 2, sz_iw 0, sz_w 500. Returns 0 on success.
  */
 int glider_step_mission_bc_exact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -1159,7 +1171,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
 /*
  * glider_step_mission_bc_robust: One period of a mission, mission_bc_robust.
  * Inputs (arg[i], dense, column-major):
- *   0. s[180]: step state [x, actuator, x_copy, copy_actuator, robust_state, observer_state, sensor_buffer, clock, nav_state, mission_state]
+ *   0. s[181]: step state [x, actuator, x_copy, copy_actuator, robust_state, observer_state, sensor_buffer, clock, nav_state, mission_state]
  *   1. u_copy[3] (vector 'input'): unused (guidance computes the copy's input)
  *   2. noise[11] (vector 'mission_noise'): measurement noise and the GPS fix's error (north, east; m) this period
  *   3. p_plant[34] (vector 'params'): the plant's parameters (may differ from p: mismatch)
@@ -1172,14 +1184,14 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
  *   12. sensor_timing[12] (vector 'sensor_timing'): per channel: sample every N periods, latency (samples), quantum
- *   13. mission[50] (vector 'mission'): waypoints, capture radius, yo band, surfacing rule, GPS wait, aborts, guidance
- *   14. navigation[5] (vector 'nav_settings'): the navigation filter's noise model (GPS, velocity, heading, current walks)
+ *   13. mission[51] (vector 'mission'): waypoints, capture radius, yo band, surfacing rule, GPS wait, aborts, guidance
+ *   14. navigation[7] (vector 'nav_settings'): the navigation filter's noise model (GPS, velocity, heading, current walks)
  *   15. energy[6] (vector 'energy'): the energy account's coefficients (pump, movable mass, tail, hotel, surface)
  *   16. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. s_next[180]: step state after the period
- *   1. out[160]: record of the period (manifest: rollout)
- * Cost: 8387 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 509. Returns 0 on success.
+ *   0. s_next[181]: step state after the period
+ *   1. out[161]: record of the period (manifest: rollout)
+ * Cost: 9086 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 550. Returns 0 on success.
  */
 int glider_step_mission_bc_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);

@@ -55,12 +55,12 @@ SECTION_KEYS = {
     "frame": {"lat", "lon"},
     "yo": {"min_depth", "max_depth"},
     "surfacing": {"every_yos", "every_seconds", "at_waypoints", "gps_wait", "gps_interval",
-                  "gps_noise", "surface_depth"},
+                  "deploy_wait", "gps_noise", "surface_depth"},
     "limits": {"max_depth", "max_time"},
     "run": {"dt", "law", "actuators", "seed", "record_period", "observer_init_error", "robust"},
     "guidance": {"m0", "rp1", "heading_gain", "rate_gain", "delta_max", "inflexion_lead"},
     "navigation": {"gps_sigma", "velocity_sigma", "heading_sigma", "current_q", "surface_q",
-                   "position_sigma", "current_sigma"},
+                   "position_sigma", "current_sigma", "surface_prior", "shear_sigma"},
 }
 """The keys each table of a mission file may hold."""
 
@@ -139,6 +139,10 @@ class Mission:
         capture when the filter's position is inside the radius by two standard deviations).
     gps_wait, gps_interval : float
         Time at the surface and between its GPS fixes (s; the wait is a whole number of intervals).
+    deploy_wait : float
+        Time at the surface at the deployment, before the first dive (s; a whole number of
+        intervals; default: ``gps_wait``). Its fixes give the surface drift, the first dive's
+        current prior (``navigation.surface_prior``).
     gps_noise : float
         A fix's error (m, per axis, Gaussian; the simulated truth).
     surface_depth : float
@@ -168,7 +172,8 @@ class Mission:
         ``rate_gain``, ``delta_max``, ``inflexion_lead``).
     navigation : dict
         The navigation filter's noise model and its start (``gps_sigma``, ``velocity_sigma``,
-        ``heading_sigma``, ``current_q``, ``surface_q``, ``position_sigma``, ``current_sigma``).
+        ``heading_sigma``, ``current_q``, ``surface_q``, ``position_sigma``, ``current_sigma``,
+        ``surface_prior`` (0/1), ``shear_sigma``).
     vehicle : str
         The vehicle it is made for ("" for the default).
     platform : str
@@ -192,6 +197,7 @@ class Mission:
     at_waypoints: bool = True
     gps_wait: float = 120.0
     gps_interval: float = 10.0
+    deploy_wait: float = 120.0
     gps_noise: float = 3.0
     surface_depth: float = 0.5
     abort_depth: float = 15.0
@@ -224,7 +230,8 @@ class Mission:
                   "surface_depth": self.surface_depth, "inflexion_lead": g["inflexion_lead"],
                   "every_yos": self.every_yos, "every_seconds": self.every_seconds,
                   "at_waypoints": float(self.at_waypoints), "gps_wait": self.gps_wait,
-                  "gps_interval": self.gps_interval, "abort_depth": self.abort_depth,
+                  "gps_interval": self.gps_interval, "deploy_wait": self.deploy_wait,
+                  "abort_depth": self.abort_depth,
                   "max_time": self.max_time, "m0_yo": g["m0"], "rp1_yo": g["rp1"],
                   "heading_gain": g["heading_gain"], "rate_gain": g["rate_gain"],
                   "delta_max": g["delta_max"]}
@@ -394,6 +401,11 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
     if abs(gps_wait / gps_interval - round(gps_wait / gps_interval)) > 1e-9:
         r.fail("surfacing.gps_wait", f"must be a whole number of gps_interval ({gps_interval:g} s), "
                f"got {gps_wait:g} s")
+    deploy_wait = r.number(surf, "deploy_wait", "surfacing.deploy_wait", default=gps_wait,
+                           positive=True)
+    if abs(deploy_wait / gps_interval - round(deploy_wait / gps_interval)) > 1e-9:
+        r.fail("surfacing.deploy_wait", f"must be a whole number of gps_interval ({gps_interval:g} s), "
+               f"got {deploy_wait:g} s")
     gps_noise = r.number(surf, "gps_noise", "surfacing.gps_noise", default=3.0, non_negative=True)
     surface_depth = r.number(surf, "surface_depth", "surfacing.surface_depth", default=0.5,
                              positive=True)
@@ -459,12 +471,20 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
     navigation["gps_sigma"] = gps_noise if gps_noise > 0 else 0.1
     table = r.table(data, "navigation")
     for key in table:
-        navigation[key] = r.number(table, key, f"navigation.{key}", positive=True)
+        if key == "surface_prior":
+            if not isinstance(table[key], bool):
+                r.fail("navigation.surface_prior", f"must be true or false, got {table[key]!r}")
+            navigation[key] = float(table[key])
+        else:
+            navigation[key] = r.number(table, key, f"navigation.{key}",
+                                       non_negative=key == "shear_sigma",
+                                       positive=key != "shear_sigma")
     return Mission(
         name=data["name"], description=data.get("description", ""), waypoints=waypoints,
         start=start, origin=origin, capture_radius=capture, min_depth=min_depth,
         max_depth=max_depth, every_yos=every_yos, every_seconds=every_seconds,
         at_waypoints=at_waypoints, gps_wait=gps_wait, gps_interval=gps_interval,
+        deploy_wait=deploy_wait,
         gps_noise=gps_noise, surface_depth=surface_depth, abort_depth=abort_depth,
         max_time=max_time, current=current, dt=dt, law=law, actuators=actuators, seed=seed,
         record_period=record_period, observer_init_error=init_error, robust=robust,
@@ -605,7 +625,7 @@ def prepare_mission(mission: Mission | str | Path, params: Params | None = None,
     meta = loop_variant(variant)
     arguments = {name: arguments[name] for name, _ in meta["constants"]}
     every = int(round(m.record_period / dt))
-    allowance = 2 * m.gps_wait + 900.0
+    allowance = m.deploy_wait + m.gps_wait + 900.0
     steps = int(math.ceil((m.max_time + allowance) / dt))
     sigma = np.concatenate([sensors.sigma, [m.gps_noise, m.gps_noise]])
     initial = _initial_state(m, p, meta, sensors, sigma)

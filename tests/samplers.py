@@ -66,7 +66,8 @@ def random_mission(rng):
                   inflexion_lead=rng.uniform(0, 3), every_yos=float(rng.integers(0, 5)),
                   every_seconds=rng.choice([0.0, rng.uniform(100, 3000)]),
                   at_waypoints=float(rng.uniform() < 0.5), gps_wait=rng.uniform(20, 200),
-                  gps_interval=rng.uniform(1, 20), abort_depth=rng.uniform(10, 40),
+                  gps_interval=rng.uniform(1, 20), deploy_wait=rng.uniform(20, 900),
+                  abort_depth=rng.uniform(10, 40),
                   max_time=rng.uniform(500, 20000), m0_yo=rng.uniform(0.02, 0.08),
                   rp1_yo=rng.uniform(0.002, 0.006), heading_gain=rng.uniform(0.3, 2),
                   rate_gain=rng.uniform(0, 1), delta_max=rng.uniform(0.2, 0.8))
@@ -95,7 +96,7 @@ def random_mission_state(rng, x):
                   water_north=rng.uniform(-20, 20), water_east=rng.uniform(-20, 20),
                   distance=rng.uniform(0, 500), energy_pump=rng.uniform(0, 1e4),
                   energy_mass=rng.uniform(0, 1e4), energy_tail=rng.uniform(0, 1e3),
-                  energy_hotel=rng.uniform(0, 1e4))
+                  energy_hotel=rng.uniform(0, 1e4), confirmed=float(rng.uniform() < 0.3))
     return np.array([values[k] for k in vector("mission_state")])
 
 
@@ -225,7 +226,8 @@ def sample_inputs(name: str, signature: dict, rng: np.random.Generator, params, 
         "v_body": lambda: x[6:9] * rng.uniform(0.5, 1.5, 3),
         "attitude": lambda: x[3:6],
         "surface": lambda: np.array([float(rng.uniform() < 0.3)]),
-        "navigation": lambda: np.array([3.0, 0.005, 0.0087, 1e-8, 1e-7]) * rng.uniform(0.5, 2, 5),
+        "navigation": lambda: np.r_[np.array([3.0, 0.005, 0.0087, 1e-8, 1e-7]) * rng.uniform(0.5, 2, 5),
+                                     float(rng.integers(0, 2)), rng.uniform(0, 0.1)],
         "fix": lambda: x[0:2] + rng.normal(0, 5, 2),
         "mission": lambda: random_mission(rng),
         "energy": lambda: np.array([0.3, 2e4, 500, 0.5, 0.5, 1.0]) * rng.uniform(0.5, 2, 6),

@@ -38,8 +38,11 @@ SHORT = {
     "limits": {"max_depth": 10.0, "max_time": 2000.0},
     "current": {"uniform": [0.02, 0.05, 0.0]},
     "run": {"seed": 4},
+    "navigation": {"surface_prior": False},
 }
-"""A short mission (one waypoint 150 m away) for the tests that look at single periods."""
+"""A short mission (one waypoint 150 m away) for the tests that look at single periods. Its
+30 s deployment wait has 4 fixes, whose drift is 13 cm/s off per axis (1 sigma): in its 5 cm/s
+current the first dive is better off without that prior (with it, seed 4 runs out of time)."""
 NOISE_FREE = SensorModel.noise_free()
 
 
@@ -126,8 +129,8 @@ def test_the_navigation_filters_equations_against_numpy(rng):
     G_a S_a G_a^T + Q`` (the Jacobians by finite differences of the mean's map, not the generated
     ones), and the update with ``K = P H^T (H P H^T + R)^-1`` (one 2-D update, Joseph form)."""
     predict, update = function("glider_nav_predict"), function("glider_nav_update")
-    sigma = np.array([3.0, 0.005, 0.0087, 1e-8, 1e-7])
-    g_sig, v_sig, h_sig, q_c, q_s = sigma
+    sigma = np.array([3.0, 0.005, 0.0087, 1e-8, 1e-7, 1.0, 0.05])
+    g_sig, v_sig, h_sig, q_c, q_s = sigma[:5]
     for _ in range(100):
         mean, v, att, surface, dt = _nav_point(rng)
         a = rng.normal(0, 1, (6, 6)) * np.r_[3, 3, 0.02, 0.02, 0.02, 0.02]
@@ -153,6 +156,79 @@ def test_the_navigation_filters_equations_against_numpy(rng):
         np.testing.assert_allclose(got_mean, mean + gain @ (fix - mean[:2]), rtol=1e-10, atol=1e-10)
         np.testing.assert_allclose(got_cov, keep @ cov @ keep.T + g_sig**2 * gain @ gain.T,
                                    rtol=1e-8, atol=1e-10 * np.abs(cov).max())
+
+
+def test_the_first_dives_current_prior_against_numpy(rng):
+    """At the end of the deployment's wait the filter fuses the pseudo-measurement ``c - s = 0``
+    (error ``shear_sigma`` per axis), written again here with NumPy as one 2-D Kalman update:
+    ``K = P H^T (H P H^T + R)^-1``, ``H = [0 0 I -I]``, Joseph's form; a sharp surface drift
+    against a vague current gives the current the drift."""
+    seed = function("glider_nav_seed_current")
+    settings = dict.fromkeys(vector("nav_settings"), 0.0)
+    settings.update(gps_sigma=3.0, surface_prior=1.0, shear_sigma=0.05)
+    sigma = np.array([settings[k] for k in vector("nav_settings")])
+    h = np.zeros((2, 6))
+    h[0, 2] = h[1, 3] = 1
+    h[0, 4] = h[1, 5] = -1
+    r = 0.05**2 * np.eye(2)
+    for _ in range(50):
+        mean = rng.normal(0, 1, 6) * np.r_[100, 100, 0.1, 0.1, 0.1, 0.1]
+        a = rng.normal(0, 1, (6, 6)) * np.r_[3, 3, 0.02, 0.02, 0.02, 0.02]
+        cov = a @ a.T + np.diag([1, 1, 1e-4, 1e-4, 1e-4, 1e-4])
+        nav = np.r_[mean, [cov[i, j] for i in range(6) for j in range(i, 6)]]
+        got_mean, got_cov = _unpack(seed.evaluate(nav=nav, navigation=sigma)["nav_next"])
+        gain = cov @ h.T @ np.linalg.inv(h @ cov @ h.T + r)
+        keep = np.eye(6) - gain @ h
+        np.testing.assert_allclose(got_mean, mean - gain @ (h @ mean), rtol=1e-10, atol=1e-12)
+        np.testing.assert_allclose(got_cov, keep @ cov @ keep.T + gain @ r @ gain.T, rtol=1e-8,
+                                   atol=1e-10 * np.abs(cov).max())
+    vague = np.diag([1.0, 1.0, 0.2**2, 0.2**2, 1e-6, 1e-6])
+    mean = np.r_[0, 0, 0, 0, 0.1, -0.03]
+    nav = np.r_[mean, [vague[i, j] for i in range(6) for j in range(i, 6)]]
+    got_mean, got_cov = _unpack(seed.evaluate(nav=nav, navigation=sigma)["nav_next"])
+    np.testing.assert_allclose(got_mean[2:4], mean[4:6] * 0.04 / (0.04 + 1e-6 + 0.0025), rtol=1e-9)
+    np.testing.assert_allclose(np.diag(got_cov)[2:4], 0.04 * (1e-6 + 0.0025) / (0.04 + 1e-6 + 0.0025),
+                               rtol=1e-9)
+
+
+@pytest.mark.parametrize("prior", [True, False])
+def test_the_deployments_wait_gives_the_first_dive_its_current(prior):
+    """The first dive starts after ``deploy_wait`` (not ``gps_wait``). With ``surface_prior`` the
+    filter's depth-averaged current at the dive is the surface drift it measured during that wait
+    (in a uniform current: the current, within the drift's error from 3 m fixes); without, it is
+    still the zero it started from."""
+    m = short(surfacing={"at_waypoints": True, "gps_wait": 30.0, "gps_interval": 10.0,
+                         "gps_noise": 3.0, "deploy_wait": 300.0},
+              navigation={"surface_prior": prior}, run={"seed": 4, "record_period": 0.05})
+    assert m.deploy_wait == 300.0 and m.gps_wait == 30.0
+    r = run_mission(m, sensors=NOISE_FREE)
+    surface = r["mission.phase"] == 3
+    first_dive = np.flatnonzero(~surface)[0]
+    assert r.t[first_dive] == pytest.approx(300.0, abs=1e-9)
+    c = np.c_[r["nav.c_north"], r["nav.c_east"]][first_dive + 1]
+    s = np.c_[r["nav.s_north"], r["nav.s_east"]][first_dive + 1]
+    true = np.array([0.02, 0.05])
+    # 31 fixes over 300 s at 3 m: the drift's slope has 0.9 cm/s error per axis (1 sigma)
+    assert np.abs(s - true).max() < 0.03
+    if prior:
+        assert np.abs(c - s).max() < 0.01          # c takes the drift; s keeps its own estimate
+        assert np.abs(c - true).max() < 0.03
+    else:
+        assert np.abs(c).max() < 1e-12
+
+
+def test_a_capture_is_confirmed_at_any_fix_of_the_wait():
+    """The survey whose first surfacing's first fix falls short of confirming the capture: a
+    later fix of the same wait confirms it, and no segment is degenerate (when only the first fix
+    could confirm, this glider dived at the end of the wait, turned up at once inside half the
+    capture radius and surfaced again 0.15 s later)."""
+    base = glider.mission.load_mission("lake-survey")
+    m = replace(base, deploy_wait=300.0, seed=1)
+    r = run_mission(m)
+    assert r.status == "complete" and all(w["reached"] for w in r.waypoints)
+    segments = r.segments
+    assert len(segments) == len(m.waypoints), r.segment_table()
+    assert min(s["duration"] for s in segments) > 600, r.segment_table()
 
 
 def _line(times, positions, at):
@@ -281,8 +357,10 @@ def test_the_example_missions_meet_their_targets(name):
     every waypoint reached (the true distance at the confirming fix within the capture radius),
     the DAC within 1 cm/s of the true time-mean current on every segment after the first, and the
     position error just before each fix within 5 % of the distance travelled underwater after the
-    first segment. The first segment flies without a current estimate, so its error before the
-    fix is the current over the speed (above 30 %): the target cannot hold there."""
+    first segment. The first segment flies on the surface drift of the deployment's 10-minute
+    wait: in the uniform current that is the current, and the first segment meets the 5 % too; in
+    the sheared one the surface (15 cm/s east) is not the depth mean (about 10 cm/s), so the first
+    segment's error stays above 15 %, though below the same mission's without the prior."""
     r = run_mission(name)
     assert r.status == "complete"
     assert all(w["reached"] for w in r.waypoints), r.waypoint_table()
@@ -291,8 +369,14 @@ def test_the_example_missions_meet_their_targets(name):
     for s in segments[1:]:
         assert s["dac_error"] <= 0.01, r.segment_table()
         assert s["error_percent"] <= 5.0, r.segment_table()
-    assert segments[0]["error_percent"] > 30
-    assert 1.8 * 3600 <= r.duration <= 2.6 * 3600
+    assert 1.8 * 3600 <= r.duration <= 2.8 * 3600
+    if name == "lake-survey":
+        assert segments[0]["error_percent"] <= 5.0, r.segment_table()
+    else:
+        m = r.mission
+        blind = run_mission(replace(m, navigation={**m.navigation, "surface_prior": 0.0}))
+        assert 15 < segments[0]["error_percent"] < blind.segments[0]["error_percent"], (
+            r.segment_table(), blind.segment_table())
 
 
 def test_a_mission_that_runs_out_of_time_surfaces_and_ends():
@@ -324,6 +408,10 @@ BAD_FILES = [
     ("", "[run.robust.tau] unknown setting", ("run", "robust", {"tau": 1.0})),
     ("", "[name] must be a non-empty string", ("name", None, "")),
     ("", "[start_time] must be an ISO 8601", ("start_time", None, "yesterday")),
+    ("", "[surfacing.deploy_wait] must be a whole number of gps_interval",
+     ("surfacing", "deploy_wait", 95.0)),
+    ("", "[navigation.surface_prior] must be true or false", ("navigation", "surface_prior", 1)),
+    ("", "[navigation.shear_sigma] must be non-negative", ("navigation", "shear_sigma", -0.1)),
 ]
 
 
