@@ -65,7 +65,9 @@ within this fraction of the capture radius (and a fix of the surface wait confir
 within the whole radius), so that surfacing at the circle's edge does not leave the fix's noise to decide."""
 CONFIRM_SIGMAS = 2.0
 """A capture is confirmed at a fix of the surface wait when the filter's position after it is within
-the capture radius by this many standard deviations of its position error (about 95 %)."""
+the capture radius by this many standard deviations of its position error (about 95 %), or at the
+end of the wait when the surfacing point (the line through the wait's fixes) is, by as many of
+that point's."""
 CRAB_LIMIT = 0.95
 """The crab angle's sine is clamped here: a cross current faster than the vehicle is only
 partly cancelled."""
@@ -307,6 +309,9 @@ def mission_step(variant, s: ca.SX, u_copy_input: ca.SX, noise: ca.SX, *args: ca
                              t - ms["t_dive"] >= mission["every_seconds"])
     running = ms["status"] == 0
     too_deep = ca.logic_and(ca.logic_and(under, running), depth > mission["abort_depth"])
+    deployed = ms["profile"] > 0                          # past the deployment's wait
+    wait = ca.if_else(deployed, mission["gps_wait"], mission["deploy_wait"])
+    wait_over = ca.logic_and(surf, t - ms["t_surface"] >= wait)
     too_late = ca.logic_and(ca.logic_and(under, running), t >= mission["max_time"])
     status = ca.if_else(too_deep, 2, ca.if_else(too_late, 3, ms["status"]))
     want = ca.logic_and(under, ca.logic_or(ca.logic_or(ca.logic_and(arrived, at_wp), time_rule),
@@ -321,9 +326,6 @@ def mission_step(variant, s: ca.SX, u_copy_input: ca.SX, noise: ca.SX, *args: ca
     top = ca.logic_and(ca.logic_and(asc, ca.logic_not(to_surface)), ahead <= mission["min_depth"])
     surfaced = ca.logic_and(ca.logic_and(asc, to_surface),
                             ca.logic_or(depth <= mission["surface_depth"], xc[2] <= 0))
-    deployed = ms["profile"] > 0                          # past the deployment's wait
-    wait = ca.if_else(deployed, mission["gps_wait"], mission["deploy_wait"])
-    wait_over = ca.logic_and(surf, t - ms["t_surface"] >= wait)
     fix = ca.logic_or(surfaced, ca.logic_and(surf, t >= ms["next_fix"]))
     new["yos"] = ca.if_else(wait_over, 0, ms["yos"] + ca.if_else(top, 1, 0))
     new["to_surface"] = ca.if_else(wait_over, 0, ca.if_else(to_surface, 1, 0))
@@ -378,12 +380,26 @@ def mission_step(variant, s: ca.SX, u_copy_input: ca.SX, noise: ca.SX, *args: ca
     #    at each fix of the wait, the capture's confirmation (once per wait), then the mission's end
     spread = ca.sqrt(symmetric(nav[N_NAV:])[0, 0] + symmetric(nav[N_NAV:])[1, 1])
     open_wait = ca.logic_or(surfaced, ms["confirmed"] < 0.5)
-    confirmed = ca.logic_and(ca.logic_and(ca.logic_and(fix, open_wait), wp_index < n_wp),
-                             ca.norm_2(nav[0:2] - target) + CONFIRM_SIGMAS * spread
+    by_filter = ca.logic_and(fix, ca.norm_2(nav[0:2] - target) + CONFIRM_SIGMAS * spread
                              <= mission["capture_radius"])
+    #    or, at the end of the wait, where it surfaced: the line through all the wait's fixes at
+    #    the surfacing (its error per axis gps_sigma sqrt((4n - 2) / (n (n + 1))) for n fixes)
+    n_fit = ca.if_else(new["fit_n"] > 0, new["fit_n"], 1)
+    line_sigma = (named(c["navigation"], NAV_SETTINGS)["gps_sigma"]
+                  * ca.sqrt((4 * n_fit - 2) / (n_fit * (n_fit + 1))))
+    by_line = ca.logic_and(wait_over, ca.norm_2(surfaced_at - target)
+                           + CONFIRM_SIGMAS * ca.sqrt(2) * line_sigma <= mission["capture_radius"])
+    confirmed = ca.logic_and(ca.logic_and(open_wait, wp_index < n_wp), ca.logic_or(by_filter, by_line))
+    new["surface_distance"] = ca.if_else(surfaced, true_to_target, ms["surface_distance"])
     new["confirmed"] = ca.if_else(confirmed, 1, ca.if_else(surfaced, 0, ms["confirmed"]))
     new["waypoint"] = wp_index + ca.if_else(confirmed, 1, 0)
-    new["capture_distance"] = ca.if_else(confirmed, true_to_target, new["capture_distance"])
+    new["capture_distance"] = ca.if_else(
+        confirmed, ca.if_else(by_filter, true_to_target, new["surface_distance"]),
+        new["capture_distance"])
+    #    (no dive is started past the time limit: the mission ends at that wait)
+    late = ca.logic_and(ca.logic_and(wait_over, status == 0),
+                        ca.logic_and(t >= mission["max_time"], new["waypoint"] < n_wp))
+    status = ca.if_else(late, 3, status)
     done = ca.logic_and(wait_over, ca.logic_or(new["waypoint"] >= n_wp, status >= 2))
     new_phase = ca.if_else(go_up, ASCENT, ca.if_else(top, DESCENT, ca.if_else(
         surfaced, SURFACING, ca.if_else(ca.logic_and(wait_over, ca.logic_not(done)), DESCENT,

@@ -230,7 +230,7 @@ MISSION_STATE = (
     "tw_surface_north", "tw_surface_east", "dac_north", "dac_east", "time_uv", "north_uv",
     "east_uv", "true_dac_north", "true_dac_east", "water_north", "water_east", "distance",
     "error_north", "error_east", "error_distance", "capture_distance", "energy_pump",
-    "energy_mass", "energy_tail", "energy_hotel", "confirmed")
+    "energy_mass", "energy_tail", "energy_hotel", "confirmed", "surface_distance")
 """The mission's memory (``docs/model.md``, section 10): phase (OG1 number), target waypoint,
 yos in this segment, whether this climb ends at the surface, whether the target was captured
 underwater; when the surface phase and the segment began and the next fix is due (s); segments
@@ -246,7 +246,8 @@ current at the vehicle over it; the running integral of the true current and the
 underwater; the true minus estimated position just before the segment's first fix and the
 distance travelled underwater then (m); the true distance to the last confirmed waypoint (m); the
 energy used by the pump, the movable mass, the tail and the hotel load (J); whether a fix of
-this surface wait has confirmed a capture (0/1)."""
+this surface wait has confirmed a capture (0/1), and the true distance to the target at the
+surfacing (m)."""
 
 ENERGY = ("pump_efficiency", "pump_pressure", "mass_energy", "tail_energy", "hotel_power",
           "surface_power")

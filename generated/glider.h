@@ -1144,7 +1144,7 @@ int glider_guidance_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_
 /*
  * glider_step_mission_bc_exact: One period of a mission, mission_bc_exact.
  * Inputs (arg[i], dense, column-major):
- *   0. s[162]: step state [x, actuator, x_copy, copy_actuator, observer_state, sensor_buffer, clock, nav_state, mission_state]
+ *   0. s[163]: step state [x, actuator, x_copy, copy_actuator, observer_state, sensor_buffer, clock, nav_state, mission_state]
  *   1. u_copy[3] (vector 'input'): unused (guidance computes the copy's input)
  *   2. noise[11] (vector 'mission_noise'): measurement noise and the GPS fix's error (north, east; m) this period
  *   3. p_plant[34] (vector 'params'): the plant's parameters (may differ from p: mismatch)
@@ -1161,9 +1161,9 @@ int glider_guidance_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_
  *   14. energy[6] (vector 'energy'): the energy account's coefficients (pump, movable mass, tail, hotel, surface)
  *   15. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. s_next[162]: step state after the period
- *   1. out[161]: record of the period (manifest: rollout)
- * Cost: 7652 CasADi instructions. Work: sz_arg 16, sz_res 2, sz_iw 0, sz_w 500. Returns 0 on success.
+ *   0. s_next[163]: step state after the period
+ *   1. out[162]: record of the period (manifest: rollout)
+ * Cost: 7691 CasADi instructions. Work: sz_arg 16, sz_res 2, sz_iw 0, sz_w 516. Returns 0 on success.
  */
 int glider_step_mission_bc_exact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -1171,7 +1171,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
 /*
  * glider_step_mission_bc_robust: One period of a mission, mission_bc_robust.
  * Inputs (arg[i], dense, column-major):
- *   0. s[181]: step state [x, actuator, x_copy, copy_actuator, robust_state, observer_state, sensor_buffer, clock, nav_state, mission_state]
+ *   0. s[182]: step state [x, actuator, x_copy, copy_actuator, robust_state, observer_state, sensor_buffer, clock, nav_state, mission_state]
  *   1. u_copy[3] (vector 'input'): unused (guidance computes the copy's input)
  *   2. noise[11] (vector 'mission_noise'): measurement noise and the GPS fix's error (north, east; m) this period
  *   3. p_plant[34] (vector 'params'): the plant's parameters (may differ from p: mismatch)
@@ -1189,9 +1189,9 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  *   15. energy[6] (vector 'energy'): the energy account's coefficients (pump, movable mass, tail, hotel, surface)
  *   16. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. s_next[181]: step state after the period
- *   1. out[161]: record of the period (manifest: rollout)
- * Cost: 9086 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 550. Returns 0 on success.
+ *   0. s_next[182]: step state after the period
+ *   1. out[162]: record of the period (manifest: rollout)
+ * Cost: 9125 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 566. Returns 0 on success.
  */
 int glider_step_mission_bc_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);

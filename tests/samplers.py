@@ -96,7 +96,8 @@ def random_mission_state(rng, x):
                   water_north=rng.uniform(-20, 20), water_east=rng.uniform(-20, 20),
                   distance=rng.uniform(0, 500), energy_pump=rng.uniform(0, 1e4),
                   energy_mass=rng.uniform(0, 1e4), energy_tail=rng.uniform(0, 1e3),
-                  energy_hotel=rng.uniform(0, 1e4), confirmed=float(rng.uniform() < 0.3))
+                  energy_hotel=rng.uniform(0, 1e4), confirmed=float(rng.uniform() < 0.3),
+                  surface_distance=rng.uniform(0, 50))
     return np.array([values[k] for k in vector("mission_state")])
 
 

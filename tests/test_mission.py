@@ -329,6 +329,45 @@ def test_the_energy_account():
     assert final["total"] == pytest.approx(pump + mass + tail + hotel, rel=1e-9)
 
 
+@pytest.mark.parametrize("offset, confirmed", [((-5.0, 3.0), True), ((-10.0, 7.0), False)])
+def test_a_capture_is_confirmed_where_the_glider_surfaced(offset, confirmed):
+    """At the end of a surface wait whose fixes did not confirm the capture, the line through them
+    does when the point it puts the surfacing at is within the radius by two of its standard
+    deviations (13 fixes of 3 m: 1.57 m per axis, so 4.45 m): 5.8 m from the waypoint of a 15 m
+    radius confirms it (and the mission, one waypoint, is done), 12.2 m does not. The true
+    distance recorded for the capture is the one at the surfacing."""
+    m = short()
+    setup = prepare_mission(m)
+    meta = loop_variant(setup.variant)
+    sizes = layout_sizes(meta["state_layout"])
+    at = {name: sum(n for _, n in sizes[:i]) for i, (name, _) in enumerate(sizes)}
+    names = vector("mission_state")
+    s = setup.initial.copy()
+    clock = 10000
+    t = clock * m.dt
+    s[at["clock"]] = clock
+    point = np.array(m.waypoints[0]) + np.array(offset)
+    taus = np.arange(13) * 10.0
+    state = dict(zip(names, s[at["mission_state"]:at["mission_state"] + len(names)], strict=True))
+    state.update(phase=3.0, t_surface=t - m.gps_wait - 90.0, profile=7.0, waypoint=0.0, confirmed=0.0,
+                 next_fix=t + 10.0, fit_n=13.0, fit_t=taus.sum(), fit_tt=(taus**2).sum(),
+                 fit_north=13 * point[0], fit_t_north=taus.sum() * point[0],
+                 fit_east=13 * point[1], fit_t_east=taus.sum() * point[1], surface_distance=7.0,
+                 capture_distance=0.0, status=0.0, done=0.0)
+    s[at["mission_state"]:at["mission_state"] + len(names)] = [state[n] for n in names]
+    m_wait = replace(m, gps_wait=120.0)
+    step = function(f"glider_step_{setup.variant}", **{**setup.arguments, "mission": m_wait.array()},
+                    dt=m.dt)
+    after = step.evaluate(s=s, u_copy=np.zeros(3), noise=np.zeros(11))["s_next"]
+    new = dict(zip(names, after[at["mission_state"]:at["mission_state"] + len(names)], strict=True))
+    assert new["fixes"] == state["fixes"]                  # no fix in this period
+    if confirmed:
+        assert new["waypoint"] == 1 and new["done"] == 1 and new["status"] == 1
+        assert new["capture_distance"] == 7.0
+    else:
+        assert new["waypoint"] == 0 and new["done"] == 0 and new["phase"] == 2
+
+
 def test_the_rollout_is_its_step_and_chunking_changes_nothing():
     """The generated mission loop equals its step function called period by period (bitwise), and
     the chunked run used for the progress bar equals one call (bitwise)."""
@@ -385,6 +424,18 @@ def test_a_mission_that_runs_out_of_time_surfaces_and_ends():
     assert r.status == "aborted: time limit"
     assert r["mission.phase"][-1] == 3 and r.duration < 200 + 200
     assert not any(w["reached"] for w in r.waypoints)
+
+
+def test_a_mission_out_of_time_at_the_surface_ends_there():
+    """The survey surfacing every 2 yos runs out of time during a surface wait: the mission ends
+    at that wait (status: time limit) instead of diving past the limit, being turned back at once
+    and surfacing again within a period (a degenerate last segment, its DAC 11 m/s)."""
+    m = glider.mission.with_rules(glider.mission.load_mission("lake-survey"), "every_yos=2+at_waypoints")
+    r = run_mission(m)
+    assert r.status == "aborted: time limit"
+    assert r.duration <= m.max_time + m.gps_wait + 1
+    assert min(s["duration"] for s in r.segments) > 200, r.segment_table()
+    assert max(s["dac_error"] for s in r.segments) < 0.05, r.segment_table()
 
 
 BAD_FILES = [
