@@ -21,16 +21,18 @@ BEGIN, END = "GLIDER-MANIFEST-BEGIN\n", "\nGLIDER-MANIFEST-END"
 """Markers around the embedded manifest: the runtime reads it from the library file's bytes
 without loading the library (glider/_manifest.py)."""
 GENERATED = ROOT / "generated"
-CFLAGS = ["-O3", "-fno-semantic-interposition", "-fno-math-errno", "-fno-trapping-math", "-fno-plt",
-          "-Wall", "-Wextra", "-Wno-unused-parameter", "-Werror", "-std=c99"]
+CFLAGS = ["-O3", "-ffp-contract=off", "-fno-semantic-interposition", "-fno-math-errno",
+          "-fno-trapping-math", "-fno-plt", "-Wall", "-Wextra", "-Wno-unused-parameter", "-Werror",
+          "-std=c99"]
 # CasADi's calling convention passes work arrays and a memory index that simple functions ignore,
-# hence -Wno-unused-parameter; every other warning is an error. The four code-generation flags
-# change no result (no reassociation, no contraction, no finite-math assumption): CasADi's helpers
+# hence -Wno-unused-parameter; every other warning is an error. No contraction into fused
+# multiply-adds (-ffp-contract=off, also -std=c99's default), and the four code-generation flags
+# after it change no result (no reassociation, no finite-math assumption): CasADi's helpers
 # (casadi_sq, casadi_fabs, casadi_fmin, ...) are global functions, which a shared library would
 # otherwise call through the PLT and never inline (-fno-semantic-interposition); errno is never
 # read, so sqrt needs no library fallback (-fno-math-errno); no FP trap is enabled, so selects may be
 # computed branch-free (-fno-trapping-math); libm is called through the GOT directly (-fno-plt).
-# Together they take a 300 s observer run in the field from 28.0 to 23.4-24.1 ms.
+# Together they take a 300 s observer run in the field from about 28 to about 24 ms (README, Speed).
 
 
 def _manifest() -> tuple[str, dict]:

@@ -154,12 +154,17 @@ def nav_update(nav: ca.SX, fix: ca.SX, settings: ca.SX) -> ca.SX:
     r = s["gps_sigma"] ** 2
     for axis in range(2):
         h = h_full[axis, :]
-        innovation = fix[axis] - gps_measurement(mean)[axis]
-        gain = cov @ h.T / (h @ cov @ h.T + r)
-        mean = mean + gain * innovation
-        keep = ca.SX.eye(N_NAV) - gain @ h
-        cov = keep @ cov @ keep.T + r * (gain @ gain.T)
+        mean, cov = _scalar_update(mean, cov, h, fix[axis] - gps_measurement(mean)[axis], r)
     return ca.vertcat(mean, upper_triangle(cov))
+
+
+def _scalar_update(mean: ca.SX, cov: ca.SX, h: ca.SX, innovation: ca.SX,
+                   r: ca.SX) -> tuple[ca.SX, ca.SX]:
+    """One scalar measurement update (row ``h``, noise variance ``r``): ``K = P h^T / (h P h^T +
+    r)``, the mean by ``K`` times the innovation, the covariance in Joseph's form."""
+    gain = cov @ h.T / (h @ cov @ h.T + r)
+    keep = ca.SX.eye(N_NAV) - gain @ h
+    return mean + gain * innovation, keep @ cov @ keep.T + r * (gain @ gain.T)
 
 
 def nav_seed_current(nav: ca.SX, settings: ca.SX) -> ca.SX:
@@ -175,11 +180,7 @@ def nav_seed_current(nav: ca.SX, settings: ca.SX) -> ca.SX:
     for axis in range(2):
         h = ca.SX.zeros(1, N_NAV)
         h[0, 2 + axis], h[0, 4 + axis] = 1, -1
-        innovation = 0 - h @ mean
-        gain = cov @ h.T / (h @ cov @ h.T + r)
-        mean = mean + gain * innovation
-        keep = ca.SX.eye(N_NAV) - gain @ h
-        cov = keep @ cov @ keep.T + r * (gain @ gain.T)
+        mean, cov = _scalar_update(mean, cov, h, 0 - h @ mean, r)
     return ca.vertcat(mean, upper_triangle(cov))
 
 
@@ -389,16 +390,20 @@ def mission_step(variant, s: ca.SX, u_copy_input: ca.SX, noise: ca.SX, *args: ca
                   * ca.sqrt((4 * n_fit - 2) / (n_fit * (n_fit + 1))))
     by_line = ca.logic_and(wait_over, ca.norm_2(surfaced_at - target)
                            + CONFIRM_SIGMAS * ca.sqrt(2) * line_sigma <= mission["capture_radius"])
-    confirmed = ca.logic_and(ca.logic_and(open_wait, wp_index < n_wp), ca.logic_or(by_filter, by_line))
+    #    (not in a period whose underwater capture already moved the target on)
+    confirmed = ca.logic_and(ca.logic_and(ca.logic_and(open_wait, ca.logic_not(advance)), wp_index < n_wp),
+                             ca.logic_or(by_filter, by_line))
     new["surface_distance"] = ca.if_else(surfaced, true_to_target, ms["surface_distance"])
     new["confirmed"] = ca.if_else(confirmed, 1, ca.if_else(surfaced, 0, ms["confirmed"]))
     new["waypoint"] = wp_index + ca.if_else(confirmed, 1, 0)
     new["capture_distance"] = ca.if_else(
         confirmed, ca.if_else(by_filter, true_to_target, new["surface_distance"]),
         new["capture_distance"])
-    #    (no dive is started past the time limit: the mission ends at that wait)
+    #    (no dive is started that the time limit would cut shorter than a surface wait: the
+    #    mission ends at this wait instead of in a segment too short for its DAC)
     late = ca.logic_and(ca.logic_and(wait_over, status == 0),
-                        ca.logic_and(t >= mission["max_time"], new["waypoint"] < n_wp))
+                        ca.logic_and(t + mission["gps_wait"] >= mission["max_time"],
+                                     new["waypoint"] < n_wp))
     status = ca.if_else(late, 3, status)
     done = ca.logic_and(wait_over, ca.logic_or(new["waypoint"] >= n_wp, status >= 2))
     new_phase = ca.if_else(go_up, ASCENT, ca.if_else(top, DESCENT, ca.if_else(

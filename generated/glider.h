@@ -1163,7 +1163,7 @@ int glider_guidance_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_
  * Outputs (res[i]):
  *   0. s_next[163]: step state after the period
  *   1. out[162]: record of the period (manifest: rollout)
- * Cost: 7691 CasADi instructions. Work: sz_arg 16, sz_res 2, sz_iw 0, sz_w 516. Returns 0 on success.
+ * Cost: 7694 CasADi instructions. Work: sz_arg 16, sz_res 2, sz_iw 0, sz_w 517. Returns 0 on success.
  */
 int glider_step_mission_bc_exact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -1191,7 +1191,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  * Outputs (res[i]):
  *   0. s_next[182]: step state after the period
  *   1. out[162]: record of the period (manifest: rollout)
- * Cost: 9125 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 566. Returns 0 on success.
+ * Cost: 9128 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 567. Returns 0 on success.
  */
 int glider_step_mission_bc_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);

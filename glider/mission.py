@@ -141,7 +141,7 @@ class Mission:
         Time at the surface and between its GPS fixes (s; the wait is a whole number of intervals).
     deploy_wait : float
         Time at the surface at the deployment, before the first dive (s; a whole number of
-        intervals; default: ``gps_wait``). Its fixes give the surface drift, the first dive's
+        intervals; a file's default: its ``gps_wait``). Its fixes give the surface drift, the first dive's
         current prior (``navigation.surface_prior``).
     gps_noise : float
         A fix's error (m, per axis, Gaussian; the simulated truth).
@@ -419,6 +419,9 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
         r.fail("limits.max_depth", f"must be more than 0.5 m below yo.max_depth ({max_depth} m), "
                f"got {abort_depth}")
     max_time = r.number(limits, "max_time", "limits.max_time", positive=True)
+    if deploy_wait >= max_time:
+        r.fail("surfacing.deploy_wait", f"must be shorter than limits.max_time ({max_time:g} s), got "
+               f"{deploy_wait:g} s")
 
     current = Current()
     if "current" in data:
@@ -656,7 +659,8 @@ def _initial_state(m: Mission, p: Params, meta: dict, sensors: SensorModel,
     cov = np.diag(variances)
     upper = [cov[i, j] for i in range(6) for j in range(i, 6)]
     mission_state = dict.fromkeys(vector("mission_state"), 0.0)
-    mission_state.update(phase=3.0, dive_north=m.start[0], dive_east=m.start[1])
+    mission_state.update(phase=3.0, dive_north=m.start[0], dive_east=m.start[1],
+                         surface_distance=math.hypot(first[0] - m.start[0], first[1] - m.start[1]))
     blocks = {"x": x0, "actuator": u0, "x_copy": copy, "copy_actuator": u0,
               "robust_state": np.zeros(len(vector("robust_state"))), "observer_state": z_hat,
               "sensor_buffer": np.repeat(y0, len(vector("sensor_buffer")) // y0.size),

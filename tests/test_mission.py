@@ -208,7 +208,7 @@ def test_the_deployments_wait_gives_the_first_dive_its_current(prior):
     c = np.c_[r["nav.c_north"], r["nav.c_east"]][first_dive + 1]
     s = np.c_[r["nav.s_north"], r["nav.s_east"]][first_dive + 1]
     true = np.array([0.02, 0.05])
-    # 31 fixes over 300 s at 3 m: the drift's slope has 0.9 cm/s error per axis (1 sigma)
+    # 31 fixes over 300 s at 3 m: the drift's slope has 0.6 cm/s error per axis (1 sigma)
     assert np.abs(s - true).max() < 0.03
     if prior:
         assert np.abs(c - s).max() < 0.01          # c takes the drift; s keeps its own estimate
@@ -217,11 +217,11 @@ def test_the_deployments_wait_gives_the_first_dive_its_current(prior):
         assert np.abs(c).max() < 1e-12
 
 
-def test_a_capture_is_confirmed_at_any_fix_of_the_wait():
-    """The survey whose first surfacing's first fix falls short of confirming the capture: a
-    later fix of the same wait confirms it, and no segment is degenerate (when only the first fix
-    could confirm, this glider dived at the end of the wait, turned up at once inside half the
-    capture radius and surfaced again 0.15 s later)."""
+def test_a_surfacing_whose_first_fix_falls_short_makes_no_degenerate_segment():
+    """The survey whose first surfacing's first fix falls short of confirming the capture: the
+    rest of the wait confirms it (a later fix, or the line through the fixes), and no segment is
+    degenerate (when only the first fix could confirm, this glider dived at the end of the wait,
+    turned up at once inside half the capture radius and surfaced again 0.15 s later)."""
     base = glider.mission.load_mission("lake-survey")
     m = replace(base, deploy_wait=300.0, seed=1)
     r = run_mission(m)
@@ -329,43 +329,75 @@ def test_the_energy_account():
     assert final["total"] == pytest.approx(pump + mass + tail + hotel, rel=1e-9)
 
 
-@pytest.mark.parametrize("offset, confirmed", [((-5.0, 3.0), True), ((-10.0, 7.0), False)])
-def test_a_capture_is_confirmed_where_the_glider_surfaced(offset, confirmed):
-    """At the end of a surface wait whose fixes did not confirm the capture, the line through them
-    does when the point it puts the surfacing at is within the radius by two of its standard
-    deviations (13 fixes of 3 m: 1.57 m per axis, so 4.45 m): 5.8 m from the waypoint of a 15 m
-    radius confirms it (and the mission, one waypoint, is done), 12.2 m does not. The true
-    distance recorded for the capture is the one at the surfacing."""
-    m = short()
-    setup = prepare_mission(m)
+def _wait_state(m, setup, **mission_state):
+    """The step's state at ``clock`` 10000 with the mission state's fields changed; the blocks'
+    offsets."""
     meta = loop_variant(setup.variant)
     sizes = layout_sizes(meta["state_layout"])
     at = {name: sum(n for _, n in sizes[:i]) for i, (name, _) in enumerate(sizes)}
     names = vector("mission_state")
     s = setup.initial.copy()
-    clock = 10000
-    t = clock * m.dt
-    s[at["clock"]] = clock
-    point = np.array(m.waypoints[0]) + np.array(offset)
+    s[at["clock"]] = 10000
+    block = slice(at["mission_state"], at["mission_state"] + len(names))
+    state = dict(zip(names, s[block], strict=True))
+    state.update(mission_state)
+    s[block] = [state[n] for n in names]
+    return s, at, block, names
+
+
+@pytest.mark.parametrize("distance, confirmed", [(10.0, True), (11.0, False)])
+def test_a_capture_is_confirmed_where_the_glider_surfaced(distance, confirmed):
+    """At the end of a surface wait whose fixes did not confirm the capture, the line through them
+    does when the point it puts the *surfacing* at is within the radius by two of its standard
+    deviations (13 fixes of 3 m: 1.57 m per axis, 2 sqrt(2) of it 4.45 m): the glider came up
+    10 m from the waypoint of a 15 m radius (confirmed; the mission, one waypoint, is done) or
+    11 m (not), and drifted 0.15 m/s away during the wait, 28 m from it at the last fix. The true
+    distance recorded for the capture is the one at the surfacing."""
+    m = replace(short(), gps_wait=120.0)
+    setup = prepare_mission(m)
+    t = 10000 * m.dt
+    point = np.array(m.waypoints[0]) + np.array([-distance, 0.0])
     taus = np.arange(13) * 10.0
-    state = dict(zip(names, s[at["mission_state"]:at["mission_state"] + len(names)], strict=True))
-    state.update(phase=3.0, t_surface=t - m.gps_wait - 90.0, profile=7.0, waypoint=0.0, confirmed=0.0,
-                 next_fix=t + 10.0, fit_n=13.0, fit_t=taus.sum(), fit_tt=(taus**2).sum(),
-                 fit_north=13 * point[0], fit_t_north=taus.sum() * point[0],
-                 fit_east=13 * point[1], fit_t_east=taus.sum() * point[1], surface_distance=7.0,
-                 capture_distance=0.0, status=0.0, done=0.0)
-    s[at["mission_state"]:at["mission_state"] + len(names)] = [state[n] for n in names]
-    m_wait = replace(m, gps_wait=120.0)
-    step = function(f"glider_step_{setup.variant}", **{**setup.arguments, "mission": m_wait.array()},
-                    dt=m.dt)
+    north = point[0] - 0.15 * taus                      # drifting away, to the south
+    s, at, block, names = _wait_state(
+        m, setup, phase=3.0, t_surface=t - 120.0, profile=7.0, waypoint=0.0, confirmed=0.0,
+        next_fix=t + 10.0, fit_n=13.0, fit_t=taus.sum(), fit_tt=(taus**2).sum(),
+        fit_north=north.sum(), fit_t_north=(taus * north).sum(), fit_east=13 * point[1],
+        fit_t_east=taus.sum() * point[1], surface_distance=7.0, capture_distance=0.0, status=0.0,
+        done=0.0)
+    step = function(f"glider_step_{setup.variant}", **setup.arguments, dt=m.dt)
     after = step.evaluate(s=s, u_copy=np.zeros(3), noise=np.zeros(11))["s_next"]
-    new = dict(zip(names, after[at["mission_state"]:at["mission_state"] + len(names)], strict=True))
-    assert new["fixes"] == state["fixes"]                  # no fix in this period
+    new = dict(zip(names, after[block], strict=True))
+    assert new["fixes"] == 0                               # no fix in this period
     if confirmed:
         assert new["waypoint"] == 1 and new["done"] == 1 and new["status"] == 1
         assert new["capture_distance"] == 7.0
     else:
         assert new["waypoint"] == 0 and new["done"] == 0 and new["phase"] == 2
+
+
+@pytest.mark.parametrize("already", [False, True])
+def test_a_wait_confirms_one_capture(already):
+    """Two waypoints 2 m apart, the filter at the second with a small covariance, a fix due: the
+    fix confirms the target (the second waypoint, the first being done) unless this wait has
+    already confirmed one."""
+    m = replace(short(waypoints=[{"north": 150.0, "east": 0.0}, {"north": 152.0, "east": 0.0}]),
+                gps_wait=120.0)
+    setup = prepare_mission(m)
+    t = 10000 * m.dt
+    s, at, block, names = _wait_state(
+        m, setup, phase=3.0, t_surface=t - 50.0, profile=7.0, waypoint=1.0,
+        confirmed=float(already), next_fix=t, status=0.0, done=0.0)
+    nav = np.r_[152.0, 0.0, 0, 0, 0, 0]
+    cov = np.diag([0.5, 0.5, 1e-4, 1e-4, 1e-4, 1e-4])
+    s[at["nav_state"]:at["nav_state"] + 27] = np.r_[nav, [cov[i, j] for i in range(6)
+                                                          for j in range(i, 6)]]
+    step = function(f"glider_step_{setup.variant}", **setup.arguments, dt=m.dt)
+    noise = np.zeros(11)
+    after = step.evaluate(s=s, u_copy=np.zeros(3), noise=noise)["s_next"]
+    new = dict(zip(names, after[block], strict=True))
+    assert new["fixes"] == dict(zip(names, s[block], strict=True))["fixes"] + 1
+    assert new["waypoint"] == (1 if already else 2)
 
 
 def test_the_rollout_is_its_step_and_chunking_changes_nothing():
@@ -438,6 +470,24 @@ def test_a_mission_out_of_time_at_the_surface_ends_there():
     assert max(s["dac_error"] for s in r.segments) < 0.05, r.segment_table()
 
 
+@pytest.mark.parametrize("left", [20.0, 60.0])
+def test_no_dive_is_started_that_the_time_limit_would_cut_short(left):
+    """A surface wait that ends less than a surface wait (30 s here) before the time limit ends
+    the mission there (status: time limit) rather than start a dive the limit would turn back at
+    once, a segment too short for its DAC; with more time left the glider dives, and the limit
+    turns it back at least a wait later."""
+    m = replace(short(), max_time=10000.0)
+    base = run_mission(m)
+    assert len(base.segments) >= 2, base.segment_table()
+    dive = base.segments[1]["dive"]
+    r = run_mission(replace(m, max_time=dive + left))
+    assert r.status == "aborted: time limit", r.segment_table()
+    if left < m.gps_wait:
+        assert len(r.segments) == 1 and r.duration <= dive + m.dt + 1e-6, r.segment_table()
+    else:
+        assert len(r.segments) == 2 and r.segments[1]["duration"] >= m.gps_wait, r.segment_table()
+
+
 BAD_FILES = [
     ("extra = 1\n", "[extra] unknown key"),
     ("", "[yo] table is missing", "yo"),
@@ -462,6 +512,8 @@ BAD_FILES = [
     ("", "[surfacing.deploy_wait] must be a whole number of gps_interval",
      ("surfacing", "deploy_wait", 95.0)),
     ("", "[navigation.surface_prior] must be true or false", ("navigation", "surface_prior", 1)),
+    ("", "[surfacing.deploy_wait] must be shorter than limits.max_time",
+     ("surfacing", "deploy_wait", 3000.0)),
     ("", "[navigation.shear_sigma] must be non-negative", ("navigation", "shear_sigma", -0.1)),
 ]
 
