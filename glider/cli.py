@@ -177,10 +177,11 @@ def _cmd_mission(args: argparse.Namespace) -> int:
     from .plots import mission_figure, save_figure
 
     mission = load_mission(args.file)
-    if args.seed is not None:
+    if args.seed is not None or args.prior_current is not None:
         from dataclasses import replace
 
-        mission = replace(mission, seed=args.seed)
+        mission = replace(mission, seed=mission.seed if args.seed is None else args.seed,
+                          prior_current=args.prior_current or mission.prior_current)
     if not args.no_netcdf and not args.compare:
         from .netcdf import _engine, xarray_module
 
@@ -401,11 +402,21 @@ def _positive_number(text: str) -> float:
     return value
 
 
-def _vector3(text: str) -> tuple[float, float, float]:
-    parts = text.split(",")
-    if len(parts) != 3:
-        raise argparse.ArgumentTypeError(f"must be three numbers N,E,D, got {text!r}")
+def _numbers(text: str, names: str) -> tuple[float, ...]:
+    """Comma-separated numbers, as many as ``names`` (e.g. "N,E,D") has."""
+    parts, count = text.split(","), len(names.split(","))
+    if len(parts) != count:
+        words = {2: "two", 3: "three"}
+        raise argparse.ArgumentTypeError(f"must be {words[count]} numbers {names}, got {text!r}")
     return tuple(_number(p) for p in parts)
+
+
+def _vector2(text: str) -> tuple[float, float]:
+    return _numbers(text, "N,E")
+
+
+def _vector3(text: str) -> tuple[float, float, float]:
+    return _numbers(text, "N,E,D")
 
 
 def _number(text: str) -> float:
@@ -493,6 +504,9 @@ def build_parser() -> argparse.ArgumentParser:
                          help="uniform current (m/s), replacing the mission's")
     mission.add_argument("--current-profile", default=None, metavar="CSV",
                          help="depth profile of the current (CSV with depth, east, north columns)")
+    mission.add_argument("--prior-current", type=_vector2, default=None, metavar="N,E",
+                         help="a prior of the depth-averaged current (m/s; an ADCP cast, the last "
+                              "deployment's DAC), replacing the mission's navigation.prior_current")
     mission.add_argument("--no-netcdf", action="store_true",
                          help="skip the NetCDF file (which needs the 'netcdf' extra)")
     mission.add_argument("--compare", nargs="+", default=None, metavar="RULES",

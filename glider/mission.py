@@ -60,7 +60,8 @@ SECTION_KEYS = {
     "run": {"dt", "law", "actuators", "seed", "record_period", "observer_init_error", "robust"},
     "guidance": {"m0", "rp1", "heading_gain", "rate_gain", "delta_max", "inflexion_lead"},
     "navigation": {"gps_sigma", "velocity_sigma", "heading_sigma", "current_q", "surface_q",
-                   "position_sigma", "current_sigma", "surface_prior", "shear_sigma"},
+                   "position_sigma", "current_sigma", "surface_prior", "shear_sigma",
+                   "prior_current", "prior_current_sigma"},
 }
 """The keys each table of a mission file may hold."""
 
@@ -173,7 +174,11 @@ class Mission:
     navigation : dict
         The navigation filter's noise model and its start (``gps_sigma``, ``velocity_sigma``,
         ``heading_sigma``, ``current_q``, ``surface_q``, ``position_sigma``, ``current_sigma``,
-        ``surface_prior`` (0/1), ``shear_sigma``).
+        ``surface_prior`` (0/1), ``shear_sigma``, ``prior_current_sigma``).
+    prior_current : (float, float) or None
+        A pilot's prior of the depth-averaged current (north, east; m/s: an ADCP cast, the last
+        deployment's DAC), with ``navigation["prior_current_sigma"]`` per axis; None: zero with
+        ``current_sigma``.
     vehicle : str
         The vehicle it is made for ("" for the default).
     platform : str
@@ -212,6 +217,7 @@ class Mission:
     robust: dict = field(default_factory=dict)
     guidance: dict = field(default_factory=dict)
     navigation: dict = field(default_factory=dict)
+    prior_current: tuple[float, float] | None = None
     vehicle: str = ""
     platform: str = "glider"
     start_time: str = "2025-06-02T08:00:00Z"
@@ -473,8 +479,16 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
     navigation = _defaults("navigation")
     navigation["gps_sigma"] = gps_noise if gps_noise > 0 else 0.1
     table = r.table(data, "navigation")
+    prior_current = None
     for key in table:
-        if key == "surface_prior":
+        if key == "prior_current":
+            value = table[key]
+            if (not isinstance(value, list) or len(value) != 2
+                    or any(isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v)
+                           for v in value)):
+                r.fail("navigation.prior_current", f"must be [north, east] (m/s), got {value!r}")
+            prior_current = (float(value[0]), float(value[1]))
+        elif key == "surface_prior":
             if not isinstance(table[key], bool):
                 r.fail("navigation.surface_prior", f"must be true or false, got {table[key]!r}")
             navigation[key] = float(table[key])
@@ -491,7 +505,7 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
         gps_noise=gps_noise, surface_depth=surface_depth, abort_depth=abort_depth,
         max_time=max_time, current=current, dt=dt, law=law, actuators=actuators, seed=seed,
         record_period=record_period, observer_init_error=init_error, robust=robust,
-        guidance=guidance,
+        guidance=guidance, prior_current=prior_current,
         navigation=navigation, vehicle=data.get("vehicle", ""), platform=platform,
         start_time=start_time, source=str(path))
 
@@ -656,6 +670,9 @@ def _initial_state(m: Mission, p: Params, meta: dict, sensors: SensorModel,
     nav = m.navigation
     mean = np.array([m.start[0], m.start[1], 0, 0, 0, 0], dtype=float)
     variances = np.array([nav["position_sigma"] ** 2] * 2 + [nav["current_sigma"] ** 2] * 4)
+    if m.prior_current is not None:
+        mean[2:4] = m.prior_current
+        variances[2:4] = nav["prior_current_sigma"] ** 2
     cov = np.diag(variances)
     upper = [cov[i, j] for i in range(6) for j in range(i, 6)]
     mission_state = dict.fromkeys(vector("mission_state"), 0.0)

@@ -217,6 +217,23 @@ def test_the_deployments_wait_gives_the_first_dive_its_current(prior):
         assert np.abs(c).max() < 1e-12
 
 
+def test_a_pilots_prior_current_starts_the_filter():
+    """``navigation.prior_current`` starts the filter's depth-averaged current there, with
+    ``prior_current_sigma``; given the true current, the first segment's error before its fix is
+    a few percent instead of the current over the speed (22 % without)."""
+    m = short(navigation={"surface_prior": False, "prior_current": [0.02, 0.05]})
+    assert m.prior_current == (0.02, 0.05) and m.navigation["prior_current_sigma"] == 0.01
+    setup = prepare_mission(m)
+    sizes = layout_sizes(loop_variant(setup.variant)["state_layout"])
+    at = {name: sum(n for _, n in sizes[:i]) for i, (name, _) in enumerate(sizes)}
+    mean, cov = _unpack(setup.initial[at["nav_state"]:at["nav_state"] + 27])
+    np.testing.assert_array_equal(mean[2:4], [0.02, 0.05])
+    np.testing.assert_allclose(np.diag(cov)[2:6], [0.01**2, 0.01**2, 0.2**2, 0.2**2], rtol=1e-15)
+    with_prior = run_mission(m).segments[0]["error_percent"]
+    without = run_mission(short()).segments[0]["error_percent"]
+    assert with_prior < 5 and without > 15, (with_prior, without)
+
+
 def test_a_surfacing_whose_first_fix_falls_short_makes_no_degenerate_segment():
     """The survey whose first surfacing's first fix falls short of confirming the capture: the
     rest of the wait confirms it (a later fix, or the line through the fixes), and no segment is
@@ -512,6 +529,7 @@ BAD_FILES = [
     ("", "[surfacing.deploy_wait] must be a whole number of gps_interval",
      ("surfacing", "deploy_wait", 95.0)),
     ("", "[navigation.surface_prior] must be true or false", ("navigation", "surface_prior", 1)),
+    ("", "[navigation.prior_current] must be [north, east]", ("navigation", "prior_current", [0.1])),
     ("", "[surfacing.deploy_wait] must be shorter than limits.max_time",
      ("surfacing", "deploy_wait", 3000.0)),
     ("", "[navigation.shear_sigma] must be non-negative", ("navigation", "shear_sigma", -0.1)),
@@ -679,13 +697,15 @@ def test_the_command_line(tmp_path):
     path.write_text(_toml(SHORT))
     out = tmp_path / "out"
     run = subprocess.run([sys.executable, "-m", "glider", "mission", str(path), "--out", str(out),
-                          "--no-progress"], capture_output=True, text=True)
+                          "--no-progress", "--prior-current", "0.02,0.05"], capture_output=True,
+                         text=True)
     assert run.returncode == 0, run.stderr
     for name in ("mission.nc", "mission.png", "mission.md", "mission.json", "glider-run.json"):
         assert (out / name).is_file(), name
     assert "| segment |" in run.stdout and "within the radius" in run.stdout
     report = json.loads((out / "mission.json").read_text())
     assert report["summary"]["status"] == "complete"
+    assert report["segments"][0]["error_percent"] < 5            # the prior current was used
     data = json.loads(json.dumps(SHORT))
     data["limits"]["max_time"] = 150.0
     path.write_text(_toml(data))
