@@ -137,7 +137,6 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
 def _cmd_simulate(args: argparse.Namespace) -> int:
     from .experiment import markdown_table, metrics_rows, save_run
-    from .field import Current, read_profile_csv
     from .plots import save_figure, scenario_figure
     from .scenario import load_scenario
     from .simulate import simulate
@@ -145,10 +144,8 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     params = load_params(args.params)
     scenario = load_scenario(args.scenario)
     inputs = {"vehicle": params.source, "scenario": scenario.source}
-    current = None
-    if args.current is not None or args.current_profile is not None:
-        profile = read_profile_csv(args.current_profile) if args.current_profile else ()
-        current = Current(args.current or (0.0, 0.0, 0.0), profile=profile)
+    current = _current(args)
+    if current is not None:
         inputs["current_profile"] = args.current_profile
     with OutputDir(args.out, args.command, inputs) as out:
         results = []
@@ -171,8 +168,18 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     return _diverged(results, args.allow_diverged)
 
 
-def _cmd_mission(args: argparse.Namespace) -> int:
+def _current(args: argparse.Namespace):
+    """The ``--current`` / ``--current-profile`` flags as a :class:`~glider.field.Current`
+    (None when neither is given)."""
     from .field import Current, read_profile_csv
+
+    if args.current is None and args.current_profile is None:
+        return None
+    profile = read_profile_csv(args.current_profile) if args.current_profile else ()
+    return Current(args.current or (0.0, 0.0, 0.0), profile=profile)
+
+
+def _cmd_mission(args: argparse.Namespace) -> int:
     from .mission import load_mission, prepare_mission, run_mission
     from .plots import mission_figure, save_figure
 
@@ -188,10 +195,7 @@ def _cmd_mission(args: argparse.Namespace) -> int:
         xarray_module()
         _engine()
     params = load_params(args.params or mission.vehicle or None)
-    current = None
-    if args.current is not None or args.current_profile is not None:
-        profile = read_profile_csv(args.current_profile) if args.current_profile else ()
-        current = Current(args.current or (0.0, 0.0, 0.0), profile=profile)
+    current = _current(args)
     inputs = {"mission": mission.source, "vehicle": params.source,
               "current_profile": args.current_profile}
     if args.compare:
