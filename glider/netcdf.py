@@ -338,6 +338,7 @@ def mission_dataset(result: MissionResult):
                         "tangent plane)"),
         "current": (f"uniform (north, east, down) {list(m.current.uniform)} m/s; profile "
                     f"(depth, east, north) {[list(r) for r in m.current.profile]}"),
+        "navigation_prior": _prior_text(m),
         "energy_total_J": float(e["total"]), "energy_pump_J": float(e["pump"]),
         "energy_mass_J": float(e["mass"]), "energy_tail_J": float(e["tail"]),
         "energy_hotel_J": float(e["hotel"]),
@@ -345,6 +346,18 @@ def mission_dataset(result: MissionResult):
                     "water while it takes GPS fixes (docs/model.md, section 10)."),
     }
     return ds
+
+
+def _prior_text(m) -> str:
+    """What the navigation filter knew of the current before the first dive (the first segment's
+    error rests on it)."""
+    nav = m.navigation
+    pilot = ("none (0 +- {:g} m/s)".format(nav["current_sigma"]) if m.prior_current is None else
+             "north {:g}, east {:g} +- {:g} m/s".format(*m.prior_current, nav["prior_current_sigma"]))
+    drift = (f"fused, with {nav['shear_sigma']:g} m/s for the shear" if nav["surface_prior"] > 0.5
+             else "not used")
+    return (f"depth-averaged current before the first dive: pilot's prior {pilot}; surface drift of "
+            f"the {m.deploy_wait:g} s deployment wait {drift}")
 
 
 def write_netcdf(result: MissionResult, path: Path | str) -> Path:

@@ -650,6 +650,9 @@ def test_the_netcdf_file(tmp_path, flown):
                  "u_true", "v_true", "position_error_before_fix", "segment_energy"):
         assert name in ds.variables, name
     assert ds.attrs["featureType"] == "trajectory"
+    assert ds.attrs["navigation_prior"] == ("depth-averaged current before the first dive: pilot's "
+                                            "prior none (0 +- 0.2 m/s); surface drift of the 30 s "
+                                            "deployment wait not used")
     assert ds.attrs["format_version"] == "IOOS_Glider_NetCDF_v2.0.nc"
     assert "CF-1.8" in ds.attrs["Conventions"] and "ACDD-1.3" in ds.attrs["Conventions"]
     assert ds["trajectory"].attrs["cf_role"] == "trajectory_id"
