@@ -267,7 +267,7 @@ def mission_step(variant, s: ca.SX, u_copy_input: ca.SX, noise: ca.SX, *args: ca
     """One period of a mission loop (module docstring): ``(s_next, record)``. ``u_copy_input``
     is unused (guidance computes the copy's input); ``noise`` is the measurement noise followed by
     the GPS fix's error (north, east; m); ``args`` the variant's constants, then ``dt``."""
-    from .closed_loop import _symbolic, offset
+    from .closed_loop import _symbolic, backstepping_law, offset
 
     c = dict(zip([name for name, _ in variant.constants], args[:-1], strict=True))
     dt = args[-1]
@@ -336,8 +336,9 @@ def mission_step(variant, s: ca.SX, u_copy_input: ca.SX, noise: ca.SX, *args: ca
     #    the depth-averaged current of the segment that ended at its surfacing
     prior = nav
     nav = ca.if_else(fix, nav_update(nav, gps, c["navigation"]), nav)
+    nav_settings = named(c["navigation"], NAV_SETTINGS)
     seed = ca.logic_and(ca.logic_and(wait_over, ca.logic_not(deployed)),
-                        named(c["navigation"], NAV_SETTINGS)["surface_prior"] > 0.5)
+                        nav_settings["surface_prior"] > 0.5)
     nav = ca.if_else(seed, nav_seed_current(nav, c["navigation"]), nav)
     new["fixes"] = ms["fixes"] + ca.if_else(fix, 1, 0)
     new["gps_north"] = ca.if_else(fix, gps[0], ms["gps_north"])
@@ -386,8 +387,7 @@ def mission_step(variant, s: ca.SX, u_copy_input: ca.SX, noise: ca.SX, *args: ca
     #    or, at the end of the wait, where it surfaced: the line through all the wait's fixes at
     #    the surfacing (its error per axis gps_sigma sqrt((4n - 2) / (n (n + 1))) for n fixes)
     n_fit = ca.if_else(new["fit_n"] > 0, new["fit_n"], 1)
-    line_sigma = (named(c["navigation"], NAV_SETTINGS)["gps_sigma"]
-                  * ca.sqrt((4 * n_fit - 2) / (n_fit * (n_fit + 1))))
+    line_sigma = nav_settings["gps_sigma"] * ca.sqrt((4 * n_fit - 2) / (n_fit * (n_fit + 1)))
     by_line = ca.logic_and(wait_over, ca.norm_2(surfaced_at - target)
                            + CONFIRM_SIGMAS * ca.sqrt(2) * line_sigma <= mission["capture_radius"])
     #    (not in a period whose underwater capture already moved the target on)
@@ -428,15 +428,8 @@ def mission_step(variant, s: ca.SX, u_copy_input: ca.SX, noise: ca.SX, *args: ca
     pose, pose_dot, pose_ddot = _symbolic("pose")(xc, u_copy, p)
 
     # 5. the law on the dead-reckoned estimate, the actuators, the energy
-    seen = obs.estimated_state(z_hat, y, 1)
-    if variant.law == "bc_robust":
-        out = robust.robust_controller(seen, pose, pose_dot, pose_ddot, gains, c["robust_gains"], p,
-                                       blocks["robust_state"], dt)
-        seen = out["x_seen"]
-    else:
-        ctrl = _symbolic(variant.law.split("_")[1])
-        out = dict(zip(ctrl.name_out(), ctrl(seen, pose, pose_dot, pose_ddot, gains, p),
-                       strict=True))
+    out, seen = backstepping_law(variant, obs.estimated_state(z_hat, y, 1), pose, pose_dot,
+                                 pose_ddot, gains, c, p, blocks, dt)
     u = field.actuate(blocks["actuator"], out["u"], c["actuators"], p_plant)
     u = ca.if_else(frozen, blocks["actuator"], u)
     surface_flag = ca.if_else(frozen, 1, 0)

@@ -217,6 +217,12 @@ def test_the_deployments_wait_gives_the_first_dive_its_current(prior):
         assert np.abs(c).max() < 1e-12
 
 
+def _offsets(setup) -> dict[str, int]:
+    """Where each block of the mission loop's state starts."""
+    sizes = layout_sizes(loop_variant(setup.variant)["state_layout"])
+    return {name: sum(n for _, n in sizes[:i]) for i, (name, _) in enumerate(sizes)}
+
+
 def test_a_pilots_prior_current_starts_the_filter():
     """``navigation.prior_current`` starts the filter's depth-averaged current there, with
     ``prior_current_sigma``; given the true current, the first segment's error before its fix is
@@ -224,8 +230,7 @@ def test_a_pilots_prior_current_starts_the_filter():
     m = short(navigation={"surface_prior": False, "prior_current": [0.02, 0.05]})
     assert m.prior_current == (0.02, 0.05) and m.navigation["prior_current_sigma"] == 0.01
     setup = prepare_mission(m)
-    sizes = layout_sizes(loop_variant(setup.variant)["state_layout"])
-    at = {name: sum(n for _, n in sizes[:i]) for i, (name, _) in enumerate(sizes)}
+    at = _offsets(setup)
     mean, cov = _unpack(setup.initial[at["nav_state"]:at["nav_state"] + 27])
     np.testing.assert_array_equal(mean[2:4], [0.02, 0.05])
     np.testing.assert_allclose(np.diag(cov)[2:6], [0.01**2, 0.01**2, 0.2**2, 0.2**2], rtol=1e-15)
@@ -349,9 +354,7 @@ def test_the_energy_account():
 def _wait_state(m, setup, **mission_state):
     """The step's state at ``clock`` 10000 with the mission state's fields changed; the blocks'
     offsets."""
-    meta = loop_variant(setup.variant)
-    sizes = layout_sizes(meta["state_layout"])
-    at = {name: sum(n for _, n in sizes[:i]) for i, (name, _) in enumerate(sizes)}
+    at = _offsets(setup)
     names = vector("mission_state")
     s = setup.initial.copy()
     s[at["clock"]] = 10000
