@@ -38,6 +38,7 @@ import glider
 from derive import catalog  # noqa: F401  (declares the functions)
 from derive.export import function_sources
 from derive.registry import REGISTRY
+from glider._manifest import manifest
 from glider._native import function
 from glider.export import HostLibrary, export_c, run_in_loop
 from glider.loops import LoopSpec
@@ -116,10 +117,19 @@ def in_the_loop(libraries: dict, actuators=None, laws=LAWS) -> list[dict]:
     return rows
 
 
-class _Raw:
-    """One generated function of a shared library, called on its own buffers (ctypes)."""
+def _signature(name: str) -> tuple[list[int], list[int]]:
+    """Sizes of a generated function's inputs and outputs, from the generated manifest."""
+    entry = manifest()["functions"][name]
+    return ([a["rows"] * a["cols"] for a in entry["inputs"]],
+            [a["rows"] * a["cols"] for a in entry["outputs"]])
 
-    def __init__(self, lib, name: str, sizes_in, sizes_out, dtype) -> None:
+
+class _Raw:
+    """One generated function of a shared library, called on its own buffers (ctypes); its
+    buffers' sizes are the manifest's."""
+
+    def __init__(self, lib, name: str, dtype) -> None:
+        sizes_in, sizes_out = _signature(name)
         self.fn, self.dtype = getattr(lib, name), dtype
         self.ins = [np.zeros(n, dtype) for n in sizes_in]
         self.outs = [np.zeros(n, dtype) for n in sizes_out]
@@ -171,14 +181,13 @@ def _loop(lib, absolute, dtype, scenario: str, form: str, offset: float) -> np.n
     """The package's closed loop with the exact law and the observer as raw float32/64 calls."""
     setup = prepare(scenario, LoopSpec("bc", "exact", "observer"), RunOptions())
     a = setup.arguments
-    n_p = a["p"].size
-    law = _Raw(lib, "glider_controller_exact", [12, 4, 4, 4, 9, n_p], [3, 3, 5, 5, 3, 2, 15, 8], dtype)
+    law = _Raw(lib, "glider_controller_exact", dtype)
     if form == "local":
-        estimate = _Raw(lib, "glider_observer_estimate_local", [6, 3, 9, 4], [12], dtype)
-        step = _Raw(lib, "glider_observer_step_local", [6, 3, 9, 3, n_p, 4, 1], [6], dtype)
+        estimate = _Raw(lib, "glider_observer_estimate_local", dtype)
+        step = _Raw(lib, "glider_observer_step_local", dtype)
     else:
-        estimate = _Raw(absolute, "glider_observer_estimate", [6, 9, 4], [12], dtype)
-        step = _Raw(absolute, "glider_observer_step", [6, 9, 3, n_p, 4, 1], [6], dtype)
+        estimate = _Raw(absolute, "glider_observer_estimate", dtype)
+        step = _Raw(absolute, "glider_observer_step", dtype)
     pose, measure = function("glider_pose", p=setup.params), function("glider_measure")
     plant, copy = RK4Plant(setup.plant_params, setup.dt, 1), RK4Plant(setup.params, setup.dt, 1)
     shift = np.array([offset, offset, 0.0])
@@ -253,12 +262,11 @@ def _robust_loop(lib, absolute, scenario: str, case: dict) -> np.ndarray:
     dtype = np.float32
     setup = prepare(scenario, LoopSpec("bc", "robust", "observer"), RunOptions())
     a = setup.arguments
-    n_p, n_state = a["p"].size, len(glider._manifest.vector("robust_state"))
-    law = _Raw(absolute, "glider_controller_robust", [12, 4, 4, 4, 9, 4, n_p, n_state, 1],
-               [3, 3, 5, 5, 3, 2, 15, 8, 12], dtype)
-    update = _Raw(absolute, "glider_robust_update", [n_state, 12, 3, 15, 3, 4, n_p, 1], [n_state], dtype)
-    estimate = _Raw(lib, "glider_observer_estimate_local", [6, 3, 9, 4], [12], dtype)
-    step = _Raw(lib, "glider_observer_step_local", [6, 3, 9, 3, n_p, 4, 1], [6], dtype)
+    n_state = len(glider._manifest.vector("robust_state"))
+    law = _Raw(absolute, "glider_controller_robust", dtype)
+    update = _Raw(absolute, "glider_robust_update", dtype)
+    estimate = _Raw(lib, "glider_observer_estimate_local", dtype)
+    step = _Raw(lib, "glider_observer_step_local", dtype)
     pose, measure = function("glider_pose", p=setup.params), function("glider_measure")
     plant, copy = RK4Plant(setup.plant_params, setup.dt, 1), RK4Plant(setup.params, setup.dt, 1)
     offset = case.get("position_offset", 0.0)

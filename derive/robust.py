@@ -89,7 +89,7 @@ def _command(seen: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, gains: ca.SX, rgai
     # the tracking quantities and their rates on fresh symbols, then evaluated at the seen state
     xs = ca.SX.sym("x", _N)
     pds, dpds, ddpds = ca.SX.sym("pd", 4), ca.SX.sym("dpd", 4), ca.SX.sym("ddpd", 4)
-    trk = tracking(xs, pds, dpds, gains, p_vec, smooth=g["smooth"])
+    trk = tracking(xs, pds, dpds, gains, p_vec, smooth=g["smooth"], depth_scale=g["depth_scale"])
     u = ca.SX.sym("u", 3)
     rates = zeta_rates(xs, u, pds, dpds, ddpds, gains, p_vec, trk)
     inner = ca.Function("robust_inner", [xs, pds, dpds, ddpds, gains, rgains, p_vec],

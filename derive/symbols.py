@@ -75,11 +75,12 @@ PID_CHANNELS = ("z_e", "xi", "psi_e")
 PID_GAINS = tuple(f"{c}_{k}" for c in PID_CHANNELS for k in ("kp", "ki", "kd"))
 """kp, ki (1/s), kd (s) per channel, in the units of input per error."""
 
-ROBUST_GAINS = ("w_d", "tau_angle", "tau_rate", "smooth")
+ROBUST_GAINS = ("w_d", "tau_angle", "tau_rate", "smooth", "depth_scale")
 """The robust law's own settings (``docs/robust.md``): bandwidth of the disturbance estimator on the
 zeta-chain (1/s; 0: none), time constants of the measurement filter for depth and the angles and
-for the velocities and rates (s; 0: none), and the smooth look-behind weight (1) instead of the
-paper's switch at eps (0)."""
+for the velocities and rates (s; 0: none), the smooth look-behind weight (1) instead of the
+paper's switch at eps (0), and the depth error (m) beyond which the hybrid error's planar term
+fades (depth before planar position; 0: none)."""
 ROBUST_STATE = (("started", "d_hat1", "d_hat2", "d_hat3", "zeta_hat1", "zeta_hat2", "zeta_hat3")
                 + tuple(f"{n}_pred" for n in STATE))
 """The robust law's memory: whether it has run (0/1), the disturbance estimate on each row of the

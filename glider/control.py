@@ -214,12 +214,16 @@ class RobustGains(NamedVector):
         Time constant of the measurement filter on the velocities and rates (s; 0: none).
     smooth : float
         1: the smooth look-behind weight; 0: the paper's switch at eps.
+    depth_scale : float
+        Depth error (m) beyond which the hybrid error's planar term fades, as
+        ``1 / (1 + (z_e / depth_scale)^2)``: depth before planar position (0: none).
     """
 
     w_d: float
     tau_angle: float
     tau_rate: float
     smooth: float
+    depth_scale: float
 
     VECTOR = "robust_gains"
 
@@ -232,7 +236,7 @@ class RobustGains(NamedVector):
     @classmethod
     def off(cls) -> RobustGains:
         """Every addition off: the robust law is then the exact law."""
-        return cls(0.0, 0.0, 0.0, 0.0)
+        return cls(0.0, 0.0, 0.0, 0.0, 0.0)
 
     def validate(self) -> RobustGains:
         """Raise :class:`GainError` unless every setting is finite and non-negative, ``smooth``

@@ -166,8 +166,8 @@ class Mission:
     observer_init_error : float
         The velocity observer starts from ``1 - observer_init_error`` times the true velocity.
     robust : dict
-        Overrides of the robust law's settings (``w_d``, ``tau_angle``, ``tau_rate``, ``smooth``;
-        default: the packaged ones).
+        Overrides of the robust law's settings (``w_d``, ``tau_angle``, ``tau_rate``, ``smooth``,
+        ``depth_scale``; default: the packaged ones).
     guidance : dict
         The copy's dive setting and heading loop (``m0``, ``rp1``, ``heading_gain``,
         ``rate_gain``, ``delta_max``, ``inflexion_lead``).

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 
+import casadi as ca
 import numpy as np
 import pytest
 
@@ -42,6 +43,31 @@ def test_nominal_performance_is_kept(params, scenario):
     assert robust["z_e"] <= max(1.2 * exact["z_e"], 1e-4), (robust["z_e"], exact["z_e"])
 
 
+class _DepthFirstRates:
+    """d zeta/dt of the robust law's zeta-chain with depth first (``depth_scale`` > 0), by
+    automatic differentiation of derive.tracking in the CasADi virtual machine (the generated
+    glider_zeta_rates is the paper's chain)."""
+
+    def __init__(self, params, depth_scale: float):
+        from derive.tracking import tracking, zeta_rates
+        x, u = ca.SX.sym("x", 12), ca.SX.sym("u", 3)
+        pd, dpd, ddpd = ca.SX.sym("pd", 4), ca.SX.sym("dpd", 4), ca.SX.sym("ddpd", 4)
+        gains, p = ca.SX.sym("gains", 9), ca.SX.sym("p", params.array().size)
+        trk = tracking(x, pd, dpd, gains, p, smooth=ca.SX(0.0), depth_scale=ca.SX(depth_scale))
+        exact = zeta_rates(x, u, pd, dpd, ddpd, gains, p, trk).exact
+        self._f = ca.Function("zeta_dot", [x, u, pd, dpd, ddpd, gains, p], [exact])
+        self._gains, self._p = glider.BacksteppingGains.default().array(), params.array()
+
+    def evaluate(self, x, u, pd, dpd, ddpd):
+        return {"zeta_dot": np.asarray(self._f(x, u, pd, dpd, ddpd, self._gains, self._p)).ravel()}
+
+
+def _zeta_rates(params, depth_scale: float):
+    if depth_scale == 0.0:
+        return function("glider_zeta_rates", p=params, gains=glider.BacksteppingGains.default())
+    return _DepthFirstRates(params, depth_scale)
+
+
 def _nominal_run(params, gains: RobustGains, steps: int, offset: np.ndarray):
     """The robust controller stepped by hand against the nominal RK4 plant (ideal actuators)."""
     u_copy = np.array([0.05, 0.005, 0.5])
@@ -49,7 +75,7 @@ def _nominal_run(params, gains: RobustGains, steps: int, offset: np.ndarray):
     x = xc + offset
     rk4 = function("glider_rk4", p=params, h=0.02)
     pose = function("glider_pose", p=params)
-    rates = function("glider_zeta_rates", p=params, gains=glider.BacksteppingGains.default())
+    rates = _zeta_rates(params, gains.depth_scale)
     ctrl = glider.BacksteppingController(params, law="robust", robust_gains=gains)
     ctrl.reset()
     rows = []
@@ -67,12 +93,16 @@ def _nominal_run(params, gains: RobustGains, steps: int, offset: np.ndarray):
     return rows
 
 
-def test_closed_loop_identity_on_the_nominal_plant(params):
+@pytest.mark.parametrize("depth_scale", [0.0, 0.03])
+def test_closed_loop_identity_on_the_nominal_plant(params, depth_scale):
     """The robust law solves zeta' = -k zeta - d_hat: at every sample of an unsaturated run on the
     nominal plant, the true d zeta/dt at the applied input (generated glider_zeta_rates, paper's
     look-behind: smooth = 0) equals it to 1e-9 relative; the estimate d_hat, which sees only the
-    zero-order hold's discretisation, stays below 2 % of k zeta's scale."""
-    gains = RobustGains(w_d=1.0, tau_angle=0.5, tau_rate=0.3, smooth=0.0)
+    zero-order hold's discretisation, stays below 2 % of k zeta's scale. With depth first
+    (depth_scale > 0, of the order of the start's depth offset so that the weight moves) the
+    zeta-chain is another one, and the identity holds for it (its rates by automatic
+    differentiation of derive.tracking in the CasADi virtual machine)."""
+    gains = RobustGains(w_d=1.0, tau_angle=0.5, tau_rate=0.3, smooth=0.0, depth_scale=depth_scale)
     offset = np.array([-0.4, 0.3, 0.05, 0.02, 0.0, 0.1, 0, 0, 0, 0, 0, 0])
     rows = _nominal_run(params, gains, 500, offset)
     k = glider.BacksteppingGains.default()
@@ -129,7 +159,7 @@ def test_the_smooth_look_behind_is_continuous_through_eps(params):
             bearing = x[5] + 2.0                              # target well off the heading
             pd = np.array([x[0] + rho * math.cos(bearing), x[1] + rho * math.sin(bearing), x[2], x[4]])
             out = law.evaluate(x=x, pd=pd, dpd=np.zeros(4), ddpd=np.zeros(4), dt=0.02,
-                               robust_gains=RobustGains(0.0, 0.0, 0.0, smooth),
+                               robust_gains=RobustGains(0.0, 0.0, 0.0, smooth, 0.0),
                                robust_state=np.zeros(19))
             psi.append(out["errors"][1])
         jumps[smooth] = abs(psi[1] - psi[0])
@@ -181,3 +211,19 @@ def test_a_small_seeded_campaign_ranks_the_robust_law_first_on_the_spiral(params
     for loop, other in stats.items():
         assert robust[0] < other[0] and robust[1] < other[1], (loop, robust, other)
     assert robust[2] * 4 <= stats["bc-exact+obs"][2], (robust, stats["bc-exact+obs"])
+
+
+def test_depth_first_ends_the_sawtooth_limit_cycle_with_the_vehicle_pump(params):
+    """The nominal plant in still water with full state, the vehicle's actuators (a 5 g/s pump)
+    and the copy at half their rates, from the sawtooth's start offset: with the hybrid error's
+    planar term at full weight the law flattens the glide to catch up, its buoyancy saturates and
+    it settles into a limit cycle a leg out of phase (metres of depth RMS after 150 s); with depth
+    first (depth_scale = 0.05 m) the same law tracks to centimetres."""
+    from glider.field import Actuators
+    vehicle = Actuators.of(params)
+    copy = Actuators(tuple(r * 0.5 for r in vehicle.rate), vehicle.tau)
+    runs = {ds: glider.simulate("sawtooth", "bc-robust", params=params, actuators="vehicle",
+                                copy_actuators=copy, robust_gains={"depth_scale": ds}).metrics["rms_after"]
+            for ds in (0.0, 0.05)}
+    assert runs[0.0]["z_e"] > 1.0 and runs[0.0]["rho_e"] > 5.0, runs[0.0]
+    assert runs[0.05]["z_e"] < 0.01 and runs[0.05]["rho_e"] < 0.05, runs[0.05]

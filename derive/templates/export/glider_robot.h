@@ -106,7 +106,10 @@ typedef struct glider_config {
                                                     filter's time constants for depth and the
                                                     angles, for the velocities and rates; 0:
                                                     none), smooth (1: the smooth look-behind, 0:
-                                                    the paper's switch at eps) */
+                                                    the paper's switch at eps), depth_scale (m,
+                                                    depth first: the depth error beyond which
+                                                    the hybrid error's planar term fades; 0:
+                                                    none) */
 #endif
     glider_real dt;                          /**< control period (s): the observer's RK4 step, the
                                                   PID's sample time, the robust law's period */

@@ -77,11 +77,11 @@ static const casadi_int casadi_s0[3] = {31, 1, 1};
 static const casadi_int casadi_s1[3] = {12, 1, 1};
 static const casadi_int casadi_s2[3] = {3, 1, 1};
 static const casadi_int casadi_s3[3] = {3, 5, 1};
-static const casadi_int casadi_s4[3] = {4, 1, 1};
+static const casadi_int casadi_s4[3] = {5, 1, 1};
 static const casadi_int casadi_s5[3] = {34, 1, 1};
 static const casadi_int casadi_s6[3] = {1, 1, 1};
 
-/* glider_robust_update_local:(robust_state[31],x[12],zeta[3],F[3x5],u[3],robust_gains[4],p[34],dt)->(robust_state_next[31]) */
+/* glider_robust_update_local:(robust_state[31],x[12],zeta[3],F[3x5],u[3],robust_gains[5],p[34],dt)->(robust_state_next[31]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)iw; (void)w; (void)mem;
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
@@ -1572,7 +1572,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   2. zeta[3]: [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3]: the input the actuators applied over the period
- *   5. robust_gains[4]: the robust law's estimator bandwidth (1/s), filter time constants (s), smooth switch [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
+ *   5. robust_gains[5]: the robust law's estimator bandwidth (1/s), filter time constants (s), smooth switch [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
  *   6. p[34]: vehicle parameters and actuator limits, in manifest order [constant: GLIDER_CONST(.., P, ..); baked as GLIDER_BAKED_P_<i>]
  *   7. dt[1]: control period (s) [constant: GLIDER_CONST(.., DT, ..); baked as GLIDER_BAKED_DT_<i>]
  * Outputs (res[i]):

@@ -181,13 +181,14 @@ enum {
     GLIDER_PID_GAINS_psi_e_ki = 7,
     GLIDER_PID_GAINS_psi_e_kd = 8
 };
-/* robust_gains[4]: w_d tau_angle tau_rate smooth */
-#define GLIDER_N_ROBUST_GAINS 4
+/* robust_gains[5]: w_d tau_angle tau_rate smooth depth_scale */
+#define GLIDER_N_ROBUST_GAINS 5
 enum {
     GLIDER_ROBUST_GAINS_w_d = 0,
     GLIDER_ROBUST_GAINS_tau_angle = 1,
     GLIDER_ROBUST_GAINS_tau_rate = 2,
-    GLIDER_ROBUST_GAINS_smooth = 3
+    GLIDER_ROBUST_GAINS_smooth = 3,
+    GLIDER_ROBUST_GAINS_depth_scale = 4
 };
 /* pid_state[7]: int_z_e int_xi int_psi_e prev_z_e prev_xi prev_psi_e started */
 #define GLIDER_N_PID_STATE 7
@@ -335,7 +336,10 @@ typedef struct glider_config {
                                                     filter's time constants for depth and the
                                                     angles, for the velocities and rates; 0:
                                                     none), smooth (1: the smooth look-behind, 0:
-                                                    the paper's switch at eps) */
+                                                    the paper's switch at eps), depth_scale (m,
+                                                    depth first: the depth error beyond which
+                                                    the hybrid error's planar term fades; 0:
+                                                    none) */
 #endif
     glider_real dt;                          /**< control period (s): the observer's RK4 step, the
                                                   PID's sample time, the robust law's period */
