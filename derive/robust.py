@@ -54,7 +54,32 @@ def _parts(state: ca.SX) -> dict[str, ca.SX]:
     return {"started": s["started"],
             "d_hat": ca.vertcat(s["d_hat1"], s["d_hat2"], s["d_hat3"]),
             "zeta_hat": ca.vertcat(s["zeta_hat1"], s["zeta_hat2"], s["zeta_hat3"]),
-            "x_pred": state[7:7 + _N]}
+            "x_pred": state[7:7 + _N], "m0_shed": s["m0_shed"]}
+
+
+def governed_limits(p_vec: ca.SX, shed: ca.SX) -> tuple[ca.SX, ca.SX]:
+    """The input limits with m0's scaled by ``1 - shed`` (the buoyancy governor's memory)."""
+    lower, upper = limits(p_vec)
+    keep = 1 - shed
+    return (ca.vertcat(keep * lower[0], lower[1], lower[2]),
+            ca.vertcat(keep * upper[0], upper[1], upper[2]))
+
+
+def governor_step(shed: ca.SX, u: ca.SX, rgains: ca.SX, p_vec: ca.SX, dt: ca.SX) -> ca.SX:
+    """One period of the buoyancy governor from the applied input ``u``: while the movable mass
+    is held at a limit (within 0.1 % of its range) and pushes the same way as the buoyancy (a
+    dive nose-down and heavy, a climb nose-up and light), m0's authority is shed at ``m0_shed``
+    (fraction of its limit per second), else restored at ``m0_restore``; never below
+    ``m0_floor`` of the limit. Why: the movable mass's moment does not grow with speed, the
+    hydrodynamic and Munk moments it fights do; a plant whose pitch the mass cannot hold at this
+    speed holds it at a lower one (docs/robust.md, section 5)."""
+    g = named(rgains, ROBUST_GAINS)
+    lower, upper = limits(p_vec)
+    tol = 1e-3 * (upper[1] - lower[1])
+    at_limit = ca.logic_or(u[1] >= upper[1] - tol, u[1] <= lower[1] + tol)
+    pushing = ca.logic_and(at_limit, u[0] * u[1] > 0)
+    rate = ca.if_else(pushing, g["m0_shed"], -g["m0_restore"])
+    return ca.fmin(ca.fmax(shed + dt * rate, 0), ca.fmax(1 - g["m0_floor"], 0))
 
 
 def filtered_state(x: ca.SX, predicted: ca.SX, started: ca.SX, rgains: ca.SX, dt: ca.SX) -> ca.SX:
@@ -102,7 +127,8 @@ def _command(seen: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, gains: ca.SX, rgai
     u_simple, _ = simplified_law(table_s, gamma_s)
     gamma = -table[:, 4] - k_second * zeta - d_hat
     u_raw, singular, no_root = exact_law(table, gamma, u_simple[2])
-    lower, upper = limits(p_vec)
+    shed = ca.if_else(parts["started"] > 0, parts["m0_shed"], 0)
+    lower, upper = governed_limits(p_vec, shed)
     finite = all_finite(u_raw, table, zeta, errors, d_hat, seen)
     u_sat = guarded(ca.fmin(ca.fmax(u_raw, lower), upper), finite, p_vec)
     flags = ca.vertcat(ca.fabs(u_sat - u_raw) > 0, singular, ca.fabs(ca.cos(seen[4])) < COS_FLAG,
@@ -121,11 +147,14 @@ def robust_update(state: ca.SX, x_seen: ca.SX, zeta: ca.SX, table: ca.SX, u: ca.
     parts = _parts(state)
     zeta_hat_next, d_hat_next = _estimator_step(parts, zeta, table, u, rgains, dt)
     predicted = rk4_step(x_seen, u, p_vec, dt)
-    finite = all_finite(zeta_hat_next, d_hat_next, predicted)
+    shed_next = governor_step(ca.if_else(parts["started"] > 0, parts["m0_shed"], 0), u, rgains,
+                              p_vec, dt)
+    finite = all_finite(zeta_hat_next, d_hat_next, predicted, shed_next)
     started_next = ca.if_else(finite, 1, 0)
     return ca.vertcat(started_next, ca.if_else(finite, d_hat_next, ca.DM.zeros(3)),
                       ca.if_else(finite, zeta_hat_next, ca.DM.zeros(3)),
-                      ca.if_else(finite, predicted, ca.DM.zeros(_N)))
+                      ca.if_else(finite, predicted, ca.DM.zeros(_N)),
+                      ca.if_else(finite, shed_next, 0))
 
 
 def _estimator_step(parts: dict[str, ca.SX], zeta: ca.SX, table: ca.SX, u: ca.SX, rgains: ca.SX,
@@ -160,7 +189,8 @@ def _local_parts(state: ca.SX) -> dict[str, ca.SX]:
     return {"started": s["started"],
             "d_hat": ca.vertcat(s["d_hat1"], s["d_hat2"], s["d_hat3"]),
             "zeta_hat": ca.vertcat(s["zeta_hat1"], s["zeta_hat2"], s["zeta_hat3"]),
-            "offset": state[7:7 + _N], "last": state[7 + _N:7 + 2 * _N]}
+            "offset": state[7:7 + _N], "last": state[7 + _N:7 + 2 * _N],
+            "m0_shed": s["m0_shed"]}
 
 
 def filtered_state_local(x: ca.SX, offset: ca.SX, last: ca.SX, started: ca.SX, rgains: ca.SX,
@@ -201,9 +231,12 @@ def robust_update_local(state: ca.SX, x: ca.SX, zeta: ca.SX, table: ca.SX, u: ca
                                             rgains, dt)
     zeta_hat_next, d_hat_next = _estimator_step(parts, zeta, table, u, rgains, dt)
     offset_next = correction + rk4_increment(seen, u, p_vec, dt)
-    finite = all_finite(zeta_hat_next, d_hat_next, offset_next, x)
+    shed_next = governor_step(ca.if_else(parts["started"] > 0, parts["m0_shed"], 0), u, rgains,
+                              p_vec, dt)
+    finite = all_finite(zeta_hat_next, d_hat_next, offset_next, x, shed_next)
     started_next = ca.if_else(finite, 1, 0)
     return ca.vertcat(started_next, ca.if_else(finite, d_hat_next, ca.DM.zeros(3)),
                       ca.if_else(finite, zeta_hat_next, ca.DM.zeros(3)),
                       ca.if_else(finite, offset_next, ca.DM.zeros(_N)),
-                      ca.if_else(finite, x, ca.DM.zeros(_N)))
+                      ca.if_else(finite, x, ca.DM.zeros(_N)),
+                      ca.if_else(finite, shed_next, 0))

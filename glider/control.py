@@ -217,6 +217,13 @@ class RobustGains(NamedVector):
     depth_scale : float
         Depth error (m) beyond which the hybrid error's planar term fades, as
         ``1 / (1 + (z_e / depth_scale)^2)``: depth before planar position (0: none).
+    m0_shed : float
+        Buoyancy governor: the rate (fraction of m0's limit per second; 0: none) at which m0's
+        authority is shed while the movable mass is held at a limit pushing the same way as m0.
+    m0_restore : float
+        The rate at which it is restored otherwise (fraction of the limit per second).
+    m0_floor : float
+        The fraction of m0's limit the governor never goes below (at most 1).
     """
 
     w_d: float
@@ -224,6 +231,9 @@ class RobustGains(NamedVector):
     tau_rate: float
     smooth: float
     depth_scale: float
+    m0_shed: float
+    m0_restore: float
+    m0_floor: float
 
     VECTOR = "robust_gains"
 
@@ -236,7 +246,7 @@ class RobustGains(NamedVector):
     @classmethod
     def off(cls) -> RobustGains:
         """Every addition off: the robust law is then the exact law."""
-        return cls(0.0, 0.0, 0.0, 0.0, 0.0)
+        return cls(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
     def validate(self) -> RobustGains:
         """Raise :class:`GainError` unless every setting is finite and non-negative, ``smooth``
@@ -249,6 +259,8 @@ class RobustGains(NamedVector):
                 raise GainError(f"robust gain {f.name} must be non-negative, got {value!r}")
         if self.smooth not in (0.0, 1.0):
             raise GainError(f"robust gain smooth must be 0 or 1, got {self.smooth!r}")
+        if self.m0_floor > 1:
+            raise GainError(f"robust gain m0_floor must be at most 1, got {self.m0_floor!r}")
         return self
 
 

@@ -72,7 +72,8 @@ NAN_APPLIED_PERIOD = 90
 ``SKIP_APPLIED_EVERY`` (the next control step then takes the command), and a non-finite one at
 period ``NAN_APPLIED_PERIOD`` (refused: the same)."""
 STATUS_ENOSTEP, STATUS_EINVAL = -5, -1
-MEMORY_BLOCKS = (("started", 1), ("d_hat", 3), ("zeta_hat", 3), ("d_pred", 12), ("last", 12))
+MEMORY_BLOCKS = (("started", 1), ("d_hat", 3), ("zeta_hat", 3), ("d_pred", 12), ("last", 12),
+                 ("m0_shed", 1))
 """The robust law's memory (vector ``robust_local``) as the golden test compares it."""
 
 
@@ -445,7 +446,8 @@ def _robust_law_cases(oracle: _Oracle, scenarios, runs, rng, q, limits) -> tuple
     bad[5] = math.nan  # psi: the safe input, and the memory restarts
     law_in.append(bad)
     for row in law_in:
-        x, ref, memory, u = row[0:12], row[12:24], row[24:55], row[55:58]
+        n_memory = len(vector("robust_local"))
+        x, ref, memory, u = row[0:12], row[12:24], row[24:24 + n_memory], row[24 + n_memory:27 + n_memory]
         out = oracle.law_outputs(x, ref[0:4], ref[4:8], ref[8:12], memory)
         status = 1 if out["flags"][oracle.flag] else 0
         nxt, bit = oracle.advance(memory, x, out["zeta"], out["F"], u)
@@ -512,8 +514,8 @@ def _golden_source(params: Params, law: str, law_function: str, update_function:
     sequences["two"] = (init, ys, refs, rows)
     rtol, atol = (FLOAT32_RTOL, FLOAT32_ATOL) if single else (DOUBLE_RTOL, 0.0)
     blocks = _sequence_blocks(oracle.robust)
-    law_inputs = ("x[12] pose[4] pose_dot[4] pose_ddot[4]" + (" robust_state[31] u_applied[3]"
-                                                              if oracle.robust else ""))
+    memory = f" robust_state[{len(vector('robust_local'))}] u_applied[3]"
+    law_inputs = "x[12] pose[4] pose_dot[4] pose_ddot[4]" + (memory if oracle.robust else "")
     law_outputs = ("u u_raw errors rates zeta lyapunov F (column-major) flags" + (
         " x_seen robust_state_next status" if oracle.robust else ""))
     parts = [
@@ -799,7 +801,7 @@ class HostLibrary:
             The state the law is given.
         pose, pose_dot, pose_ddot : array_like (4,)
             The reference.
-        memory : array_like (31,), optional
+        memory : array_like (robust_local,), optional
             The robust law's memory (vector ``robust_local``; default zeros, a fresh start).
         """
         ref, out = self._reference(pose, pose_dot, pose_ddot), self.Output()
@@ -822,7 +824,7 @@ class HostLibrary:
 
         Parameters
         ----------
-        memory : array_like (31,)
+        memory : array_like (robust_local,)
             Its memory before the period.
         x : array_like (12,)
             The state the law was given.

@@ -102,11 +102,12 @@ def random_mission_state(rng, x):
 
 
 def random_robust_state(rng, x):
-    """The robust law's memory: started (mostly), a disturbance estimate, the estimator's zeta and
-    a predicted state near ``x``."""
+    """The robust law's memory: started (mostly), a disturbance estimate, the estimator's zeta, a
+    predicted state near ``x`` and the buoyancy governor's shed fraction (zero or in (0, 0.7))."""
     return np.r_[[float(rng.uniform() < 0.8)], rng.uniform(-0.05, 0.05, 3), rng.uniform(-0.1, 0.1, 3),
                  x + np.r_[rng.uniform(-0.05, 0.05, 3), rng.uniform(-0.02, 0.02, 3),
-                           rng.uniform(-0.01, 0.01, 6)]]
+                           rng.uniform(-0.01, 0.01, 6)],
+                 [rng.choice([0.0, rng.uniform(0.0, 0.7)])]]
 
 
 def random_robust_local(rng, x):
@@ -115,7 +116,7 @@ def random_robust_local(rng, x):
     absolute = random_robust_state(rng, x)
     last = x + np.r_[rng.uniform(-0.02, 0.02, 3), rng.uniform(-0.01, 0.01, 3),
                      rng.uniform(-0.005, 0.005, 6)]
-    return np.r_[absolute[:7], absolute[7:] - last, last]
+    return np.r_[absolute[:7], absolute[7:19] - last, last, absolute[19:]]
 
 
 def random_current(rng):
@@ -217,7 +218,8 @@ def sample_inputs(name: str, signature: dict, rng: np.random.Generator, params, 
         "gradient": lambda: rng.uniform(-0.02, 0.02, 3) * np.r_[1, 1, 0],
         "rate": lambda: rng.uniform(-1e-4, 1e-4, 3) * np.r_[1, 1, 0],
         "robust_gains": lambda: np.r_[rng.uniform(0, 2), rng.uniform(0, 2, 2), float(rng.uniform() < 0.7),
-                                      rng.choice([0.0, rng.uniform(0.02, 1.0)])],
+                                      rng.choice([0.0, rng.uniform(0.02, 1.0)]), rng.uniform(0, 0.2),
+                                      rng.uniform(0, 0.05), rng.uniform(0, 1)],
         "robust_state": lambda: (random_robust_local(rng, x) if kinds["robust_state"] == "robust_local"
                                  else random_robust_state(rng, x)),
         "x_seen": lambda: x + rng.normal(0, 0.005, 12),

@@ -19,6 +19,7 @@ import glider
 from derive import catalog, embedded  # noqa: F401  (catalog declares the functions)
 from derive import export as derive_export
 from derive.registry import REGISTRY, Spec, laws
+from glider._manifest import vector
 from glider._native import function
 from glider.cli import main
 from glider.errors import ArgumentError
@@ -196,7 +197,7 @@ def test_local_observer_matches_the_observer(name, lib, params, p_vec, rng):
 
 def _local_memory(absolute: np.ndarray, last: np.ndarray) -> np.ndarray:
     """The measurement-centred memory of the package's robust memory, relative to ``last``."""
-    return np.r_[absolute[:7], absolute[7:] - last, last]
+    return np.r_[absolute[:7], absolute[7:19] - last, last, absolute[19:]]
 
 
 def test_local_robust_law_is_the_robust_law(lib, params, p_vec, rng):
@@ -221,7 +222,7 @@ def test_local_robust_law_is_the_robust_law(lib, params, p_vec, rng):
         nxt_local = update_local(robust_state=_local_memory(absolute, last), x=inputs["x"],
                                  **common)["robust_state_next"]
         assert np.array_equal(nxt_local[19:31], inputs["x"] if nxt[0] else np.zeros(12))
-        rebuilt = np.r_[nxt_local[:7], nxt_local[7:19] + nxt_local[19:31]]
+        rebuilt = np.r_[nxt_local[:7], nxt_local[7:19] + nxt_local[19:31], nxt_local[31:]]
         worst["memory"] = max(worst["memory"], relative_error(rebuilt, nxt))
     assert max(worst.values()) <= 1e-12, worst
 
@@ -238,7 +239,8 @@ def test_local_robust_law_takes_a_heading_that_wraps(params):
     law = function("glider_controller_robust_local", **constants)
     update = function("glider_robust_update_local", **{k: v for k, v in constants.items()
                                                        if k != "gains"})
-    memory = {"continuous": np.zeros(31), "wrapped": np.zeros(31)}
+    size = len(vector("robust_local"))
+    memory = {"continuous": np.zeros(size), "wrapped": np.zeros(size)}
     for k in range(run.x.shape[0]):
         outs = {}
         for form in memory:

@@ -3,6 +3,7 @@ plant, what each addition does, and a small seeded campaign that ranks it."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import casadi as ca
@@ -11,6 +12,7 @@ import pytest
 
 import glider
 from glider import RobustGains
+from glider._manifest import vector
 from glider._native import function
 from glider.control import ReferencePoint
 from glider.field import Actuators
@@ -102,7 +104,7 @@ def test_closed_loop_identity_on_the_nominal_plant(params, depth_scale):
     (depth_scale > 0, of the order of the start's depth offset so that the weight moves) the
     zeta-chain is another one, and the identity holds for it (its rates by automatic
     differentiation of derive.tracking in the CasADi virtual machine)."""
-    gains = RobustGains(w_d=1.0, tau_angle=0.5, tau_rate=0.3, smooth=0.0, depth_scale=depth_scale)
+    gains = dataclasses.replace(RobustGains.default(), smooth=0.0, depth_scale=depth_scale)
     offset = np.array([-0.4, 0.3, 0.05, 0.02, 0.0, 0.1, 0, 0, 0, 0, 0, 0])
     rows = _nominal_run(params, gains, 500, offset)
     k = glider.BacksteppingGains.default()
@@ -159,8 +161,8 @@ def test_the_smooth_look_behind_is_continuous_through_eps(params):
             bearing = x[5] + 2.0                              # target well off the heading
             pd = np.array([x[0] + rho * math.cos(bearing), x[1] + rho * math.sin(bearing), x[2], x[4]])
             out = law.evaluate(x=x, pd=pd, dpd=np.zeros(4), ddpd=np.zeros(4), dt=0.02,
-                               robust_gains=RobustGains(0.0, 0.0, 0.0, smooth, 0.0),
-                               robust_state=np.zeros(19))
+                               robust_gains=dataclasses.replace(RobustGains.off(), smooth=smooth),
+                               robust_state=np.zeros(len(vector("robust_state"))))
             psi.append(out["errors"][1])
         jumps[smooth] = abs(psi[1] - psi[0])
     assert jumps[0.0] > 0.1 and jumps[1.0] < 1e-4, jumps
@@ -219,7 +221,6 @@ def test_depth_first_ends_the_sawtooth_limit_cycle_with_the_vehicle_pump(params)
     planar term at full weight the law flattens the glide to catch up, its buoyancy saturates and
     it settles into a limit cycle a leg out of phase (metres of depth RMS after 150 s); with depth
     first (depth_scale = 0.05 m) the same law tracks to centimetres."""
-    from glider.field import Actuators
     vehicle = Actuators.of(params)
     copy = Actuators(tuple(r * 0.5 for r in vehicle.rate), vehicle.tau)
     runs = {ds: glider.simulate("sawtooth", "bc-robust", params=params, actuators="vehicle",
@@ -227,3 +228,55 @@ def test_depth_first_ends_the_sawtooth_limit_cycle_with_the_vehicle_pump(params)
             for ds in (0.0, 0.05)}
     assert runs[0.0]["z_e"] > 1.0 and runs[0.0]["rho_e"] > 5.0, runs[0.0]
     assert runs[0.05]["z_e"] < 0.01 and runs[0.05]["rho_e"] < 0.05, runs[0.05]
+
+
+def test_the_buoyancy_governor_sheds_and_restores(params):
+    """glider_robust_update's governor, one period at a time: with the movable mass at its upper
+    limit and m0 heavy (a dive that cannot pitch down further) the shed fraction grows by
+    dt * m0_shed; with the mass off its limit, or pushing against m0, it shrinks by
+    dt * m0_restore; it stays within [0, 1 - m0_floor]; m0_shed = m0_restore = 0 leave it at 0."""
+    gains = dataclasses.replace(RobustGains.default(), m0_shed=0.1, m0_restore=0.02, m0_floor=0.3)
+    update = function("glider_robust_update", robust_gains=gains, p=params)
+    names = vector("robust_state")
+    lo, hi = params.limits.lower, params.limits.upper
+    x = glider.steady_state(params, [0.05, 0.005, 0.0]).x
+
+    def shed_after(shed: float, u, g=gains) -> float:
+        memory = np.zeros(len(names))
+        memory[names.index("started")] = 1.0
+        memory[names.index("m0_shed")] = shed
+        start = names.index("x_pred")
+        memory[start:start + 12] = x
+        fn = update if g is gains else function("glider_robust_update", robust_gains=g, p=params)
+        out = fn.evaluate(robust_state=memory, x_seen=x, zeta=np.zeros(3), F=np.zeros((3, 5)),
+                          u=np.asarray(u, float), dt=0.5)["robust_state_next"]
+        return float(out[names.index("m0_shed")])
+
+    assert shed_after(0.2, [0.05, hi[1], 0.0]) == pytest.approx(0.25, abs=1e-12)    # dive, mass at limit
+    assert shed_after(0.2, [-0.05, lo[1], 0.0]) == pytest.approx(0.25, abs=1e-12)   # climb, mass at limit
+    assert shed_after(0.2, [0.05, 0.5 * hi[1], 0.0]) == pytest.approx(0.19, abs=1e-12)  # mass free
+    assert shed_after(0.2, [-0.05, hi[1], 0.0]) == pytest.approx(0.19, abs=1e-12)  # pushing against
+    assert shed_after(0.69, [0.05, hi[1], 0.0]) == pytest.approx(0.7, abs=1e-12)   # the floor
+    assert shed_after(0.005, [0.05, 0.0, 0.0]) == 0.0
+    off = dataclasses.replace(gains, m0_shed=0.0, m0_restore=0.0)
+    assert shed_after(0.0, [0.05, hi[1], 0.0], off) == 0.0
+
+
+def test_the_buoyancy_governor_leaves_the_wrong_branch(params):
+    """A plant with 8 % more m3 than modelled (a Munk moment about 30 % larger) on the spiral,
+    full state, the vehicle's actuators with the copy at half their rates: without the governor
+    the robust law ends with m0 and the movable mass at their limits, the pitch too flat and depth
+    lost by metres (4 m RMS after 150 s); with it (the packaged settings) m0 is shed until the
+    mass regains the pitch, and depth holds to decimetres (0.3 m), the planar error lower too."""
+    vehicle = Actuators.of(params)
+    copy = Actuators(tuple(r * 0.5 for r in vehicle.rate), vehicle.tau)
+    plant = params.replace(m3=params.m3 * 1.08)
+    runs = {shed: glider.simulate("spiral", "bc-robust", params=params, plant_params=plant,
+                                  actuators="vehicle", copy_actuators=copy,
+                                  robust_gains={"m0_shed": shed})
+            for shed in (0.0, RobustGains.default().m0_shed)}
+    off, on = runs.values()
+    assert off.metrics["rms_after"]["z_e"] > 3.0, off.metrics["rms_after"]
+    assert off.metrics["saturated_fraction"]["m0"] > 0.9, off.metrics["saturated_fraction"]
+    assert on.metrics["rms_after"]["z_e"] < 0.1 * off.metrics["rms_after"]["z_e"], on.metrics["rms_after"]
+    assert on.metrics["rms_after"]["rho_e"] < off.metrics["rms_after"]["rho_e"]

@@ -100,16 +100,16 @@ int glider_controller_robust_local_casadi_real_size(void) { return (int) sizeof(
 static const casadi_int casadi_s0[3] = {12, 1, 1};
 static const casadi_int casadi_s1[3] = {4, 1, 1};
 static const casadi_int casadi_s2[3] = {9, 1, 1};
-static const casadi_int casadi_s3[3] = {5, 1, 1};
+static const casadi_int casadi_s3[3] = {8, 1, 1};
 static const casadi_int casadi_s4[3] = {34, 1, 1};
-static const casadi_int casadi_s5[3] = {31, 1, 1};
+static const casadi_int casadi_s5[3] = {32, 1, 1};
 static const casadi_int casadi_s6[3] = {1, 1, 1};
 static const casadi_int casadi_s7[3] = {3, 1, 1};
-static const casadi_int casadi_s8[3] = {2, 1, 1};
-static const casadi_int casadi_s9[3] = {3, 5, 1};
-static const casadi_int casadi_s10[3] = {8, 1, 1};
+static const casadi_int casadi_s8[3] = {5, 1, 1};
+static const casadi_int casadi_s9[3] = {2, 1, 1};
+static const casadi_int casadi_s10[3] = {3, 5, 1};
 
-/* glider_controller_robust_local:(x[12],pd[4],dpd[4],ddpd[4],gains[9],robust_gains[5],p[34],robust_state[31],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
+/* glider_controller_robust_local:(x[12],pd[4],dpd[4],ddpd[4],gains[9],robust_gains[8],p[34],robust_state[32],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)iw; (void)w; (void)mem;
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
@@ -1121,8 +1121,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a039=(a039*a078);
   a151=(a139+a039);
   a014=arg[7]? arg[7][2] : 0;
-  a003=(a003?a014:0);
-  a151=(a151+a003);
+  a014=(a003?a014:0);
+  a151=(a151+a014);
   a146=(a146+a151);
   a151=(a131*a120);
   a141=(a141*a120);
@@ -1245,7 +1245,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a148=(a148*a102);
   a074=(a074+a148);
   a074=(a074+a039);
-  a074=(a074+a003);
+  a074=(a074+a014);
   a039=casadi_fabs(a066);
   a039=(a039<a116);
   a148=(a066<a002);
@@ -1397,10 +1397,10 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a110=(a110<a104);
   a110=(a110==a000);
   a143=(a143&&a110);
-  a003=casadi_fabs(a003);
-  a003=(a003<a104);
-  a003=(a003==a000);
-  a143=(a143&&a003);
+  a014=casadi_fabs(a014);
+  a014=(a014<a104);
+  a014=(a014==a000);
+  a143=(a143&&a014);
   a043=casadi_fabs(a043);
   a043=(a043<a104);
   a043=(a043==a000);
@@ -1453,36 +1453,41 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a043=(a043<a104);
   a043=(a043==a000);
   a143=(a143&&a043);
-  a043=GLIDER_CONST(arg[6], P, 28);
-  a000=casadi_fmax(a111,a043);
+  a043=arg[7]? arg[7][31] : 0;
+  a003=(a003?a043:0);
+  a000=(a000-a003);
+  a003=GLIDER_CONST(arg[6], P, 28);
+  a043=(a000*a003);
+  a043=casadi_fmax(a111,a043);
   a104=GLIDER_CONST(arg[6], P, 29);
-  a000=casadi_fmin(a000,a104);
-  a000=(a143?a000:0);
-  a003=(!a143);
-  a043=casadi_fmax(a002,a043);
-  a043=casadi_fmin(a043,a104);
-  a043=(a003?a043:0);
-  a000=(a000+a043);
-  if (res[0]!=0) res[0][0]=a000;
-  a043=GLIDER_CONST(arg[6], P, 30);
-  a104=casadi_fmax(a109,a043);
-  a110=GLIDER_CONST(arg[6], P, 31);
-  a104=casadi_fmin(a104,a110);
+  a000=(a000*a104);
+  a043=casadi_fmin(a043,a000);
+  a043=(a143?a043:0);
+  a000=(!a143);
+  a003=casadi_fmax(a002,a003);
+  a003=casadi_fmin(a003,a104);
+  a003=(a000?a003:0);
+  a043=(a043+a003);
+  if (res[0]!=0) res[0][0]=a043;
+  a003=GLIDER_CONST(arg[6], P, 30);
+  a104=casadi_fmax(a109,a003);
+  a014=GLIDER_CONST(arg[6], P, 31);
+  a104=casadi_fmin(a104,a014);
   a104=(a143?a104:0);
-  a043=casadi_fmax(a002,a043);
-  a043=casadi_fmin(a043,a110);
-  a043=(a003?a043:0);
-  a104=(a104+a043);
+  a003=casadi_fmax(a002,a003);
+  a003=casadi_fmin(a003,a014);
+  a003=(a000?a003:0);
+  a104=(a104+a003);
   if (res[0]!=0) res[0][1]=a104;
-  a043=GLIDER_CONST(arg[6], P, 32);
-  a110=casadi_fmax(a022,a043);
-  a082=GLIDER_CONST(arg[6], P, 33);
-  a110=casadi_fmin(a110,a082);
-  a143=(a143?a110:0);
-  a043=casadi_fmax(a002,a043);
-  a043=casadi_fmin(a043,a082);
-  a043=(a003?a043:0);
-  a143=(a143+a043);
+  a003=GLIDER_CONST(arg[6], P, 32);
+  a014=casadi_fmax(a022,a003);
+  a110=GLIDER_CONST(arg[6], P, 33);
+  a014=casadi_fmin(a014,a110);
+  a143=(a143?a014:0);
+  a003=casadi_fmax(a002,a003);
+  a003=casadi_fmin(a003,a110);
+  a003=(a000?a003:0);
+  a143=(a143+a003);
   if (res[0]!=0) res[0][2]=a143;
   if (res[1]!=0) res[1][0]=a111;
   if (res[1]!=0) res[1][1]=a109;
@@ -1533,10 +1538,10 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[6]!=0) res[6][12]=a088;
   if (res[6]!=0) res[6][13]=a139;
   if (res[6]!=0) res[6][14]=a147;
-  a000=(a000-a111);
-  a000=casadi_fabs(a000);
-  a000=(a002<a000);
-  if (res[7]!=0) res[7][0]=a000;
+  a043=(a043-a111);
+  a043=casadi_fabs(a043);
+  a043=(a002<a043);
+  if (res[7]!=0) res[7][0]=a043;
   a104=(a104-a109);
   a104=casadi_fabs(a104);
   a104=(a002<a104);
@@ -1557,7 +1562,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a036=(a036&&a123);
   if (res[7]!=0) res[7][5]=a036;
   if (res[7]!=0) res[7][6]=a031;
-  if (res[7]!=0) res[7][7]=a003;
+  if (res[7]!=0) res[7][7]=a000;
   if (res[8]!=0) res[8][0]=a018;
   if (res[8]!=0) res[8][1]=a021;
   if (res[8]!=0) res[8][2]=a011;
@@ -1581,9 +1586,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   2. dpd[4]: its first time derivative (m/s, rad/s)
  *   3. ddpd[4]: its second time derivative (m/s^2, rad/s^2)
  *   4. gains[9]: backstepping gains, in manifest order [constant: GLIDER_CONST(.., GAINS, ..); baked as GLIDER_BAKED_GAINS_<i>]
- *   5. robust_gains[5]: the robust law's estimator bandwidth (1/s), filter time constants (s), smooth switch [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
+ *   5. robust_gains[8]: the robust law's estimator bandwidth (1/s), filter time constants (s), smooth switch [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
  *   6. p[34]: vehicle parameters and actuator limits, in manifest order [constant: GLIDER_CONST(.., P, ..); baked as GLIDER_BAKED_P_<i>]
- *   7. robust_state[31]: the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state
+ *   7. robust_state[32]: the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state
  *   8. dt[1]: control period (s) [constant: GLIDER_CONST(.., DT, ..); baked as GLIDER_BAKED_DT_<i>]
  * Outputs (res[i]):
  *   0. u[3]: saturated input [m0 (kg), rp1 (m), delta (rad)]
@@ -1595,7 +1600,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8]: diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12]: the filtered state the law used
- * Cost: 1444 CasADi instructions. No work arrays (pass iw = w = 0, mem = 0). Returns 0.
+ * Cost: 1449 CasADi instructions. No work arrays (pass iw = w = 0, mem = 0). Returns 0.
  */
 int glider_controller_robust_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f0(arg, res, iw, w, mem);
@@ -1674,12 +1679,12 @@ const casadi_int* glider_controller_robust_local_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s7;
     case 1: return casadi_s7;
-    case 2: return casadi_s3;
-    case 3: return casadi_s3;
+    case 2: return casadi_s8;
+    case 3: return casadi_s8;
     case 4: return casadi_s7;
-    case 5: return casadi_s8;
-    case 6: return casadi_s9;
-    case 7: return casadi_s10;
+    case 5: return casadi_s9;
+    case 6: return casadi_s10;
+    case 7: return casadi_s3;
     case 8: return casadi_s0;
     default: return 0;
   }

@@ -181,14 +181,17 @@ enum {
     GLIDER_PID_GAINS_psi_e_ki = 7,
     GLIDER_PID_GAINS_psi_e_kd = 8
 };
-/* robust_gains[5]: w_d tau_angle tau_rate smooth depth_scale */
-#define GLIDER_N_ROBUST_GAINS 5
+/* robust_gains[8]: w_d tau_angle tau_rate smooth depth_scale m0_shed m0_restore m0_floor */
+#define GLIDER_N_ROBUST_GAINS 8
 enum {
     GLIDER_ROBUST_GAINS_w_d = 0,
     GLIDER_ROBUST_GAINS_tau_angle = 1,
     GLIDER_ROBUST_GAINS_tau_rate = 2,
     GLIDER_ROBUST_GAINS_smooth = 3,
-    GLIDER_ROBUST_GAINS_depth_scale = 4
+    GLIDER_ROBUST_GAINS_depth_scale = 4,
+    GLIDER_ROBUST_GAINS_m0_shed = 5,
+    GLIDER_ROBUST_GAINS_m0_restore = 6,
+    GLIDER_ROBUST_GAINS_m0_floor = 7
 };
 /* pid_state[7]: int_z_e int_xi int_psi_e prev_z_e prev_xi prev_psi_e started */
 #define GLIDER_N_PID_STATE 7
@@ -218,8 +221,8 @@ enum {
     GLIDER_ANCHOR_y_anchor = 1,
     GLIDER_ANCHOR_z_anchor = 2
 };
-/* robust_local[31]: started d_hat1 d_hat2 d_hat3 zeta_hat1 zeta_hat2 zeta_hat3 dx_pred dy_pred dz_pred dphi_pred dtheta_pred dpsi_pred dv1_pred dv2_pred dv3_pred dw1_pred dw2_pred dw3_pred x_last y_last z_last phi_last theta_last psi_last v1_last v2_last v3_last w1_last w2_last w3_last */
-#define GLIDER_N_ROBUST_LOCAL 31
+/* robust_local[32]: started d_hat1 d_hat2 d_hat3 zeta_hat1 zeta_hat2 zeta_hat3 dx_pred dy_pred dz_pred dphi_pred dtheta_pred dpsi_pred dv1_pred dv2_pred dv3_pred dw1_pred dw2_pred dw3_pred x_last y_last z_last phi_last theta_last psi_last v1_last v2_last v3_last w1_last w2_last w3_last m0_shed */
+#define GLIDER_N_ROBUST_LOCAL 32
 enum {
     GLIDER_ROBUST_LOCAL_started = 0,
     GLIDER_ROBUST_LOCAL_d_hat1 = 1,
@@ -251,7 +254,8 @@ enum {
     GLIDER_ROBUST_LOCAL_v3_last = 27,
     GLIDER_ROBUST_LOCAL_w1_last = 28,
     GLIDER_ROBUST_LOCAL_w2_last = 29,
-    GLIDER_ROBUST_LOCAL_w3_last = 30
+    GLIDER_ROBUST_LOCAL_w3_last = 30,
+    GLIDER_ROBUST_LOCAL_m0_shed = 31
 };
 /* errors[5]: rho_e psi_e z_e theta_e xi */
 #define GLIDER_N_ERRORS 5
