@@ -35,11 +35,13 @@ ROOT = Path(__file__).resolve().parent.parent
 SCENARIOS = ("spiral", "sawtooth", "arbitrary")
 DEPTH_FIRST = 0.05
 VARIANTS = {
-    "robust (the defaults: estimator, filter, smooth look-behind)": {},
+    "robust (the defaults: estimator, filter, smooth look-behind, buoyancy governor)": {},
     "without the disturbance estimator (w_d = 0)": {"w_d": 0.0},
     "without the measurement filter (tau_angle = tau_rate = 0)": {"tau_angle": 0.0, "tau_rate": 0.0},
     "without the smooth look-behind (smooth = 0)": {"smooth": 0.0},
-    "all off (= exact law)": {"w_d": 0.0, "tau_angle": 0.0, "tau_rate": 0.0, "smooth": 0.0},
+    "without the buoyancy governor (m0_shed = 0)": {"m0_shed": 0.0},
+    "all off (= exact law)": {"w_d": 0.0, "tau_angle": 0.0, "tau_rate": 0.0, "smooth": 0.0,
+                              "m0_shed": 0.0},
     f"with depth first (depth_scale = {DEPTH_FIRST} m; off by default)": {"depth_scale": DEPTH_FIRST},
 }
 

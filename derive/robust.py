@@ -72,7 +72,7 @@ def governor_step(shed: ca.SX, u: ca.SX, rgains: ca.SX, p_vec: ca.SX, dt: ca.SX)
     (fraction of its limit per second), else restored at ``m0_restore``; never below
     ``m0_floor`` of the limit. Why: the movable mass's moment does not grow with speed, the
     hydrodynamic and Munk moments it fights do; a plant whose pitch the mass cannot hold at this
-    speed holds it at a lower one (docs/robust.md, section 5)."""
+    speed holds it at a lower one (docs/robust.md, section 4)."""
     g = named(rgains, ROBUST_GAINS)
     lower, upper = limits(p_vec)
     tol = 1e-3 * (upper[1] - lower[1])

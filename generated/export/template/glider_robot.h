@@ -311,7 +311,7 @@ enum {
     GLIDER_EINVAL = -1,      /**< a NULL pointer, an unknown controller, a non-finite start or
                                   applied input */
     GLIDER_ECONFIG = -2,     /**< a config with a non-finite entry or dt <= 0 (robust: a negative
-                                  setting, smooth not 0 or 1) */
+                                  setting, smooth not 0 or 1, m0_floor above 1) */
     GLIDER_EBAKED = -3,      /**< a baked build (GLIDER_BAKED=1) given a config other than
                                   glider_vehicle (its values are compiled in) */
     GLIDER_EGENERATED = -4,  /**< a generated function reported an error (never expected) */
@@ -343,7 +343,9 @@ typedef struct glider_config {
                                                     the paper's switch at eps), depth_scale (m,
                                                     depth first: the depth error beyond which
                                                     the hybrid error's planar term fades; 0:
-                                                    none) */
+                                                    none), m0_shed, m0_restore (1/s, the
+                                                    buoyancy governor's rates; 0: none),
+                                                    m0_floor (at most 1) */
 #endif
     glider_real dt;                          /**< control period (s): the observer's RK4 step, the
                                                   PID's sample time, the robust law's period */
@@ -489,7 +491,8 @@ int glider_pid_law(const glider_config *config, glider_real pid_state[GLIDER_N_P
                    const glider_real x[GLIDER_N_STATE], const glider_reference *ref,
                    glider_output *out);
 
-/** 1 if every entry of config is finite and dt > 0 (robust: its settings >= 0, smooth 0 or 1),
+/** 1 if every entry of config is finite and dt > 0 (robust: its settings >= 0, smooth 0 or 1,
+ * m0_floor <= 1),
  *  else 0. */
 int glider_config_ok(const glider_config *config);
 
