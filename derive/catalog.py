@@ -144,9 +144,11 @@ for _law, (_name, _doc) in PAPER_LAWS.items():
     register(Spec(_name, CONTROL, [X, PD, DPD, DDPD, K, P], CONTROLLER_OUTPUTS, _controller(_law),
                   doc=_doc, law=_law))
 RGAINS = Arg("robust_gains", kind="robust_gains",
-             doc="the robust law's estimator bandwidth (1/s), filter time constants (s), smooth switch")
+             doc="the robust law's settings: estimator bandwidth (1/s), filter time constants (s), "
+                 "smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)")
 RSTATE = Arg("robust_state", kind="robust_state",
-             doc="the robust law's memory: started, disturbance estimate, estimator zeta, filtered state")
+             doc="the robust law's memory: started, disturbance estimate, estimator zeta, filtered "
+                 "state, the governor's shed fraction")
 DT_ROBUST = Arg("dt", 1, doc="control period (s)")
 
 
@@ -159,17 +161,20 @@ def _robust(x, pd, dpd, ddpd, gains, rgains, p, state, dt):
 register(Spec("glider_controller_robust", CONTROL, [X, PD, DPD, DDPD, K, RGAINS, P, RSTATE, DT_ROBUST],
               CONTROLLER_OUTPUTS + [X.renamed("x_seen", "the filtered state the law used")], _robust,
               doc="The robust backstepping law: the exact law with a disturbance estimator on the "
-                  "zeta-chain, a measurement filter and a smooth look-behind (docs/robust.md)."))
+                  "zeta-chain, a measurement filter, a smooth look-behind and a buoyancy governor "
+                  "(docs/robust.md)."))
 register(Spec("glider_robust_update", CONTROL,
               [RSTATE, X.renamed("x_seen", "the filtered state the law used"),
                ZETA, Arg("F", 3, 5, doc="the law's coefficient table"),
                U.renamed("u", "the input the actuators applied over the period"), RGAINS, P, DT_ROBUST],
               [RSTATE.renamed("robust_state_next", "the robust law's memory after the period")],
               lambda st, xs, z, f, u, g, p, dt: [robust.robust_update(st, xs, z, f, u, g, p, dt)],
-              doc="The robust law's memory after one period (estimator step with the applied input)."))
+              doc="The robust law's memory after one period (estimator and governor steps with the "
+                  "applied input)."))
 RLOCAL = Arg("robust_state", kind="robust_local",
              doc="the robust law's memory, measurement-centred: started, disturbance estimate, "
-                 "estimator zeta, the prediction's offset from the last state given, that state")
+                 "estimator zeta, the prediction's offset from the last state given, that state, "
+                 "the governor's shed fraction")
 
 
 def _robust_local(x, pd, dpd, ddpd, gains, rgains, p, state, dt):
@@ -227,7 +232,8 @@ CONSTANT_DOCS = {
     "obs_gains": "[lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]",
     "current": "the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)",
     "actuators": "the plant's actuators per period: largest step, lag's kept fraction",
-    "robust_gains": "the robust law's estimator bandwidth, filter time constants, smooth switch",
+    "robust_gains": "the robust law's estimator bandwidth, filter time constants, smooth switch, "
+                    "depth first, buoyancy governor",
     "copy_actuators": "the virtual copy's actuators",
     "sensor_timing": "per channel: sample every N periods, latency (samples), quantum",
     "mission": "waypoints, capture radius, yo band, surfacing rule, GPS wait, aborts, guidance",

@@ -1,7 +1,7 @@
 """The robust backstepping law (``law="robust"``; ``docs/robust.md``).
 
 The exact law of :mod:`derive.tracking` (every term of the zeta-chain kept, row 2 a quadratic in
-delta), with three additions, each switchable at run time by its gain (``symbols.ROBUST_GAINS``):
+delta), with five additions, each switchable at run time by its gain (``symbols.ROBUST_GAINS``):
 
 1. **A disturbance estimator on the zeta-chain.** On the real plant
    ``zeta' = F5 + G u + d``, where ``d`` lumps model error, the current and anything else the
@@ -21,6 +21,12 @@ delta), with three additions, each switchable at run time by its gain (``symbols
 3. **A smooth look-behind** (``smooth = 1``): the paper's switch of the heading reference at
    ``rho_e = eps`` becomes a smooth weight, so that ``psi_e`` is continuous (no tail kicks when the
    robot crosses eps).
+4. **A buoyancy governor** (``m0_shed``, ``m0_restore``, ``m0_floor``): m0's limits scaled by
+   ``1 - s``, where the memory ``s`` grows while the movable mass is held at a limit pushing the
+   same way as the buoyancy and shrinks otherwise (:func:`governor_step`): a plant whose pitch
+   the mass cannot hold at this speed holds it at a lower one.
+5. **Depth first** (``depth_scale``, off by default): the hybrid error's planar term weighted by
+   ``1 / (1 + (z_e / depth_scale)^2)`` (:func:`derive.tracking.tracking`).
 
 The law is split in two generated functions because the estimator needs the input the actuators
 actually applied: :func:`robust_controller` (the command, from the memory) and

@@ -347,16 +347,16 @@ int glider_controller_exact(const casadi_real** arg, casadi_real** res, casadi_i
 int glider_controller_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
 
 /*
- * glider_controller_robust: The robust backstepping law: the exact law with a disturbance estimator on the zeta-chain, a measurement filter and a smooth look-behind (docs/robust.md).
+ * glider_controller_robust: The robust backstepping law: the exact law with a disturbance estimator on the zeta-chain, a measurement filter, a smooth look-behind and a buoyancy governor (docs/robust.md).
  * Inputs (arg[i], dense, column-major):
  *   0. x[12] (vector 'state'): state [x y z (m), phi theta psi (rad), v (m/s), w (rad/s)]
  *   1. pd[4] (vector 'pose'): reference pose [x_d y_d z_d (m), theta_d (rad)]
  *   2. dpd[4] (vector 'pose'): its first time derivative (m/s, rad/s)
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
  *   4. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   5. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth (1/s), filter time constants (s), smooth switch
+ *   5. robust_gains[8] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s), smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
  *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
- *   7. robust_state[20] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state
+ *   7. robust_state[20] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction
  *   8. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. u[3] (vector 'input'): saturated input [m0 (kg), rp1 (m), delta (rad)]
@@ -374,14 +374,14 @@ int glider_controller_robust(const casadi_real** arg, casadi_real** res, casadi_
 int glider_controller_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
 
 /*
- * glider_robust_update: The robust law's memory after one period (estimator step with the applied input).
+ * glider_robust_update: The robust law's memory after one period (estimator and governor steps with the applied input).
  * Inputs (arg[i], dense, column-major):
- *   0. robust_state[20] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state
+ *   0. robust_state[20] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction
  *   1. x_seen[12] (vector 'state'): the filtered state the law used
  *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
- *   5. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth (1/s), filter time constants (s), smooth switch
+ *   5. robust_gains[8] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s), smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
  *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   7. dt[1]: control period (s)
  * Outputs (res[i]):
@@ -399,9 +399,9 @@ int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int
  *   2. dpd[4] (vector 'pose'): its first time derivative (m/s, rad/s)
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
  *   4. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   5. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth (1/s), filter time constants (s), smooth switch
+ *   5. robust_gains[8] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s), smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
  *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
- *   7. robust_state[32] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state
+ *   7. robust_state[32] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction
  *   8. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. u[3] (vector 'input'): saturated input [m0 (kg), rp1 (m), delta (rad)]
@@ -421,12 +421,12 @@ int glider_controller_robust_local_work(casadi_int* sz_arg, casadi_int* sz_res, 
 /*
  * glider_robust_update_local: The robust law's measurement-centred memory after one period (estimator step with the applied input; the prediction relative to x).
  * Inputs (arg[i], dense, column-major):
- *   0. robust_state[32] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state
+ *   0. robust_state[32] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction
  *   1. x[12] (vector 'state'): the state the law was given this period
  *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
- *   5. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth (1/s), filter time constants (s), smooth switch
+ *   5. robust_gains[8] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s), smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
  *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   7. dt[1]: control period (s)
  * Outputs (res[i]):
@@ -765,7 +765,7 @@ int glider_step_bc_exact_observer_work(casadi_int* sz_arg, casadi_int* sz_res, c
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch
+ *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch, depth first, buoyancy governor
  *   9. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. s_next[44]: step state after the period
@@ -786,7 +786,7 @@ int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, cas
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch
+ *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch, depth first, buoyancy governor
  *   9. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. s_next[50]: step state after the period
@@ -943,7 +943,7 @@ int glider_step_bc_exact_observer_field_work(casadi_int* sz_arg, casadi_int* sz_
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch
+ *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch, depth first, buoyancy governor
  *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
@@ -968,7 +968,7 @@ int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_re
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch
+ *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch, depth first, buoyancy governor
  *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
@@ -1179,7 +1179,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch
+ *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch, depth first, buoyancy governor
  *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators

@@ -20081,7 +20081,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch
+ *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch, depth first, buoyancy governor
  *   9. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. s_next[44]: step state after the period
@@ -25790,7 +25790,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch
+ *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch, depth first, buoyancy governor
  *   9. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. s_next[50]: step state after the period
@@ -57224,7 +57224,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch
+ *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch, depth first, buoyancy governor
  *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
@@ -64196,7 +64196,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch
+ *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch, depth first, buoyancy governor
  *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators

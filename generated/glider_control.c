@@ -5385,16 +5385,16 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /*
- * glider_controller_robust: The robust backstepping law: the exact law with a disturbance estimator on the zeta-chain, a measurement filter and a smooth look-behind (docs/robust.md).
+ * glider_controller_robust: The robust backstepping law: the exact law with a disturbance estimator on the zeta-chain, a measurement filter, a smooth look-behind and a buoyancy governor (docs/robust.md).
  * Inputs (arg[i], dense, column-major):
  *   0. x[12] (vector 'state'): state [x y z (m), phi theta psi (rad), v (m/s), w (rad/s)]
  *   1. pd[4] (vector 'pose'): reference pose [x_d y_d z_d (m), theta_d (rad)]
  *   2. dpd[4] (vector 'pose'): its first time derivative (m/s, rad/s)
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
  *   4. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   5. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth (1/s), filter time constants (s), smooth switch
+ *   5. robust_gains[8] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s), smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
  *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
- *   7. robust_state[20] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state
+ *   7. robust_state[20] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction
  *   8. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. u[3] (vector 'input'): saturated input [m0 (kg), rp1 (m), delta (rad)]
@@ -6870,14 +6870,14 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /*
- * glider_robust_update: The robust law's memory after one period (estimator step with the applied input).
+ * glider_robust_update: The robust law's memory after one period (estimator and governor steps with the applied input).
  * Inputs (arg[i], dense, column-major):
- *   0. robust_state[20] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state
+ *   0. robust_state[20] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction
  *   1. x_seen[12] (vector 'state'): the filtered state the law used
  *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
- *   5. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth (1/s), filter time constants (s), smooth switch
+ *   5. robust_gains[8] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s), smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
  *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   7. dt[1]: control period (s)
  * Outputs (res[i]):
@@ -8445,9 +8445,9 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   2. dpd[4] (vector 'pose'): its first time derivative (m/s, rad/s)
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
  *   4. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   5. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth (1/s), filter time constants (s), smooth switch
+ *   5. robust_gains[8] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s), smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
  *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
- *   7. robust_state[32] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state
+ *   7. robust_state[32] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction
  *   8. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. u[3] (vector 'input'): saturated input [m0 (kg), rp1 (m), delta (rad)]
@@ -10084,12 +10084,12 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 /*
  * glider_robust_update_local: The robust law's measurement-centred memory after one period (estimator step with the applied input; the prediction relative to x).
  * Inputs (arg[i], dense, column-major):
- *   0. robust_state[32] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state
+ *   0. robust_state[32] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction
  *   1. x[12] (vector 'state'): the state the law was given this period
  *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
- *   5. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth (1/s), filter time constants (s), smooth switch
+ *   5. robust_gains[8] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s), smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
  *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   7. dt[1]: control period (s)
  * Outputs (res[i]):

@@ -19632,7 +19632,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch
+ *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch, depth first, buoyancy governor
  *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators

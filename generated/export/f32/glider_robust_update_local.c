@@ -1622,12 +1622,12 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 /*
  * glider_robust_update_local: The robust law's measurement-centred memory after one period (estimator step with the applied input; the prediction relative to x).
  * Inputs (arg[i], dense, column-major; SI units):
- *   0. robust_state[32]: the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state
+ *   0. robust_state[32]: the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction
  *   1. x[12]: the state the law was given this period
  *   2. zeta[3]: [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3]: the input the actuators applied over the period
- *   5. robust_gains[8]: the robust law's estimator bandwidth (1/s), filter time constants (s), smooth switch [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
+ *   5. robust_gains[8]: the robust law's settings: estimator bandwidth (1/s), filter time constants (s), smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor) [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
  *   6. p[34]: vehicle parameters and actuator limits, in manifest order [constant: GLIDER_CONST(.., P, ..); baked as GLIDER_BAKED_P_<i>]
  *   7. dt[1]: control period (s) [constant: GLIDER_CONST(.., DT, ..); baked as GLIDER_BAKED_DT_<i>]
  * Outputs (res[i]):

@@ -1586,9 +1586,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   2. dpd[4]: its first time derivative (m/s, rad/s)
  *   3. ddpd[4]: its second time derivative (m/s^2, rad/s^2)
  *   4. gains[9]: backstepping gains, in manifest order [constant: GLIDER_CONST(.., GAINS, ..); baked as GLIDER_BAKED_GAINS_<i>]
- *   5. robust_gains[8]: the robust law's estimator bandwidth (1/s), filter time constants (s), smooth switch [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
+ *   5. robust_gains[8]: the robust law's settings: estimator bandwidth (1/s), filter time constants (s), smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor) [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
  *   6. p[34]: vehicle parameters and actuator limits, in manifest order [constant: GLIDER_CONST(.., P, ..); baked as GLIDER_BAKED_P_<i>]
- *   7. robust_state[32]: the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state
+ *   7. robust_state[32]: the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction
  *   8. dt[1]: control period (s) [constant: GLIDER_CONST(.., DT, ..); baked as GLIDER_BAKED_DT_<i>]
  * Outputs (res[i]):
  *   0. u[3]: saturated input [m0 (kg), rp1 (m), delta (rad)]
