@@ -10,6 +10,8 @@
 3. **The pump alone**: the nominal plant in still water with full state, but the vehicle's
    actuators (the copy at half their rates, as in the campaign) and the scenario's start offset:
    the exact law, the robust law, and the robust law with depth first.
+4. **Depth first over the campaign** (its first 1000 cases, all runs) and **the sawtooth's
+   conditions one at a time** (40 cases: the pump alone, then with the current).
 
 Not a test: it asserts nothing. Prints markdown, writes ``--out`` (.md and .json).
 """
@@ -53,23 +55,63 @@ def quantiles(values: np.ndarray) -> tuple[float, float]:
     return float(np.median(finite)), float(np.percentile(finite, 90))
 
 
+def _row(spec, scenario: str, name: str) -> dict:
+    result = run_sweep(spec, workers=2, progress=False)
+    loop = spec.loops[0]
+    m = result.metrics
+    return {"scenario": scenario, "variant": name, "runs": spec.runs,
+            "diverged": int(result.diverged[loop]),
+            "planar": quantiles(m["rms_after_rho_e"][loop]),
+            "depth": quantiles(m["rms_after_z_e"][loop]),
+            "tv_delta": quantiles(m["tv_delta"][loop]),
+            "tv_m0": quantiles(m["tv_m0"][loop])}
+
+
+def _spec(scenario: str, runs: int, gains: dict, **changes):
+    base = load_sweep_spec(ROOT / "docs" / "robust_campaign" / f"{scenario}.toml")
+    return dataclasses.replace(base, runs=runs, loops=(LoopSpec.from_label("bc-robust+obs"),),
+                               robust_gains=gains, **changes)
+
+
 def ablation(runs: int) -> list[dict]:
+    return [_row(_spec(scenario, runs, gains), scenario, name)
+            for scenario in SCENARIOS for name, gains in VARIANTS.items()]
+
+
+def depth_first_campaign(runs: int) -> list[dict]:
+    """The robust law with and without depth first over the campaign's first ``runs`` cases."""
+    return [_row(_spec(scenario, runs, gains), scenario, name)
+            for scenario in SCENARIOS
+            for name, gains in (("robust (defaults)", {}),
+                                (f"with depth first ({DEPTH_FIRST} m)", {"depth_scale": DEPTH_FIRST}))]
+
+
+def sawtooth_conditions(runs: int) -> list[dict]:
+    """The sawtooth's campaign conditions one at a time: the nominal plant, the observer with its
+    noise, the vehicle's actuators (the copy at half rates) and the scenario's start offset, with
+    the pump alone and with the campaign's current, the robust law with and without depth first."""
     rows = []
-    for scenario in SCENARIOS:
-        base = load_sweep_spec(ROOT / "docs" / "robust_campaign" / f"{scenario}.toml")
-        for name, gains in VARIANTS.items():
-            spec = dataclasses.replace(base, runs=runs, loops=(LoopSpec.from_label("bc-robust+obs"),),
-                                       robust_gains=gains)
-            result = run_sweep(spec, workers=2, progress=False)
-            loop = spec.loops[0]
-            m = result.metrics
-            rows.append({"scenario": scenario, "variant": name, "runs": runs,
-                         "diverged": int(result.diverged[loop]),
-                         "planar": quantiles(m["rms_after_rho_e"][loop]),
-                         "depth": quantiles(m["rms_after_z_e"][loop]),
-                         "tv_delta": quantiles(m["tv_delta"][loop]),
-                         "tv_m0": quantiles(m["tv_m0"][loop])})
+    for condition, changes in (("the pump alone", {"current_speed": None}), ("the pump and the current", {})):
+        for name, gains in (("robust (defaults)", {}),
+                            (f"with depth first ({DEPTH_FIRST} m)", {"depth_scale": DEPTH_FIRST})):
+            spec = _spec("sawtooth", runs, gains, params_rel_std={}, params_follow={}, start_offset_std={},
+                         **changes)
+            rows.append({**_row(spec, "sawtooth", name), "condition": condition})
     return rows
+
+
+def _campaign_lines(title: str, rows: list[dict], first: str = "scenario") -> list[str]:
+    lines = ["", title, "",
+             f"| {first} | variant | diverged | planar RMS t>150 s (m) | depth RMS t>150 s (cm) | "
+             "delta command TV (deg/s) | m0 command TV (g/s) |",
+             "|---|---|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        lines.append(f"| {r.get('condition', r['scenario'])} | {r['variant']} | {r['diverged']} | "
+                     f"{r['planar'][0]:.3f} / {r['planar'][1]:.3f} | "
+                     f"{100 * r['depth'][0]:.1f} / {100 * r['depth'][1]:.1f} | "
+                     f"{math.degrees(r['tv_delta'][0]):.1f} / {math.degrees(r['tv_delta'][1]):.1f} | "
+                     f"{1e3 * r['tv_m0'][0]:.2f} / {1e3 * r['tv_m0'][1]:.2f} |")
+    return lines
 
 
 def nominal() -> list[dict]:
@@ -111,32 +153,34 @@ def _nominal_lines(title: str, rows: list[dict]) -> list[str]:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=200, help="cases per scenario and variant")
+    parser.add_argument("--campaign-runs", type=int, default=1000,
+                        help="cases for depth first over the campaign")
+    parser.add_argument("--condition-runs", type=int, default=40, help="cases for the sawtooth's conditions")
     parser.add_argument("--out", type=Path, default=ROOT / "results" / "robust" / "ablation")
     args = parser.parse_args()
     started = time.time()
     rows = ablation(args.runs)
     nominal_rows = nominal()
     pump_rows = pump_alone()
-    lines = [f"## Ablation ({args.runs} cases per scenario of docs/robust_campaign/, robust law with "
-             "the observer; median / p90)", "",
-             "| scenario | variant | diverged | planar RMS t>150 s (m) | depth RMS t>150 s (cm) | "
-             "delta command TV (deg/s) | m0 command TV (g/s) |",
-             "|---|---|---:|---:|---:|---:|---:|"]
-    for r in rows:
-        lines.append(f"| {r['scenario']} | {r['variant']} | {r['diverged']} | "
-                     f"{r['planar'][0]:.3f} / {r['planar'][1]:.3f} | "
-                     f"{100 * r['depth'][0]:.1f} / {100 * r['depth'][1]:.1f} | "
-                     f"{math.degrees(r['tv_delta'][0]):.1f} / {math.degrees(r['tv_delta'][1]):.1f} | "
-                     f"{1e3 * r['tv_m0'][0]:.2f} / {1e3 * r['tv_m0'][1]:.2f} |")
+    campaign_rows = depth_first_campaign(args.campaign_runs)
+    condition_rows = sawtooth_conditions(args.condition_runs)
+    lines = _campaign_lines(f"## Ablation ({args.runs} cases per scenario of docs/robust_campaign/, "
+                            "robust law with the observer; median / p90)", rows)[1:]
     lines += _nominal_lines("## Nominal plant, still water, ideal actuators", nominal_rows)
     lines += _nominal_lines("## Nominal plant, still water, full state, the vehicle's actuators "
                             "(copy at half rates)", pump_rows)
+    lines += _campaign_lines(f"## Depth first over the campaign ({args.campaign_runs} cases per scenario, "
+                             "all runs; median / p90)", campaign_rows)
+    lines += _campaign_lines(f"## The sawtooth's conditions one at a time ({args.condition_runs} cases: the "
+                             "nominal plant, the observer with its noise, the vehicle's actuators, the "
+                             "scenario's start offset; median / p90)", condition_rows, first="condition")
     text = "\n".join(lines) + f"\n\n({time.time() - started:.0f} s)\n"
     print(text)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     write_text(args.out.with_suffix(".md"), text)
     write_text(args.out.with_suffix(".json"),
-               json.dumps({"ablation": rows, "nominal": nominal_rows, "pump_alone": pump_rows},
+               json.dumps({"ablation": rows, "nominal": nominal_rows, "pump_alone": pump_rows,
+                           "depth_first_campaign": campaign_rows, "sawtooth_conditions": condition_rows},
                           indent=1) + "\n")
     return 0
 

@@ -71,6 +71,17 @@ def governed_limits(p_vec: ca.SX, shed: ca.SX) -> tuple[ca.SX, ca.SX]:
             ca.vertcat(keep * upper[0], upper[1], upper[2]))
 
 
+def governor_shed(state_shed: ca.SX, started: ca.SX, rgains: ca.SX) -> ca.SX:
+    """The shed fraction the law applies: the memory's, clamped to ``[0, 1 - m0_floor]``, once
+    the memory has started and while the governor is on (``m0_shed > 0``); else 0, so that
+    ``m0_shed = 0`` gives the vehicle's limits whatever the memory holds. A non-finite memory
+    value stays non-finite here: the law's finite check meets it with the safe input."""
+    g = named(rgains, ROBUST_GAINS)
+    top = ca.fmax(1 - g["m0_floor"], 0)
+    clamped = ca.if_else(state_shed < 0, 0, ca.if_else(state_shed > top, top, state_shed))
+    return ca.if_else(ca.logic_and(started > 0, g["m0_shed"] > 0), clamped, 0)
+
+
 def governor_step(shed: ca.SX, u: ca.SX, rgains: ca.SX, p_vec: ca.SX, dt: ca.SX) -> ca.SX:
     """One period of the buoyancy governor from the applied input ``u``: while the movable mass
     is held at a limit (within 0.1 % of its range) and pushes the same way as the buoyancy (a
@@ -82,8 +93,8 @@ def governor_step(shed: ca.SX, u: ca.SX, rgains: ca.SX, p_vec: ca.SX, dt: ca.SX)
     g = named(rgains, ROBUST_GAINS)
     lower, upper = limits(p_vec)
     tol = 1e-3 * (upper[1] - lower[1])
-    at_limit = ca.logic_or(u[1] >= upper[1] - tol, u[1] <= lower[1] + tol)
-    pushing = ca.logic_and(at_limit, u[0] * u[1] > 0)
+    pushing = ca.logic_or(ca.logic_and(u[1] >= upper[1] - tol, u[0] > 0),    # dive: nose-down, heavy
+                          ca.logic_and(u[1] <= lower[1] + tol, u[0] < 0))    # climb: nose-up, light
     rate = ca.if_else(pushing, g["m0_shed"], -g["m0_restore"])
     return ca.fmin(ca.fmax(shed + dt * rate, 0), ca.fmax(1 - g["m0_floor"], 0))
 
@@ -133,9 +144,9 @@ def _command(seen: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, gains: ca.SX, rgai
     u_simple, _ = simplified_law(table_s, gamma_s)
     gamma = -table[:, 4] - k_second * zeta - d_hat
     u_raw, singular, no_root = exact_law(table, gamma, u_simple[2])
-    shed = ca.if_else(parts["started"] > 0, parts["m0_shed"], 0)
+    shed = governor_shed(parts["m0_shed"], parts["started"], rgains)
     lower, upper = governed_limits(p_vec, shed)
-    finite = all_finite(u_raw, table, zeta, errors, d_hat, seen)
+    finite = all_finite(u_raw, table, zeta, errors, d_hat, seen, shed)
     u_sat = guarded(ca.fmin(ca.fmax(u_raw, lower), upper), finite, p_vec)
     flags = ca.vertcat(ca.fabs(u_sat - u_raw) > 0, singular, ca.fabs(ca.cos(seen[4])) < COS_FLAG,
                        no_root, near, ca.logic_not(finite))
@@ -153,9 +164,9 @@ def robust_update(state: ca.SX, x_seen: ca.SX, zeta: ca.SX, table: ca.SX, u: ca.
     parts = _parts(state)
     zeta_hat_next, d_hat_next = _estimator_step(parts, zeta, table, u, rgains, dt)
     predicted = rk4_step(x_seen, u, p_vec, dt)
-    shed_next = governor_step(ca.if_else(parts["started"] > 0, parts["m0_shed"], 0), u, rgains,
-                              p_vec, dt)
-    finite = all_finite(zeta_hat_next, d_hat_next, predicted, shed_next)
+    shed = governor_shed(parts["m0_shed"], parts["started"], rgains)
+    shed_next = governor_step(shed, u, rgains, p_vec, dt)
+    finite = all_finite(zeta_hat_next, d_hat_next, predicted, shed, shed_next)
     started_next = ca.if_else(finite, 1, 0)
     return ca.vertcat(started_next, ca.if_else(finite, d_hat_next, ca.DM.zeros(3)),
                       ca.if_else(finite, zeta_hat_next, ca.DM.zeros(3)),
@@ -237,9 +248,9 @@ def robust_update_local(state: ca.SX, x: ca.SX, zeta: ca.SX, table: ca.SX, u: ca
                                             rgains, dt)
     zeta_hat_next, d_hat_next = _estimator_step(parts, zeta, table, u, rgains, dt)
     offset_next = correction + rk4_increment(seen, u, p_vec, dt)
-    shed_next = governor_step(ca.if_else(parts["started"] > 0, parts["m0_shed"], 0), u, rgains,
-                              p_vec, dt)
-    finite = all_finite(zeta_hat_next, d_hat_next, offset_next, x, shed_next)
+    shed = governor_shed(parts["m0_shed"], parts["started"], rgains)
+    shed_next = governor_step(shed, u, rgains, p_vec, dt)
+    finite = all_finite(zeta_hat_next, d_hat_next, offset_next, x, shed, shed_next)
     started_next = ca.if_else(finite, 1, 0)
     return ca.vertcat(started_next, ca.if_else(finite, d_hat_next, ca.DM.zeros(3)),
                       ca.if_else(finite, zeta_hat_next, ca.DM.zeros(3)),

@@ -368,7 +368,7 @@ int glider_controller_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1446 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 161. Returns 0 on success.
+ * Cost: 1464 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 161. Returns 0 on success.
  */
 int glider_controller_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_controller_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -386,7 +386,7 @@ int glider_controller_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi
  *   7. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. robust_state_next[20] (vector 'robust_state'): the robust law's memory after the period
- * Cost: 1341 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 140. Returns 0 on success.
+ * Cost: 1356 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 140. Returns 0 on success.
  */
 int glider_robust_update(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -413,7 +413,7 @@ int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1449 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 161. Returns 0 on success.
+ * Cost: 1467 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 161. Returns 0 on success.
  */
 int glider_controller_robust_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_controller_robust_local_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -431,7 +431,7 @@ int glider_controller_robust_local_work(casadi_int* sz_arg, casadi_int* sz_res, 
  *   7. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. robust_state_next[32] (vector 'robust_local'): the robust law's memory after the period
- * Cost: 1499 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 156. Returns 0 on success.
+ * Cost: 1514 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 156. Returns 0 on success.
  */
 int glider_robust_update_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_robust_update_local_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -770,7 +770,7 @@ int glider_step_bc_exact_observer_work(casadi_int* sz_arg, casadi_int* sz_res, c
  * Outputs (res[i]):
  *   0. s_next[44]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 4790 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 309. Returns 0 on success.
+ * Cost: 4806 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 309. Returns 0 on success.
  */
 int glider_step_bc_robust_state(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -791,7 +791,7 @@ int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, cas
  * Outputs (res[i]):
  *   0. s_next[50]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5567 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 325. Returns 0 on success.
+ * Cost: 5583 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 325. Returns 0 on success.
  */
 int glider_step_bc_robust_observer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_observer_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -952,7 +952,7 @@ int glider_step_bc_exact_observer_field_work(casadi_int* sz_arg, casadi_int* sz_
  * Outputs (res[i]):
  *   0. s_next[51]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5588 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 392. Returns 0 on success.
+ * Cost: 5604 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 392. Returns 0 on success.
  */
 int glider_step_bc_robust_state_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -977,7 +977,7 @@ int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_re
  * Outputs (res[i]):
  *   0. s_next[102]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 6808 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 454. Returns 0 on success.
+ * Cost: 6824 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 454. Returns 0 on success.
  */
 int glider_step_bc_robust_observer_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_observer_field_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -1191,7 +1191,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  * Outputs (res[i]):
  *   0. s_next[183]: step state after the period
  *   1. out[162]: record of the period (manifest: rollout)
- * Cost: 9236 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 583. Returns 0 on success.
+ * Cost: 9252 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 583. Returns 0 on success.
  */
 int glider_step_mission_bc_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);

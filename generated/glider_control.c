@@ -5259,39 +5259,57 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a044=(a044<a104);
   a044=(a044==a000);
   a143=(a143&&a044);
+  a044=arg[5]? arg[5][5] : 0;
+  a044=(a001<a044);
+  a002=(a002&&a044);
   a044=arg[7]? arg[7][19] : 0;
-  a002=(a002?a044:0);
+  a015=(a044<a001);
+  a015=(!a015);
+  a110=arg[5]? arg[5][7] : 0;
+  a110=(a000-a110);
+  a110=casadi_fmax(a110,a001);
+  a083=(a110<a044);
+  a110=(a083?a110:0);
+  a083=(!a083);
+  a083=(a083?a044:0);
+  a110=(a110+a083);
+  a015=(a015?a110:0);
+  a002=(a002?a015:0);
+  a015=casadi_fabs(a002);
+  a015=(a015<a104);
+  a015=(a015==a000);
+  a143=(a143&&a015);
   a000=(a000-a002);
   a002=arg[6]? arg[6][28] : 0;
-  a044=(a000*a002);
-  a044=casadi_fmax(a111,a044);
+  a015=(a000*a002);
+  a015=casadi_fmax(a111,a015);
   a104=arg[6]? arg[6][29] : 0;
   a000=(a000*a104);
-  a044=casadi_fmin(a044,a000);
-  a044=(a143?a044:0);
+  a015=casadi_fmin(a015,a000);
+  a015=(a143?a015:0);
   a000=(!a143);
   a002=casadi_fmax(a001,a002);
   a002=casadi_fmin(a002,a104);
   a002=(a000?a002:0);
-  a044=(a044+a002);
-  if (res[0]!=0) res[0][0]=a044;
+  a015=(a015+a002);
+  if (res[0]!=0) res[0][0]=a015;
   a002=arg[6]? arg[6][30] : 0;
   a104=casadi_fmax(a109,a002);
-  a015=arg[6]? arg[6][31] : 0;
-  a104=casadi_fmin(a104,a015);
+  a110=arg[6]? arg[6][31] : 0;
+  a104=casadi_fmin(a104,a110);
   a104=(a143?a104:0);
   a002=casadi_fmax(a001,a002);
-  a002=casadi_fmin(a002,a015);
+  a002=casadi_fmin(a002,a110);
   a002=(a000?a002:0);
   a104=(a104+a002);
   if (res[0]!=0) res[0][1]=a104;
   a002=arg[6]? arg[6][32] : 0;
-  a015=casadi_fmax(a022,a002);
-  a110=arg[6]? arg[6][33] : 0;
-  a015=casadi_fmin(a015,a110);
-  a143=(a143?a015:0);
+  a110=casadi_fmax(a022,a002);
+  a083=arg[6]? arg[6][33] : 0;
+  a110=casadi_fmin(a110,a083);
+  a143=(a143?a110:0);
   a002=casadi_fmax(a001,a002);
-  a002=casadi_fmin(a002,a110);
+  a002=casadi_fmin(a002,a083);
   a002=(a000?a002:0);
   a143=(a143+a002);
   if (res[0]!=0) res[0][2]=a143;
@@ -5344,10 +5362,10 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[6]!=0) res[6][12]=a089;
   if (res[6]!=0) res[6][13]=a139;
   if (res[6]!=0) res[6][14]=a147;
-  a044=(a044-a111);
-  a044=casadi_fabs(a044);
-  a044=(a001<a044);
-  if (res[7]!=0) res[7][0]=a044;
+  a015=(a015-a111);
+  a015=casadi_fabs(a015);
+  a015=(a001<a015);
+  if (res[7]!=0) res[7][0]=a015;
   a104=(a104-a109);
   a104=casadi_fabs(a104);
   a104=(a001<a104);
@@ -5406,7 +5424,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1446 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 161. Returns 0 on success.
+ * Cost: 1464 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 161. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_controller_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f4(arg, res, iw, w, mem);
@@ -6793,39 +6811,54 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a020=(a020<a015);
   a020=(a020==a000);
   a007=(a007&&a020);
-  a020=arg[0]? arg[0][19] : 0;
-  a002=(a002?a020:0);
-  a020=arg[6]? arg[6][31] : 0;
-  a089=1.0000000000000000e-03;
-  a088=arg[6]? arg[6][30] : 0;
-  a079=(a020-a088);
-  a089=(a089*a079);
-  a020=(a020-a089);
-  a020=(a020<=a011);
-  a088=(a088+a089);
-  a088=(a011<=a088);
-  a020=(a020||a088);
-  a009=(a009*a011);
-  a009=(a001<a009);
-  a020=(a020&&a009);
-  a009=arg[5]? arg[5][5] : 0;
-  a009=(a020?a009:0);
-  a020=(!a020);
+  a020=arg[5]? arg[5][5] : 0;
+  a089=(a001<a020);
+  a002=(a002&&a089);
+  a089=arg[0]? arg[0][19] : 0;
+  a088=(a089<a001);
+  a088=(!a088);
+  a079=arg[5]? arg[5][7] : 0;
+  a079=(a000-a079);
+  a079=casadi_fmax(a079,a001);
+  a096=(a079<a089);
+  a110=(a096?a079:0);
+  a096=(!a096);
+  a096=(a096?a089:0);
+  a110=(a110+a096);
+  a088=(a088?a110:0);
+  a002=(a002?a088:0);
+  a088=casadi_fabs(a002);
+  a088=(a088<a015);
+  a088=(a088==a000);
+  a007=(a007&&a088);
+  a088=arg[6]? arg[6][31] : 0;
+  a110=1.0000000000000000e-03;
+  a096=arg[6]? arg[6][30] : 0;
+  a089=(a088-a096);
+  a110=(a110*a089);
+  a088=(a088-a110);
+  a088=(a088<=a011);
+  a089=(a001<a009);
+  a088=(a088&&a089);
+  a096=(a096+a110);
+  a011=(a011<=a096);
+  a009=(a009<a001);
+  a011=(a011&&a009);
+  a088=(a088||a011);
+  a020=(a088?a020:0);
+  a088=(!a088);
   a011=arg[5]? arg[5][6] : 0;
   a011=(-a011);
-  a020=(a020?a011:0);
-  a009=(a009+a020);
-  a006=(a006*a009);
+  a088=(a088?a011:0);
+  a020=(a020+a088);
+  a006=(a006*a020);
   a002=(a002+a006);
   a002=casadi_fmax(a002,a001);
-  a006=arg[5]? arg[5][7] : 0;
-  a006=(a000-a006);
-  a006=casadi_fmax(a006,a001);
-  a002=casadi_fmin(a002,a006);
-  a006=casadi_fabs(a002);
-  a006=(a006<a015);
-  a006=(a006==a000);
-  a007=(a007&&a006);
+  a002=casadi_fmin(a002,a079);
+  a079=casadi_fabs(a002);
+  a079=(a079<a015);
+  a079=(a079==a000);
+  a007=(a007&&a079);
   a000=(a007?a000:0);
   if (res[0]!=0) res[0][0]=a000;
   a008=(a007?a008:0);
@@ -6882,7 +6915,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   7. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. robust_state_next[20] (vector 'robust_state'): the robust law's memory after the period
- * Cost: 1341 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 140. Returns 0 on success.
+ * Cost: 1356 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 140. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_robust_update(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f5(arg, res, iw, w, mem);
@@ -8312,39 +8345,57 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a043=(a043<a104);
   a043=(a043==a000);
   a143=(a143&&a043);
+  a043=arg[5]? arg[5][5] : 0;
+  a043=(a002<a043);
+  a003=(a003&&a043);
   a043=arg[7]? arg[7][31] : 0;
-  a003=(a003?a043:0);
+  a014=(a043<a002);
+  a014=(!a014);
+  a110=arg[5]? arg[5][7] : 0;
+  a110=(a000-a110);
+  a110=casadi_fmax(a110,a002);
+  a082=(a110<a043);
+  a110=(a082?a110:0);
+  a082=(!a082);
+  a082=(a082?a043:0);
+  a110=(a110+a082);
+  a014=(a014?a110:0);
+  a003=(a003?a014:0);
+  a014=casadi_fabs(a003);
+  a014=(a014<a104);
+  a014=(a014==a000);
+  a143=(a143&&a014);
   a000=(a000-a003);
   a003=arg[6]? arg[6][28] : 0;
-  a043=(a000*a003);
-  a043=casadi_fmax(a111,a043);
+  a014=(a000*a003);
+  a014=casadi_fmax(a111,a014);
   a104=arg[6]? arg[6][29] : 0;
   a000=(a000*a104);
-  a043=casadi_fmin(a043,a000);
-  a043=(a143?a043:0);
+  a014=casadi_fmin(a014,a000);
+  a014=(a143?a014:0);
   a000=(!a143);
   a003=casadi_fmax(a002,a003);
   a003=casadi_fmin(a003,a104);
   a003=(a000?a003:0);
-  a043=(a043+a003);
-  if (res[0]!=0) res[0][0]=a043;
+  a014=(a014+a003);
+  if (res[0]!=0) res[0][0]=a014;
   a003=arg[6]? arg[6][30] : 0;
   a104=casadi_fmax(a109,a003);
-  a014=arg[6]? arg[6][31] : 0;
-  a104=casadi_fmin(a104,a014);
+  a110=arg[6]? arg[6][31] : 0;
+  a104=casadi_fmin(a104,a110);
   a104=(a143?a104:0);
   a003=casadi_fmax(a002,a003);
-  a003=casadi_fmin(a003,a014);
+  a003=casadi_fmin(a003,a110);
   a003=(a000?a003:0);
   a104=(a104+a003);
   if (res[0]!=0) res[0][1]=a104;
   a003=arg[6]? arg[6][32] : 0;
-  a014=casadi_fmax(a022,a003);
-  a110=arg[6]? arg[6][33] : 0;
-  a014=casadi_fmin(a014,a110);
-  a143=(a143?a014:0);
+  a110=casadi_fmax(a022,a003);
+  a082=arg[6]? arg[6][33] : 0;
+  a110=casadi_fmin(a110,a082);
+  a143=(a143?a110:0);
   a003=casadi_fmax(a002,a003);
-  a003=casadi_fmin(a003,a110);
+  a003=casadi_fmin(a003,a082);
   a003=(a000?a003:0);
   a143=(a143+a003);
   if (res[0]!=0) res[0][2]=a143;
@@ -8397,10 +8448,10 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[6]!=0) res[6][12]=a088;
   if (res[6]!=0) res[6][13]=a139;
   if (res[6]!=0) res[6][14]=a147;
-  a043=(a043-a111);
-  a043=casadi_fabs(a043);
-  a043=(a002<a043);
-  if (res[7]!=0) res[7][0]=a043;
+  a014=(a014-a111);
+  a014=casadi_fabs(a014);
+  a014=(a002<a014);
+  if (res[7]!=0) res[7][0]=a014;
   a104=(a104-a109);
   a104=casadi_fabs(a104);
   a104=(a002<a104);
@@ -8459,7 +8510,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1449 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 161. Returns 0 on success.
+ * Cost: 1467 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 161. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_controller_robust_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f6(arg, res, iw, w, mem);
@@ -9981,39 +10032,54 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a106=(a106<a015);
   a106=(a106==a000);
   a007=(a007&&a106);
-  a106=arg[0]? arg[0][31] : 0;
-  a002=(a002?a106:0);
-  a106=arg[6]? arg[6][31] : 0;
-  a097=1.0000000000000000e-03;
-  a114=arg[6]? arg[6][30] : 0;
-  a136=(a106-a114);
-  a097=(a097*a136);
-  a106=(a106-a097);
-  a106=(a106<=a011);
-  a114=(a114+a097);
-  a114=(a011<=a114);
-  a106=(a106||a114);
-  a009=(a009*a011);
-  a009=(a001<a009);
-  a106=(a106&&a009);
-  a009=arg[5]? arg[5][5] : 0;
-  a009=(a106?a009:0);
-  a106=(!a106);
+  a106=arg[5]? arg[5][5] : 0;
+  a097=(a001<a106);
+  a002=(a002&&a097);
+  a097=arg[0]? arg[0][31] : 0;
+  a114=(a097<a001);
+  a114=(!a114);
+  a136=arg[5]? arg[5][7] : 0;
+  a136=(a000-a136);
+  a136=casadi_fmax(a136,a001);
+  a068=(a136<a097);
+  a095=(a068?a136:0);
+  a068=(!a068);
+  a068=(a068?a097:0);
+  a095=(a095+a068);
+  a114=(a114?a095:0);
+  a002=(a002?a114:0);
+  a114=casadi_fabs(a002);
+  a114=(a114<a015);
+  a114=(a114==a000);
+  a007=(a007&&a114);
+  a114=arg[6]? arg[6][31] : 0;
+  a095=1.0000000000000000e-03;
+  a068=arg[6]? arg[6][30] : 0;
+  a097=(a114-a068);
+  a095=(a095*a097);
+  a114=(a114-a095);
+  a114=(a114<=a011);
+  a097=(a001<a009);
+  a114=(a114&&a097);
+  a068=(a068+a095);
+  a011=(a011<=a068);
+  a009=(a009<a001);
+  a011=(a011&&a009);
+  a114=(a114||a011);
+  a106=(a114?a106:0);
+  a114=(!a114);
   a011=arg[5]? arg[5][6] : 0;
   a011=(-a011);
-  a106=(a106?a011:0);
-  a009=(a009+a106);
-  a006=(a006*a009);
+  a114=(a114?a011:0);
+  a106=(a106+a114);
+  a006=(a006*a106);
   a002=(a002+a006);
   a002=casadi_fmax(a002,a001);
-  a006=arg[5]? arg[5][7] : 0;
-  a006=(a000-a006);
-  a006=casadi_fmax(a006,a001);
-  a002=casadi_fmin(a002,a006);
-  a006=casadi_fabs(a002);
-  a006=(a006<a015);
-  a006=(a006==a000);
-  a007=(a007&&a006);
+  a002=casadi_fmin(a002,a136);
+  a136=casadi_fabs(a002);
+  a136=(a136<a015);
+  a136=(a136==a000);
+  a007=(a007&&a136);
   a000=(a007?a000:0);
   if (res[0]!=0) res[0][0]=a000;
   a008=(a007?a008:0);
@@ -10094,7 +10160,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   7. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. robust_state_next[32] (vector 'robust_local'): the robust law's memory after the period
- * Cost: 1499 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 156. Returns 0 on success.
+ * Cost: 1514 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 156. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_robust_update_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f7(arg, res, iw, w, mem);

@@ -250,7 +250,7 @@ class RobustGains(NamedVector):
 
     def validate(self) -> RobustGains:
         """Raise :class:`GainError` unless every setting is finite and non-negative, ``smooth``
-        0 or 1."""
+        0 or 1, ``m0_floor`` at most 1."""
         for f in fields(self):
             value = getattr(self, f.name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):

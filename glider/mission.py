@@ -167,7 +167,8 @@ class Mission:
         The velocity observer starts from ``1 - observer_init_error`` times the true velocity.
     robust : dict
         Overrides of the robust law's settings (``w_d``, ``tau_angle``, ``tau_rate``, ``smooth``,
-        ``depth_scale``; default: the packaged ones).
+        ``depth_scale``, the buoyancy governor's ``m0_shed``, ``m0_restore``, ``m0_floor``;
+        default: the packaged ones).
     guidance : dict
         The copy's dive setting and heading loop (``m0``, ``rp1``, ``heading_gain``,
         ``rate_gain``, ``delta_max``, ``inflexion_lead``).

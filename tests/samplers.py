@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from glider._manifest import manifest
+from glider._manifest import manifest, vector
 from tests.conftest import random_state
 
 DEFAULT_GAINS = np.array([0.4, 0.5, 0.5, 0.5, 1.0, 1.0, 1.0, 0.1, 0.2])
@@ -116,7 +116,8 @@ def random_robust_local(rng, x):
     absolute = random_robust_state(rng, x)
     last = x + np.r_[rng.uniform(-0.02, 0.02, 3), rng.uniform(-0.01, 0.01, 3),
                      rng.uniform(-0.005, 0.005, 6)]
-    return np.r_[absolute[:7], absolute[7:19] - last, last, absolute[19:]]
+    pred = vector("robust_state").index("x_pred")
+    return np.r_[absolute[:pred], absolute[pred:pred + 12] - last, last, absolute[pred + 12:]]
 
 
 def random_current(rng):

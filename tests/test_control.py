@@ -107,12 +107,16 @@ def test_f_coefficients_match_finite_differences(lib, p_vec, rng):
     assert worst_simple <= 1e-5, worst_simple
 
 
-def test_zeta_rate_structure_symbolic():
-    """dzeta/dt is affine in m0, rp1 and quadratic in delta (structural zeros), and f12 = 0."""
+@pytest.mark.parametrize("depth_scale", [None, "symbolic"])
+def test_zeta_rate_structure_symbolic(depth_scale):
+    """dzeta/dt is affine in m0, rp1 and quadratic in delta (structural zeros), and f12 = 0; also
+    with the robust law's depth-first weight on the hybrid error (a symbolic depth_scale)."""
     x, u = ca.SX.sym("x", 12), ca.SX.sym("u", 3)
     pd, dpd, ddpd = ca.SX.sym("pd", 4), ca.SX.sym("dpd", 4), ca.SX.sym("ddpd", 4)
     gains, p = ca.SX.sym("g", 9), ca.SX.sym("p", len(PARAMS))
-    trk = sym.tracking(x, pd, dpd, gains, p)
+    scale = None if depth_scale is None else ca.SX.sym("depth_scale")
+    trk = sym.tracking(x, pd, dpd, gains, p, depth_scale=scale)
+    assert ca.depends_on(trk.zeta[2], x[2]) == (scale is not None)   # the weight sees depth
     rates = sym.zeta_rates(x, u, pd, dpd, ddpd, gains, p, trk)
     assert rates.vanishing.nnz() == 0
     assert not ca.depends_on(ca.vec(rates.table_exact), u)

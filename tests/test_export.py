@@ -195,9 +195,22 @@ def test_local_observer_matches_the_observer(name, lib, params, p_vec, rng):
     assert worst <= 1e-12, worst
 
 
+_PRED = vector("robust_state").index("x_pred")          # the absolute prediction's first entry
+_LAST = vector("robust_local").index("x_last")           # the last state given, in the local form
+
+
 def _local_memory(absolute: np.ndarray, last: np.ndarray) -> np.ndarray:
     """The measurement-centred memory of the package's robust memory, relative to ``last``."""
-    return np.r_[absolute[:7], absolute[7:19] - last, last, absolute[19:]]
+    return np.r_[absolute[:_PRED], absolute[_PRED:_PRED + 12] - last, last, absolute[_PRED + 12:]]
+
+
+def test_the_golden_memory_blocks_cover_the_memory():
+    """The golden test's blocks of the robust law's memory are the vector robust_local, in order."""
+    from glider.export import MEMORY_BLOCKS
+    names = vector("robust_local")
+    assert sum(size for _, size in MEMORY_BLOCKS) == len(names)
+    assert names.index("x_last") == sum(size for block, size in MEMORY_BLOCKS[:4])
+    assert names[-1] == MEMORY_BLOCKS[-1][0] == "m0_shed"
 
 
 def test_local_robust_law_is_the_robust_law(lib, params, p_vec, rng):
@@ -221,8 +234,9 @@ def test_local_robust_law_is_the_robust_law(lib, params, p_vec, rng):
         nxt = update(robust_state=absolute, x_seen=want["x_seen"], **common)["robust_state_next"]
         nxt_local = update_local(robust_state=_local_memory(absolute, last), x=inputs["x"],
                                  **common)["robust_state_next"]
-        assert np.array_equal(nxt_local[19:31], inputs["x"] if nxt[0] else np.zeros(12))
-        rebuilt = np.r_[nxt_local[:7], nxt_local[7:19] + nxt_local[19:31], nxt_local[31:]]
+        assert np.array_equal(nxt_local[_LAST:_LAST + 12], inputs["x"] if nxt[0] else np.zeros(12))
+        rebuilt = np.r_[nxt_local[:_PRED], nxt_local[_PRED:_PRED + 12] + nxt_local[_LAST:_LAST + 12],
+                        nxt_local[_LAST + 12:]]
         worst["memory"] = max(worst["memory"], relative_error(rebuilt, nxt))
     assert max(worst.values()) <= 1e-12, worst
 
@@ -254,8 +268,9 @@ def test_local_robust_law_takes_a_heading_that_wraps(params):
             outs[form] = out
         assert np.abs(outs["wrapped"]["u"] - outs["continuous"]["u"]).max() <= 1e-9, k
         turns = (memory["continuous"] - memory["wrapped"]) / (2 * np.pi)
-        assert np.abs(np.delete(turns, 24)).max() * 2 * np.pi <= 1e-9, k
-        assert abs(turns[24] - round(turns[24])) <= 1e-9, k
+        psi_last = vector("robust_local").index("psi_last")
+        assert np.abs(np.delete(turns, psi_last)).max() * 2 * np.pi <= 1e-9, k
+        assert abs(turns[psi_last] - round(turns[psi_last])) <= 1e-9, k
 
 
 def test_the_measurement_centred_form_rests_on_translation_invariance():

@@ -263,11 +263,12 @@ def test_the_buoyancy_governor_sheds_and_restores(params):
 
 
 def test_the_buoyancy_governor_leaves_the_wrong_branch(params):
-    """A plant with 8 % more m3 than modelled (a Munk moment about 30 % larger) on the spiral,
-    full state, the vehicle's actuators with the copy at half their rates: without the governor
-    the robust law ends with m0 and the movable mass at their limits, the pitch too flat and depth
-    lost by metres (4 m RMS after 150 s); with it (the packaged settings) m0 is shed until the
-    mass regains the pitch, and depth holds to decimetres (0.3 m), the planar error lower too."""
+    """A plant with 8 % more m3 than modelled (m3 - m1, the Munk moment's factor, about 21 %
+    larger) on the spiral, full state, the vehicle's actuators with the copy at half their rates:
+    without the governor the robust law ends with m0 and the movable mass at their limits most of
+    the time, the pitch too flat and depth lost by metres (4 m RMS after 150 s); with it (the
+    packaged settings) m0 is shed until the mass regains the pitch, and depth holds to decimetres
+    (0.3 m), the planar error lower too."""
     vehicle = Actuators.of(params)
     copy = Actuators(tuple(r * 0.5 for r in vehicle.rate), vehicle.tau)
     plant = params.replace(m3=params.m3 * 1.08)
@@ -278,5 +279,41 @@ def test_the_buoyancy_governor_leaves_the_wrong_branch(params):
     off, on = runs.values()
     assert off.metrics["rms_after"]["z_e"] > 3.0, off.metrics["rms_after"]
     assert off.metrics["saturated_fraction"]["m0"] > 0.9, off.metrics["saturated_fraction"]
+    assert off.metrics["saturated_fraction"]["rp1"] > 0.5, off.metrics["saturated_fraction"]
     assert on.metrics["rms_after"]["z_e"] < 0.1 * off.metrics["rms_after"]["z_e"], on.metrics["rms_after"]
     assert on.metrics["rms_after"]["rho_e"] < off.metrics["rms_after"]["rho_e"]
+
+
+def test_the_governor_clips_m0_and_meets_a_bad_memory_with_the_safe_input(params):
+    """glider_controller_robust with a started memory whose shed fraction is s: a command that
+    asks for more buoyancy than (1 - s) of the limit is clipped there and flagged saturated; a
+    memory that has not started, or the governor switched off (m0_shed = 0), ignores s; s out of
+    [0, 1 - m0_floor] is clamped into it; a non-finite s gives the safe input, flagged non-finite."""
+    names = vector("robust_state")
+    x = glider.steady_state(params, [0.05, 0.005, 0.0]).x
+    pd = np.array([x[0] + 1.0, x[1], x[2] + 1.0, x[4]])   # far below: the law asks for full buoyancy
+    flags = vector("flags")
+    upper = params.limits.upper[0]
+
+    def command(shed: float, started: float = 1.0, **gains):
+        g = dataclasses.replace(RobustGains.default(), tau_angle=0.0, tau_rate=0.0, **gains)
+        law = function("glider_controller_robust", p=params, gains=glider.BacksteppingGains.default(),
+                       robust_gains=g)
+        memory = np.zeros(len(names))
+        memory[names.index("started")] = started
+        start = names.index("x_pred")
+        memory[start:start + 12] = x
+        memory[names.index("m0_shed")] = shed
+        out = law.evaluate(x=x, pd=pd, dpd=np.zeros(4), ddpd=np.zeros(4), robust_state=memory, dt=0.02)
+        return out["u"], dict(zip(flags, out["flags"], strict=True))
+
+    u, f = command(0.0)
+    assert u[0] == upper and f["saturated_m0"]                         # the full limit asked for
+    u, f = command(0.4)
+    assert u[0] == pytest.approx(0.6 * upper, rel=1e-12) and f["saturated_m0"]
+    assert command(0.4, started=0.0)[0][0] == upper                     # a fresh memory: no shed
+    assert command(0.4, m0_shed=0.0)[0][0] == upper                     # governor off: no shed
+    assert command(5.0)[0][0] == pytest.approx(RobustGains.default().m0_floor * upper, rel=1e-12)
+    assert command(-1.0)[0][0] == upper
+    u, f = command(math.nan)
+    assert f["non_finite"] and np.array_equal(u, np.clip(0.0, params.limits.lower, params.limits.upper))

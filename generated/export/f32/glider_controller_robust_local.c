@@ -1453,39 +1453,57 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a043=(a043<a104);
   a043=(a043==a000);
   a143=(a143&&a043);
+  a043=GLIDER_CONST(arg[5], ROBUST, 5);
+  a043=(a002<a043);
+  a003=(a003&&a043);
   a043=arg[7]? arg[7][31] : 0;
-  a003=(a003?a043:0);
+  a014=(a043<a002);
+  a014=(!a014);
+  a110=GLIDER_CONST(arg[5], ROBUST, 7);
+  a110=(a000-a110);
+  a110=casadi_fmax(a110,a002);
+  a082=(a110<a043);
+  a110=(a082?a110:0);
+  a082=(!a082);
+  a082=(a082?a043:0);
+  a110=(a110+a082);
+  a014=(a014?a110:0);
+  a003=(a003?a014:0);
+  a014=casadi_fabs(a003);
+  a014=(a014<a104);
+  a014=(a014==a000);
+  a143=(a143&&a014);
   a000=(a000-a003);
   a003=GLIDER_CONST(arg[6], P, 28);
-  a043=(a000*a003);
-  a043=casadi_fmax(a111,a043);
+  a014=(a000*a003);
+  a014=casadi_fmax(a111,a014);
   a104=GLIDER_CONST(arg[6], P, 29);
   a000=(a000*a104);
-  a043=casadi_fmin(a043,a000);
-  a043=(a143?a043:0);
+  a014=casadi_fmin(a014,a000);
+  a014=(a143?a014:0);
   a000=(!a143);
   a003=casadi_fmax(a002,a003);
   a003=casadi_fmin(a003,a104);
   a003=(a000?a003:0);
-  a043=(a043+a003);
-  if (res[0]!=0) res[0][0]=a043;
+  a014=(a014+a003);
+  if (res[0]!=0) res[0][0]=a014;
   a003=GLIDER_CONST(arg[6], P, 30);
   a104=casadi_fmax(a109,a003);
-  a014=GLIDER_CONST(arg[6], P, 31);
-  a104=casadi_fmin(a104,a014);
+  a110=GLIDER_CONST(arg[6], P, 31);
+  a104=casadi_fmin(a104,a110);
   a104=(a143?a104:0);
   a003=casadi_fmax(a002,a003);
-  a003=casadi_fmin(a003,a014);
+  a003=casadi_fmin(a003,a110);
   a003=(a000?a003:0);
   a104=(a104+a003);
   if (res[0]!=0) res[0][1]=a104;
   a003=GLIDER_CONST(arg[6], P, 32);
-  a014=casadi_fmax(a022,a003);
-  a110=GLIDER_CONST(arg[6], P, 33);
-  a014=casadi_fmin(a014,a110);
-  a143=(a143?a014:0);
+  a110=casadi_fmax(a022,a003);
+  a082=GLIDER_CONST(arg[6], P, 33);
+  a110=casadi_fmin(a110,a082);
+  a143=(a143?a110:0);
   a003=casadi_fmax(a002,a003);
-  a003=casadi_fmin(a003,a110);
+  a003=casadi_fmin(a003,a082);
   a003=(a000?a003:0);
   a143=(a143+a003);
   if (res[0]!=0) res[0][2]=a143;
@@ -1538,10 +1556,10 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[6]!=0) res[6][12]=a088;
   if (res[6]!=0) res[6][13]=a139;
   if (res[6]!=0) res[6][14]=a147;
-  a043=(a043-a111);
-  a043=casadi_fabs(a043);
-  a043=(a002<a043);
-  if (res[7]!=0) res[7][0]=a043;
+  a014=(a014-a111);
+  a014=casadi_fabs(a014);
+  a014=(a002<a014);
+  if (res[7]!=0) res[7][0]=a014;
   a104=(a104-a109);
   a104=casadi_fabs(a104);
   a104=(a002<a104);
@@ -1600,7 +1618,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8]: diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12]: the filtered state the law used
- * Cost: 1449 CasADi instructions. No work arrays (pass iw = w = 0, mem = 0). Returns 0.
+ * Cost: 1467 CasADi instructions. No work arrays (pass iw = w = 0, mem = 0). Returns 0.
  */
 int glider_controller_robust_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f0(arg, res, iw, w, mem);

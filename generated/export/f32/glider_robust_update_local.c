@@ -1519,39 +1519,54 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a106=(a106<a015);
   a106=(a106==a000);
   a007=(a007&&a106);
-  a106=arg[0]? arg[0][31] : 0;
-  a002=(a002?a106:0);
-  a106=GLIDER_CONST(arg[6], P, 31);
-  a097=1.0000000000000000e-03f;
-  a114=GLIDER_CONST(arg[6], P, 30);
-  a136=(a106-a114);
-  a097=(a097*a136);
-  a106=(a106-a097);
-  a106=(a106<=a011);
-  a114=(a114+a097);
-  a114=(a011<=a114);
-  a106=(a106||a114);
-  a009=(a009*a011);
-  a009=(a001<a009);
-  a106=(a106&&a009);
-  a009=GLIDER_CONST(arg[5], ROBUST, 5);
-  a009=(a106?a009:0);
-  a106=(!a106);
+  a106=GLIDER_CONST(arg[5], ROBUST, 5);
+  a097=(a001<a106);
+  a002=(a002&&a097);
+  a097=arg[0]? arg[0][31] : 0;
+  a114=(a097<a001);
+  a114=(!a114);
+  a136=GLIDER_CONST(arg[5], ROBUST, 7);
+  a136=(a000-a136);
+  a136=casadi_fmax(a136,a001);
+  a068=(a136<a097);
+  a095=(a068?a136:0);
+  a068=(!a068);
+  a068=(a068?a097:0);
+  a095=(a095+a068);
+  a114=(a114?a095:0);
+  a002=(a002?a114:0);
+  a114=casadi_fabs(a002);
+  a114=(a114<a015);
+  a114=(a114==a000);
+  a007=(a007&&a114);
+  a114=GLIDER_CONST(arg[6], P, 31);
+  a095=1.0000000000000000e-03f;
+  a068=GLIDER_CONST(arg[6], P, 30);
+  a097=(a114-a068);
+  a095=(a095*a097);
+  a114=(a114-a095);
+  a114=(a114<=a011);
+  a097=(a001<a009);
+  a114=(a114&&a097);
+  a068=(a068+a095);
+  a011=(a011<=a068);
+  a009=(a009<a001);
+  a011=(a011&&a009);
+  a114=(a114||a011);
+  a106=(a114?a106:0);
+  a114=(!a114);
   a011=GLIDER_CONST(arg[5], ROBUST, 6);
   a011=(-a011);
-  a106=(a106?a011:0);
-  a009=(a009+a106);
-  a006=(a006*a009);
+  a114=(a114?a011:0);
+  a106=(a106+a114);
+  a006=(a006*a106);
   a002=(a002+a006);
   a002=casadi_fmax(a002,a001);
-  a006=GLIDER_CONST(arg[5], ROBUST, 7);
-  a006=(a000-a006);
-  a006=casadi_fmax(a006,a001);
-  a002=casadi_fmin(a002,a006);
-  a006=casadi_fabs(a002);
-  a006=(a006<a015);
-  a006=(a006==a000);
-  a007=(a007&&a006);
+  a002=casadi_fmin(a002,a136);
+  a136=casadi_fabs(a002);
+  a136=(a136<a015);
+  a136=(a136==a000);
+  a007=(a007&&a136);
   a000=(a007?a000:0);
   if (res[0]!=0) res[0][0]=a000;
   a008=(a007?a008:0);
@@ -1632,7 +1647,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   7. dt[1]: control period (s) [constant: GLIDER_CONST(.., DT, ..); baked as GLIDER_BAKED_DT_<i>]
  * Outputs (res[i]):
  *   0. robust_state_next[32]: the robust law's memory after the period
- * Cost: 1499 CasADi instructions. No work arrays (pass iw = w = 0, mem = 0). Returns 0.
+ * Cost: 1514 CasADi instructions. No work arrays (pass iw = w = 0, mem = 0). Returns 0.
  */
 int glider_robust_update_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f0(arg, res, iw, w, mem);
