@@ -36,6 +36,8 @@ from glider.loops import LoopSpec
 ROOT = Path(__file__).resolve().parent.parent
 SCENARIOS = ("spiral", "sawtooth", "arbitrary")
 DEPTH_FIRST = 0.05
+WITH_AND_WITHOUT_DEPTH_FIRST = (("robust (defaults)", {}),
+                                (f"with depth first ({DEPTH_FIRST} m)", {"depth_scale": DEPTH_FIRST}))
 VARIANTS = {
     "robust (the defaults: estimator, filter, smooth look-behind, buoyancy governor)": {},
     "without the disturbance estimator (w_d = 0)": {"w_d": 0.0},
@@ -82,8 +84,7 @@ def depth_first_campaign(runs: int) -> list[dict]:
     """The robust law with and without depth first over the campaign's first ``runs`` cases."""
     return [_row(_spec(scenario, runs, gains), scenario, name)
             for scenario in SCENARIOS
-            for name, gains in (("robust (defaults)", {}),
-                                (f"with depth first ({DEPTH_FIRST} m)", {"depth_scale": DEPTH_FIRST}))]
+            for name, gains in WITH_AND_WITHOUT_DEPTH_FIRST]
 
 
 def sawtooth_conditions(runs: int) -> list[dict]:
@@ -92,8 +93,7 @@ def sawtooth_conditions(runs: int) -> list[dict]:
     the pump alone and with the campaign's current, the robust law with and without depth first."""
     rows = []
     for condition, changes in (("the pump alone", {"current_speed": None}), ("the pump and the current", {})):
-        for name, gains in (("robust (defaults)", {}),
-                            (f"with depth first ({DEPTH_FIRST} m)", {"depth_scale": DEPTH_FIRST})):
+        for name, gains in WITH_AND_WITHOUT_DEPTH_FIRST:
             spec = _spec("sawtooth", runs, gains, params_rel_std={}, params_follow={}, start_offset_std={},
                          **changes)
             rows.append({**_row(spec, "sawtooth", name), "condition": condition})
@@ -125,8 +125,7 @@ def nominal() -> list[dict]:
 
 
 def pump_alone() -> list[dict]:
-    vehicle = Actuators.of(glider.load_params())
-    copy = Actuators(tuple(r * 0.5 for r in vehicle.rate), vehicle.tau)
+    copy = Actuators.of(glider.load_params()).slower(0.5)
     variants = (("bc-exact", None), ("bc-robust", None), ("bc-robust", {"depth_scale": DEPTH_FIRST}))
     rows = []
     for scenario in SCENARIOS:

@@ -71,13 +71,18 @@ def governed_limits(p_vec: ca.SX, shed: ca.SX) -> tuple[ca.SX, ca.SX]:
             ca.vertcat(keep * upper[0], upper[1], upper[2]))
 
 
+def _shed_top(g: dict[str, ca.SX]) -> ca.SX:
+    """The largest shed fraction: ``1 - m0_floor`` (0 with a floor above 1)."""
+    return ca.fmax(1 - g["m0_floor"], 0)
+
+
 def governor_shed(state_shed: ca.SX, started: ca.SX, rgains: ca.SX) -> ca.SX:
     """The shed fraction the law applies: the memory's, clamped to ``[0, 1 - m0_floor]``, once
     the memory has started and while the governor is on (``m0_shed > 0``); else 0, so that
     ``m0_shed = 0`` gives the vehicle's limits whatever the memory holds. A non-finite memory
     value stays non-finite here: the law's finite check meets it with the safe input."""
     g = named(rgains, ROBUST_GAINS)
-    top = ca.fmax(1 - g["m0_floor"], 0)
+    top = _shed_top(g)
     clamped = ca.if_else(state_shed < 0, 0, ca.if_else(state_shed > top, top, state_shed))
     return ca.if_else(ca.logic_and(started > 0, g["m0_shed"] > 0), clamped, 0)
 
@@ -96,7 +101,14 @@ def governor_step(shed: ca.SX, u: ca.SX, rgains: ca.SX, p_vec: ca.SX, dt: ca.SX)
     pushing = ca.logic_or(ca.logic_and(u[1] >= upper[1] - tol, u[0] > 0),    # dive: nose-down, heavy
                           ca.logic_and(u[1] <= lower[1] + tol, u[0] < 0))    # climb: nose-up, light
     rate = ca.if_else(pushing, g["m0_shed"], -g["m0_restore"])
-    return ca.fmin(ca.fmax(shed + dt * rate, 0), ca.fmax(1 - g["m0_floor"], 0))
+    return ca.fmin(ca.fmax(shed + dt * rate, 0), _shed_top(g))
+
+
+def _governor(parts: dict[str, ca.SX], u: ca.SX, rgains: ca.SX, p_vec: ca.SX,
+              dt: ca.SX) -> tuple[ca.SX, ca.SX]:
+    """The shed fraction applied this period and the next one (both memory forms)."""
+    shed = governor_shed(parts["m0_shed"], parts["started"], rgains)
+    return shed, governor_step(shed, u, rgains, p_vec, dt)
 
 
 def filtered_state(x: ca.SX, predicted: ca.SX, started: ca.SX, rgains: ca.SX, dt: ca.SX) -> ca.SX:
@@ -164,8 +176,7 @@ def robust_update(state: ca.SX, x_seen: ca.SX, zeta: ca.SX, table: ca.SX, u: ca.
     parts = _parts(state)
     zeta_hat_next, d_hat_next = _estimator_step(parts, zeta, table, u, rgains, dt)
     predicted = rk4_step(x_seen, u, p_vec, dt)
-    shed = governor_shed(parts["m0_shed"], parts["started"], rgains)
-    shed_next = governor_step(shed, u, rgains, p_vec, dt)
+    shed, shed_next = _governor(parts, u, rgains, p_vec, dt)
     finite = all_finite(zeta_hat_next, d_hat_next, predicted, shed, shed_next)
     started_next = ca.if_else(finite, 1, 0)
     return ca.vertcat(started_next, ca.if_else(finite, d_hat_next, ca.DM.zeros(3)),
@@ -248,8 +259,7 @@ def robust_update_local(state: ca.SX, x: ca.SX, zeta: ca.SX, table: ca.SX, u: ca
                                             rgains, dt)
     zeta_hat_next, d_hat_next = _estimator_step(parts, zeta, table, u, rgains, dt)
     offset_next = correction + rk4_increment(seen, u, p_vec, dt)
-    shed = governor_shed(parts["m0_shed"], parts["started"], rgains)
-    shed_next = governor_step(shed, u, rgains, p_vec, dt)
+    shed, shed_next = _governor(parts, u, rgains, p_vec, dt)
     finite = all_finite(zeta_hat_next, d_hat_next, offset_next, x, shed, shed_next)
     started_next = ca.if_else(finite, 1, 0)
     return ca.vertcat(started_next, ca.if_else(finite, d_hat_next, ca.DM.zeros(3)),

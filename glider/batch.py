@@ -378,8 +378,7 @@ def case_options(spec: SweepSpec, params: Params, case: Case) -> RunOptions:
     """
     copy = None
     if spec.copy_rate_fraction is not None:
-        vehicle = Actuators.of(params)
-        copy = Actuators(tuple(r * spec.copy_rate_fraction for r in vehicle.rate), vehicle.tau)
+        copy = Actuators.of(params).slower(spec.copy_rate_fraction)
     return RunOptions(params=params, plant_params=case.plant_params, start=case.start,
                       duration=spec.duration, current=case.current, actuators=spec.actuators,
                       copy_actuators=copy,

@@ -445,8 +445,8 @@ def _robust_law_cases(oracle: _Oracle, scenarios, runs, rng, q, limits) -> tuple
     bad = law_in[1].copy()
     bad[5] = math.nan  # psi: the safe input, and the memory restarts
     law_in.append(bad)
+    n_memory = len(vector("robust_local"))
     for row in law_in:
-        n_memory = len(vector("robust_local"))
         x, ref, memory, u = row[0:12], row[12:24], row[24:24 + n_memory], row[24 + n_memory:27 + n_memory]
         out = oracle.law_outputs(x, ref[0:4], ref[4:8], ref[8:12], memory)
         status = 1 if out["flags"][oracle.flag] else 0

@@ -223,6 +223,17 @@ class Actuators:
             raise ArgumentError(f"vehicle {params.name} has no [actuators] table")
         return cls(tuple(r for r, _ in params.actuators), tuple(t for _, t in params.actuators))
 
+    def slower(self, fraction: float) -> Actuators:
+        """The same lags with the rate limits times ``fraction`` (the campaign's virtual copy flies
+        the vehicle's actuators at a fraction of their rates, ``copy_rate_fraction``).
+
+        Parameters
+        ----------
+        fraction : float
+            The rate limits' factor.
+        """
+        return Actuators(tuple(r * fraction for r in self.rate), self.tau)
+
     @property
     def is_ideal(self) -> bool:
         """Neither rate limits nor lags."""

@@ -190,8 +190,7 @@ def test_a_small_seeded_campaign_ranks_the_robust_law_first_on_the_spiral(params
     noise, random start offsets): the robust law's median planar and depth RMS after 150 s beat
     the exact law's and both PIDs', and its tail's median total variation is at least 4x lower
     than the exact law's."""
-    vehicle = Actuators.of(params)
-    copy = Actuators(tuple(r * 0.5 for r in vehicle.rate), vehicle.tau)
+    copy = Actuators.of(params).slower(0.5)
     scen = glider.scenario.load_scenario("spiral")
     x_copy = glider.reference.copy_start(params, tuple(scen.inputs_at(np.array([0.0]))[0]))
     stats = {}
@@ -221,13 +220,24 @@ def test_depth_first_ends_the_sawtooth_limit_cycle_with_the_vehicle_pump(params)
     planar term at full weight the law flattens the glide to catch up, its buoyancy saturates and
     it settles into a limit cycle a leg out of phase (metres of depth RMS after 150 s); with depth
     first (depth_scale = 0.05 m) the same law tracks to centimetres."""
-    vehicle = Actuators.of(params)
-    copy = Actuators(tuple(r * 0.5 for r in vehicle.rate), vehicle.tau)
+    copy = Actuators.of(params).slower(0.5)
     runs = {ds: glider.simulate("sawtooth", "bc-robust", params=params, actuators="vehicle",
                                 copy_actuators=copy, robust_gains={"depth_scale": ds}).metrics["rms_after"]
             for ds in (0.0, 0.05)}
     assert runs[0.0]["z_e"] > 1.0 and runs[0.0]["rho_e"] > 5.0, runs[0.0]
     assert runs[0.05]["z_e"] < 0.01 and runs[0.05]["rho_e"] < 0.05, runs[0.05]
+
+
+def _started_memory(x: np.ndarray, shed: float, started: float = 1.0) -> np.ndarray:
+    """The robust law's memory (package form) with the prediction at ``x`` and the governor's
+    shed fraction ``shed``, the estimator at zero."""
+    names = vector("robust_state")
+    memory = np.zeros(len(names))
+    memory[names.index("started")] = started
+    start = names.index("x_pred")
+    memory[start:start + 12] = x
+    memory[names.index("m0_shed")] = shed
+    return memory
 
 
 def test_the_buoyancy_governor_sheds_and_restores(params):
@@ -242,11 +252,7 @@ def test_the_buoyancy_governor_sheds_and_restores(params):
     x = glider.steady_state(params, [0.05, 0.005, 0.0]).x
 
     def shed_after(shed: float, u, g=gains) -> float:
-        memory = np.zeros(len(names))
-        memory[names.index("started")] = 1.0
-        memory[names.index("m0_shed")] = shed
-        start = names.index("x_pred")
-        memory[start:start + 12] = x
+        memory = _started_memory(x, shed)
         fn = update if g is gains else function("glider_robust_update", robust_gains=g, p=params)
         out = fn.evaluate(robust_state=memory, x_seen=x, zeta=np.zeros(3), F=np.zeros((3, 5)),
                           u=np.asarray(u, float), dt=0.5)["robust_state_next"]
@@ -269,8 +275,7 @@ def test_the_buoyancy_governor_leaves_the_wrong_branch(params):
     the time, the pitch too flat and depth lost by metres (4 m RMS after 150 s); with it (the
     packaged settings) m0 is shed until the mass regains the pitch, and depth holds to decimetres
     (0.3 m), the planar error lower too."""
-    vehicle = Actuators.of(params)
-    copy = Actuators(tuple(r * 0.5 for r in vehicle.rate), vehicle.tau)
+    copy = Actuators.of(params).slower(0.5)
     plant = params.replace(m3=params.m3 * 1.08)
     runs = {shed: glider.simulate("spiral", "bc-robust", params=params, plant_params=plant,
                                   actuators="vehicle", copy_actuators=copy,
@@ -289,7 +294,6 @@ def test_the_governor_clips_m0_and_meets_a_bad_memory_with_the_safe_input(params
     asks for more buoyancy than (1 - s) of the limit is clipped there and flagged saturated; a
     memory that has not started, or the governor switched off (m0_shed = 0), ignores s; s out of
     [0, 1 - m0_floor] is clamped into it; a non-finite s gives the safe input, flagged non-finite."""
-    names = vector("robust_state")
     x = glider.steady_state(params, [0.05, 0.005, 0.0]).x
     pd = np.array([x[0] + 1.0, x[1], x[2] + 1.0, x[4]])   # far below: the law asks for full buoyancy
     flags = vector("flags")
@@ -299,11 +303,7 @@ def test_the_governor_clips_m0_and_meets_a_bad_memory_with_the_safe_input(params
         g = dataclasses.replace(RobustGains.default(), tau_angle=0.0, tau_rate=0.0, **gains)
         law = function("glider_controller_robust", p=params, gains=glider.BacksteppingGains.default(),
                        robust_gains=g)
-        memory = np.zeros(len(names))
-        memory[names.index("started")] = started
-        start = names.index("x_pred")
-        memory[start:start + 12] = x
-        memory[names.index("m0_shed")] = shed
+        memory = _started_memory(x, shed, started)
         out = law.evaluate(x=x, pd=pd, dpd=np.zeros(4), ddpd=np.zeros(4), robust_state=memory, dt=0.02)
         return out["u"], dict(zip(flags, out["flags"], strict=True))
 
