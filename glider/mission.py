@@ -405,14 +405,12 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
     gps_wait = r.number(surf, "gps_wait", "surfacing.gps_wait", default=120.0, positive=True)
     gps_interval = r.number(surf, "gps_interval", "surfacing.gps_interval", default=10.0,
                             positive=True)
-    if abs(gps_wait / gps_interval - round(gps_wait / gps_interval)) > 1e-9:
-        r.fail("surfacing.gps_wait", f"must be a whole number of gps_interval ({gps_interval:g} s), "
-               f"got {gps_wait:g} s")
     deploy_wait = r.number(surf, "deploy_wait", "surfacing.deploy_wait", default=gps_wait,
                            positive=True)
-    if abs(deploy_wait / gps_interval - round(deploy_wait / gps_interval)) > 1e-9:
-        r.fail("surfacing.deploy_wait", f"must be a whole number of gps_interval ({gps_interval:g} s), "
-               f"got {deploy_wait:g} s")
+    for key, wait in (("gps_wait", gps_wait), ("deploy_wait", deploy_wait)):
+        if abs(wait / gps_interval - round(wait / gps_interval)) > 1e-9:
+            r.fail(f"surfacing.{key}", f"must be a whole number of gps_interval ({gps_interval:g} s), "
+                   f"got {wait:g} s")
     gps_noise = r.number(surf, "gps_noise", "surfacing.gps_noise", default=3.0, non_negative=True)
     surface_depth = r.number(surf, "surface_depth", "surfacing.surface_depth", default=0.5,
                              positive=True)
