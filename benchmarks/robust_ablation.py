@@ -38,14 +38,14 @@ SCENARIOS = ("spiral", "sawtooth", "arbitrary")
 DEPTH_FIRST = 0.05
 WITH_AND_WITHOUT_DEPTH_FIRST = (("robust (defaults)", {}),
                                 (f"with depth first ({DEPTH_FIRST} m)", {"depth_scale": DEPTH_FIRST}))
+NO_FILTER = {"tau_angle": 0.0, "tau_rate": 0.0, "tau_depth": 0.0, "tau_velocity": 0.0}
 VARIANTS = {
     "robust (the defaults: estimator, filter, smooth look-behind, buoyancy governor)": {},
     "without the disturbance estimator (w_d = 0)": {"w_d": 0.0},
-    "without the measurement filter (tau_angle = tau_rate = 0)": {"tau_angle": 0.0, "tau_rate": 0.0},
+    "without the measurement filter (its four time constants 0)": NO_FILTER,
     "without the smooth look-behind (smooth = 0)": {"smooth": 0.0},
     "without the buoyancy governor (m0_shed = 0)": {"m0_shed": 0.0},
-    "all off (= exact law)": {"w_d": 0.0, "tau_angle": 0.0, "tau_rate": 0.0, "smooth": 0.0,
-                              "m0_shed": 0.0},
+    "all off (= exact law)": {"w_d": 0.0, **NO_FILTER, "smooth": 0.0, "m0_shed": 0.0},
     f"with depth first (depth_scale = {DEPTH_FIRST} m; off by default)": {"depth_scale": DEPTH_FIRST},
 }
 

@@ -144,11 +144,11 @@ for _law, (_name, _doc) in PAPER_LAWS.items():
     register(Spec(_name, CONTROL, [X, PD, DPD, DDPD, K, P], CONTROLLER_OUTPUTS, _controller(_law),
                   doc=_doc, law=_law))
 RGAINS = Arg("robust_gains", kind="robust_gains",
-             doc="the robust law's settings: estimator bandwidth (1/s), filter time constants (s), "
-                 "smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)")
+             doc="the robust law's settings: estimator bandwidth (1/s), filter time constants (s) "
+                 "and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)")
 RSTATE = Arg("robust_state", kind="robust_state",
              doc="the robust law's memory: started, disturbance estimate, estimator zeta, filtered "
-                 "state, the governor's shed fraction")
+                 "state, the governor's shed fraction, the filter's bias estimate")
 DT_ROBUST = Arg("dt", 1, doc="control period (s)")
 
 
@@ -174,7 +174,7 @@ register(Spec("glider_robust_update", CONTROL,
 RLOCAL = Arg("robust_state", kind="robust_local",
              doc="the robust law's memory, measurement-centred: started, disturbance estimate, "
                  "estimator zeta, the prediction's offset from the last state given, that state, "
-                 "the governor's shed fraction")
+                 "the governor's shed fraction, the filter's bias estimate")
 
 
 def _robust_local(x, pd, dpd, ddpd, gains, rgains, p, state, dt):
@@ -232,8 +232,8 @@ CONSTANT_DOCS = {
     "obs_gains": "[lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]",
     "current": "the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)",
     "actuators": "the plant's actuators per period: largest step, lag's kept fraction",
-    "robust_gains": "the robust law's estimator bandwidth, filter time constants, smooth switch, "
-                    "depth first, buoyancy governor",
+    "robust_gains": "the robust law's estimator bandwidth, filter time constants and bias gain, "
+                    "smooth switch, depth first, buoyancy governor",
     "copy_actuators": "the virtual copy's actuators",
     "sensor_timing": "per channel: sample every N periods, latency (samples), quantum",
     "mission": "waypoints, capture radius, yo band, surfacing rule, GPS wait, aborts, guidance",

@@ -14,8 +14,9 @@ delta), with five additions, each switchable at run time by its gain (``symbols.
    nominal plant ``d = 0`` and ``d_hat`` stays at zero: the law is the exact law.
 2. **A measurement filter.** The law sees the state through a constant-gain observer: the
    nominal model's RK4 prediction from the state it used last and the input the actuators
-   applied, corrected toward the measurement with ``dt / (tau + dt)`` (``tau_angle`` for depth
-   and the angles, ``tau_rate`` for the velocities and rates; x, y are taken as measured).
+   applied, corrected toward the measurement with ``dt / (tau + dt)`` (``tau_angle`` for the
+   angles, ``tau_rate`` for the rates, ``tau_depth`` for depth and ``tau_velocity`` for the
+   observer's linear velocities; x, y are taken as measured).
    ``tau = 0`` passes the measurement through; on the nominal plant with full state the
    prediction is exact and so is the filter.
 3. **A smooth look-behind** (``smooth = 1``): the paper's switch of the heading reference at
@@ -39,7 +40,7 @@ import casadi as ca
 
 from .model import named, rk4_increment, rk4_step
 from .observer import _check_translation_invariant
-from .symbols import GAINS, ROBUST_GAINS, ROBUST_LOCAL, ROBUST_STATE, STATE
+from .symbols import FILTER_BIAS, GAINS, ROBUST_GAINS, ROBUST_LOCAL, ROBUST_STATE, STATE
 from .tracking import (
     COS_FLAG,
     all_finite,
@@ -60,7 +61,8 @@ def _parts(state: ca.SX) -> dict[str, ca.SX]:
     return {"started": s["started"],
             "d_hat": ca.vertcat(s["d_hat1"], s["d_hat2"], s["d_hat3"]),
             "zeta_hat": ca.vertcat(s["zeta_hat1"], s["zeta_hat2"], s["zeta_hat3"]),
-            "x_pred": state[7:7 + _N], "m0_shed": s["m0_shed"]}
+            "x_pred": state[7:7 + _N], "m0_shed": s["m0_shed"],
+            "bias": ca.vertcat(*(s[n] for n in FILTER_BIAS))}
 
 
 def governed_limits(p_vec: ca.SX, shed: ca.SX) -> tuple[ca.SX, ca.SX]:
@@ -111,17 +113,42 @@ def _governor(parts: dict[str, ca.SX], u: ca.SX, rgains: ca.SX, p_vec: ca.SX,
     return shed, governor_step(shed, u, rgains, p_vec, dt)
 
 
+def _filter_taus(g: dict[str, ca.SX]) -> list[ca.SX]:
+    """The measurement filter's time constant per channel from z on: depth, the three angles, the
+    three linear velocities (the observer's estimate), the three rates (the gyros)."""
+    return [g["tau_depth"], *[g["tau_angle"]] * 3, *[g["tau_velocity"]] * 3, *[g["tau_rate"]] * 3]
+
+
+def _filter_gain(rgains: ca.SX, dt: ca.SX) -> ca.SX:
+    """``a = dt / (tau + dt)`` per filtered channel (z to w3)."""
+    return ca.vertcat(*(dt / (tau + dt) for tau in _filter_taus(named(rgains, ROBUST_GAINS))))
+
+
+def _wrapped(diff: ca.SX, psi: int) -> ca.SX:
+    """``diff`` with its heading entry (index ``psi``) wrapped to (-pi, pi]."""
+    diff = ca.SX(diff)
+    diff[psi] = ca.atan2(ca.sin(diff[psi]), ca.cos(diff[psi]))
+    return diff
+
+
+def bias_step(bias: ca.SX, innovation: ca.SX, started: ca.SX, rgains: ca.SX, dt: ca.SX) -> ca.SX:
+    """The filter's estimate of the model's error per period after this one: ``b + k_bias a
+    (x_seen - x_pred)`` per channel (z to w3), where ``x_seen - x_pred = a (x - x_pred)`` is the
+    correction the filter made; zero before the law has run. With ``k_bias = 1/4`` each channel is
+    a critically damped alpha-beta filter (``alpha = a``, ``beta = alpha^2 / 4``): a constant
+    model error per period is learned, and the seen state is unbiased by it."""
+    g = named(rgains, ROBUST_GAINS)
+    return ca.if_else(started > 0, bias + g["k_bias"] * _filter_gain(rgains, dt) * innovation,
+                      ca.DM.zeros(_N - 2))
+
+
 def filtered_state(x: ca.SX, predicted: ca.SX, started: ca.SX, rgains: ca.SX, dt: ca.SX) -> ca.SX:
     """The state the robust law sees: the model's prediction of this period's state (from the
     last one and the input applied over it), corrected toward the measurement ``x`` with
     ``dt / (tau + dt)`` per channel (x, y as measured); the measurement itself on the first
     period."""
-    g = named(rgains, ROBUST_GAINS)
-    a_angle = dt / (g["tau_angle"] + dt)
-    a_rate = dt / (g["tau_rate"] + dt)
-    gain = ca.vertcat(1, 1, a_angle, a_angle, a_angle, a_angle, *([a_rate] * 6))
-    diff = x - predicted
-    diff[5] = ca.atan2(ca.sin(diff[5]), ca.cos(diff[5]))    # psi: the wrapped difference
+    gain = ca.vertcat(1, 1, _filter_gain(rgains, dt))
+    diff = _wrapped(x - predicted, 5)
     return ca.if_else(started > 0, predicted + gain * diff, x)
 
 
@@ -175,14 +202,17 @@ def robust_update(state: ca.SX, x_seen: ca.SX, zeta: ca.SX, table: ca.SX, u: ca.
     it."""
     parts = _parts(state)
     zeta_hat_next, d_hat_next = _estimator_step(parts, zeta, table, u, rgains, dt)
-    predicted = rk4_step(x_seen, u, p_vec, dt)
+    innovation = _wrapped(x_seen - parts["x_pred"], 5)[2:]
+    bias_next = bias_step(parts["bias"], innovation, parts["started"], rgains, dt)
+    predicted = rk4_step(x_seen, u, p_vec, dt) + ca.vertcat(0, 0, bias_next)
     shed, shed_next = _governor(parts, u, rgains, p_vec, dt)
-    finite = all_finite(zeta_hat_next, d_hat_next, predicted, shed, shed_next)
+    finite = all_finite(zeta_hat_next, d_hat_next, predicted, shed, shed_next, bias_next)
     started_next = ca.if_else(finite, 1, 0)
     return ca.vertcat(started_next, ca.if_else(finite, d_hat_next, ca.DM.zeros(3)),
                       ca.if_else(finite, zeta_hat_next, ca.DM.zeros(3)),
                       ca.if_else(finite, predicted, ca.DM.zeros(_N)),
-                      ca.if_else(finite, shed_next, 0))
+                      ca.if_else(finite, shed_next, 0),
+                      ca.if_else(finite, bias_next, ca.DM.zeros(_N - 2)))
 
 
 def _estimator_step(parts: dict[str, ca.SX], zeta: ca.SX, table: ca.SX, u: ca.SX, rgains: ca.SX,
@@ -218,23 +248,22 @@ def _local_parts(state: ca.SX) -> dict[str, ca.SX]:
             "d_hat": ca.vertcat(s["d_hat1"], s["d_hat2"], s["d_hat3"]),
             "zeta_hat": ca.vertcat(s["zeta_hat1"], s["zeta_hat2"], s["zeta_hat3"]),
             "offset": state[7:7 + _N], "last": state[7 + _N:7 + 2 * _N],
-            "m0_shed": s["m0_shed"]}
+            "m0_shed": s["m0_shed"], "bias": ca.vertcat(*(s[n] for n in FILTER_BIAS))}
 
 
 def filtered_state_local(x: ca.SX, offset: ca.SX, last: ca.SX, started: ca.SX, rgains: ca.SX,
-                         dt: ca.SX) -> tuple[ca.SX, ca.SX]:
+                         dt: ca.SX) -> tuple[ca.SX, ca.SX, ca.SX]:
     """:func:`filtered_state` centred on the measurement: with the prediction
     ``x_pred = last + offset``, ``D = x - x_pred = (x - last) - offset`` (two nearby inputs first,
     then the small offset; psi wrapped) and ``x_seen = x - (1 - A) D``, ``1 - a = tau / (tau +
-    dt)`` (x and y as measured, exactly). Returns ``x_seen`` and its correction ``x_seen - x``."""
+    dt)`` (x and y as measured, exactly). Returns ``x_seen``, its correction ``x_seen - x`` and
+    the filter's correction of the prediction ``x_seen - x_pred = a D`` (z to w3)."""
     g = named(rgains, ROBUST_GAINS)
-    keep_angle = g["tau_angle"] / (g["tau_angle"] + dt)
-    keep_rate = g["tau_rate"] / (g["tau_rate"] + dt)
-    keep = ca.vertcat(keep_angle, keep_angle, keep_angle, keep_angle, *([keep_rate] * 6))
-    diff = (x[2:] - last[2:]) - offset[2:]
-    diff[3] = ca.atan2(ca.sin(diff[3]), ca.cos(diff[3]))    # psi: the wrapped difference
+    keep = ca.vertcat(*(tau / (tau + dt) for tau in _filter_taus(g)))
+    diff = _wrapped((x[2:] - last[2:]) - offset[2:], 3)
     correction = ca.if_else(started > 0, -keep * diff, ca.DM.zeros(_N - 2))
-    return ca.vertcat(x[0:2], x[2:] + correction), ca.vertcat(0, 0, correction)
+    return (ca.vertcat(x[0:2], x[2:] + correction), ca.vertcat(0, 0, correction),
+            _filter_gain(rgains, dt) * diff)
 
 
 def robust_controller_local(x: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, gains: ca.SX,
@@ -242,7 +271,8 @@ def robust_controller_local(x: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, gains:
     """:func:`robust_controller` with the measurement-centred memory ``state``
     (``symbols.ROBUST_LOCAL``)."""
     parts = _local_parts(state)
-    seen, _ = filtered_state_local(x, parts["offset"], parts["last"], parts["started"], rgains, dt)
+    seen, _, _ = filtered_state_local(x, parts["offset"], parts["last"], parts["started"], rgains,
+                                      dt)
     return _command(seen, pd, dpd, ddpd, gains, rgains, p_vec, parts)
 
 
@@ -255,15 +285,17 @@ def robust_update_local(state: ca.SX, x: ca.SX, zeta: ca.SX, table: ca.SX, u: ca
     formed), relative to ``x``, which becomes ``last``."""
     _check_translation_invariant()
     parts = _local_parts(state)
-    seen, correction = filtered_state_local(x, parts["offset"], parts["last"], parts["started"],
-                                            rgains, dt)
+    seen, correction, innovation = filtered_state_local(x, parts["offset"], parts["last"],
+                                                        parts["started"], rgains, dt)
     zeta_hat_next, d_hat_next = _estimator_step(parts, zeta, table, u, rgains, dt)
-    offset_next = correction + rk4_increment(seen, u, p_vec, dt)
+    bias_next = bias_step(parts["bias"], innovation, parts["started"], rgains, dt)
+    offset_next = correction + rk4_increment(seen, u, p_vec, dt) + ca.vertcat(0, 0, bias_next)
     shed, shed_next = _governor(parts, u, rgains, p_vec, dt)
-    finite = all_finite(zeta_hat_next, d_hat_next, offset_next, x, shed, shed_next)
+    finite = all_finite(zeta_hat_next, d_hat_next, offset_next, x, shed, shed_next, bias_next)
     started_next = ca.if_else(finite, 1, 0)
     return ca.vertcat(started_next, ca.if_else(finite, d_hat_next, ca.DM.zeros(3)),
                       ca.if_else(finite, zeta_hat_next, ca.DM.zeros(3)),
                       ca.if_else(finite, offset_next, ca.DM.zeros(_N)),
                       ca.if_else(finite, x, ca.DM.zeros(_N)),
-                      ca.if_else(finite, shed_next, 0))
+                      ca.if_else(finite, shed_next, 0),
+                      ca.if_else(finite, bias_next, ca.DM.zeros(_N - 2)))

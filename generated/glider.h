@@ -354,9 +354,9 @@ int glider_controller_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_
  *   2. dpd[4] (vector 'pose'): its first time derivative (m/s, rad/s)
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
  *   4. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   5. robust_gains[8] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s), smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
+ *   5. robust_gains[11] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
  *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
- *   7. robust_state[20] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction
+ *   7. robust_state[30] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction, the filter's bias estimate
  *   8. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. u[3] (vector 'input'): saturated input [m0 (kg), rp1 (m), delta (rad)]
@@ -368,7 +368,7 @@ int glider_controller_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1464 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 161. Returns 0 on success.
+ * Cost: 1470 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 161. Returns 0 on success.
  */
 int glider_controller_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_controller_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -376,17 +376,17 @@ int glider_controller_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi
 /*
  * glider_robust_update: The robust law's memory after one period (estimator and governor steps with the applied input).
  * Inputs (arg[i], dense, column-major):
- *   0. robust_state[20] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction
+ *   0. robust_state[30] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction, the filter's bias estimate
  *   1. x_seen[12] (vector 'state'): the filtered state the law used
  *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
- *   5. robust_gains[8] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s), smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
+ *   5. robust_gains[11] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
  *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   7. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. robust_state_next[20] (vector 'robust_state'): the robust law's memory after the period
- * Cost: 1356 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 140. Returns 0 on success.
+ *   0. robust_state_next[30] (vector 'robust_state'): the robust law's memory after the period
+ * Cost: 1506 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 140. Returns 0 on success.
  */
 int glider_robust_update(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -399,9 +399,9 @@ int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int
  *   2. dpd[4] (vector 'pose'): its first time derivative (m/s, rad/s)
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
  *   4. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   5. robust_gains[8] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s), smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
+ *   5. robust_gains[11] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
  *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
- *   7. robust_state[32] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction
+ *   7. robust_state[42] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the filter's bias estimate
  *   8. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. u[3] (vector 'input'): saturated input [m0 (kg), rp1 (m), delta (rad)]
@@ -413,7 +413,7 @@ int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1467 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 161. Returns 0 on success.
+ * Cost: 1473 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 161. Returns 0 on success.
  */
 int glider_controller_robust_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_controller_robust_local_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -421,17 +421,17 @@ int glider_controller_robust_local_work(casadi_int* sz_arg, casadi_int* sz_res, 
 /*
  * glider_robust_update_local: The robust law's measurement-centred memory after one period (estimator step with the applied input; the prediction relative to x).
  * Inputs (arg[i], dense, column-major):
- *   0. robust_state[32] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction
+ *   0. robust_state[42] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the filter's bias estimate
  *   1. x[12] (vector 'state'): the state the law was given this period
  *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
- *   5. robust_gains[8] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s), smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
+ *   5. robust_gains[11] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
  *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   7. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. robust_state_next[32] (vector 'robust_local'): the robust law's memory after the period
- * Cost: 1514 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 156. Returns 0 on success.
+ *   0. robust_state_next[42] (vector 'robust_local'): the robust law's memory after the period
+ * Cost: 1649 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 167. Returns 0 on success.
  */
 int glider_robust_update_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_robust_update_local_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -757,7 +757,7 @@ int glider_step_bc_exact_observer_work(casadi_int* sz_arg, casadi_int* sz_res, c
 /*
  * glider_step_bc_robust_state: One closed-loop control period, bc_robust_state.
  * Inputs (arg[i], dense, column-major):
- *   0. s[44]: step state [x, x_copy, robust_state]
+ *   0. s[54]: step state [x, x_copy, robust_state]
  *   1. u_copy[3] (vector 'input'): the virtual copy's commanded input this period
  *   2. noise[9] (vector 'measurement'): measurement noise this period (observer feedback)
  *   3. p_plant[34] (vector 'params'): the plant's parameters (may differ from p: mismatch)
@@ -765,12 +765,12 @@ int glider_step_bc_exact_observer_work(casadi_int* sz_arg, casadi_int* sz_res, c
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[11] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. s_next[44]: step state after the period
+ *   0. s_next[54]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 4806 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 309. Returns 0 on success.
+ * Cost: 4940 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 323. Returns 0 on success.
  */
 int glider_step_bc_robust_state(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -778,7 +778,7 @@ int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, cas
 /*
  * glider_step_bc_robust_observer: One closed-loop control period, bc_robust_observer.
  * Inputs (arg[i], dense, column-major):
- *   0. s[50]: step state [x, x_copy, robust_state, observer_state]
+ *   0. s[60]: step state [x, x_copy, robust_state, observer_state]
  *   1. u_copy[3] (vector 'input'): the virtual copy's commanded input this period
  *   2. noise[9] (vector 'measurement'): measurement noise this period (observer feedback)
  *   3. p_plant[34] (vector 'params'): the plant's parameters (may differ from p: mismatch)
@@ -786,12 +786,12 @@ int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, cas
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[11] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. s_next[50]: step state after the period
+ *   0. s_next[60]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5583 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 325. Returns 0 on success.
+ * Cost: 5717 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 339. Returns 0 on success.
  */
 int glider_step_bc_robust_observer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_observer_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -935,7 +935,7 @@ int glider_step_bc_exact_observer_field_work(casadi_int* sz_arg, casadi_int* sz_
 /*
  * glider_step_bc_robust_state_field: One closed-loop control period, bc_robust_state_field.
  * Inputs (arg[i], dense, column-major):
- *   0. s[51]: step state [x, actuator, x_copy, copy_actuator, robust_state, clock]
+ *   0. s[61]: step state [x, actuator, x_copy, copy_actuator, robust_state, clock]
  *   1. u_copy[3] (vector 'input'): the virtual copy's commanded input this period
  *   2. noise[9] (vector 'measurement'): measurement noise this period (observer feedback)
  *   3. p_plant[34] (vector 'params'): the plant's parameters (may differ from p: mismatch)
@@ -943,16 +943,16 @@ int glider_step_bc_exact_observer_field_work(casadi_int* sz_arg, casadi_int* sz_
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[11] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
  *   12. sensor_timing[12] (vector 'sensor_timing'): per channel: sample every N periods, latency (samples), quantum
  *   13. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. s_next[51]: step state after the period
+ *   0. s_next[61]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5604 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 392. Returns 0 on success.
+ * Cost: 5738 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 406. Returns 0 on success.
  */
 int glider_step_bc_robust_state_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -960,7 +960,7 @@ int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_re
 /*
  * glider_step_bc_robust_observer_field: One closed-loop control period, bc_robust_observer_field.
  * Inputs (arg[i], dense, column-major):
- *   0. s[102]: step state [x, actuator, x_copy, copy_actuator, robust_state, observer_state, sensor_buffer, clock]
+ *   0. s[112]: step state [x, actuator, x_copy, copy_actuator, robust_state, observer_state, sensor_buffer, clock]
  *   1. u_copy[3] (vector 'input'): the virtual copy's commanded input this period
  *   2. noise[9] (vector 'measurement'): measurement noise this period (observer feedback)
  *   3. p_plant[34] (vector 'params'): the plant's parameters (may differ from p: mismatch)
@@ -968,16 +968,16 @@ int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_re
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[11] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
  *   12. sensor_timing[12] (vector 'sensor_timing'): per channel: sample every N periods, latency (samples), quantum
  *   13. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. s_next[102]: step state after the period
+ *   0. s_next[112]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 6824 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 454. Returns 0 on success.
+ * Cost: 6958 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 468. Returns 0 on success.
  */
 int glider_step_bc_robust_observer_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_observer_field_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -1171,7 +1171,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
 /*
  * glider_step_mission_bc_robust: One period of a mission, mission_bc_robust.
  * Inputs (arg[i], dense, column-major):
- *   0. s[183]: step state [x, actuator, x_copy, copy_actuator, robust_state, observer_state, sensor_buffer, clock, nav_state, mission_state]
+ *   0. s[193]: step state [x, actuator, x_copy, copy_actuator, robust_state, observer_state, sensor_buffer, clock, nav_state, mission_state]
  *   1. u_copy[3] (vector 'input'): unused (guidance computes the copy's input)
  *   2. noise[11] (vector 'mission_noise'): measurement noise and the GPS fix's error (north, east; m) this period
  *   3. p_plant[34] (vector 'params'): the plant's parameters (may differ from p: mismatch)
@@ -1179,7 +1179,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[8] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[11] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
@@ -1189,9 +1189,9 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  *   15. energy[6] (vector 'energy'): the energy account's coefficients (pump, movable mass, tail, hotel, surface)
  *   16. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. s_next[183]: step state after the period
+ *   0. s_next[193]: step state after the period
  *   1. out[162]: record of the period (manifest: rollout)
- * Cost: 9252 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 583. Returns 0 on success.
+ * Cost: 9416 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 587. Returns 0 on success.
  */
 int glider_step_mission_bc_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);

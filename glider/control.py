@@ -209,9 +209,17 @@ class RobustGains(NamedVector):
     w_d : float
         Bandwidth of the disturbance estimator on the zeta-chain (1/s; 0: none).
     tau_angle : float
-        Time constant of the measurement filter on depth and the angles (s; 0: none).
+        Time constant of the measurement filter on the angles (s; 0: none).
     tau_rate : float
-        Time constant of the measurement filter on the velocities and rates (s; 0: none).
+        Time constant of the measurement filter on the rates (s; 0: none).
+    tau_depth : float
+        Time constant of the measurement filter on depth (s; 0: none).
+    tau_velocity : float
+        Time constant of the measurement filter on the linear velocities (s; 0: none).
+    k_bias : float
+        Gain of the measurement filter's estimate of the nominal model's error per period, as a
+        fraction of ``a^2`` (``a = dt / (tau + dt)``; 0.25: each channel a critically damped
+        alpha-beta filter; 0: none).
     smooth : float
         1: the smooth look-behind weight; 0: the paper's switch at eps.
     depth_scale : float
@@ -229,6 +237,9 @@ class RobustGains(NamedVector):
     w_d: float
     tau_angle: float
     tau_rate: float
+    tau_depth: float
+    tau_velocity: float
+    k_bias: float
     smooth: float
     depth_scale: float
     m0_shed: float
@@ -246,7 +257,7 @@ class RobustGains(NamedVector):
     @classmethod
     def off(cls) -> RobustGains:
         """Every addition off: the robust law is then the exact law."""
-        return cls(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+        return cls(**{f.name: 0.0 for f in fields(cls)})
 
     def validate(self) -> RobustGains:
         """Raise :class:`GainError` unless every setting is finite and non-negative, ``smooth``

@@ -166,7 +166,8 @@ class Mission:
     observer_init_error : float
         The velocity observer starts from ``1 - observer_init_error`` times the true velocity.
     robust : dict
-        Overrides of the robust law's settings (``w_d``, ``tau_angle``, ``tau_rate``, ``smooth``,
+        Overrides of the robust law's settings (``w_d``, the filter's ``tau_angle``,
+        ``tau_rate``, ``tau_depth``, ``tau_velocity`` and ``k_bias``, ``smooth``,
         ``depth_scale``, the buoyancy governor's ``m0_shed``, ``m0_restore``, ``m0_floor``;
         default: the packaged ones).
     guidance : dict

@@ -103,11 +103,23 @@ def random_mission_state(rng, x):
 
 def random_robust_state(rng, x):
     """The robust law's memory: started (mostly), a disturbance estimate, the estimator's zeta, a
-    predicted state near ``x`` and the buoyancy governor's shed fraction (zero or in (0, 0.7))."""
+    predicted state near ``x``, the buoyancy governor's shed fraction (zero or in (0, 0.7)) and the
+    measurement filter's small bias estimate per filtered channel."""
     return np.r_[[float(rng.uniform() < 0.8)], rng.uniform(-0.05, 0.05, 3), rng.uniform(-0.1, 0.1, 3),
                  x + np.r_[rng.uniform(-0.05, 0.05, 3), rng.uniform(-0.02, 0.02, 3),
                            rng.uniform(-0.01, 0.01, 6)],
-                 [rng.choice([0.0, rng.uniform(0.0, 0.7)])]]
+                 [rng.choice([0.0, rng.uniform(0.0, 0.7)])],
+                 rng.uniform(-1e-4, 1e-4, 10)]
+
+
+def random_robust_gains(rng):
+    """The robust law's settings: every addition on or off at random, in the manifest's order."""
+    values = dict(w_d=rng.uniform(0, 2), tau_angle=rng.uniform(0, 2), tau_rate=rng.uniform(0, 2),
+                  tau_depth=rng.uniform(0, 8), tau_velocity=rng.uniform(0, 8),
+                  k_bias=rng.choice([0.0, rng.uniform(0.05, 1.0)]), smooth=float(rng.uniform() < 0.7),
+                  depth_scale=rng.choice([0.0, rng.uniform(0.02, 1.0)]), m0_shed=rng.uniform(0, 0.2),
+                  m0_restore=rng.uniform(0, 0.05), m0_floor=rng.uniform(0, 1))
+    return np.array([values[k] for k in vector("robust_gains")])
 
 
 def random_robust_local(rng, x):
@@ -218,9 +230,7 @@ def sample_inputs(name: str, signature: dict, rng: np.random.Generator, params, 
         "water": lambda: rng.uniform(-0.1, 0.1, 3),
         "gradient": lambda: rng.uniform(-0.02, 0.02, 3) * np.r_[1, 1, 0],
         "rate": lambda: rng.uniform(-1e-4, 1e-4, 3) * np.r_[1, 1, 0],
-        "robust_gains": lambda: np.r_[rng.uniform(0, 2), rng.uniform(0, 2, 2), float(rng.uniform() < 0.7),
-                                      rng.choice([0.0, rng.uniform(0.02, 1.0)]), rng.uniform(0, 0.2),
-                                      rng.uniform(0, 0.05), rng.uniform(0, 1)],
+        "robust_gains": lambda: random_robust_gains(rng),
         "robust_state": lambda: (random_robust_local(rng, x) if kinds["robust_state"] == "robust_local"
                                  else random_robust_state(rng, x)),
         "x_seen": lambda: x + rng.normal(0, 0.005, 12),

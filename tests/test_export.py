@@ -210,7 +210,8 @@ def test_the_golden_memory_blocks_cover_the_memory():
     names = vector("robust_local")
     assert sum(size for _, size in MEMORY_BLOCKS) == len(names)
     assert names.index("x_last") == sum(size for block, size in MEMORY_BLOCKS[:4])
-    assert names[-1] == MEMORY_BLOCKS[-1][0] == "m0_shed"
+    assert names.index("m0_shed") == sum(size for block, size in MEMORY_BLOCKS[:5])
+    assert names[-10:] == vector("robust_state")[-10:] and names[-1] == "w3_bias"
 
 
 def test_local_robust_law_is_the_robust_law(lib, params, p_vec, rng):

@@ -20,6 +20,7 @@ from glider.metrics import error_components
 from glider.observer import SensorModel
 
 SCENARIOS = ("sawtooth", "spiral", "arbitrary")
+NO_FILTER = {"tau_angle": 0.0, "tau_rate": 0.0, "tau_depth": 0.0, "tau_velocity": 0.0}
 
 
 @pytest.mark.parametrize("scenario", SCENARIOS)
@@ -129,7 +130,7 @@ def test_the_estimator_removes_a_constant_disturbance(params, mismatch):
     plant = params.replace(**{k: getattr(params, k) * f for k, f in mismatch.items()})
     exact = glider.simulate("spiral", "bc-exact", params=params, plant_params=plant)
     robust = glider.simulate("spiral", "bc-robust", params=params, plant_params=plant,
-                             robust_gains={"tau_angle": 0.0, "tau_rate": 0.0})
+                             robust_gains=NO_FILTER)
     e, r = exact.metrics["rms_after"], robust.metrics["rms_after"]
     after = robust.t > 150
     assert np.sqrt(np.mean(robust.zeta[after] ** 2, axis=0)).max() < 1e-3
@@ -147,6 +148,49 @@ def test_the_filter_keeps_noise_out_of_the_inputs(params):
     tv_r = robust.metrics["total_variation_per_s"]["delta"]
     assert tv_r * 4 <= tv_e, (tv_r, tv_e)
     assert robust.metrics["rms_after"]["rho_e"] <= 1.2 * exact.metrics["rms_after"]["rho_e"]
+
+
+@pytest.mark.parametrize("scenario", SCENARIOS)
+def test_the_inputs_move_at_most_5x_the_exact_law_with_full_state(params, scenario):
+    """On the nominal plant through the observer with the default sensor noise, every input of
+    the robust law moves (total variation per second) at most 5x as much as the exact law's with
+    full state, the robust-tracking issue's bound, while its planar error stays within 1.2x."""
+    exact = glider.simulate(scenario, "bc-exact", params=params)
+    robust = glider.simulate(scenario, "bc-robust+obs", params=params)
+    for name in params.input_names:
+        tv_e = exact.metrics["total_variation_per_s"][name]
+        tv_r = robust.metrics["total_variation_per_s"][name]
+        assert tv_r <= 5 * tv_e, (name, tv_r, tv_e)
+    assert robust.metrics["rms_after"]["rho_e"] <= 1.2 * exact.metrics["rms_after"]["rho_e"] + 0.005
+
+
+def test_the_filter_learns_the_model_error(params):
+    """A plant with 20 % more drag and a 5 % heavier m3 than the model, gliding at its own steady
+    state with the input held: the filter's prediction (the nominal model) is wrong every period.
+    Without the bias estimate (k_bias = 0) the seen state (depth, angles, velocities, rates) stays
+    off the true one by the model's error times the time constants, 3 cm in depth; with it the seen
+    state converges onto the true one (the last 20 s of 300 s: at least 20x closer; the slowest
+    mode, through the model's own dynamics, decays in about a minute)."""
+    plant = params.replace(C_D0=params.C_D0 * 1.2, m3=params.m3 * 1.05)
+    u = np.array([0.05, 0.005, 0.0])
+    x = glider.steady_state(plant, u).x
+    step = function("glider_rk4", p=plant)
+    dt, periods = 0.02, 15000
+    errors = {}
+    for k_bias in (0.0, 0.25):
+        law = glider.BacksteppingController(params, law="robust", robust_gains={"k_bias": k_bias})
+        law.reset()
+        xk, worst = x.copy(), 0.0
+        for k in range(periods):
+            ref = ReferencePoint(np.r_[xk[0:3], xk[4]], np.zeros(4), np.zeros(4))
+            seen = law.step(xk, ref, dt).seen
+            law.applied(u)
+            if k >= periods - 1000:
+                worst = max(worst, float(np.max(np.abs(seen[2:] - xk[2:]))))
+            xk = np.asarray(step.evaluate(x=xk, u=u, h=dt)["x_next"]).ravel()
+        errors[k_bias] = worst
+    assert errors[0.0] > 0.02, errors                 # the model error is visible without it
+    assert errors[0.25] * 20 < errors[0.0], errors
 
 
 def test_the_smooth_look_behind_is_continuous_through_eps(params):
@@ -300,7 +344,7 @@ def test_the_governor_clips_m0_and_meets_a_bad_memory_with_the_safe_input(params
     upper = params.limits.upper[0]
 
     def command(shed: float, started: float = 1.0, **gains):
-        g = dataclasses.replace(RobustGains.default(), tau_angle=0.0, tau_rate=0.0, **gains)
+        g = dataclasses.replace(RobustGains.default(), **NO_FILTER, **gains)
         law = function("glider_controller_robust", p=params, gains=glider.BacksteppingGains.default(),
                        robust_gains=g)
         memory = _started_memory(x, shed, started)

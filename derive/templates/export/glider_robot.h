@@ -102,10 +102,13 @@ typedef struct glider_config {
 #if GLIDER_ROBUST
     glider_real robust_gains[GLIDER_N_ROBUST_GAINS]; /**< the robust law's settings: w_d (1/s, the
                                                     disturbance estimator's bandwidth; 0: none),
-                                                    tau_angle, tau_rate (s, the measurement
-                                                    filter's time constants for depth and the
-                                                    angles, for the velocities and rates; 0:
-                                                    none), smooth (1: the smooth look-behind, 0:
+                                                    tau_angle, tau_rate, tau_depth,
+                                                    tau_velocity (s, the measurement filter's
+                                                    time constants for the angles, the rates,
+                                                    depth and the linear velocities; 0: none),
+                                                    k_bias (its estimate of the model's error
+                                                    per period; 0: none), smooth (1: the
+                                                    smooth look-behind, 0:
                                                     the paper's switch at eps), depth_scale (m,
                                                     depth first: the depth error beyond which
                                                     the hybrid error's planar term fades; 0:

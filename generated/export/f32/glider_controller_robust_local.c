@@ -45,6 +45,7 @@ extern "C" {
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s10 CASADI_PREFIX(s10)
+#define casadi_s11 CASADI_PREFIX(s11)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -100,16 +101,17 @@ int glider_controller_robust_local_casadi_real_size(void) { return (int) sizeof(
 static const casadi_int casadi_s0[3] = {12, 1, 1};
 static const casadi_int casadi_s1[3] = {4, 1, 1};
 static const casadi_int casadi_s2[3] = {9, 1, 1};
-static const casadi_int casadi_s3[3] = {8, 1, 1};
+static const casadi_int casadi_s3[3] = {11, 1, 1};
 static const casadi_int casadi_s4[3] = {34, 1, 1};
-static const casadi_int casadi_s5[3] = {32, 1, 1};
+static const casadi_int casadi_s5[3] = {42, 1, 1};
 static const casadi_int casadi_s6[3] = {1, 1, 1};
 static const casadi_int casadi_s7[3] = {3, 1, 1};
 static const casadi_int casadi_s8[3] = {5, 1, 1};
 static const casadi_int casadi_s9[3] = {2, 1, 1};
 static const casadi_int casadi_s10[3] = {3, 5, 1};
+static const casadi_int casadi_s11[3] = {8, 1, 1};
 
-/* glider_controller_robust_local:(x[12],pd[4],dpd[4],ddpd[4],gains[9],robust_gains[8],p[34],robust_state[32],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
+/* glider_controller_robust_local:(x[12],pd[4],dpd[4],ddpd[4],gains[9],robust_gains[11],p[34],robust_state[42],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)iw; (void)w; (void)mem;
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
@@ -147,14 +149,17 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a007=casadi_sq(a006);
   a007=(a000-a007);
   a008=GLIDER_CONST(arg[4], GAINS, 0);
-  a009=GLIDER_CONST(arg[5], ROBUST, 4);
+  a009=GLIDER_CONST(arg[5], ROBUST, 7);
   a010=(a002<a009);
   a011=arg[0]? arg[0][2] : 0;
-  a012=arg[7]? arg[7][21] : 0;
-  a012=(a011-a012);
-  a013=arg[7]? arg[7][9] : 0;
-  a012=(a012-a013);
-  a012=(a004*a012);
+  a012=GLIDER_CONST(arg[5], ROBUST, 3);
+  a013=(a012+a005);
+  a012=(a012/a013);
+  a013=arg[7]? arg[7][21] : 0;
+  a013=(a011-a013);
+  a014=arg[7]? arg[7][9] : 0;
+  a013=(a013-a014);
+  a012=(a012*a013);
   a012=(-a012);
   a012=(a003?a012:0);
   a011=(a011+a012);
@@ -196,7 +201,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a025=(a003?a025:0);
   a023=(a023+a025);
   a025=GLIDER_CONST(arg[4], GAINS, 8);
-  a024=GLIDER_CONST(arg[5], ROBUST, 3);
+  a024=GLIDER_CONST(arg[5], ROBUST, 6);
   a026=GLIDER_CONST(arg[4], GAINS, 7);
   a027=(a019/a026);
   a028=casadi_sq(a027);
@@ -299,61 +304,64 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a068=(a062*a047);
   a053=(a053+a068);
   a068=arg[0]? arg[0][7] : 0;
-  a072=GLIDER_CONST(arg[5], ROBUST, 2);
-  a005=(a072+a005);
-  a072=(a072/a005);
-  a005=arg[7]? arg[7][26] : 0;
-  a005=(a068-a005);
-  a073=arg[7]? arg[7][14] : 0;
-  a005=(a005-a073);
-  a005=(a072*a005);
-  a005=(-a005);
-  a005=(a003?a005:0);
-  a068=(a068+a005);
-  a005=arg[0]? arg[0][9] : 0;
-  a073=arg[7]? arg[7][28] : 0;
-  a073=(a005-a073);
-  a074=arg[7]? arg[7][16] : 0;
+  a072=GLIDER_CONST(arg[5], ROBUST, 4);
+  a073=(a072+a005);
+  a072=(a072/a073);
+  a073=arg[7]? arg[7][26] : 0;
+  a073=(a068-a073);
+  a074=arg[7]? arg[7][14] : 0;
   a073=(a073-a074);
   a073=(a072*a073);
   a073=(-a073);
   a073=(a003?a073:0);
-  a005=(a005+a073);
-  a073=sinf(a001);
-  a074=(a073/a067);
-  a075=(a074*a054);
-  a076=arg[0]? arg[0][10] : 0;
-  a077=arg[7]? arg[7][29] : 0;
-  a077=(a076-a077);
-  a078=arg[7]? arg[7][17] : 0;
-  a077=(a077-a078);
-  a077=(a072*a077);
-  a077=(-a077);
-  a077=(a003?a077:0);
-  a076=(a076+a077);
-  a075=(a075*a076);
-  a075=(a005+a075);
-  a074=(a004*a074);
-  a077=arg[0]? arg[0][11] : 0;
-  a078=arg[7]? arg[7][30] : 0;
+  a068=(a068+a073);
+  a073=arg[0]? arg[0][9] : 0;
+  a074=GLIDER_CONST(arg[5], ROBUST, 2);
+  a005=(a074+a005);
+  a074=(a074/a005);
+  a005=arg[7]? arg[7][28] : 0;
+  a005=(a073-a005);
+  a075=arg[7]? arg[7][16] : 0;
+  a005=(a005-a075);
+  a005=(a074*a005);
+  a005=(-a005);
+  a005=(a003?a005:0);
+  a073=(a073+a005);
+  a005=sinf(a001);
+  a075=(a005/a067);
+  a076=(a075*a054);
+  a077=arg[0]? arg[0][10] : 0;
+  a078=arg[7]? arg[7][29] : 0;
   a078=(a077-a078);
-  a079=arg[7]? arg[7][18] : 0;
+  a079=arg[7]? arg[7][17] : 0;
   a078=(a078-a079);
-  a078=(a072*a078);
+  a078=(a074*a078);
   a078=(-a078);
   a078=(a003?a078:0);
   a077=(a077+a078);
-  a074=(a074*a077);
-  a075=(a075+a074);
-  a074=(a004*a075);
-  a078=(a049*a074);
-  a079=(a004*a076);
-  a080=(a054*a077);
+  a076=(a076*a077);
+  a076=(a073+a076);
+  a075=(a004*a075);
+  a078=arg[0]? arg[0][11] : 0;
+  a079=arg[7]? arg[7][30] : 0;
+  a079=(a078-a079);
+  a080=arg[7]? arg[7][18] : 0;
   a079=(a079-a080);
-  a080=(a073*a079);
+  a074=(a074*a079);
+  a074=(-a074);
+  a074=(a003?a074:0);
+  a078=(a078+a074);
+  a075=(a075*a078);
+  a076=(a076+a075);
+  a075=(a004*a076);
+  a074=(a049*a075);
+  a079=(a004*a077);
+  a080=(a054*a078);
+  a079=(a079-a080);
+  a080=(a005*a079);
   a081=(a054*a080);
-  a078=(a078-a081);
-  a078=(a068*a078);
+  a074=(a074-a081);
+  a074=(a068*a074);
   a081=(a049*a054);
   a082=GLIDER_CONST(arg[6], P, 5);
   a083=arg[0]? arg[0][8] : 0;
@@ -366,7 +374,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a084=(a003?a084:0);
   a083=(a083+a084);
   a084=(a082*a083);
-  a085=(a084*a005);
+  a085=(a084*a073);
   a086=GLIDER_CONST(arg[6], P, 3);
   a087=arg[0]? arg[0][6] : 0;
   a088=arg[7]? arg[7][25] : 0;
@@ -378,7 +386,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a072=(a003?a072:0);
   a087=(a087+a072);
   a072=(a086*a087);
-  a088=(a072*a077);
+  a088=(a072*a078);
   a085=(a085-a088);
   a088=casadi_sq(a087);
   a089=casadi_sq(a083);
@@ -420,12 +428,12 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a096=GLIDER_CONST(arg[6], P, 4);
   a085=(a085/a096);
   a098=(a081*a085);
-  a078=(a078+a098);
+  a074=(a074+a098);
   a098=(a049*a079);
   a100=(a087*a098);
   a101=(a096*a068);
-  a102=(a101*a077);
-  a103=(a084*a076);
+  a102=(a101*a078);
+  a103=(a084*a077);
   a102=(a102-a103);
   a090=(a091?a090:0);
   a103=(!a091);
@@ -453,12 +461,12 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a105=(a105+a108);
   a102=(a102-a105);
   a102=(a102/a086);
-  a105=(a073*a102);
+  a105=(a005*a102);
   a100=(a100+a105);
-  a078=(a078-a100);
+  a074=(a074-a100);
   a100=(a049*a004);
-  a105=(a072*a076);
-  a108=(a101*a005);
+  a105=(a072*a077);
+  a108=(a101*a073);
   a105=(a105-a108);
   a108=(a090*a092);
   a097=(a108*a097);
@@ -474,24 +482,24 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a105=(a105/a082);
   a097=(a100*a105);
   a107=(a004*a080);
-  a075=(a054*a075);
-  a088=(a049*a075);
+  a076=(a054*a076);
+  a088=(a049*a076);
   a107=(a107+a088);
   a107=(a083*a107);
   a097=(a097-a107);
-  a078=(a078+a097);
+  a074=(a074+a097);
   a097=arg[3]? arg[3][2] : 0;
-  a078=(a078-a097);
+  a074=(a074-a097);
   a097=GLIDER_CONST(arg[4], GAINS, 1);
   a107=(a081*a068);
-  a088=(a073*a087);
+  a088=(a005*a087);
   a107=(a107-a088);
   a088=(a100*a083);
   a107=(a107+a088);
   a088=arg[2]? arg[2][2] : 0;
   a107=(a107-a088);
   a088=(a097*a107);
-  a088=(a078+a088);
+  a088=(a074+a088);
   a109=GLIDER_CONST(arg[4], GAINS, 4);
   a097=(a097*a012);
   a097=(a107+a097);
@@ -504,9 +512,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a055=(a055*a048);
   a055=(a055/a096);
   a112=(a081*a055);
-  a113=(a073*a048);
+  a113=(a005*a048);
   a113=(a113/a086);
-  a114=(a073*a113);
+  a114=(a005*a113);
   a112=(a112+a114);
   a050=(a050*a048);
   a050=(a050/a082);
@@ -535,7 +543,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a120=(a081*a114);
   a106=(a106*a117);
   a106=(a106/a086);
-  a121=(a073*a106);
+  a121=(a005*a106);
   a120=(a120+a121);
   a117=(a090*a117);
   a117=(a117/a082);
@@ -545,7 +553,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a120=(a120+a121);
   a121=(a053*a120);
   a121=(a121/a119);
-  a122=(a036*a073);
+  a122=(a036*a005);
   a123=(a122*a054);
   a124=(a034*a004);
   a123=(a123-a124);
@@ -566,7 +574,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a130=(a024*a128);
   a131=(a013*a124);
   a132=(a036*a004);
-  a133=(a034*a073);
+  a133=(a034*a005);
   a134=(a133*a054);
   a132=(a132+a134);
   a055=(a132*a055);
@@ -621,7 +629,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a142=(a094*a142);
   a103=(a103*a142);
   a103=(a103/a086);
-  a086=(a073*a103);
+  a086=(a005*a103);
   a143=(a089*a142);
   a143=(a143/a096);
   a081=(a081*a143);
@@ -713,8 +721,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a149=(a149+a151);
   a149=(a149/a137);
   a151=(a042*a149);
-  a152=(a064*a076);
-  a153=(a066*a077);
+  a152=(a064*a077);
+  a153=(a066*a078);
   a152=(a152+a153);
   a070=(a070+a069);
   a069=(a037/a070);
@@ -759,11 +767,11 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a044=(a044*a070);
   a147=(a147-a044);
   a147=(a079*a147);
-  a044=(a056*a077);
-  a044=(a044*a005);
+  a044=(a056*a078);
+  a044=(a044*a073);
   a070=GLIDER_CONST(arg[6], P, 6);
-  a070=(a070*a005);
-  a033=(a070*a077);
+  a070=(a070*a073);
+  a033=(a070*a078);
   a044=(a044-a033);
   a084=(a084*a087);
   a033=(a072*a083);
@@ -772,7 +780,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a084=GLIDER_CONST(arg[6], P, 21);
   a084=(a084*a095);
   a033=GLIDER_CONST(arg[6], P, 24);
-  a033=(a033*a005);
+  a033=(a033*a073);
   a084=(a084+a033);
   a084=(a094*a084);
   a089=(a089*a084);
@@ -782,7 +790,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a160=(a091?a160:0);
   a033=(a033+a160);
   a160=GLIDER_CONST(arg[6], P, 25);
-  a160=(a160*a076);
+  a160=(a160*a077);
   a033=(a033+a160);
   a033=(a094*a033);
   a092=(a092*a033);
@@ -791,17 +799,17 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a089=GLIDER_CONST(arg[6], P, 10);
   a089=(a089*a048);
   a048=GLIDER_CONST(arg[6], P, 11);
-  a048=(a048*a073);
+  a048=(a048*a005);
   a089=(a089*a048);
   a044=(a044-a089);
   a044=(a044/a052);
   a089=(a004*a044);
-  a048=(a076*a075);
+  a048=(a077*a076);
   a089=(a089-a048);
-  a048=(a077*a074);
-  a070=(a070*a076);
-  a052=(a052*a076);
-  a052=(a052*a005);
+  a048=(a078*a075);
+  a070=(a070*a077);
+  a052=(a052*a077);
+  a052=(a052*a073);
   a070=(a070-a052);
   a072=(a072*a068);
   a101=(a101*a087);
@@ -815,7 +823,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a090=GLIDER_CONST(arg[6], P, 22);
   a090=(a090*a095);
   a095=GLIDER_CONST(arg[6], P, 26);
-  a095=(a095*a077);
+  a095=(a095*a078);
   a090=(a090+a095);
   a090=(a094*a090);
   a090=(a104*a090);
@@ -860,13 +868,13 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a040=(a087*a040);
   a137=(a137-a040);
   a040=(a036*a098);
-  a048=(a073*a159);
+  a048=(a005*a159);
   a040=(a040-a048);
   a048=(a054*a040);
-  a108=(a122*a074);
+  a108=(a122*a075);
   a048=(a048+a108);
   a108=(a004*a153);
-  a090=(a034*a075);
+  a090=(a034*a076);
   a108=(a108-a090);
   a048=(a048-a108);
   a048=(a068*a048);
@@ -874,10 +882,10 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a048=(a048+a108);
   a137=(a137+a048);
   a048=(a054*a153);
-  a108=(a034*a074);
+  a108=(a034*a075);
   a048=(a048+a108);
   a040=(a004*a040);
-  a122=(a122*a075);
+  a122=(a122*a076);
   a040=(a040-a122);
   a048=(a048+a040);
   a048=(a083*a048);
@@ -900,26 +908,26 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a049=(a087*a049);
   a102=(a134*a102);
   a049=(a049+a102);
-  a073=(a073*a153);
+  a005=(a005*a153);
   a098=(a034*a098);
-  a073=(a073+a098);
-  a098=(a054*a073);
-  a102=(a133*a074);
+  a005=(a005+a098);
+  a098=(a054*a005);
+  a102=(a133*a075);
   a098=(a098+a102);
   a102=(a004*a159);
-  a017=(a036*a075);
+  a017=(a036*a076);
   a102=(a102+a017);
   a098=(a098-a102);
   a098=(a068*a098);
   a085=(a132*a085);
   a098=(a098+a085);
   a049=(a049+a098);
-  a004=(a004*a073);
-  a133=(a133*a075);
+  a004=(a004*a005);
+  a133=(a133*a076);
   a004=(a004-a133);
-  a133=(a036*a074);
-  a073=(a054*a159);
-  a133=(a133-a073);
+  a133=(a036*a075);
+  a005=(a054*a159);
+  a133=(a133-a005);
   a004=(a004-a133);
   a004=(a083*a004);
   a105=(a113*a105);
@@ -937,11 +945,11 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a004=(a004/a019);
   a105=(a004/a026);
   a133=(a130*a105);
-  a073=(a133*a034);
-  a049=(a049+a073);
+  a005=(a133*a034);
+  a049=(a049+a005);
   a049=(a025*a049);
   a049=(a150+a049);
-  a073=(a051*a049);
+  a005=(a051*a049);
   a098=(a133*a036);
   a085=(a152*a034);
   a102=(a032*a085);
@@ -949,9 +957,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a098=(a025*a098);
   a098=(a148+a098);
   a102=(a038*a098);
-  a073=(a073-a102);
-  a073=(a073/a022);
-  a102=(a152-a073);
+  a005=(a005-a102);
+  a005=(a005/a022);
+  a102=(a152-a005);
   a042=(a042*a039);
   a061=(a061*a042);
   a060=(a060*a149);
@@ -960,24 +968,24 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a057=(a057*a060);
   a061=(a061+a057);
   a061=(a102*a061);
-  a074=(a074/a067);
+  a075=(a075/a067);
   a057=(a064/a067);
   a057=(a057*a080);
   a057=(a065?a057:0);
-  a074=(a074+a057);
-  a074=(a076*a074);
+  a075=(a075+a057);
+  a075=(a077*a075);
   a064=(a064*a044);
-  a074=(a074+a064);
+  a075=(a075+a064);
   a064=(a066/a067);
   a064=(a064*a080);
   a065=(a065?a064:0);
-  a075=(a075/a067);
-  a065=(a065-a075);
-  a065=(a077*a065);
+  a076=(a076/a067);
+  a065=(a065-a076);
+  a065=(a078*a065);
   a070=(a066*a070);
   a065=(a065+a070);
-  a074=(a074+a065);
-  a065=(a036*a074);
+  a075=(a075+a065);
+  a065=(a036*a075);
   a070=(a152*a159);
   a065=(a065-a070);
   a065=(a032*a065);
@@ -1024,7 +1032,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a105=(a036*a105);
   a133=(a133*a159);
   a105=(a105-a133);
-  a133=(a034*a074);
+  a133=(a034*a075);
   a152=(a152*a153);
   a133=(a133+a152);
   a133=(a032*a133);
@@ -1037,7 +1045,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a098=(a098+a135);
   a139=(a139-a098);
   a139=(a139/a022);
-  a073=(a073/a022);
+  a005=(a005/a022);
   a037=(2.f*a037);
   a037=(a037*a158);
   a035=(2.f*a035);
@@ -1045,11 +1053,11 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a037=(a037+a035);
   a071=(2.f*a071);
   a037=(a037/a071);
-  a073=(a073*a037);
-  a139=(a139-a073);
-  a139=(a074-a139);
-  a073=(a062*a139);
-  a061=(a061+a073);
+  a005=(a005*a037);
+  a139=(a139-a005);
+  a139=(a075-a139);
+  a005=(a062*a139);
+  a061=(a061+a005);
   a147=(a147-a061);
   a103=(2.f*a103);
   a055=(a055*a103);
@@ -1068,14 +1076,14 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a055=(a055+a014);
   a055=(a055/a009);
   a055=(a107*a055);
-  a078=(a141*a078);
-  a055=(a055+a078);
+  a074=(a141*a074);
+  a055=(a055+a074);
   a055=(-a055);
   a055=(a010?a055:0);
   a147=(a147+a055);
   a055=GLIDER_CONST(arg[4], GAINS, 3);
-  a078=arg[2]? arg[2][3] : 0;
-  a009=(a079-a078);
+  a074=arg[2]? arg[2][3] : 0;
+  a009=(a079-a074);
   a146=(a043*a146);
   a151=(a059*a151);
   a146=(a146+a151);
@@ -1084,7 +1092,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a147=(a147+a146);
   a146=GLIDER_CONST(arg[4], GAINS, 6);
   a079=(a045*a079);
-  a079=(a079-a078);
+  a079=(a079-a074);
   a148=(a138*a148);
   a079=(a079+a148);
   a150=(a140*a150);
@@ -1116,9 +1124,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a039=(a148*a039);
   a139=(a139+a039);
   a039=GLIDER_CONST(arg[4], GAINS, 5);
-  a078=(a148*a041);
-  a078=(a102+a078);
-  a039=(a039*a078);
+  a074=(a148*a041);
+  a074=(a102+a074);
+  a039=(a039*a074);
   a151=(a139+a039);
   a014=arg[7]? arg[7][2] : 0;
   a014=(a003?a014:0);
@@ -1243,9 +1251,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a062=(a062+a096);
   a062=(a032/a062);
   a148=(a148*a102);
-  a074=(a074+a148);
-  a074=(a074+a039);
-  a074=(a074+a014);
+  a075=(a075+a148);
+  a075=(a075+a039);
+  a075=(a075+a014);
   a039=casadi_fabs(a066);
   a039=(a039<a116);
   a148=(a066<a002);
@@ -1257,8 +1265,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a039=(!a039);
   a039=(a039?a066:0);
   a096=(a096+a039);
-  a074=(a074/a096);
-  a096=(a062+a074);
+  a075=(a075/a096);
+  a096=(a062+a075);
   a096=casadi_fabs(a096);
   a039=casadi_fabs(a032);
   a039=(a039<a116);
@@ -1272,9 +1280,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a066=(a066?a032:0);
   a118=(a118+a066);
   a146=(a146/a118);
-  a074=(a146+a074);
-  a074=casadi_fabs(a074);
-  a096=(a096<a074);
+  a075=(a146+a075);
+  a075=casadi_fabs(a075);
+  a096=(a096<a075);
   a062=(a096?a062:0);
   a096=(!a096);
   a096=(a096?a146:0);
@@ -1366,7 +1374,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a082=(a082<a104);
   a082=(a082==a000);
   a143=(a143&&a082);
-  a082=casadi_fabs(a078);
+  a082=casadi_fabs(a074);
   a082=(a082<a104);
   a082=(a082==a000);
   a143=(a143&&a082);
@@ -1441,11 +1449,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a043=(a043<a104);
   a043=(a043==a000);
   a143=(a143&&a043);
-  a043=casadi_fabs(a005);
-  a043=(a043<a104);
-  a043=(a043==a000);
-  a143=(a143&&a043);
-  a043=casadi_fabs(a076);
+  a043=casadi_fabs(a073);
   a043=(a043<a104);
   a043=(a043==a000);
   a143=(a143&&a043);
@@ -1453,13 +1457,17 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a043=(a043<a104);
   a043=(a043==a000);
   a143=(a143&&a043);
-  a043=GLIDER_CONST(arg[5], ROBUST, 5);
+  a043=casadi_fabs(a078);
+  a043=(a043<a104);
+  a043=(a043==a000);
+  a143=(a143&&a043);
+  a043=GLIDER_CONST(arg[5], ROBUST, 8);
   a043=(a002<a043);
   a003=(a003&&a043);
   a043=arg[7]? arg[7][31] : 0;
   a014=(a043<a002);
   a014=(!a014);
-  a110=GLIDER_CONST(arg[5], ROBUST, 7);
+  a110=GLIDER_CONST(arg[5], ROBUST, 10);
   a110=(a000-a110);
   a110=casadi_fmax(a110,a002);
   a082=(a110<a043);
@@ -1521,7 +1529,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[3]!=0) res[3][3]=a009;
   if (res[3]!=0) res[3][4]=a079;
   if (res[4]!=0) res[4][0]=a097;
-  if (res[4]!=0) res[4][1]=a078;
+  if (res[4]!=0) res[4][1]=a074;
   if (res[4]!=0) res[4][2]=a055;
   a059=casadi_sq(a059);
   a012=casadi_sq(a012);
@@ -1531,8 +1539,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a059=(a093*a059);
   if (res[5]!=0) res[5][0]=a059;
   a097=casadi_sq(a097);
-  a078=casadi_sq(a078);
-  a097=(a097+a078);
+  a074=casadi_sq(a074);
+  a097=(a097+a074);
   a055=casadi_sq(a055);
   a097=(a097+a055);
   a093=(a093*a097);
@@ -1590,9 +1598,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[8]!=0) res[8][6]=a087;
   if (res[8]!=0) res[8][7]=a068;
   if (res[8]!=0) res[8][8]=a083;
-  if (res[8]!=0) res[8][9]=a005;
-  if (res[8]!=0) res[8][10]=a076;
-  if (res[8]!=0) res[8][11]=a077;
+  if (res[8]!=0) res[8][9]=a073;
+  if (res[8]!=0) res[8][10]=a077;
+  if (res[8]!=0) res[8][11]=a078;
   return 0;
 }
 
@@ -1604,9 +1612,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   2. dpd[4]: its first time derivative (m/s, rad/s)
  *   3. ddpd[4]: its second time derivative (m/s^2, rad/s^2)
  *   4. gains[9]: backstepping gains, in manifest order [constant: GLIDER_CONST(.., GAINS, ..); baked as GLIDER_BAKED_GAINS_<i>]
- *   5. robust_gains[8]: the robust law's settings: estimator bandwidth (1/s), filter time constants (s), smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor) [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
+ *   5. robust_gains[11]: the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor) [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
  *   6. p[34]: vehicle parameters and actuator limits, in manifest order [constant: GLIDER_CONST(.., P, ..); baked as GLIDER_BAKED_P_<i>]
- *   7. robust_state[32]: the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction
+ *   7. robust_state[42]: the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the filter's bias estimate
  *   8. dt[1]: control period (s) [constant: GLIDER_CONST(.., DT, ..); baked as GLIDER_BAKED_DT_<i>]
  * Outputs (res[i]):
  *   0. u[3]: saturated input [m0 (kg), rp1 (m), delta (rad)]
@@ -1618,7 +1626,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8]: diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12]: the filtered state the law used
- * Cost: 1467 CasADi instructions. No work arrays (pass iw = w = 0, mem = 0). Returns 0.
+ * Cost: 1473 CasADi instructions. No work arrays (pass iw = w = 0, mem = 0). Returns 0.
  */
 int glider_controller_robust_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f0(arg, res, iw, w, mem);
@@ -1702,7 +1710,7 @@ const casadi_int* glider_controller_robust_local_sparsity_out(casadi_int i) {
     case 4: return casadi_s7;
     case 5: return casadi_s9;
     case 6: return casadi_s10;
-    case 7: return casadi_s3;
+    case 7: return casadi_s11;
     case 8: return casadi_s0;
     default: return 0;
   }

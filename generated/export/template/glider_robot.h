@@ -181,17 +181,20 @@ enum {
     GLIDER_PID_GAINS_psi_e_ki = 7,
     GLIDER_PID_GAINS_psi_e_kd = 8
 };
-/* robust_gains[8]: w_d tau_angle tau_rate smooth depth_scale m0_shed m0_restore m0_floor */
-#define GLIDER_N_ROBUST_GAINS 8
+/* robust_gains[11]: w_d tau_angle tau_rate tau_depth tau_velocity k_bias smooth depth_scale m0_shed m0_restore m0_floor */
+#define GLIDER_N_ROBUST_GAINS 11
 enum {
     GLIDER_ROBUST_GAINS_w_d = 0,
     GLIDER_ROBUST_GAINS_tau_angle = 1,
     GLIDER_ROBUST_GAINS_tau_rate = 2,
-    GLIDER_ROBUST_GAINS_smooth = 3,
-    GLIDER_ROBUST_GAINS_depth_scale = 4,
-    GLIDER_ROBUST_GAINS_m0_shed = 5,
-    GLIDER_ROBUST_GAINS_m0_restore = 6,
-    GLIDER_ROBUST_GAINS_m0_floor = 7
+    GLIDER_ROBUST_GAINS_tau_depth = 3,
+    GLIDER_ROBUST_GAINS_tau_velocity = 4,
+    GLIDER_ROBUST_GAINS_k_bias = 5,
+    GLIDER_ROBUST_GAINS_smooth = 6,
+    GLIDER_ROBUST_GAINS_depth_scale = 7,
+    GLIDER_ROBUST_GAINS_m0_shed = 8,
+    GLIDER_ROBUST_GAINS_m0_restore = 9,
+    GLIDER_ROBUST_GAINS_m0_floor = 10
 };
 /* pid_state[7]: int_z_e int_xi int_psi_e prev_z_e prev_xi prev_psi_e started */
 #define GLIDER_N_PID_STATE 7
@@ -221,8 +224,8 @@ enum {
     GLIDER_ANCHOR_y_anchor = 1,
     GLIDER_ANCHOR_z_anchor = 2
 };
-/* robust_local[32]: started d_hat1 d_hat2 d_hat3 zeta_hat1 zeta_hat2 zeta_hat3 dx_pred dy_pred dz_pred dphi_pred dtheta_pred dpsi_pred dv1_pred dv2_pred dv3_pred dw1_pred dw2_pred dw3_pred x_last y_last z_last phi_last theta_last psi_last v1_last v2_last v3_last w1_last w2_last w3_last m0_shed */
-#define GLIDER_N_ROBUST_LOCAL 32
+/* robust_local[42]: started d_hat1 d_hat2 d_hat3 zeta_hat1 zeta_hat2 zeta_hat3 dx_pred dy_pred dz_pred dphi_pred dtheta_pred dpsi_pred dv1_pred dv2_pred dv3_pred dw1_pred dw2_pred dw3_pred x_last y_last z_last phi_last theta_last psi_last v1_last v2_last v3_last w1_last w2_last w3_last m0_shed z_bias phi_bias theta_bias psi_bias v1_bias v2_bias v3_bias w1_bias w2_bias w3_bias */
+#define GLIDER_N_ROBUST_LOCAL 42
 enum {
     GLIDER_ROBUST_LOCAL_started = 0,
     GLIDER_ROBUST_LOCAL_d_hat1 = 1,
@@ -255,7 +258,17 @@ enum {
     GLIDER_ROBUST_LOCAL_w1_last = 28,
     GLIDER_ROBUST_LOCAL_w2_last = 29,
     GLIDER_ROBUST_LOCAL_w3_last = 30,
-    GLIDER_ROBUST_LOCAL_m0_shed = 31
+    GLIDER_ROBUST_LOCAL_m0_shed = 31,
+    GLIDER_ROBUST_LOCAL_z_bias = 32,
+    GLIDER_ROBUST_LOCAL_phi_bias = 33,
+    GLIDER_ROBUST_LOCAL_theta_bias = 34,
+    GLIDER_ROBUST_LOCAL_psi_bias = 35,
+    GLIDER_ROBUST_LOCAL_v1_bias = 36,
+    GLIDER_ROBUST_LOCAL_v2_bias = 37,
+    GLIDER_ROBUST_LOCAL_v3_bias = 38,
+    GLIDER_ROBUST_LOCAL_w1_bias = 39,
+    GLIDER_ROBUST_LOCAL_w2_bias = 40,
+    GLIDER_ROBUST_LOCAL_w3_bias = 41
 };
 /* errors[5]: rho_e psi_e z_e theta_e xi */
 #define GLIDER_N_ERRORS 5
@@ -336,10 +349,13 @@ typedef struct glider_config {
 #if GLIDER_ROBUST
     glider_real robust_gains[GLIDER_N_ROBUST_GAINS]; /**< the robust law's settings: w_d (1/s, the
                                                     disturbance estimator's bandwidth; 0: none),
-                                                    tau_angle, tau_rate (s, the measurement
-                                                    filter's time constants for depth and the
-                                                    angles, for the velocities and rates; 0:
-                                                    none), smooth (1: the smooth look-behind, 0:
+                                                    tau_angle, tau_rate, tau_depth,
+                                                    tau_velocity (s, the measurement filter's
+                                                    time constants for the angles, the rates,
+                                                    depth and the linear velocities; 0: none),
+                                                    k_bias (its estimate of the model's error
+                                                    per period; 0: none), smooth (1: the
+                                                    smooth look-behind, 0:
                                                     the paper's switch at eps), depth_scale (m,
                                                     depth first: the depth error beyond which
                                                     the hybrid error's planar term fades; 0:

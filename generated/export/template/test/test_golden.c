@@ -102,13 +102,13 @@ static void reference_of(glider_reference *ref, const double *r)
 }
 
 #if GLIDER_ROBUST
-#define N_LAW_BLOCKS 16
+#define N_LAW_BLOCKS 17
 #define LAW_WIDTH (56 + GLIDER_N_ROBUST_LOCAL + 1)
 static const char *const law_names[] = {"u", "u_raw", "errors", "rates", "zeta", "lyapunov", "F",
                                         "flags", "x_seen", "started", "d_hat", "zeta_hat",
-                                        "d_pred", "last", "m0_shed", "status"};
-static const int law_sizes[] = {3, 3, 5, 5, 3, 2, 15, 8, 12, 1, 3, 3, 12, 12, 1, 1};
-static const int law_exact[] = {0, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0, 0, 0, 0, 0, 1};
+                                        "d_pred", "last", "m0_shed", "bias", "status"};
+static const int law_sizes[] = {3, 3, 5, 5, 3, 2, 15, 8, 12, 1, 3, 3, 12, 12, 1, 10, 1};
+static const int law_exact[] = {0, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0, 0, 0, 0, 0, 0, 1};
 #else
 #define N_LAW_BLOCKS 8
 #define LAW_WIDTH 44
@@ -203,12 +203,12 @@ static long test_law(void)
  * two-phase step; 0 otherwise), and for the robust law x_seen[12] and its memory after the period
  * (golden_vectors.h, GOLDEN_SEQ_WIDTH). */
 #if GLIDER_ROBUST
-#define N_SEQ_BLOCKS 15
+#define N_SEQ_BLOCKS 16
 static const char *const seq_names[] = {"u", "x_hat", "flags", "r_hat", "anchor", "pid_state",
                                         "status", "applied", "x_seen", "started", "d_hat",
-                                        "zeta_hat", "d_pred", "last", "m0_shed"};
-static const int seq_sizes[] = {3, 12, 8, 6, 3, 7, 1, 1, 12, 1, 3, 3, 12, 12, 1};
-static const int seq_exact[] = {0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 0, 0, 0, 0, 0};
+                                        "zeta_hat", "d_pred", "last", "m0_shed", "bias"};
+static const int seq_sizes[] = {3, 12, 8, 6, 3, 7, 1, 1, 12, 1, 3, 3, 12, 12, 1, 10};
+static const int seq_exact[] = {0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 0, 0, 0, 0, 0, 0};
 #else
 #define N_SEQ_BLOCKS 8
 static const char *const seq_names[] = {"u", "x_hat", "flags", "r_hat", "anchor", "pid_state",
