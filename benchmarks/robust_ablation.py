@@ -43,6 +43,7 @@ VARIANTS = {
     "robust (the defaults: estimator, filter, smooth look-behind, buoyancy governor)": {},
     "without the disturbance estimator (w_d = 0)": {"w_d": 0.0},
     "without the measurement filter (its four time constants 0)": NO_FILTER,
+    "without the filter's bias estimate (k_bias = 0)": {"k_bias": 0.0},
     "without the smooth look-behind (smooth = 0)": {"smooth": 0.0},
     "without the buoyancy governor (m0_shed = 0)": {"m0_shed": 0.0},
     "all off (= exact law)": {"w_d": 0.0, **NO_FILTER, "smooth": 0.0, "m0_shed": 0.0},

@@ -16,7 +16,8 @@ delta), with five additions, each switchable at run time by its gain (``symbols.
    nominal model's RK4 prediction from the state it used last and the input the actuators
    applied, corrected toward the measurement with ``dt / (tau + dt)`` (``tau_angle`` for the
    angles, ``tau_rate`` for the rates, ``tau_depth`` for depth and ``tau_velocity`` for the
-   observer's linear velocities; x, y are taken as measured).
+   observer's linear velocities; x, y are taken as measured), with the prediction corrected by
+   an estimate of the model's error per period (``k_bias``: an alpha-beta filter per channel).
    ``tau = 0`` passes the measurement through; on the nominal plant with full state the
    prediction is exact and so is the filter.
 3. **A smooth look-behind** (``smooth = 1``): the paper's switch of the heading reference at
@@ -134,11 +135,13 @@ def _wrapped(diff: ca.SX, psi: int) -> ca.SX:
 def bias_step(bias: ca.SX, innovation: ca.SX, started: ca.SX, rgains: ca.SX, dt: ca.SX) -> ca.SX:
     """The filter's estimate of the model's error per period after this one: ``b + k_bias a
     (x_seen - x_pred)`` per channel (z to w3), where ``x_seen - x_pred = a (x - x_pred)`` is the
-    correction the filter made; zero before the law has run. With ``k_bias = 1/4`` each channel is
-    a critically damped alpha-beta filter (``alpha = a``, ``beta = alpha^2 / 4``): a constant
-    model error per period is learned, and the seen state is unbiased by it."""
+    correction the filter made; zero before the law has run and whenever ``k_bias = 0`` (whatever
+    the memory holds). Each channel is an alpha-beta filter (``alpha = a``, ``beta = k_bias
+    a^2``; ``k_bias = 1/4`` is critically damped as ``a -> 0``, stable for ``k_bias <= 1`` at any
+    ``a``): a constant model error per period is learned, and the seen state is unbiased by it."""
     g = named(rgains, ROBUST_GAINS)
-    return ca.if_else(started > 0, bias + g["k_bias"] * _filter_gain(rgains, dt) * innovation,
+    on = ca.logic_and(started > 0, g["k_bias"] > 0)
+    return ca.if_else(on, bias + g["k_bias"] * _filter_gain(rgains, dt) * innovation,
                       ca.DM.zeros(_N - 2))
 
 
@@ -197,7 +200,8 @@ def robust_update(state: ca.SX, x_seen: ca.SX, zeta: ca.SX, table: ca.SX, u: ca.
                   rgains: ca.SX, p_vec: ca.SX, dt: ca.SX) -> ca.SX:
     """The robust law's memory after the period: the model's prediction of the next state (one
     RK4 step of the nominal model from the state it used, under the input ``u`` the actuators
-    applied), and one Euler step of the disturbance estimator with that input. A non-finite
+    applied, plus the filter's bias estimate :func:`bias_step`), and one Euler step of the
+    disturbance estimator with that input. A non-finite
     value (which the law's ``non_finite`` flag has already met with the safe input) restarts
     it."""
     parts = _parts(state)
@@ -234,9 +238,9 @@ def _estimator_step(parts: dict[str, ca.SX], zeta: ca.SX, table: ca.SX, u: ca.SX
 #
 # In float32 the memory above loses: the prediction is an absolute state, rounded at every period
 # to the float spacing of its largest entries (a heading wound up over many turns of a spiral, a
-# depth), and the filter, which keeps 1 - a of it (a = dt / (tau + dt), 0.04-0.06), amplifies
-# that rounding about 1 / a times: with the heading 100 turns up the float32 law's tail differs
-# from float64's by up to 0.07 rad. The export carries the prediction instead as its offset from
+# depth), and the filter, which keeps 1 - a of it (a = dt / (tau + dt), 0.003-0.02 for the
+# packaged 1-6 s at 50 Hz), amplifies that rounding about 1 / a times (README, "On the robot",
+# has the float32 drift it caused). The export carries the prediction instead as its offset from
 # the state the law was given last period, and that state itself (an input, never rounded):
 # symbols.ROBUST_LOCAL. Every period then works on differences of nearby inputs (exact in floating
 # point) and on small offsets; in exact arithmetic it is the law above (tests/test_export.py,
@@ -281,8 +285,8 @@ def robust_update_local(state: ca.SX, x: ca.SX, zeta: ca.SX, table: ca.SX, u: ca
     """:func:`robust_update` with the measurement-centred memory: from the state ``x`` the law
     was given (it recomputes the seen state from it and the memory), its ``zeta`` and ``F`` and
     the applied input ``u``. The next prediction is carried as ``x_seen - x`` plus the RK4
-    increment from ``x_seen`` (the model does not depend on the position: no absolute value is
-    formed), relative to ``x``, which becomes ``last``."""
+    increment from ``x_seen`` plus the bias estimate (the model does not depend on the position:
+    no absolute value is formed), relative to ``x``, which becomes ``last``."""
     _check_translation_invariant()
     parts = _local_parts(state)
     seen, correction, innovation = filtered_state_local(x, parts["offset"], parts["last"],

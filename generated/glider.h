@@ -386,7 +386,7 @@ int glider_controller_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi
  *   7. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. robust_state_next[30] (vector 'robust_state'): the robust law's memory after the period
- * Cost: 1506 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 140. Returns 0 on success.
+ * Cost: 1508 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 140. Returns 0 on success.
  */
 int glider_robust_update(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -431,7 +431,7 @@ int glider_controller_robust_local_work(casadi_int* sz_arg, casadi_int* sz_res, 
  *   7. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. robust_state_next[42] (vector 'robust_local'): the robust law's memory after the period
- * Cost: 1649 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 167. Returns 0 on success.
+ * Cost: 1651 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 167. Returns 0 on success.
  */
 int glider_robust_update_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_robust_update_local_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -770,7 +770,7 @@ int glider_step_bc_exact_observer_work(casadi_int* sz_arg, casadi_int* sz_res, c
  * Outputs (res[i]):
  *   0. s_next[54]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 4940 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 323. Returns 0 on success.
+ * Cost: 4942 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 323. Returns 0 on success.
  */
 int glider_step_bc_robust_state(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -791,7 +791,7 @@ int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, cas
  * Outputs (res[i]):
  *   0. s_next[60]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5717 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 339. Returns 0 on success.
+ * Cost: 5719 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 339. Returns 0 on success.
  */
 int glider_step_bc_robust_observer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_observer_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -952,7 +952,7 @@ int glider_step_bc_exact_observer_field_work(casadi_int* sz_arg, casadi_int* sz_
  * Outputs (res[i]):
  *   0. s_next[61]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5738 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 406. Returns 0 on success.
+ * Cost: 5740 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 406. Returns 0 on success.
  */
 int glider_step_bc_robust_state_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -977,7 +977,7 @@ int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_re
  * Outputs (res[i]):
  *   0. s_next[112]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 6958 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 468. Returns 0 on success.
+ * Cost: 6960 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 468. Returns 0 on success.
  */
 int glider_step_bc_robust_observer_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_observer_field_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -1191,7 +1191,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  * Outputs (res[i]):
  *   0. s_next[193]: step state after the period
  *   1. out[162]: record of the period (manifest: rollout)
- * Cost: 9416 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 587. Returns 0 on success.
+ * Cost: 9418 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 587. Returns 0 on success.
  */
 int glider_step_mission_bc_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);

@@ -19555,14 +19555,16 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a225=(a225+a158);
   a225=(a002*a225);
   a225=(a050+a225);
-  a158=arg[0]? arg[0][44] : 0;
-  a154=arg[8]? arg[8][5] : 0;
-  a048=(a154*a048);
+  a158=arg[8]? arg[8][5] : 0;
+  a154=(a020<a158);
+  a037=(a037&&a154);
+  a154=arg[0]? arg[0][44] : 0;
+  a048=(a158*a048);
   a047=(a050-a047);
   a048=(a048*a047);
-  a158=(a158+a048);
-  a158=(a037?a158:0);
-  a225=(a225+a158);
+  a154=(a154+a048);
+  a154=(a037?a154:0);
+  a225=(a225+a154);
   a048=casadi_fabs(a225);
   a048=(a048<a265);
   a048=(a048==a036);
@@ -19672,7 +19674,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a127=(a002*a127);
   a127=(a091+a127);
   a018=arg[0]? arg[0][45] : 0;
-  a039=(a154*a039);
+  a039=(a158*a039);
   a090=(a091-a090);
   a090=(a039*a090);
   a018=(a018+a090);
@@ -19793,7 +19795,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a167=(a002*a167);
   a167=(a143+a167);
   a146=arg[0]? arg[0][48] : 0;
-  a119=(a154*a119);
+  a119=(a158*a119);
   a142=(a143-a142);
   a142=(a119*a142);
   a146=(a146+a142);
@@ -19910,9 +19912,9 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a315=(a002*a315);
   a315=(a124+a315);
   a102=arg[0]? arg[0][51] : 0;
-  a154=(a154*a122);
+  a158=(a158*a122);
   a121=(a124-a121);
-  a121=(a154*a121);
+  a121=(a158*a121);
   a102=(a102+a121);
   a102=(a037?a102:0);
   a315=(a315+a102);
@@ -19948,7 +19950,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a117=(a129+a117);
   a119=arg[0]? arg[0][52] : 0;
   a128=(a129-a128);
-  a128=(a154*a128);
+  a128=(a158*a128);
   a119=(a119+a128);
   a119=(a037?a119:0);
   a117=(a117+a119);
@@ -19984,8 +19986,8 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a002=(a131+a002);
   a303=arg[0]? arg[0][53] : 0;
   a130=(a131-a130);
-  a154=(a154*a130);
-  a303=(a303+a154);
+  a158=(a158*a130);
+  a303=(a303+a158);
   a037=(a037?a303:0);
   a002=(a002+a037);
   a303=casadi_fabs(a002);
@@ -19998,8 +20000,8 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a303=(a078*a303);
   a296=(a296-a303);
   a296=(a296<=a269);
-  a154=(a020<a285);
-  a296=(a296&&a154);
+  a158=(a020<a285);
+  a296=(a296&&a158);
   a291=(a291+a303);
   a291=(a269<=a291);
   a303=(a285<a020);
@@ -20019,7 +20021,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a109=(a109<a265);
   a109=(a109==a036);
   a229=(a229&&a109);
-  a109=casadi_fabs(a158);
+  a109=casadi_fabs(a154);
   a109=(a109<a265);
   a109=(a109==a036);
   a229=(a229&&a109);
@@ -20099,8 +20101,8 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][42]=a002;
   a245=(a229?a245:0);
   if (res[0]!=0) res[0][43]=a245;
-  a158=(a229?a158:0);
-  if (res[0]!=0) res[0][44]=a158;
+  a154=(a229?a154:0);
+  if (res[0]!=0) res[0][44]=a154;
   a018=(a229?a018:0);
   if (res[0]!=0) res[0][45]=a018;
   a224=(a229?a224:0);
@@ -20239,7 +20241,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  * Outputs (res[i]):
  *   0. s_next[54]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 4940 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 323. Returns 0 on success.
+ * Cost: 4942 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 323. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_step_bc_robust_state(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f4(arg, res, iw, w, mem);
@@ -24670,14 +24672,16 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a241=(a241+a174);
   a241=(a002*a241);
   a241=(a052+a241);
-  a174=arg[0]? arg[0][44] : 0;
-  a170=arg[8]? arg[8][5] : 0;
-  a049=(a170*a049);
+  a174=arg[8]? arg[8][5] : 0;
+  a170=(a020<a174);
+  a037=(a037&&a170);
+  a170=arg[0]? arg[0][44] : 0;
+  a049=(a174*a049);
   a048=(a052-a048);
   a049=(a049*a048);
-  a174=(a174+a049);
-  a174=(a037?a174:0);
-  a241=(a241+a174);
+  a170=(a170+a049);
+  a170=(a037?a170:0);
+  a241=(a241+a170);
   a049=casadi_fabs(a241);
   a049=(a049<a281);
   a049=(a049==a036);
@@ -24787,7 +24791,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a139=(a002*a139);
   a139=(a101+a139);
   a018=arg[0]? arg[0][45] : 0;
-  a039=(a170*a039);
+  a039=(a174*a039);
   a099=(a101-a099);
   a099=(a039*a099);
   a018=(a018+a099);
@@ -24908,7 +24912,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a183=(a002*a183);
   a183=(a159+a183);
   a162=arg[0]? arg[0][48] : 0;
-  a129=(a170*a129);
+  a129=(a174*a129);
   a157=(a159-a157);
   a157=(a129*a157);
   a162=(a162+a157);
@@ -25025,9 +25029,9 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a331=(a002*a331);
   a331=(a136+a331);
   a112=arg[0]? arg[0][51] : 0;
-  a170=(a170*a133);
+  a174=(a174*a133);
   a132=(a136-a132);
-  a132=(a170*a132);
+  a132=(a174*a132);
   a112=(a112+a132);
   a112=(a037?a112:0);
   a331=(a331+a112);
@@ -25063,7 +25067,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a127=(a142+a127);
   a129=arg[0]? arg[0][52] : 0;
   a140=(a142-a140);
-  a140=(a170*a140);
+  a140=(a174*a140);
   a129=(a129+a140);
   a129=(a037?a129:0);
   a127=(a127+a129);
@@ -25099,8 +25103,8 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a319=(a145+a319);
   a086=arg[0]? arg[0][53] : 0;
   a143=(a145-a143);
-  a170=(a170*a143);
-  a086=(a086+a170);
+  a174=(a174*a143);
+  a086=(a086+a174);
   a037=(a037?a086:0);
   a319=(a319+a037);
   a086=casadi_fabs(a319);
@@ -25113,8 +25117,8 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a086=(a087*a086);
   a318=(a318-a086);
   a318=(a318<=a285);
-  a170=(a020<a301);
-  a318=(a318&&a170);
+  a174=(a020<a301);
+  a318=(a318&&a174);
   a307=(a307+a086);
   a307=(a285<=a307);
   a086=(a301<a020);
@@ -25134,7 +25138,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a119=(a119<a281);
   a119=(a119==a036);
   a245=(a245&&a119);
-  a119=casadi_fabs(a174);
+  a119=casadi_fabs(a170);
   a119=(a119<a281);
   a119=(a119==a036);
   a245=(a245&&a119);
@@ -25214,8 +25218,8 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][42]=a319;
   a261=(a245?a261:0);
   if (res[0]!=0) res[0][43]=a261;
-  a174=(a245?a174:0);
-  if (res[0]!=0) res[0][44]=a174;
+  a170=(a245?a170:0);
+  if (res[0]!=0) res[0][44]=a170;
   a018=(a245?a018:0);
   if (res[0]!=0) res[0][45]=a018;
   a240=(a245?a240:0);
@@ -25256,23 +25260,23 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a122=arg[7]? arg[7][0] : 0;
   a240=arg[7]? arg[7][2] : 0;
   a018=(a020<a240);
-  a174=(a064-a061);
+  a170=(a064-a061);
   a240=(a018?a240:0);
   a261=(!a018);
   a319=(a261?a036:0);
   a240=(a240+a319);
-  a319=(a174/a240);
+  a319=(a170/a240);
   a319=casadi_fmax(a319,a270);
   a319=casadi_fmin(a319,a036);
   a319=(a018?a319:0);
-  a174=casadi_sign(a174);
-  a174=(a261?a174:0);
-  a319=(a319+a174);
-  a174=(a122*a319);
-  a174=(a063?a174:0);
-  a112=(a112+a174);
-  a174=(a179*a130);
-  a127=(a174*a144);
+  a170=casadi_sign(a170);
+  a170=(a261?a170:0);
+  a319=(a319+a170);
+  a170=(a122*a319);
+  a170=(a063?a170:0);
+  a112=(a112+a170);
+  a170=(a179*a130);
+  a127=(a170*a144);
   a331=(a150*a152);
   a192=(a331*a141);
   a127=(a127-a192);
@@ -25373,16 +25377,16 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a307=(a104*a307);
   a331=(a331+a307);
   a086=(a311*a335);
-  a170=(a183*a105);
-  a086=(a086-a170);
+  a174=(a183*a105);
+  a086=(a086-a174);
   a331=(a331+a086);
   a331=(a331/a179);
   a086=(a162*a319);
-  a170=(a245*a100);
+  a174=(a245*a100);
   a075=(a075*a040);
   a143=(a075*a109);
-  a170=(a170+a143);
-  a143=(a170*a249);
+  a174=(a174+a143);
+  a143=(a174*a249);
   a086=(a086+a143);
   a086=(a063?a086:0);
   a143=(a037*a109);
@@ -25394,10 +25398,10 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a113=(a162*a086);
   a149=(a149+a113);
   a318=(a318*a141);
-  a174=(a174*a135);
-  a318=(a318-a174);
-  a174=(a100*a037);
-  a104=(a104*a174);
+  a170=(a170*a135);
+  a318=(a318-a170);
+  a170=(a100*a037);
+  a104=(a104*a170);
   a318=(a318+a104);
   a311=(a139*a311);
   a311=(a311*a105);
@@ -25480,13 +25484,13 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a105=(a109*a105);
   a139=(a139*a105);
   a311=(a086/a311);
-  a174=(a335*a311);
+  a170=(a335*a311);
   a113=asin(a311);
   a113=(a168*a113);
   a113=(a113+a225);
   a113=(a109*a113);
-  a174=(a174*a113);
-  a139=(a139+a174);
+  a170=(a170*a113);
+  a139=(a139+a170);
   a147=(a319/a147);
   a183=(a189*a183);
   a183=(a155?a183:0);
@@ -25501,24 +25505,24 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a100=(a241*a100);
   a139=(a129*a100);
   a183=(a027*a158);
-  a174=(a170*a130);
-  a183=(a183+a174);
-  a174=(a075*a152);
-  a183=(a183+a174);
+  a170=(a174*a130);
+  a183=(a183+a170);
+  a170=(a075*a152);
+  a183=(a183+a170);
   a310=(a122*a310);
   a310=(a063?a310:0);
   a183=(a183+a310);
   a310=(a017*a183);
   a310=(a068+a310);
   a310=(a071-a310);
-  a174=(a310/a240);
-  a174=casadi_fmax(a174,a270);
-  a174=casadi_fmin(a174,a036);
-  a174=(a018?a174:0);
+  a170=(a310/a240);
+  a170=casadi_fmax(a170,a270);
+  a170=casadi_fmin(a170,a036);
+  a170=(a018?a170:0);
   a310=casadi_sign(a310);
   a310=(a261?a310:0);
-  a174=(a174+a310);
-  a310=(a241*a174);
+  a170=(a170+a310);
+  a310=(a241*a170);
   a103=(a027*a310);
   a139=(a139+a103);
   a139=(a063?a139:0);
@@ -25558,7 +25562,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a245=(a245+a022);
   a245=(a245/a179);
   a022=(a162*a100);
-  a038=(a170*a310);
+  a038=(a174*a310);
   a022=(a022+a038);
   a022=(a063?a022:0);
   a038=(a143*a281);
@@ -25670,25 +25674,25 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a281=(a241*a281);
   a311=(a129*a281);
   a119=(a027*a300);
-  a219=(a170*a086);
+  a219=(a174*a086);
   a119=(a119+a219);
   a219=(a075*a319);
   a119=(a119+a219);
-  a174=(a122*a174);
-  a174=(a063?a174:0);
-  a119=(a119+a174);
-  a174=(a017*a119);
-  a174=(a068+a174);
-  a174=(a071-a174);
-  a219=(a174/a240);
+  a170=(a122*a170);
+  a170=(a063?a170:0);
+  a119=(a119+a170);
+  a170=(a017*a119);
+  a170=(a068+a170);
+  a170=(a071-a170);
+  a219=(a170/a240);
   a219=casadi_fmax(a219,a270);
   a219=casadi_fmin(a219,a036);
   a219=(a018?a219:0);
-  a174=casadi_sign(a174);
-  a174=(a261?a174:0);
-  a219=(a219+a174);
-  a174=(a241*a219);
-  a320=(a027*a174);
+  a170=casadi_sign(a170);
+  a170=(a261?a170:0);
+  a219=(a219+a170);
+  a170=(a241*a219);
+  a320=(a027*a170);
   a311=(a311+a320);
   a311=(a063?a311:0);
   a086=(a143*a086);
@@ -25727,7 +25731,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a308=(a308+a320);
   a308=(a308/a179);
   a320=(a162*a281);
-  a161=(a170*a174);
+  a161=(a174*a170);
   a320=(a320+a161);
   a320=(a063?a320:0);
   a161=(a143*a017);
@@ -25754,8 +25758,8 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a300=(a300+a155);
   a300=(a300/a150);
   a281=(a177*a281);
-  a174=(a075*a174);
-  a281=(a281+a174);
+  a170=(a075*a170);
+  a281=(a281+a170);
   a281=(a063?a281:0);
   a017=(a037*a017);
   a281=(a281+a017);
@@ -25784,7 +25788,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a119=(2.*a119);
   a183=(a183+a119);
   a119=(a027*a139);
-  a061=(a170*a022);
+  a061=(a174*a022);
   a119=(a119+a061);
   a061=(a075*a100);
   a119=(a119+a061);
@@ -25794,7 +25798,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a219=(2.*a119);
   a183=(a183+a219);
   a219=(a027*a311);
-  a061=(a170*a320);
+  a061=(a174*a320);
   a219=(a219+a061);
   a061=(a075*a281);
   a219=(a219+a061);
@@ -25938,8 +25942,8 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a247=(a247+a307);
   a247=(a247/a179);
   a162=(a162*a187);
-  a170=(a170*a119);
-  a162=(a162+a170);
+  a174=(a174*a119);
+  a162=(a162+a174);
   a162=(a063?a162:0);
   a143=(a143*a241);
   a162=(a162+a143);
@@ -26099,7 +26103,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  * Outputs (res[i]):
  *   0. s_next[60]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5717 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 339. Returns 0 on success.
+ * Cost: 5719 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 339. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_step_bc_robust_observer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f5(arg, res, iw, w, mem);
@@ -56989,14 +56993,16 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a305=(a305+a233);
   a305=(a002*a305);
   a305=(a125+a305);
-  a233=arg[0]? arg[0][50] : 0;
-  a229=arg[8]? arg[8][5] : 0;
-  a124=(a229*a124);
+  a233=arg[8]? arg[8][5] : 0;
+  a229=(a023<a233);
+  a113=(a113&&a229);
+  a229=arg[0]? arg[0][50] : 0;
+  a124=(a233*a124);
   a123=(a125-a123);
   a124=(a124*a123);
-  a233=(a233+a124);
-  a233=(a113?a233:0);
-  a305=(a305+a233);
+  a229=(a229+a124);
+  a229=(a113?a229:0);
+  a305=(a305+a229);
   a124=casadi_fabs(a305);
   a124=(a124<a345);
   a124=(a124==a112);
@@ -57106,7 +57112,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a202=(a002*a202);
   a202=(a166+a202);
   a071=arg[0]? arg[0][51] : 0;
-  a115=(a229*a115);
+  a115=(a233*a115);
   a165=(a166-a165);
   a165=(a115*a165);
   a071=(a071+a165);
@@ -57227,7 +57233,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a242=(a002*a242);
   a242=(a218+a242);
   a221=arg[0]? arg[0][54] : 0;
-  a194=(a229*a194);
+  a194=(a233*a194);
   a217=(a218-a217);
   a217=(a194*a217);
   a221=(a221+a217);
@@ -57344,9 +57350,9 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a395=(a002*a395);
   a395=(a199+a395);
   a177=arg[0]? arg[0][57] : 0;
-  a229=(a229*a197);
+  a233=(a233*a197);
   a196=(a199-a196);
-  a196=(a229*a196);
+  a196=(a233*a196);
   a177=(a177+a196);
   a177=(a113?a177:0);
   a395=(a395+a177);
@@ -57382,7 +57388,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a192=(a204+a192);
   a194=arg[0]? arg[0][58] : 0;
   a203=(a204-a203);
-  a203=(a229*a203);
+  a203=(a233*a203);
   a194=(a194+a203);
   a194=(a113?a194:0);
   a192=(a192+a194);
@@ -57418,8 +57424,8 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a002=(a206+a002);
   a383=arg[0]? arg[0][59] : 0;
   a205=(a206-a205);
-  a229=(a229*a205);
-  a383=(a383+a229);
+  a233=(a233*a205);
+  a383=(a383+a233);
   a113=(a113?a383:0);
   a002=(a002+a113);
   a383=casadi_fabs(a002);
@@ -57432,8 +57438,8 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a383=(a153*a383);
   a282=(a282-a383);
   a282=(a282<=a109);
-  a229=(a023<a103);
-  a282=(a282&&a229);
+  a233=(a023<a103);
+  a282=(a282&&a233);
   a401=(a401+a383);
   a401=(a109<=a401);
   a383=(a103<a023);
@@ -57453,7 +57459,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a184=(a184<a345);
   a184=(a184==a112);
   a309=(a309&&a184);
-  a184=casadi_fabs(a233);
+  a184=casadi_fabs(a229);
   a184=(a184<a345);
   a184=(a184==a112);
   a309=(a309&&a184);
@@ -57533,8 +57539,8 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]!=0) res[0][48]=a002;
   a325=(a309?a325:0);
   if (res[0]!=0) res[0][49]=a325;
-  a233=(a309?a233:0);
-  if (res[0]!=0) res[0][50]=a233;
+  a229=(a309?a229:0);
+  if (res[0]!=0) res[0][50]=a229;
   a071=(a309?a071:0);
   if (res[0]!=0) res[0][51]=a071;
   a076=(a309?a076:0);
@@ -57688,7 +57694,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
  * Outputs (res[i]):
  *   0. s_next[61]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5738 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 406. Returns 0 on success.
+ * Cost: 5740 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 406. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_step_bc_robust_state_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f12(arg, res, iw, w, mem);
@@ -63322,14 +63328,16 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a367=(a367+a295);
   a367=(a002*a367);
   a367=(a145+a367);
-  a295=arg[0]? arg[0][50] : 0;
-  a291=arg[8]? arg[8][5] : 0;
-  a144=(a291*a144);
+  a295=arg[8]? arg[8][5] : 0;
+  a291=(a023<a295);
+  a113=(a113&&a291);
+  a291=arg[0]? arg[0][50] : 0;
+  a144=(a295*a144);
   a143=(a145-a143);
   a144=(a144*a143);
-  a295=(a295+a144);
-  a295=(a113?a295:0);
-  a367=(a367+a295);
+  a291=(a291+a144);
+  a291=(a113?a291:0);
+  a367=(a367+a291);
   a144=casadi_fabs(a367);
   a144=(a144<a396);
   a144=(a144==a112);
@@ -63439,7 +63447,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a261=(a002*a261);
   a261=(a116+a261);
   a071=arg[0]? arg[0][51] : 0;
-  a115=(a291*a115);
+  a115=(a295*a115);
   a213=(a116-a213);
   a213=(a115*a213);
   a071=(a071+a213);
@@ -63560,7 +63568,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a304=(a002*a304);
   a304=(a280+a304);
   a283=arg[0]? arg[0][54] : 0;
-  a237=(a291*a237);
+  a237=(a295*a237);
   a278=(a280-a278);
   a278=(a237*a278);
   a283=(a283+a278);
@@ -63677,9 +63685,9 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a457=(a002*a457);
   a457=(a258+a457);
   a220=arg[0]? arg[0][57] : 0;
-  a291=(a291*a241);
+  a295=(a295*a241);
   a240=(a258-a240);
-  a240=(a291*a240);
+  a240=(a295*a240);
   a220=(a220+a240);
   a220=(a113?a220:0);
   a457=(a457+a220);
@@ -63715,7 +63723,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a235=(a269+a235);
   a237=arg[0]? arg[0][58] : 0;
   a262=(a269-a262);
-  a262=(a291*a262);
+  a262=(a295*a262);
   a237=(a237+a262);
   a237=(a113?a237:0);
   a235=(a235+a237);
@@ -63751,8 +63759,8 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a445=(a242+a445);
   a200=arg[0]? arg[0][59] : 0;
   a270=(a242-a270);
-  a291=(a291*a270);
-  a200=(a200+a291);
+  a295=(a295*a270);
+  a200=(a200+a295);
   a113=(a113?a200:0);
   a445=(a445+a113);
   a200=casadi_fabs(a445);
@@ -63765,8 +63773,8 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a200=(a199*a200);
   a344=(a344-a200);
   a344=(a344<=a109);
-  a291=(a023<a103);
-  a344=(a344&&a291);
+  a295=(a023<a103);
+  a344=(a344&&a295);
   a463=(a463+a200);
   a463=(a109<=a463);
   a200=(a103<a023);
@@ -63786,7 +63794,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a227=(a227<a396);
   a227=(a227==a112);
   a371=(a371&&a227);
-  a227=casadi_fabs(a295);
+  a227=casadi_fabs(a291);
   a227=(a227<a396);
   a227=(a227==a112);
   a371=(a371&&a227);
@@ -63866,8 +63874,8 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]!=0) res[0][48]=a445;
   a387=(a371?a387:0);
   if (res[0]!=0) res[0][49]=a387;
-  a295=(a371?a295:0);
-  if (res[0]!=0) res[0][50]=a295;
+  a291=(a371?a291:0);
+  if (res[0]!=0) res[0][50]=a291;
   a071=(a371?a071:0);
   if (res[0]!=0) res[0][51]=a071;
   a076=(a371?a076:0);
@@ -63908,23 +63916,23 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a326=arg[7]? arg[7][0] : 0;
   a076=arg[7]? arg[7][2] : 0;
   a071=(a023<a076);
-  a295=(a173-a160);
+  a291=(a173-a160);
   a076=(a071?a076:0);
   a387=(!a071);
   a445=(a387?a112:0);
   a076=(a076+a445);
-  a445=(a295/a076);
+  a445=(a291/a076);
   a445=casadi_fmax(a445,a201);
   a445=casadi_fmin(a445,a112);
   a445=(a071?a445:0);
-  a295=casadi_sign(a295);
-  a295=(a387?a295:0);
-  a445=(a445+a295);
-  a295=(a326*a445);
-  a295=(a162?a295:0);
-  a220=(a220+a295);
-  a295=(a300*a238);
-  a235=(a295*a243);
+  a291=casadi_sign(a291);
+  a291=(a387?a291:0);
+  a445=(a445+a291);
+  a291=(a326*a445);
+  a291=(a162?a291:0);
+  a220=(a220+a291);
+  a291=(a300*a238);
+  a235=(a291*a243);
   a457=(a249*a273);
   a313=(a457*a265);
   a235=(a235-a313);
@@ -64025,16 +64033,16 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a463=(a133*a463);
   a457=(a457+a463);
   a200=(a437*a461);
-  a291=(a304*a119);
-  a200=(a200-a291);
+  a295=(a304*a119);
+  a200=(a200-a295);
   a457=(a457+a200);
   a457=(a457/a300);
   a200=(a283*a445);
-  a291=(a371*a117);
+  a295=(a371*a117);
   a169=(a169*a126);
   a270=(a169*a217);
-  a291=(a291+a270);
-  a270=(a291*a375);
+  a295=(a295+a270);
+  a270=(a295*a375);
   a200=(a200+a270);
   a200=(a162?a200:0);
   a270=(a113*a217);
@@ -64046,10 +64054,10 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a221=(a283*a200);
   a245=(a245+a221);
   a344=(a344*a265);
-  a295=(a295*a253);
-  a344=(a344-a295);
-  a295=(a117*a113);
-  a133=(a133*a295);
+  a291=(a291*a253);
+  a344=(a344-a291);
+  a291=(a117*a113);
+  a133=(a133*a291);
   a344=(a344+a133);
   a437=(a261*a437);
   a437=(a437*a119);
@@ -64132,13 +64140,13 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a119=(a217*a119);
   a261=(a261*a119);
   a437=(a200/a437);
-  a295=(a461*a437);
+  a291=(a461*a437);
   a221=asin(a437);
   a221=(a289*a221);
   a221=(a221+a349);
   a221=(a217*a221);
-  a295=(a295*a221);
-  a261=(a261+a295);
+  a291=(a291*a221);
+  a261=(a261+a291);
   a129=(a445/a129);
   a304=(a310*a304);
   a304=(a276?a304:0);
@@ -64153,24 +64161,24 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a117=(a367*a117);
   a261=(a237*a117);
   a304=(a085*a279);
-  a295=(a291*a238);
-  a304=(a304+a295);
-  a295=(a169*a273);
-  a304=(a304+a295);
+  a291=(a295*a238);
+  a304=(a304+a291);
+  a291=(a169*a273);
+  a304=(a304+a291);
   a436=(a326*a436);
   a436=(a162?a436:0);
   a304=(a304+a436);
   a436=(a020*a304);
   a436=(a183+a436);
   a436=(a164-a436);
-  a295=(a436/a076);
-  a295=casadi_fmax(a295,a201);
-  a295=casadi_fmin(a295,a112);
-  a295=(a071?a295:0);
+  a291=(a436/a076);
+  a291=casadi_fmax(a291,a201);
+  a291=casadi_fmin(a291,a112);
+  a291=(a071?a291:0);
   a436=casadi_sign(a436);
   a436=(a387?a436:0);
-  a295=(a295+a436);
-  a436=(a367*a295);
+  a291=(a291+a436);
+  a436=(a367*a291);
   a130=(a085*a436);
   a261=(a261+a130);
   a261=(a162?a261:0);
@@ -64210,7 +64218,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a371=(a371+a025);
   a371=(a371/a300);
   a025=(a283*a117);
-  a114=(a291*a436);
+  a114=(a295*a436);
   a025=(a025+a114);
   a025=(a162?a025:0);
   a114=(a270*a396);
@@ -64322,25 +64330,25 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a396=(a367*a396);
   a437=(a237*a396);
   a227=(a085*a426);
-  a080=(a291*a200);
+  a080=(a295*a200);
   a227=(a227+a080);
   a080=(a169*a445);
   a227=(a227+a080);
-  a295=(a326*a295);
-  a295=(a162?a295:0);
-  a227=(a227+a295);
-  a295=(a020*a227);
-  a295=(a183+a295);
-  a295=(a164-a295);
-  a080=(a295/a076);
+  a291=(a326*a291);
+  a291=(a162?a291:0);
+  a227=(a227+a291);
+  a291=(a020*a227);
+  a291=(a183+a291);
+  a291=(a164-a291);
+  a080=(a291/a076);
   a080=casadi_fmax(a080,a201);
   a080=casadi_fmin(a080,a112);
   a080=(a071?a080:0);
-  a295=casadi_sign(a295);
-  a295=(a387?a295:0);
-  a080=(a080+a295);
-  a295=(a367*a080);
-  a446=(a085*a295);
+  a291=casadi_sign(a291);
+  a291=(a387?a291:0);
+  a080=(a080+a291);
+  a291=(a367*a080);
+  a446=(a085*a291);
   a437=(a437+a446);
   a437=(a162?a437:0);
   a200=(a270*a200);
@@ -64379,7 +64387,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a434=(a434+a446);
   a434=(a434/a300);
   a446=(a283*a396);
-  a282=(a291*a295);
+  a282=(a295*a291);
   a446=(a446+a282);
   a446=(a162?a446:0);
   a282=(a270*a020);
@@ -64406,8 +64414,8 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a426=(a426+a276);
   a426=(a426/a249);
   a396=(a298*a396);
-  a295=(a169*a295);
-  a396=(a396+a295);
+  a291=(a169*a291);
+  a396=(a396+a291);
   a396=(a162?a396:0);
   a020=(a113*a020);
   a396=(a396+a020);
@@ -64436,7 +64444,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a227=(2.*a227);
   a304=(a304+a227);
   a227=(a085*a261);
-  a160=(a291*a025);
+  a160=(a295*a025);
   a227=(a227+a160);
   a160=(a169*a117);
   a227=(a227+a160);
@@ -64446,7 +64454,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a080=(2.*a227);
   a304=(a304+a080);
   a080=(a085*a437);
-  a160=(a291*a446);
+  a160=(a295*a446);
   a080=(a080+a160);
   a160=(a169*a396);
   a080=(a080+a160);
@@ -64590,8 +64598,8 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a373=(a373+a463);
   a373=(a373/a300);
   a283=(a283*a308);
-  a291=(a291*a227);
-  a283=(a283+a291);
+  a295=(a295*a227);
+  a283=(a283+a295);
   a283=(a162?a283:0);
   a270=(a270*a367);
   a283=(a283+a270);
@@ -64811,7 +64819,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
  * Outputs (res[i]):
  *   0. s_next[112]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 6958 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 468. Returns 0 on success.
+ * Cost: 6960 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 468. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_step_bc_robust_observer_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f13(arg, res, iw, w, mem);

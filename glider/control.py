@@ -261,7 +261,7 @@ class RobustGains(NamedVector):
 
     def validate(self) -> RobustGains:
         """Raise :class:`GainError` unless every setting is finite and non-negative, ``smooth``
-        0 or 1, ``m0_floor`` at most 1."""
+        0 or 1, ``m0_floor`` and ``k_bias`` at most 1."""
         for f in fields(self):
             value = getattr(self, f.name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
@@ -272,6 +272,9 @@ class RobustGains(NamedVector):
             raise GainError(f"robust gain smooth must be 0 or 1, got {self.smooth!r}")
         if self.m0_floor > 1:
             raise GainError(f"robust gain m0_floor must be at most 1, got {self.m0_floor!r}")
+        if self.k_bias > 1:
+            raise GainError(f"robust gain k_bias must be at most 1 (the filter's stable range), "
+                            f"got {self.k_bias!r}")
         return self
 
 

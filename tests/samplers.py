@@ -105,11 +105,15 @@ def random_robust_state(rng, x):
     """The robust law's memory: started (mostly), a disturbance estimate, the estimator's zeta, a
     predicted state near ``x``, the buoyancy governor's shed fraction (zero or in (0, 0.7)) and the
     measurement filter's small bias estimate per filtered channel."""
-    return np.r_[[float(rng.uniform() < 0.8)], rng.uniform(-0.05, 0.05, 3), rng.uniform(-0.1, 0.1, 3),
-                 x + np.r_[rng.uniform(-0.05, 0.05, 3), rng.uniform(-0.02, 0.02, 3),
-                           rng.uniform(-0.01, 0.01, 6)],
-                 [rng.choice([0.0, rng.uniform(0.0, 0.7)])],
-                 rng.uniform(-1e-4, 1e-4, 10)]
+    names = vector("robust_state")
+    pred = x + np.r_[rng.uniform(-0.05, 0.05, 3), rng.uniform(-0.02, 0.02, 3), rng.uniform(-0.01, 0.01, 6)]
+    values = {"started": float(rng.uniform() < 0.8), "m0_shed": rng.choice([0.0, rng.uniform(0.0, 0.7)]),
+              **dict(zip(("d_hat1", "d_hat2", "d_hat3"), rng.uniform(-0.05, 0.05, 3), strict=True)),
+              **dict(zip(("zeta_hat1", "zeta_hat2", "zeta_hat3"), rng.uniform(-0.1, 0.1, 3), strict=True)),
+              **dict(zip((n for n in names if n.endswith("_pred")), pred, strict=True)),
+              **dict(zip((n for n in names if n.endswith("_bias")), rng.uniform(-1e-4, 1e-4, 10),
+                         strict=True))}
+    return np.array([values[n] for n in names])
 
 
 def random_robust_gains(rng):

@@ -211,7 +211,9 @@ def test_the_golden_memory_blocks_cover_the_memory():
     assert sum(size for _, size in MEMORY_BLOCKS) == len(names)
     assert names.index("x_last") == sum(size for block, size in MEMORY_BLOCKS[:4])
     assert names.index("m0_shed") == sum(size for block, size in MEMORY_BLOCKS[:5])
-    assert names[-10:] == vector("robust_state")[-10:] and names[-1] == "w3_bias"
+    bias = [n for n in names if n.endswith("_bias")]
+    assert names[-len(bias):] == tuple(bias) == vector("robust_state")[-len(bias):]
+    assert MEMORY_BLOCKS[-1] == ("bias", len(bias))
 
 
 def test_local_robust_law_is_the_robust_law(lib, params, p_vec, rng):

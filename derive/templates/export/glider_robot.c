@@ -86,6 +86,7 @@ int glider_config_ok(const glider_config *c)
         if (c->robust_gains[GLIDER_ROBUST_GAINS_smooth] != 0
             && c->robust_gains[GLIDER_ROBUST_GAINS_smooth] != 1) return 0;
         if (c->robust_gains[GLIDER_ROBUST_GAINS_m0_floor] > 1) return 0;
+        if (c->robust_gains[GLIDER_ROBUST_GAINS_k_bias] > 1) return 0;
     }
 #endif
     return all_finite(c->p, GLIDER_N_PARAMS) && all_finite(c->gains, GLIDER_N_GAINS)

@@ -324,7 +324,7 @@ enum {
     GLIDER_EINVAL = -1,      /**< a NULL pointer, an unknown controller, a non-finite start or
                                   applied input */
     GLIDER_ECONFIG = -2,     /**< a config with a non-finite entry or dt <= 0 (robust: a negative
-                                  setting, smooth not 0 or 1, m0_floor above 1) */
+                                  setting, smooth not 0 or 1, m0_floor or k_bias above 1) */
     GLIDER_EBAKED = -3,      /**< a baked build (GLIDER_BAKED=1) given a config other than
                                   glider_vehicle (its values are compiled in) */
     GLIDER_EGENERATED = -4,  /**< a generated function reported an error (never expected) */
@@ -361,7 +361,7 @@ typedef struct glider_config {
                                                     the hybrid error's planar term fades; 0:
                                                     none), m0_shed, m0_restore (1/s, the
                                                     buoyancy governor's rates; 0: none),
-                                                    m0_floor (at most 1) */
+                                                    m0_floor (at most 1; k_bias too) */
 #endif
     glider_real dt;                          /**< control period (s): the observer's RK4 step, the
                                                   PID's sample time, the robust law's period */
@@ -413,7 +413,9 @@ typedef struct glider {
                                                     (per s of each zeta), the estimator's zeta,
                                                     the model's prediction of this period's state
                                                     as its offset from the state the law was given
-                                                    last period, and that state */
+                                                    last period, that state, the buoyancy
+                                                    governor's shed fraction, and the filter's
+                                                    estimate of the model's error per period */
 #endif
     /* The period glider_control_step ran and glider_control_applied has not closed yet. */
     int pending;                                  /**< 1 between the two calls */
@@ -508,7 +510,7 @@ int glider_pid_law(const glider_config *config, glider_real pid_state[GLIDER_N_P
                    glider_output *out);
 
 /** 1 if every entry of config is finite and dt > 0 (robust: its settings >= 0, smooth 0 or 1,
- * m0_floor <= 1),
+ * m0_floor <= 1, k_bias <= 1),
  *  else 0. */
 int glider_config_ok(const glider_config *config);
 

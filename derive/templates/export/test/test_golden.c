@@ -345,6 +345,9 @@ static long test_errors(void)
     bad.robust_gains[GLIDER_ROBUST_GAINS_tau_rate] = 0;
     bad.robust_gains[GLIDER_ROBUST_GAINS_m0_floor] = (glider_real)1.5;
     failures += glider_config_ok(&bad) != 0;
+    bad.robust_gains[GLIDER_ROBUST_GAINS_m0_floor] = 0;
+    bad.robust_gains[GLIDER_ROBUST_GAINS_k_bias] = (glider_real)1.5;
+    failures += glider_config_ok(&bad) != 0;
 #endif
     failures += glider_config_ok(&glider_vehicle) != 1;
     printf("%-10s %s\n", "errors", failures ? "FAIL" : "pass");
