@@ -57,13 +57,22 @@ from .tracking import (
 _N = len(STATE)
 
 
-def _parts(state: ca.SX) -> dict[str, ca.SX]:
-    s = named(state, ROBUST_STATE)
+def _named_parts(s: dict[str, ca.SX]) -> dict[str, ca.SX]:
+    """The entries both memory forms keep by name: started, the estimator's, the governor's and
+    the filter's bias."""
     return {"started": s["started"],
             "d_hat": ca.vertcat(s["d_hat1"], s["d_hat2"], s["d_hat3"]),
             "zeta_hat": ca.vertcat(s["zeta_hat1"], s["zeta_hat2"], s["zeta_hat3"]),
-            "x_pred": state[7:7 + _N], "m0_shed": s["m0_shed"],
-            "bias": ca.vertcat(*(s[n] for n in FILTER_BIAS))}
+            "m0_shed": s["m0_shed"], "bias": ca.vertcat(*(s[n] for n in FILTER_BIAS))}
+
+
+def _restarted_unless(finite: ca.SX, *blocks: ca.SX) -> ca.SX:
+    """The memory's blocks, in order, or zeros (a restart) where a value was not finite."""
+    return ca.vertcat(*(ca.if_else(finite, b, ca.DM.zeros(b.numel())) for b in blocks))
+
+
+def _parts(state: ca.SX) -> dict[str, ca.SX]:
+    return {**_named_parts(named(state, ROBUST_STATE)), "x_pred": state[7:7 + _N]}
 
 
 def governed_limits(p_vec: ca.SX, shed: ca.SX) -> tuple[ca.SX, ca.SX]:
@@ -211,12 +220,8 @@ def robust_update(state: ca.SX, x_seen: ca.SX, zeta: ca.SX, table: ca.SX, u: ca.
     predicted = rk4_step(x_seen, u, p_vec, dt) + ca.vertcat(0, 0, bias_next)
     shed, shed_next = _governor(parts, u, rgains, p_vec, dt)
     finite = all_finite(zeta_hat_next, d_hat_next, predicted, shed, shed_next, bias_next)
-    started_next = ca.if_else(finite, 1, 0)
-    return ca.vertcat(started_next, ca.if_else(finite, d_hat_next, ca.DM.zeros(3)),
-                      ca.if_else(finite, zeta_hat_next, ca.DM.zeros(3)),
-                      ca.if_else(finite, predicted, ca.DM.zeros(_N)),
-                      ca.if_else(finite, shed_next, 0),
-                      ca.if_else(finite, bias_next, ca.DM.zeros(_N - 2)))
+    return _restarted_unless(finite, ca.SX(1), d_hat_next, zeta_hat_next, predicted, shed_next,
+                             bias_next)
 
 
 def _estimator_step(parts: dict[str, ca.SX], zeta: ca.SX, table: ca.SX, u: ca.SX, rgains: ca.SX,
@@ -247,12 +252,8 @@ def _estimator_step(parts: dict[str, ca.SX], zeta: ca.SX, table: ca.SX, u: ca.SX
 # 1e-12 in double).
 
 def _local_parts(state: ca.SX) -> dict[str, ca.SX]:
-    s = named(state, ROBUST_LOCAL)
-    return {"started": s["started"],
-            "d_hat": ca.vertcat(s["d_hat1"], s["d_hat2"], s["d_hat3"]),
-            "zeta_hat": ca.vertcat(s["zeta_hat1"], s["zeta_hat2"], s["zeta_hat3"]),
-            "offset": state[7:7 + _N], "last": state[7 + _N:7 + 2 * _N],
-            "m0_shed": s["m0_shed"], "bias": ca.vertcat(*(s[n] for n in FILTER_BIAS))}
+    return {**_named_parts(named(state, ROBUST_LOCAL)), "offset": state[7:7 + _N],
+            "last": state[7 + _N:7 + 2 * _N]}
 
 
 def filtered_state_local(x: ca.SX, offset: ca.SX, last: ca.SX, started: ca.SX, rgains: ca.SX,
@@ -296,10 +297,5 @@ def robust_update_local(state: ca.SX, x: ca.SX, zeta: ca.SX, table: ca.SX, u: ca
     offset_next = correction + rk4_increment(seen, u, p_vec, dt) + ca.vertcat(0, 0, bias_next)
     shed, shed_next = _governor(parts, u, rgains, p_vec, dt)
     finite = all_finite(zeta_hat_next, d_hat_next, offset_next, x, shed, shed_next, bias_next)
-    started_next = ca.if_else(finite, 1, 0)
-    return ca.vertcat(started_next, ca.if_else(finite, d_hat_next, ca.DM.zeros(3)),
-                      ca.if_else(finite, zeta_hat_next, ca.DM.zeros(3)),
-                      ca.if_else(finite, offset_next, ca.DM.zeros(_N)),
-                      ca.if_else(finite, x, ca.DM.zeros(_N)),
-                      ca.if_else(finite, shed_next, 0),
-                      ca.if_else(finite, bias_next, ca.DM.zeros(_N - 2)))
+    return _restarted_unless(finite, ca.SX(1), d_hat_next, zeta_hat_next, offset_next, x,
+                             shed_next, bias_next)

@@ -75,6 +75,11 @@ STATUS_ENOSTEP, STATUS_EINVAL = -5, -1
 MEMORY_BLOCKS = (("started", 1), ("d_hat", 3), ("zeta_hat", 3), ("d_pred", 12), ("last", 12),
                  ("m0_shed", 1), ("bias", 10))
 """The robust law's memory (vector ``robust_local``) as the golden test compares it."""
+EXACT_BLOCKS = {"flags", "started", "status", "applied"}
+"""The golden test's blocks that must match exactly (the others: within the bound)."""
+LAW_BLOCKS = (("u", 3), ("u_raw", 3), ("errors", 5), ("rates", 5), ("zeta", 3), ("lyapunov", 2),
+              ("F", 15), ("flags", 8))
+"""The blocks of a law case's output (the robust law's add ``x_seen``, its memory and the status)."""
 
 
 @dataclass(frozen=True)
@@ -380,6 +385,23 @@ class _Oracle:
         return rows
 
 
+def _law_blocks(robust: bool) -> list[tuple[str, int]]:
+    """The blocks of a law case's output row (test/test_golden.c reads them in this order)."""
+    return [*LAW_BLOCKS, *([("x_seen", 12), *MEMORY_BLOCKS, ("status", 1)] if robust else [])]
+
+
+def _block_tables(prefix: str, blocks: list[tuple[str, int]]) -> list[str]:
+    """C tables of a row's blocks for test/test_golden.c: count, width, names, sizes, exactness."""
+    def array(kind: str, name: str, values) -> str:
+        return f"static const {kind} golden_{prefix}_{name}[] = {{{', '.join(values)}}};"
+    upper = prefix.upper()
+    return [f"#define GOLDEN_N_{upper}_BLOCKS {len(blocks)}",
+            f"#define GOLDEN_{upper}_WIDTH {sum(size for _, size in blocks)}",
+            array("char *const", "names", (f'"{n}"' for n, _ in blocks)),
+            array("int", "sizes", (str(s) for _, s in blocks)),
+            array("int", "exact", (str(int(n in EXACT_BLOCKS)) for n, _ in blocks))]
+
+
 def _sequence_blocks(robust: bool) -> list[tuple[str, int]]:
     """The blocks of a golden sequence's row (test/test_golden.c reads them in this order)."""
     blocks = [("u", 3), ("x_hat", 12), ("flags", 8), ("r_hat", 6), ("anchor", 3), ("pid_state", 7),
@@ -513,7 +535,7 @@ def _golden_source(params: Params, law: str, law_function: str, update_function:
         rows.append(oracle.row(g, out, status, done))
     sequences["two"] = (init, ys, refs, rows)
     rtol, atol = (FLOAT32_RTOL, FLOAT32_ATOL) if single else (DOUBLE_RTOL, 0.0)
-    blocks = _sequence_blocks(oracle.robust)
+    blocks, law_blocks = _sequence_blocks(oracle.robust), _law_blocks(oracle.robust)
     memory = f" robust_state[{len(vector('robust_local'))}] u_applied[3]"
     law_inputs = "x[12] pose[4] pose_dot[4] pose_ddot[4]" + (memory if oracle.robust else "")
     law_outputs = ("u u_raw errors rates zeta lyapunov F (column-major) flags" + (
@@ -527,8 +549,11 @@ def _golden_source(params: Params, law: str, law_function: str, update_function:
         f"/* The bound: {'float32' if single else 'double'} (glider/export.py). */",
         f"static const double golden_rtol = {rtol!r};", f"static const double golden_atol = {atol!r};",
         f"#define GOLDEN_N_LAW {len(law_in)}",
-        f"#define GOLDEN_SEQ_WIDTH {sum(size for _, size in blocks)}",
+        f"/* a law case's output row: {' '.join(f'{n}[{s}]' for n, s in law_blocks)} */",
+        *_block_tables("law", law_blocks),
         f"/* a sequence's row: {' '.join(f'{n}[{s}]' for n, s in blocks)} */",
+        *_block_tables("seq", blocks),
+        f"#define GOLDEN_N_BLOCKS_MAX {max(len(blocks), len(law_blocks))}",
         _table("golden_law_in", law_in, f"law cases: {law_inputs}; the last has psi = NaN"),
         _table("golden_law_out", law_out, law_outputs)]
     labels = {"bc": "backstepping, glider_step", "pid": "PID, glider_step",

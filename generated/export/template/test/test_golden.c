@@ -34,7 +34,7 @@ static void bench_stack_paint(void) { }
 static unsigned long bench_stack_used(void) { return 0ul; }
 #endif
 
-#define N_BLOCKS_MAX 16
+#define N_BLOCKS_MAX GOLDEN_N_BLOCKS_MAX   /* the block tables: golden_vectors.h */
 
 typedef struct check {
     const char *name;
@@ -101,22 +101,12 @@ static void reference_of(glider_reference *ref, const double *r)
     load(ref->pose_ddot, r + 8, 4);
 }
 
-#if GLIDER_ROBUST
-#define N_LAW_BLOCKS 17
-#define LAW_WIDTH (56 + GLIDER_N_ROBUST_LOCAL + 1)
-static const char *const law_names[] = {"u", "u_raw", "errors", "rates", "zeta", "lyapunov", "F",
-                                        "flags", "x_seen", "started", "d_hat", "zeta_hat",
-                                        "d_pred", "last", "m0_shed", "bias", "status"};
-static const int law_sizes[] = {3, 3, 5, 5, 3, 2, 15, 8, 12, 1, 3, 3, 12, 12, 1, 10, 1};
-static const int law_exact[] = {0, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0, 0, 0, 0, 0, 0, 1};
-#else
-#define N_LAW_BLOCKS 8
-#define LAW_WIDTH 44
-static const char *const law_names[] = {"u", "u_raw", "errors", "rates", "zeta", "lyapunov", "F",
-                                        "flags"};
-static const int law_sizes[] = {3, 3, 5, 5, 3, 2, 15, 8};
-static const int law_exact[] = {0, 0, 0, 0, 0, 0, 0, 1};
-#endif
+/* The law cases' output blocks (names, sizes, which must match exactly): golden_vectors.h. */
+#define N_LAW_BLOCKS GOLDEN_N_LAW_BLOCKS
+#define LAW_WIDTH GOLDEN_LAW_WIDTH
+#define law_names golden_law_names
+#define law_sizes golden_law_sizes
+#define law_exact golden_law_exact
 
 static void law_row(double *got, const glider_output *out)
 {
@@ -201,21 +191,11 @@ static long test_law(void)
 /* The sequences: per period u[3], x_hat[12], flags[8], the memory after the period (observer
  * r_hat[6] and anchor[3], PID state[7]), the status, what glider_control_applied returned (the
  * two-phase step; 0 otherwise), and for the robust law x_seen[12] and its memory after the period
- * (golden_vectors.h, GOLDEN_SEQ_WIDTH). */
-#if GLIDER_ROBUST
-#define N_SEQ_BLOCKS 16
-static const char *const seq_names[] = {"u", "x_hat", "flags", "r_hat", "anchor", "pid_state",
-                                        "status", "applied", "x_seen", "started", "d_hat",
-                                        "zeta_hat", "d_pred", "last", "m0_shed", "bias"};
-static const int seq_sizes[] = {3, 12, 8, 6, 3, 7, 1, 1, 12, 1, 3, 3, 12, 12, 1, 10};
-static const int seq_exact[] = {0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 0, 0, 0, 0, 0, 0};
-#else
-#define N_SEQ_BLOCKS 8
-static const char *const seq_names[] = {"u", "x_hat", "flags", "r_hat", "anchor", "pid_state",
-                                        "status", "applied"};
-static const int seq_sizes[] = {3, 12, 8, 6, 3, 7, 1, 1};
-static const int seq_exact[] = {0, 0, 1, 0, 0, 0, 1, 1};
-#endif
+ * (golden_vectors.h: GOLDEN_SEQ_WIDTH and the block tables). */
+#define N_SEQ_BLOCKS GOLDEN_N_SEQ_BLOCKS
+#define seq_names golden_seq_names
+#define seq_sizes golden_seq_sizes
+#define seq_exact golden_seq_exact
 
 static void seq_row(double *got, const glider *g, const glider_output *out, int status, int applied)
 {
