@@ -308,6 +308,11 @@ def mission_step(variant, s: ca.SX, u_copy_input: ca.SX, noise: ca.SX, *args: ca
     finished = wp_index >= n_wp
     time_rule = ca.logic_and(mission["every_seconds"] > 0,
                              t - ms["t_dive"] >= mission["every_seconds"])
+    #    the deployment's check dive: the first segment ends after check_dive seconds, so that
+    #    its surfacing measures the current before the first long leg
+    check = ca.logic_and(ca.logic_and(mission["check_dive"] > 0, ms["segment"] < 0.5),
+                         t - ms["t_dive"] >= mission["check_dive"])
+    time_rule = ca.logic_or(time_rule, check)
     running = ms["status"] == 0
     too_deep = ca.logic_and(ca.logic_and(under, running), depth > mission["abort_depth"])
     deployed = ms["profile"] > 0                          # past the deployment's wait

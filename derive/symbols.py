@@ -203,13 +203,14 @@ MAX_WAYPOINTS = 16
 MISSION = (tuple(f"wp_north_{i}" for i in range(MAX_WAYPOINTS))
            + tuple(f"wp_east_{i}" for i in range(MAX_WAYPOINTS))
            + ("n_waypoints", "capture_radius", "min_depth", "max_depth", "surface_depth",
-              "inflexion_lead", "every_yos", "every_seconds", "at_waypoints", "gps_wait",
+              "inflexion_lead", "every_yos", "every_seconds", "check_dive", "at_waypoints", "gps_wait",
               "gps_interval", "deploy_wait", "abort_depth", "max_time", "m0_yo", "rp1_yo", "heading_gain",
               "rate_gain", "delta_max"))
 """A mission (``docs/model.md``, section 10): waypoints in the local frame (north = x, east = y;
 m) and how many are used; the capture radius (m); the yo band (m, depth positive); the depth at
 which a climb to the surface ends (m) and the lead time of the inflexions (s); the surfacing rule
-(after every this many yos, 0: never; after this many seconds underwater, 0: never; at each
+(after every this many yos, 0: never; after this many seconds underwater, 0: never; after this
+many seconds on the first dive, the deployment's check dive, 0: none; at each
 waypoint, 0/1); the wait at the surface, the interval between GPS fixes there and the wait at
 the deployment, before the first dive (s); the aborts
 (depth, m; time, s); the virtual copy's buoyancy and movable-mass setting of a dive (kg, m; a

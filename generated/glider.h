@@ -1132,7 +1132,7 @@ int glider_nav_seed_current_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_
  *   2. target[2]: waypoint [north east] (m)
  *   3. position[2]: estimated position [north east] (m)
  *   4. current_estimate[2]: estimated current [north east] (m/s)
- *   5. mission[51] (vector 'mission'): waypoints, capture radius, yo band, surfacing rule, GPS wait, aborts, guidance
+ *   5. mission[52] (vector 'mission'): waypoints, capture radius, yo band, surfacing rule, GPS wait, aborts, guidance
  * Outputs (res[i]):
  *   0. u_copy[3] (vector 'input'): the copy's commanded input
  *   1. psi_d[1]: the heading steered to (rad)
@@ -1156,14 +1156,14 @@ int glider_guidance_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_
  *   9. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   10. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
  *   11. sensor_timing[12] (vector 'sensor_timing'): per channel: sample every N periods, latency (samples), quantum
- *   12. mission[51] (vector 'mission'): waypoints, capture radius, yo band, surfacing rule, GPS wait, aborts, guidance
+ *   12. mission[52] (vector 'mission'): waypoints, capture radius, yo band, surfacing rule, GPS wait, aborts, guidance
  *   13. navigation[7] (vector 'nav_settings'): the navigation filter's noise model (GPS, velocity, heading, current walks)
  *   14. energy[6] (vector 'energy'): the energy account's coefficients (pump, movable mass, tail, hotel, surface)
  *   15. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. s_next[163]: step state after the period
  *   1. out[162]: record of the period (manifest: rollout)
- * Cost: 7694 CasADi instructions. Work: sz_arg 16, sz_res 2, sz_iw 0, sz_w 517. Returns 0 on success.
+ * Cost: 7701 CasADi instructions. Work: sz_arg 16, sz_res 2, sz_iw 0, sz_w 518. Returns 0 on success.
  */
 int glider_step_mission_bc_exact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -1184,14 +1184,14 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
  *   12. sensor_timing[12] (vector 'sensor_timing'): per channel: sample every N periods, latency (samples), quantum
- *   13. mission[51] (vector 'mission'): waypoints, capture radius, yo band, surfacing rule, GPS wait, aborts, guidance
+ *   13. mission[52] (vector 'mission'): waypoints, capture radius, yo band, surfacing rule, GPS wait, aborts, guidance
  *   14. navigation[7] (vector 'nav_settings'): the navigation filter's noise model (GPS, velocity, heading, current walks)
  *   15. energy[6] (vector 'energy'): the energy account's coefficients (pump, movable mass, tail, hotel, surface)
  *   16. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. s_next[193]: step state after the period
  *   1. out[162]: record of the period (manifest: rollout)
- * Cost: 9418 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 587. Returns 0 on success.
+ * Cost: 9425 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 588. Returns 0 on success.
  */
 int glider_step_mission_bc_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);

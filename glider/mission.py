@@ -54,7 +54,7 @@ TOP_LEVEL = {"name", "description", "vehicle", "platform", "start_time", "frame"
 SECTION_KEYS = {
     "frame": {"lat", "lon"},
     "yo": {"min_depth", "max_depth"},
-    "surfacing": {"every_yos", "every_seconds", "at_waypoints", "gps_wait", "gps_interval",
+    "surfacing": {"every_yos", "every_seconds", "check_dive", "at_waypoints", "gps_wait", "gps_interval",
                   "deploy_wait", "gps_noise", "surface_depth"},
     "limits": {"max_depth", "max_time"},
     "run": {"dt", "law", "actuators", "seed", "record_period", "observer_init_error", "robust"},
@@ -135,6 +135,9 @@ class Mission:
         Surface after this many yos (0: no such rule).
     every_seconds : float
         Surface after this long underwater (s; 0: no such rule).
+    check_dive : float
+        The deployment's check dive: the first dive surfaces after this long underwater (s; 0:
+        none), so that the first long leg flies on a measured depth-averaged current.
     at_waypoints : bool
         Surface at each waypoint (the climb starts within half the radius; the fix confirms the
         capture when the filter's position is inside the radius by two standard deviations).
@@ -201,6 +204,7 @@ class Mission:
     max_depth: float = 10.0
     every_yos: int = 0
     every_seconds: float = 0.0
+    check_dive: float = 0.0
     at_waypoints: bool = True
     gps_wait: float = 120.0
     gps_interval: float = 10.0
@@ -237,6 +241,7 @@ class Mission:
                   "min_depth": self.min_depth, "max_depth": self.max_depth,
                   "surface_depth": self.surface_depth, "inflexion_lead": g["inflexion_lead"],
                   "every_yos": self.every_yos, "every_seconds": self.every_seconds,
+                  "check_dive": self.check_dive,
                   "at_waypoints": float(self.at_waypoints), "gps_wait": self.gps_wait,
                   "gps_interval": self.gps_interval, "deploy_wait": self.deploy_wait,
                   "abort_depth": self.abort_depth,
@@ -398,6 +403,7 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
         r.fail("surfacing.every_yos", f"must be a whole number >= 0, got {every_yos!r}")
     every_seconds = r.number(surf, "every_seconds", "surfacing.every_seconds", default=0.0,
                              non_negative=True)
+    check_dive = r.number(surf, "check_dive", "surfacing.check_dive", default=0.0, non_negative=True)
     at_waypoints = surf.get("at_waypoints", False)
     if not isinstance(at_waypoints, bool):
         r.fail("surfacing.at_waypoints", f"must be true or false, got {at_waypoints!r}")
@@ -500,7 +506,7 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
         name=data["name"], description=data.get("description", ""), waypoints=waypoints,
         start=start, origin=origin, capture_radius=capture, min_depth=min_depth,
         max_depth=max_depth, every_yos=every_yos, every_seconds=every_seconds,
-        at_waypoints=at_waypoints, gps_wait=gps_wait, gps_interval=gps_interval,
+        check_dive=check_dive, at_waypoints=at_waypoints, gps_wait=gps_wait, gps_interval=gps_interval,
         deploy_wait=deploy_wait,
         gps_noise=gps_noise, surface_depth=surface_depth, abort_depth=abort_depth,
         max_time=max_time, current=current, dt=dt, law=law, actuators=actuators, seed=seed,

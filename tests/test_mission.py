@@ -243,9 +243,10 @@ def test_a_surfacing_whose_first_fix_falls_short_makes_no_degenerate_segment():
     """The survey whose first surfacing's first fix falls short of confirming the capture: the
     rest of the wait confirms it (a later fix, or the line through the fixes), and no segment is
     degenerate (when only the first fix could confirm, this glider dived at the end of the wait,
-    turned up at once inside half the capture radius and surfaced again 0.15 s later)."""
+    turned up at once inside half the capture radius and surfaced again 0.15 s later). Flown
+    without the check dive, as this case was found."""
     base = glider.mission.load_mission("lake-survey")
-    m = replace(base, deploy_wait=300.0, seed=1)
+    m = replace(base, deploy_wait=300.0, seed=1, check_dive=0.0)
     r = run_mission(m)
     assert r.status == "complete" and all(w["reached"] for w in r.waypoints)
     segments = r.segments
@@ -448,15 +449,19 @@ def test_the_example_missions_meet_their_targets(name):
     every waypoint reached (the true distance at the confirming fix within the capture radius),
     the DAC within 1 cm/s of the true time-mean current on every segment after the first, and the
     position error just before each fix within 5 % of the distance travelled underwater after the
-    first segment. The first segment flies on the surface drift of the deployment's 10-minute
-    wait: in the uniform current that is the current, and the first segment meets the 5 % too; in
-    the sheared one the surface (15 cm/s east) is not the depth mean (about 10 cm/s), so the first
-    segment's error stays above 15 %, though below the same mission's without the prior."""
+    first segment. The first segment is the 15 min check dive, flown on the surface drift of the
+    deployment's 10-minute wait: in the uniform current that is the current, and the first
+    segment meets the 5 % too; in the sheared one the surface (15 cm/s east) is not the depth mean
+    (about 10 cm/s), so the first segment's error stays above 15 %, though below the same
+    mission's without the prior. The check dive's surfacing gives every leg to a waypoint a
+    measured current: one segment per waypoint after it, no dive back."""
     r = run_mission(name)
     assert r.status == "complete"
     assert all(w["reached"] for w in r.waypoints), r.waypoint_table()
     segments = r.segments
-    assert len(segments) >= 4
+    assert r.mission.check_dive == 900.0
+    assert len(segments) == 1 + len(r.waypoints), r.segment_table()
+    assert 900.0 <= segments[0]["duration"] <= 1000.0, r.segment_table()
     for s in segments[1:]:
         assert s["dac_error"] <= 0.01, r.segment_table()
         assert s["error_percent"] <= 5.0, r.segment_table()
@@ -468,6 +473,25 @@ def test_the_example_missions_meet_their_targets(name):
         blind = run_mission(replace(m, navigation={**m.navigation, "surface_prior": 0.0}))
         assert 15 < segments[0]["error_percent"] < blind.segments[0]["error_percent"], (
             r.segment_table(), blind.segment_table())
+
+
+def test_the_check_dive_ends_the_first_dive_only():
+    """``surfacing.check_dive = 200``: the first dive turns up after 200 s underwater (its segment
+    is that plus the climb, under a minute from the 6 m band), the next dive is not cut short
+    (it lasts until the waypoint), and the leg after the check dive flies on the current its
+    surfacing measured: its error before the fix is under half the first segment's without the
+    check dive, which flies the 150 m on no current (``surface_prior`` off in this mission)."""
+    m = replace(short(), max_time=4000.0)
+    plain = run_mission(m)
+    checked = run_mission(replace(m, check_dive=200.0))
+    assert plain.status == checked.status == "complete"
+    assert all(w["reached"] for w in checked.waypoints), checked.waypoint_table()
+    first, leg = checked.segments[0], checked.segments[1]
+    assert 200.0 <= first["duration"] <= 260.0, checked.segment_table()
+    assert plain.segments[0]["duration"] > 400.0, plain.segment_table()
+    assert leg["duration"] > 260.0, checked.segment_table()
+    assert leg["error_percent"] < 0.5 * plain.segments[0]["error_percent"], (
+        checked.segment_table(), plain.segment_table())
 
 
 def test_a_mission_that_runs_out_of_time_surfaces_and_ends():
@@ -536,6 +560,7 @@ BAD_FILES = [
     ("", "[surfacing.deploy_wait] must be shorter than limits.max_time",
      ("surfacing", "deploy_wait", 3000.0)),
     ("", "[navigation.shear_sigma] must be non-negative", ("navigation", "shear_sigma", -0.1)),
+    ("", "[surfacing.check_dive] must be non-negative", ("surfacing", "check_dive", -60.0)),
 ]
 
 
