@@ -958,7 +958,7 @@ RULE_KEYS = {"every_yos": int, "every_seconds": float, "at_waypoints": bool}
 def with_rules(mission: Mission, spec: str) -> Mission:
     """The mission with another surfacing rule: ``spec`` is ``+``-joined rules, each
     ``every_yos=N``, ``every_seconds=T`` or ``at_waypoints`` (the rules not named are off), e.g.
-    ``"every_yos=4+at_waypoints"``.
+    ``"every_yos=4+at_waypoints"``. The file's check dive (``check_dive``) is kept.
 
     Parameters
     ----------
