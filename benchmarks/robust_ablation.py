@@ -40,11 +40,12 @@ WITH_AND_WITHOUT_DEPTH_FIRST = (("robust (defaults)", {}),
                                 (f"with depth first ({DEPTH_FIRST} m)", {"depth_scale": DEPTH_FIRST}))
 NO_FILTER = {"tau_angle": 0.0, "tau_rate": 0.0, "tau_depth": 0.0, "tau_velocity": 0.0}
 VARIANTS = {
-    "robust (the defaults: estimator, filter, smooth look-behind, buoyancy governor)": {},
+    "robust (the defaults: estimator, filter, smooth target neighbourhood, buoyancy governor)": {},
     "without the disturbance estimator (w_d = 0)": {"w_d": 0.0},
     "without the measurement filter (its four time constants 0)": NO_FILTER,
     "without the filter's bias estimate (k_bias = 0)": {"k_bias": 0.0},
-    "without the smooth look-behind (smooth = 0)": {"smooth": 0.0},
+    "without the smooth target neighbourhood (smooth = 0: the paper's switch and rho_e cos psi_e)":
+        {"smooth": 0.0},
     "without the buoyancy governor (m0_shed = 0)": {"m0_shed": 0.0},
     "all off (= exact law)": {"w_d": 0.0, **NO_FILTER, "smooth": 0.0, "m0_shed": 0.0},
     f"with depth first (depth_scale = {DEPTH_FIRST} m; off by default)": {"depth_scale": DEPTH_FIRST},

@@ -161,7 +161,7 @@ def _robust(x, pd, dpd, ddpd, gains, rgains, p, state, dt):
 register(Spec("glider_controller_robust", CONTROL, [X, PD, DPD, DDPD, K, RGAINS, P, RSTATE, DT_ROBUST],
               CONTROLLER_OUTPUTS + [X.renamed("x_seen", "the filtered state the law used")], _robust,
               doc="The robust backstepping law: the exact law with a disturbance estimator on the "
-                  "zeta-chain, a measurement filter, a smooth look-behind and a buoyancy governor "
+                  "zeta-chain, a measurement filter, a smooth target neighbourhood and a buoyancy governor "
                   "(docs/robust.md)."))
 register(Spec("glider_robust_update", CONTROL,
               [RSTATE, X.renamed("x_seen", "the filtered state the law used"),

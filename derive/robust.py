@@ -20,9 +20,11 @@ delta), with five additions, each switchable at run time by its gain (``symbols.
    an estimate of the model's error per period (``k_bias``: an alpha-beta filter per channel).
    ``tau = 0`` passes the measurement through; on the nominal plant with full state the
    prediction is exact and so is the filter.
-3. **A smooth look-behind** (``smooth = 1``): the paper's switch of the heading reference at
-   ``rho_e = eps`` becomes a smooth weight, so that ``psi_e`` is continuous (no tail kicks when the
-   robot crosses eps).
+3. **A smooth target neighbourhood** (``smooth = 1``): the paper's switch of the heading
+   reference at ``rho_e = eps`` becomes a smooth weight, so that ``psi_e`` is continuous (no tail
+   kicks when the robot crosses eps), and the hybrid error's planar term ``rho_e cos psi_e``
+   becomes the signed along-track error ``e . h``, equal to it away from the look-behind and
+   smooth through the target, where ``|e|`` has a cone (``docs/robust.md``, section 3).
 4. **A buoyancy governor** (``m0_shed``, ``m0_restore``, ``m0_floor``): m0's limits scaled by
    ``1 - s``, where the memory ``s`` grows while the movable mass is held at a limit pushing the
    same way as the buoyancy and shrinks otherwise (:func:`governor_step`): a plant whose pitch
@@ -182,7 +184,8 @@ def _command(seen: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, gains: ca.SX, rgai
     # the tracking quantities and their rates on fresh symbols, then evaluated at the seen state
     xs = ca.SX.sym("x", _N)
     pds, dpds, ddpds = ca.SX.sym("pd", 4), ca.SX.sym("dpd", 4), ca.SX.sym("ddpd", 4)
-    trk = tracking(xs, pds, dpds, gains, p_vec, smooth=g["smooth"], depth_scale=g["depth_scale"])
+    trk = tracking(xs, pds, dpds, gains, p_vec, smooth=g["smooth"], depth_scale=g["depth_scale"],
+                   along=g["smooth"])
     u = ca.SX.sym("u", 3)
     rates = zeta_rates(xs, u, pds, dpds, ddpds, gains, p_vec, trk)
     inner = ca.Function("robust_inner", [xs, pds, dpds, ddpds, gains, rgains, p_vec],

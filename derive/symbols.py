@@ -81,7 +81,8 @@ ROBUST_GAINS = ("w_d", "tau_angle", "tau_rate", "tau_depth", "tau_velocity", "k_
 zeta-chain (1/s; 0: none), time constants of the measurement filter for the angles, the rates,
 depth and the linear velocities (s; 0: none), the gain of the filter's estimate of the model's
 error per period (a fraction of a^2, a = dt / (tau + dt); 0: none), the smooth look-behind
-weight (1) instead of the paper's switch at eps (0), the depth error (m) beyond which the hybrid
+weight and the along-track planar term ``e . h`` of the hybrid error (1) instead of the paper's
+switch at eps and ``rho_e cos psi_e`` (0), the depth error (m) beyond which the hybrid
 error's planar term fades (depth before planar position; 0: none), and the buoyancy governor: the rate (1/s, a
 fraction of m0's limit per second; 0: none) at which m0's authority is shed while the movable mass
 is at a limit pushing the same way as m0, the rate at which it is restored otherwise, and the

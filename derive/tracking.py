@@ -94,12 +94,16 @@ class Tracking:
 
 def tracking(x: ca.SX, pd: ca.SX, dpd: ca.SX, gains: ca.SX, p_vec: ca.SX,
              shape: HybridShape = HybridShape(), smooth: ca.SX | None = None,
-             depth_scale: ca.SX | None = None) -> Tracking:
+             depth_scale: ca.SX | None = None, along: ca.SX | None = None) -> Tracking:
     """Eq. 4-6 and the hybrid error, their rates, and the zeta-chain of Section III.A.
 
     ``smooth`` (0 or 1, for the robust law) blends the paper's look-behind switch at ``eps`` with
     a smooth weight ``1 / (1 + (rho_e / eps)^4)``, so that ``psi_e`` and its rate are continuous
     through ``rho_e = eps``; ``None`` is the paper's switch.
+
+    ``along`` (0 or 1, for the robust law; ``None``: the paper's) blends the default shape's
+    ``tanh(rho_e cos psi_e)`` with ``tanh(e . h)`` (h the heading): the same away from the
+    look-behind, and smooth through ``e = 0``, where ``rho_e`` has a cone.
 
     ``depth_scale`` (m, for the robust law; 0 or ``None``: off) weighs the planar term of the
     hybrid error by ``1 / (1 + (z_e / depth_scale)^2)``: depth before planar position. With depth
@@ -139,17 +143,24 @@ def tracking(x: ca.SX, pd: ca.SX, dpd: ca.SX, gains: ca.SX, p_vec: ca.SX,
     theta_e, theta_e_dot = x[4] - pd[3], euler_dot[1] - dpd[3]
 
     # xi as a function of its arguments; its rate by the chain rule, through automatic differentiation.
-    th, th_d, e_s, psi_s, z_s = (ca.SX.sym("theta"), ca.SX.sym("theta_d"), ca.SX.sym("e", 2),
-                                 ca.SX.sym("psi_e"), ca.SX.sym("z_e"))
-    args = ca.vertcat(th, th_d, e_s, psi_s, z_s)
+    th, th_d, e_s, psi_s, z_s, h_s = (ca.SX.sym("theta"), ca.SX.sym("theta_d"), ca.SX.sym("e", 2),
+                                      ca.SX.sym("psi_e"), ca.SX.sym("z_e"), ca.SX.sym("psi"))
+    args = ca.vertcat(th, th_d, e_s, psi_s, z_s, h_s)
     planar_weight = 1
     if depth_scale is not None:
         scale = ca.if_else(depth_scale > 0, depth_scale, 1)
         planar_weight = ca.if_else(depth_scale > 0, 1 / (1 + (z_s / scale) ** 2), 1)
-    xi_of = (th - th_d) + shape.sign * k["c"] * planar_weight * shape.f1(th) * shape.f2(e_s, psi_s)
+    planar = shape.f2(e_s, psi_s)
+    if along is not None:
+        if shape != HybridShape():
+            raise ValueError("the along-track planar term replaces the default shape's rho_e cos psi_e")
+        # the signed along-track error e . h: the paper's rho_e cos psi_e away from the look-behind
+        # (a = e), smooth through the target where |e| has a cone
+        planar = along * ca.tanh(e_s[0] * ca.cos(h_s) + e_s[1] * ca.sin(h_s)) + (1 - along) * planar
+    xi_of = (th - th_d) + shape.sign * k["c"] * planar_weight * shape.f1(th) * planar
     grad_of = ca.jacobian(xi_of, args)
-    xi, grad = ca.substitute([xi_of, grad_of], [args], [ca.vertcat(x[4], pd[3], e, psi_e, z_e)])
-    xi_dot = grad @ ca.vertcat(euler_dot[1], dpd[3], e_dot, psi_e_dot, z_e_dot)
+    xi, grad = ca.substitute([xi_of, grad_of], [args], [ca.vertcat(x[4], pd[3], e, psi_e, z_e, s)])
+    xi_dot = grad @ ca.vertcat(euler_dot[1], dpd[3], e_dot, psi_e_dot, z_e_dot, yaw_rate)
 
     zeta = ca.vertcat(z_e_dot + k["k_z"] * z_e, psi_e_dot + k["k_psi"] * psi_e,
                       xi_dot + k["k_xi"] * xi)

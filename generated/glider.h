@@ -347,7 +347,7 @@ int glider_controller_exact(const casadi_real** arg, casadi_real** res, casadi_i
 int glider_controller_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
 
 /*
- * glider_controller_robust: The robust backstepping law: the exact law with a disturbance estimator on the zeta-chain, a measurement filter, a smooth look-behind and a buoyancy governor (docs/robust.md).
+ * glider_controller_robust: The robust backstepping law: the exact law with a disturbance estimator on the zeta-chain, a measurement filter, a smooth target neighbourhood and a buoyancy governor (docs/robust.md).
  * Inputs (arg[i], dense, column-major):
  *   0. x[12] (vector 'state'): state [x y z (m), phi theta psi (rad), v (m/s), w (rad/s)]
  *   1. pd[4] (vector 'pose'): reference pose [x_d y_d z_d (m), theta_d (rad)]
@@ -368,7 +368,7 @@ int glider_controller_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1470 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 161. Returns 0 on success.
+ * Cost: 1539 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 174. Returns 0 on success.
  */
 int glider_controller_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_controller_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -413,7 +413,7 @@ int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1473 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 161. Returns 0 on success.
+ * Cost: 1542 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 174. Returns 0 on success.
  */
 int glider_controller_robust_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_controller_robust_local_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -770,7 +770,7 @@ int glider_step_bc_exact_observer_work(casadi_int* sz_arg, casadi_int* sz_res, c
  * Outputs (res[i]):
  *   0. s_next[54]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 4942 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 323. Returns 0 on success.
+ * Cost: 5012 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 336. Returns 0 on success.
  */
 int glider_step_bc_robust_state(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -791,7 +791,7 @@ int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, cas
  * Outputs (res[i]):
  *   0. s_next[60]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5719 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 339. Returns 0 on success.
+ * Cost: 5789 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 352. Returns 0 on success.
  */
 int glider_step_bc_robust_observer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_observer_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -952,7 +952,7 @@ int glider_step_bc_exact_observer_field_work(casadi_int* sz_arg, casadi_int* sz_
  * Outputs (res[i]):
  *   0. s_next[61]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5740 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 406. Returns 0 on success.
+ * Cost: 5810 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 419. Returns 0 on success.
  */
 int glider_step_bc_robust_state_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -977,7 +977,7 @@ int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_re
  * Outputs (res[i]):
  *   0. s_next[112]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 6960 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 468. Returns 0 on success.
+ * Cost: 7030 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 481. Returns 0 on success.
  */
 int glider_step_bc_robust_observer_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_observer_field_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -1191,7 +1191,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  * Outputs (res[i]):
  *   0. s_next[193]: step state after the period
  *   1. out[162]: record of the period (manifest: rollout)
- * Cost: 9425 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 588. Returns 0 on success.
+ * Cost: 9495 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 601. Returns 0 on success.
  */
 int glider_step_mission_bc_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);

@@ -221,7 +221,9 @@ class RobustGains(NamedVector):
         fraction of ``a^2`` (``a = dt / (tau + dt)``; 0.25: each channel a critically damped
         alpha-beta filter; 0: none).
     smooth : float
-        1: the smooth look-behind weight; 0: the paper's switch at eps.
+        1: the smooth look-behind weight and the signed along-track planar term of the hybrid
+        error (``e . h``, smooth through the target); 0: the paper's switch at eps and
+        ``rho_e cos psi_e``.
     depth_scale : float
         Depth error (m) beyond which the hybrid error's planar term fades, as
         ``1 / (1 + (z_e / depth_scale)^2)``: depth before planar position (0: none).
@@ -343,7 +345,8 @@ class BacksteppingController:
     law : {"simplified", "exact", "robust", "vertical"}
         ``"simplified"``: the paper's Eq. 7 (phi = 0, d2eta/dt2 = 0). ``"exact"``: every term kept,
         row 2 solved as a quadratic in delta (root nearest the simplified one). ``"robust"``: the
-        exact law with a disturbance estimator, a measurement filter and a smooth look-behind
+        exact law with a disturbance estimator, a measurement filter, a smooth target neighbourhood
+        and a buoyancy governor
         (``docs/robust.md``). The three need the paper's inputs (m0, rp1, delta).
         ``"vertical"``: rows 1 and 3 for a vehicle without a steering input (m0, rp1).
     robust_gains : RobustGains or mapping, optional

@@ -18,6 +18,7 @@ from glider.control import ReferencePoint
 from glider.field import Actuators
 from glider.metrics import error_components
 from glider.observer import SensorModel
+from tests.reference_model import _rx, _ry, _rz
 
 SCENARIOS = ("sawtooth", "spiral", "arbitrary")
 NO_FILTER = {"tau_angle": 0.0, "tau_rate": 0.0, "tau_depth": 0.0, "tau_velocity": 0.0}
@@ -236,6 +237,31 @@ def test_the_smooth_look_behind_is_continuous_through_eps(params):
             psi.append(out["errors"][1])
         jumps[smooth] = abs(psi[1] - psi[0])
     assert jumps[0.0] > 0.1 and jumps[1.0] < 1e-4, jumps
+
+
+def test_the_along_track_planar_term_is_smooth_through_the_target(params):
+    """The robot on its target (planar error exactly 0, and 1 micron ahead or behind it, the
+    target moving 1 mm/s across the track): with the paper's ``rho_e cos psi_e`` (``smooth = 0``)
+    the movable mass's command is -3.7 m at e = 0 and 2.2 / 2.1 mm either side (the cone of
+    ``|e|``, twice differentiated); with the robust law's ``e . h`` (``smooth = 1``) it is the
+    same to 1e-7 m on all three, and xi changes sign with the side."""
+    x = glider.steady_state(params, [0.05, 0.005, 0.5]).x
+    law = function("glider_controller_robust", p=params, gains=glider.BacksteppingGains.default())
+    c, s = math.cos(x[5]), math.sin(x[5])
+    v = _rz(x[5]) @ _ry(x[4]) @ _rx(x[3]) @ x[6:9]
+    dpd = np.array([v[0] - 1e-3 * s, v[1] + 1e-3 * c, v[2], 0.0])
+    rp1, xi = {}, {}
+    for smooth in (0.0, 1.0):
+        outs = [law.evaluate(x=x, pd=np.array([x[0] + d * c, x[1] + d * s, x[2], x[4]]), dpd=dpd,
+                             ddpd=np.zeros(4), dt=0.02, robust_state=np.zeros(len(vector("robust_state"))),
+                             robust_gains=dataclasses.replace(RobustGains.off(), smooth=smooth))
+                for d in (0.0, 1e-6, -1e-6)]
+        assert all(np.all(np.isfinite(o["u_raw"])) for o in outs)
+        rp1[smooth] = np.array([o["u_raw"][1] for o in outs])
+        xi[smooth] = np.array([o["errors"][4] for o in outs])
+    assert np.ptp(rp1[1.0]) < 1e-7, rp1
+    assert np.ptp(rp1[0.0]) > 1e-3 and abs(rp1[0.0][0]) > 0.1, rp1
+    assert xi[1.0][1] * xi[1.0][2] < 0 and xi[0.0][1] == xi[0.0][2], xi
 
 
 def _campaign_case(params, index):

@@ -355,8 +355,9 @@ typedef struct glider_config {
                                                     depth and the linear velocities; 0: none),
                                                     k_bias (its estimate of the model's error
                                                     per period; 0: none), smooth (1: the
-                                                    smooth look-behind, 0:
-                                                    the paper's switch at eps), depth_scale (m,
+                                                    smooth look-behind and the along-track
+                                                    planar term e . h, 0: the paper's switch
+                                                    at eps and rho_e cos psi_e), depth_scale (m,
                                                     depth first: the depth error beyond which
                                                     the hybrid error's planar term fades; 0:
                                                     none), m0_shed, m0_restore (1/s, the
