@@ -476,6 +476,20 @@ def test_float32_robust_law_with_a_wound_up_heading(libraries, turns):
     assert not (r32["status"] != 0).any()
 
 
+def test_float32_robust_law_moved_1_km(libraries):
+    """The sawtooth moved 1 km from the origin (float32 position spacing 6e-5 m): the float32
+    robust law stays within 1 mm planar RMS of float64 and tracks as float64 does. With the paper's
+    planar term ``rho_e cos psi_e`` it did not (207 mm apart, 0.30 m planar after 150 s): the
+    sawtooth's target is on its track, and x, y rounded to the same grid put the planar error at
+    exactly zero, where that term has a cone (the along-track term is smooth there;
+    tests/test_robust.py, docs/robust.md section 3)."""
+    r64 = run_in_loop(libraries["robust", False], "sawtooth", position_offset=1000.0)
+    r32 = run_in_loop(libraries["robust", True], "sawtooth", position_offset=1000.0)
+    planar = np.hypot(*(r32["x"][:, 0:2] - r64["x"][:, 0:2]).T)
+    assert np.sqrt(np.mean(planar**2)) <= 1e-3
+    assert not (r32["status"] != 0).any()
+
+
 @pytest.mark.parametrize("law", ["exact", "simplified", "robust"])
 def test_float32_law_on_random_states(libraries, params, law):
     """Over the envelope (seeded random states and references, a third within eps of the
