@@ -137,7 +137,8 @@ class Mission:
         Surface after this long underwater (s; 0: no such rule).
     check_dive : float
         The deployment's check dive: the first dive surfaces after this long underwater (s; 0:
-        none), so that the first long leg flies on a measured depth-averaged current.
+        none; else at least ``gps_wait``), so that the first long leg flies on a measured
+        depth-averaged current. It never fires if the first dive reaches its waypoint sooner.
     at_waypoints : bool
         Surface at each waypoint (the climb starts within half the radius; the fix confirms the
         capture when the filter's position is inside the radius by two standard deviations).
@@ -412,6 +413,9 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
     gps_wait = r.number(surf, "gps_wait", "surfacing.gps_wait", default=120.0, positive=True)
     gps_interval = r.number(surf, "gps_interval", "surfacing.gps_interval", default=10.0,
                             positive=True)
+    if 0 < check_dive < gps_wait:
+        r.fail("surfacing.check_dive", f"must be 0 (none) or at least surfacing.gps_wait ({gps_wait:g} s): "
+               f"a shorter dive measures less than the wait's own fix noise, got {check_dive:g}")
     deploy_wait = r.number(surf, "deploy_wait", "surfacing.deploy_wait", default=gps_wait,
                            positive=True)
     for key, wait in (("gps_wait", gps_wait), ("deploy_wait", deploy_wait)):

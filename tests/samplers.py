@@ -65,7 +65,7 @@ def random_mission(rng):
                   max_depth=rng.uniform(5, 30), surface_depth=rng.uniform(0.2, 0.7),
                   inflexion_lead=rng.uniform(0, 3), every_yos=float(rng.integers(0, 5)),
                   every_seconds=rng.choice([0.0, rng.uniform(100, 3000)]),
-                  check_dive=rng.choice([0.0, rng.uniform(100, 2000)]),
+                  check_dive=rng.choice([0.0, rng.uniform(20, 400)]),
                   at_waypoints=float(rng.uniform() < 0.5), gps_wait=rng.uniform(20, 200),
                   gps_interval=rng.uniform(1, 20), deploy_wait=rng.uniform(20, 900),
                   abort_depth=rng.uniform(10, 40),

@@ -561,6 +561,10 @@ BAD_FILES = [
      ("surfacing", "deploy_wait", 3000.0)),
     ("", "[navigation.shear_sigma] must be non-negative", ("navigation", "shear_sigma", -0.1)),
     ("", "[surfacing.check_dive] must be non-negative", ("surfacing", "check_dive", -60.0)),
+    ("", "[surfacing.check_dive] must be 0 (none) or at least surfacing.gps_wait",
+     ("surfacing", "check_dive", 10.0)),
+    ("", "[surfacing.check_dive] must be a number", ("surfacing", "check_dive", True)),
+    ("", "[surfacing.check_dive] must be a number", ("surfacing", "check_dive", "900")),
 ]
 
 

@@ -47,17 +47,19 @@ def test_nominal_performance_is_kept(params, scenario):
     assert robust["z_e"] <= max(1.2 * exact["z_e"], 1e-4), (robust["z_e"], exact["z_e"])
 
 
-class _DepthFirstRates:
-    """d zeta/dt of the robust law's zeta-chain with depth first (``depth_scale`` > 0), by
-    automatic differentiation of derive.tracking in the CasADi virtual machine (the generated
-    glider_zeta_rates is the paper's chain)."""
+class _ChainRates:
+    """d zeta/dt of the robust law's zeta-chain with depth first (``depth_scale`` > 0) or its
+    smooth target neighbourhood (``smooth = 1``: the look-behind weight and the along-track planar
+    term), by automatic differentiation of derive.tracking in the CasADi virtual machine (the
+    generated glider_zeta_rates is the paper's chain)."""
 
-    def __init__(self, params, depth_scale: float):
+    def __init__(self, params, depth_scale: float, smooth: float):
         from derive.tracking import tracking, zeta_rates
         x, u = ca.SX.sym("x", 12), ca.SX.sym("u", 3)
         pd, dpd, ddpd = ca.SX.sym("pd", 4), ca.SX.sym("dpd", 4), ca.SX.sym("ddpd", 4)
         gains, p = ca.SX.sym("gains", 9), ca.SX.sym("p", params.array().size)
-        trk = tracking(x, pd, dpd, gains, p, smooth=ca.SX(0.0), depth_scale=ca.SX(depth_scale))
+        trk = tracking(x, pd, dpd, gains, p, smooth=ca.SX(smooth), depth_scale=ca.SX(depth_scale),
+                       along=ca.SX(smooth))
         exact = zeta_rates(x, u, pd, dpd, ddpd, gains, p, trk).exact
         self._f = ca.Function("zeta_dot", [x, u, pd, dpd, ddpd, gains, p], [exact])
         self._gains, self._p = glider.BacksteppingGains.default().array(), params.array()
@@ -66,10 +68,10 @@ class _DepthFirstRates:
         return {"zeta_dot": np.asarray(self._f(x, u, pd, dpd, ddpd, self._gains, self._p)).ravel()}
 
 
-def _zeta_rates(params, depth_scale: float):
-    if depth_scale == 0.0:
+def _zeta_rates(params, depth_scale: float, smooth: float = 0.0):
+    if depth_scale == 0.0 and smooth == 0.0:
         return function("glider_zeta_rates", p=params, gains=glider.BacksteppingGains.default())
-    return _DepthFirstRates(params, depth_scale)
+    return _ChainRates(params, depth_scale, smooth)
 
 
 def _nominal_run(params, gains: RobustGains, steps: int, offset: np.ndarray):
@@ -79,7 +81,7 @@ def _nominal_run(params, gains: RobustGains, steps: int, offset: np.ndarray):
     x = xc + offset
     rk4 = function("glider_rk4", p=params, h=0.02)
     pose = function("glider_pose", p=params)
-    rates = _zeta_rates(params, gains.depth_scale)
+    rates = _zeta_rates(params, gains.depth_scale, gains.smooth)
     ctrl = glider.BacksteppingController(params, law="robust", robust_gains=gains)
     ctrl.reset()
     rows = []
@@ -97,18 +99,22 @@ def _nominal_run(params, gains: RobustGains, steps: int, offset: np.ndarray):
     return rows
 
 
-@pytest.mark.parametrize("depth_scale", [0.0, 0.03])
-def test_closed_loop_identity_on_the_nominal_plant(params, depth_scale):
+@pytest.mark.parametrize(("depth_scale", "smooth"), [(0.0, 0.0), (0.03, 0.0), (0.0, 1.0)])
+def test_closed_loop_identity_on_the_nominal_plant(params, depth_scale, smooth):
     """The robust law solves zeta' = -k zeta - d_hat: at every sample of an unsaturated run on the
     nominal plant, the true d zeta/dt at the applied input (generated glider_zeta_rates, paper's
-    look-behind: smooth = 0) equals it to 1e-9 relative; the estimate d_hat, which sees only the
-    zero-order hold's discretisation, stays below 2 % of k zeta's scale. With depth first
-    (depth_scale > 0, of the order of the start's depth offset so that the weight moves) the
-    zeta-chain is another one, and the identity holds for it (its rates by automatic
+    look-behind and planar term: smooth = 0) equals it to 1e-9 relative; the estimate d_hat, which
+    sees only the zero-order hold's discretisation, stays below 2 % of k zeta's scale. With depth
+    first (depth_scale > 0, of the order of the start's depth offset so that the weight moves) or
+    the packaged smooth target neighbourhood (smooth = 1; the run comes within eps of its target)
+    the zeta-chain is another one, and the identity holds for it (its rates by automatic
     differentiation of derive.tracking in the CasADi virtual machine)."""
-    gains = dataclasses.replace(RobustGains.default(), smooth=0.0, depth_scale=depth_scale)
-    offset = np.array([-0.4, 0.3, 0.05, 0.02, 0.0, 0.1, 0, 0, 0, 0, 0, 0])
+    gains = dataclasses.replace(RobustGains.default(), smooth=smooth, depth_scale=depth_scale)
+    planar = (-0.06, 0.04) if smooth else (-0.4, 0.3)   # smooth: start within eps
+    offset = np.array([*planar, 0.05, 0.02, 0.0, 0.1, 0, 0, 0, 0, 0, 0])
     rows = _nominal_run(params, gains, 500, offset)
+    if smooth:
+        assert min(out.errors[0] for out, _, _ in rows) < glider.BacksteppingGains.default().eps
     k = glider.BacksteppingGains.default()
     k2 = np.array([k.k1, k.k2, k.k3])
     worst, scale, d_max = 0.0, 0.0, 0.0
