@@ -73,8 +73,14 @@ def _restarted_unless(finite: ca.SX, *blocks: ca.SX) -> ca.SX:
     return ca.vertcat(*(ca.if_else(finite, b, ca.DM.zeros(b.numel())) for b in blocks))
 
 
+def _block(s: dict[str, ca.SX], pattern: str) -> ca.SX:
+    """The memory entries ``pattern.format(n)`` for every state name ``n``, in state order."""
+    return ca.vertcat(*(s[pattern.format(n)] for n in STATE))
+
+
 def _parts(state: ca.SX) -> dict[str, ca.SX]:
-    return {**_named_parts(named(state, ROBUST_STATE)), "x_pred": state[7:7 + _N]}
+    s = named(state, ROBUST_STATE)
+    return {**_named_parts(s), "x_pred": _block(s, "{}_pred")}
 
 
 def governed_limits(p_vec: ca.SX, shed: ca.SX) -> tuple[ca.SX, ca.SX]:
@@ -255,8 +261,8 @@ def _estimator_step(parts: dict[str, ca.SX], zeta: ca.SX, table: ca.SX, u: ca.SX
 # 1e-12 in double).
 
 def _local_parts(state: ca.SX) -> dict[str, ca.SX]:
-    return {**_named_parts(named(state, ROBUST_LOCAL)), "offset": state[7:7 + _N],
-            "last": state[7 + _N:7 + 2 * _N]}
+    s = named(state, ROBUST_LOCAL)
+    return {**_named_parts(s), "offset": _block(s, "d{}_pred"), "last": _block(s, "{}_last")}
 
 
 def filtered_state_local(x: ca.SX, offset: ca.SX, last: ca.SX, started: ca.SX, rgains: ca.SX,
