@@ -99,7 +99,7 @@ def _fmt(value: float) -> str:
     return "-" if not math.isfinite(value) else f"{value:.4g}"
 
 
-def percentile_table(data, cases: np.ndarray | None = None) -> str:
+def percentile_table(data, cases: np.ndarray | None = None, rows: list[dict] | None = None) -> str:
     """Markdown: one table per metric, a row per loop.
 
     Parameters
@@ -108,8 +108,10 @@ def percentile_table(data, cases: np.ndarray | None = None) -> str:
         From :func:`glider.store.open_store`.
     cases : ndarray of bool or None
         Only these cases.
+    rows : list of dict, optional
+        :func:`percentiles` of ``data`` over ``cases``, when already computed.
     """
-    rows = percentiles(data, cases)
+    rows = percentiles(data, cases) if rows is None else rows
     out = []
     for key in metric_names(data):
         out += [f"**{_label(data, key)}**", "",
@@ -360,19 +362,21 @@ def write_report(data, out, prefix: str = "sweep", feasible: np.ndarray | None =
         The files written.
     """
     sens = sensitivity(data)
-    parts = [f"# {_title(data)}", "", "## Percentiles", "", percentile_table(data)]
-    numbers = {"campaign": _record(data), "percentiles": percentiles(data)}
+    every = percentiles(data)
+    parts = [f"# {_title(data)}", "", "## Percentiles", "", percentile_table(data, rows=every)]
+    numbers = {"campaign": _record(data), "percentiles": every}
     if feasible is not None:
         feasible = np.asarray(feasible, bool)
         done = done_cases(data)
+        apart = {"feasible": percentiles(data, feasible), "infeasible": percentiles(data, ~feasible)}
         parts += ["## Feasible and infeasible plants", "",
                   f"{int((feasible & done).sum())} of {int(done.sum())} stored cases have a trim within "
                   "the input limits that matches every steady segment of the reference "
                   "(glider.feasibility); the others are infeasible.", "",
-                  "### Over the feasible cases", "", percentile_table(data, feasible),
-                  "### Over the infeasible cases", "", percentile_table(data, ~feasible)]
-        numbers.update(feasible=feasible.tolist(), percentiles_feasible=percentiles(data, feasible),
-                       percentiles_infeasible=percentiles(data, ~feasible))
+                  "### Over the feasible cases", "", percentile_table(data, rows=apart["feasible"]),
+                  "### Over the infeasible cases", "", percentile_table(data, rows=apart["infeasible"])]
+        numbers.update(feasible=feasible.tolist(), percentiles_feasible=apart["feasible"],
+                       percentiles_infeasible=apart["infeasible"])
     parts += ["## Sensitivity", "", sensitivity_table(data, sens)]
     numbers["sensitivity"] = sens
     text = "\n".join(parts)
