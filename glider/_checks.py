@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .errors import ArgumentError
@@ -42,3 +44,20 @@ def safe_name(name: str, what: str = "name") -> str:
         raise ArgumentError(f"{what} {name!r} cannot be part of a file name: use letters, digits, "
                             "'.', '_', '-', '+' (not starting with '.')")
     return name
+
+
+def number_problem(value: object, positive: bool = False, non_negative: bool = False) -> str | None:
+    """Why ``value`` is not an acceptable real number, as the end of an error message ("must be a
+    number, got ...", "must be finite", "must be positive", "must be non-negative"), or None if it
+    is one. Booleans are refused (TOML's ``true`` is not 1); NumPy scalars are accepted. Each
+    caller raises its own error, naming the argument or the file and key."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        return f"must be a number, got {value!r}"
+    shown = float(value) if isinstance(value, (np.integer, np.floating)) else value
+    if not math.isfinite(value):
+        return f"must be finite, got {shown!r}"
+    if positive and value <= 0:
+        return f"must be positive, got {shown!r}"
+    if non_negative and value < 0:
+        return f"must be non-negative, got {shown!r}"
+    return None

@@ -23,6 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ._checks import number_problem
 from ._manifest import NamedVector, vector
 from .errors import ArgumentError, DataFileError
 
@@ -34,16 +35,10 @@ SENSORS = ("position", "depth", "attitude", "rate")
 
 
 def _number(value: object, name: str, positive: bool = False, non_negative: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise ArgumentError(f"{name} must be a number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value):
-        raise ArgumentError(f"{name} must be finite, got {value!r}")
-    if positive and value <= 0:
-        raise ArgumentError(f"{name} must be positive, got {value!r}")
-    if non_negative and value < 0:
-        raise ArgumentError(f"{name} must be non-negative, got {value!r}")
-    return value
+    problem = number_problem(value, positive, non_negative)
+    if problem:
+        raise ArgumentError(f"{name} {problem}")
+    return float(value)
 
 
 @dataclass(frozen=True)

@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._checks import safe_name
+from ._checks import number_problem, safe_name
 from ._data import packaged_path, packaged_toml, read_toml
 from ._manifest import layout_sizes, loop_variant, vector
 from ._native import function
@@ -300,14 +300,9 @@ class _Reader:
                 self.fail(where, "missing")
             return float(default)
         value = table[key]
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            self.fail(where, f"must be a number, got {value!r}")
-        if not math.isfinite(value):
-            self.fail(where, f"must be finite, got {value!r}")
-        if positive and value <= 0:
-            self.fail(where, f"must be positive, got {value!r}")
-        if non_negative and value < 0:
-            self.fail(where, f"must be non-negative, got {value!r}")
+        problem = number_problem(value, positive, non_negative)
+        if problem:
+            self.fail(where, problem)
         return float(value)
 
     def point(self, entry: object, where: str, origin: tuple[float, float] | None,

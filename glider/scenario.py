@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._checks import safe_name
+from ._checks import number_problem, safe_name
 from ._data import packaged_path, packaged_toml, read_toml
 from ._manifest import manifest, vector
 from .errors import ArgumentError, DataFileError, ScenarioError
@@ -158,12 +158,9 @@ class Scenario:
 
 
 def _number(path, field, value, positive=False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ScenarioError(path, field, f"must be a number, got {value!r}")
-    if not math.isfinite(value):
-        raise ScenarioError(path, field, f"must be finite, got {value!r}")
-    if positive and value <= 0:
-        raise ScenarioError(path, field, f"must be positive, got {value!r}")
+    problem = number_problem(value, positive)
+    if problem:
+        raise ScenarioError(path, field, problem)
     return float(value)
 
 
