@@ -7,22 +7,54 @@ import contextlib
 import hashlib
 import os
 import secrets
+import signal
+import threading
 from collections.abc import Iterator
 from pathlib import Path
+
+DEFERRED_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+"""Held back while a file is written (:func:`atomic_path`), delivered as soon as it is."""
+
+
+@contextlib.contextmanager
+def signals_deferred() -> Iterator[None]:
+    """Hold Ctrl-C and SIGTERM back for the block: their handlers are replaced by one that only
+    records the signal, and the first signal recorded is raised again (``signal.raise_signal``)
+    with the previous handlers back, once the block is done. Python runs signal handlers in the
+    main thread, whichever thread the signal reached; off the main thread nothing changes. Why: an
+    interrupt raised inside a writer (NumPy's npz is a zip file) leaves it half-closed, and its
+    cleanup then raises a ValueError that hides the interrupt, so a run would report an internal
+    error instead of "interrupted"."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    pending: list[int] = []
+    previous = {s: signal.signal(s, lambda signum, frame: pending.append(signum))
+                for s in DEFERRED_SIGNALS}
+    try:
+        yield
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+        if pending:
+            signal.raise_signal(pending[0])
 
 
 @contextlib.contextmanager
 def atomic_path(path: Path | str) -> Iterator[Path]:
     """Yield a temporary path beside ``path``; on success it is flushed and renamed to ``path``,
-    on any exception (KeyboardInterrupt included) it is removed."""
+    on any exception (KeyboardInterrupt included) it is removed. Ctrl-C and SIGTERM are held back
+    while the caller writes (:func:`signals_deferred`): an interrupt comes after the write, never
+    inside it."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.{secrets.token_hex(6)}.partial")
     os.close(os.open(tmp, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o666))  # the umask applies
     try:
-        yield tmp
-        with open(tmp, "rb+") as handle:
-            os.fsync(handle.fileno())
+        with signals_deferred():
+            yield tmp
+            with open(tmp, "rb+") as handle:
+                os.fsync(handle.fileno())
         os.replace(tmp, path)
     except BaseException:
         tmp.unlink(missing_ok=True)

@@ -603,6 +603,27 @@ def _terminate(signum, frame):
     raise KeyboardInterrupt
 
 
+def _interrupted(exc: BaseException) -> bool:
+    """Whether ``exc`` was raised while an interrupt unwound (a cleanup that failed on the way
+    and hid the KeyboardInterrupt in its context)."""
+    seen = set()
+    while exc is not None and id(exc) not in seen:
+        if isinstance(exc, KeyboardInterrupt):
+            return True
+        seen.add(id(exc))
+        exc = exc.__cause__ or exc.__context__
+    return False
+
+
+def _say_interrupted(args) -> int:
+    out = getattr(args, "out", None)
+    where = f"; {out} is incomplete (see {JOURNAL} there)" if out else ""
+    if args.command_name == "sweep":
+        where += "; rerun with --resume to compute only what is missing"
+    print(f"glider: interrupted{where}", file=sys.stderr)
+    return EXIT_INTERRUPTED
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line.
 
@@ -619,20 +640,19 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         if getattr(args, "debug", False):
             raise
-        out = getattr(args, "out", None)
-        where = f"; {out} is incomplete (see {JOURNAL} there)" if out else ""
-        if args.command_name == "sweep":
-            where += "; rerun with --resume to compute only what is missing"
-        print(f"glider: interrupted{where}", file=sys.stderr)
-        return EXIT_INTERRUPTED
+        return _say_interrupted(args)
     except (GliderError, OSError) as exc:
         if getattr(args, "debug", False):
             raise
+        if _interrupted(exc):
+            return _say_interrupted(args)
         print(f"glider: error: {exc}", file=sys.stderr)
         return EXIT_USAGE if isinstance(exc, USAGE_ERRORS) else EXIT_FAILURE
     except Exception as exc:  # a bug: say so in one line; --debug shows it
         if getattr(args, "debug", False):
             raise
+        if _interrupted(exc):                             # a cleanup failed under the interrupt
+            return _say_interrupted(args)
         print(f"glider: internal error: {type(exc).__name__}: {exc} (rerun with --debug for the "
               "traceback, and please report it)", file=sys.stderr)
         return EXIT_FAILURE

@@ -75,6 +75,45 @@ def test_1_interrupted_run_leaves_no_partial_file_and_says_so(tmp_path, delay):
         verify(out)
 
 
+def test_1_an_interrupt_during_a_write_comes_after_it(tmp_path):
+    """Ctrl-C while an npz is being written (the zip file NumPy writes): the interrupt is held
+    back until the write is done, then raised; no partial file is left and the final-named file,
+    if there, is whole. Raised inside the write it left the zip half-closed, whose cleanup raised a
+    ValueError that hid the interrupt (an 'internal error' from `glider run`, seen in CI)."""
+    from glider._io import atomic_path
+
+    path, finished = tmp_path / "run.npz", []
+    with pytest.raises(KeyboardInterrupt):
+        with atomic_path(path) as tmp:
+            os.kill(os.getpid(), signal.SIGINT)
+            with open(tmp, "wb") as handle:
+                np.savez(handle, x=np.arange(200_000))
+            finished.append(True)
+    assert finished
+    assert not [p for p in tmp_path.iterdir() if p.name.endswith(".partial")]
+    if path.exists():
+        assert np.load(path)["x"].size == 200_000
+
+
+def test_1_a_cleanup_error_under_an_interrupt_is_reported_as_the_interrupt(monkeypatch, capsys,
+                                                                            tmp_path):
+    """A command whose cleanup fails while an interrupt unwinds (the error's context is the
+    KeyboardInterrupt): `glider` says "interrupted" in one line and exits 130, not an internal
+    error."""
+    import glider.cli as cli
+
+    def broken(args):
+        try:
+            raise KeyboardInterrupt
+        except KeyboardInterrupt:
+            raise ValueError("Can't close the ZIP file while there is an open writing handle") from None
+
+    monkeypatch.setattr(cli, "_cmd_run", broken)
+    assert cli_main(["run", "--out", str(tmp_path / "out"), "--no-progress"]) == 130
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("glider: interrupted"), err
+
+
 def test_1_rerun_never_leaves_an_earlier_runs_files_looking_current(tmp_path):
     """A finished run, then an interrupted rerun into the same folder with another vehicle: none
     of the first run's files is left beside the second's."""
