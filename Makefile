@@ -3,6 +3,7 @@ PYTHON3 ?= python3
 VENV    := .venv
 PY      := $(VENV)/bin/python
 STAMP   := $(VENV)/.installed-stamp
+DSTAMP  := $(VENV)/.derive-stamp
 OUT     ?= results
 
 .PHONY: all setup generate check-generated lint pytest test run bench bench-embedded bench-campaign clean
@@ -17,12 +18,19 @@ $(STAMP): pyproject.toml setup.py generated/manifest.json $(wildcard generated/*
 	$(PY) -m pip install --quiet -e ".[dev,netcdf,cluster]"
 	touch $@
 
+# The generator alone needs only CasADi (pyproject's `derive` extra): a venv with just that, so
+# that generating or checking generated/ does not wait for the package's compilation.
+$(DSTAMP): pyproject.toml
+	test -x $(PY) || $(PYTHON3) -m venv $(VENV)
+	$(PY) -m pip install --quiet $$(sed -n 's/^derive = \["\(.*\)"\]$$/\1/p' pyproject.toml)
+	touch $@
+
 setup: $(STAMP)
 
-generate: $(STAMP)
+generate: $(DSTAMP)
 	$(PY) -m derive.generate generated
 
-check-generated: $(STAMP)
+check-generated: $(DSTAMP)
 	@tmp=$$(mktemp -d) && $(PY) -m derive.generate $$tmp >/dev/null && \
 	  if diff -r generated $$tmp >/dev/null; then echo "generated/ is up to date"; rm -rf $$tmp; \
 	  else diff -r generated $$tmp | head -n 20; rm -rf $$tmp; \
