@@ -9,7 +9,7 @@
    variation per second, which the campaign's are compared with).
 3. **The pump alone**: the nominal plant in still water with full state, but the vehicle's
    actuators (the copy at half their rates, as in the campaign) and the scenario's start offset:
-   the exact law, the robust law, and the robust law with depth first.
+   the exact law, the robust law, the robust law without its buoyancy band and with depth first.
 4. **Depth first over the campaign** (its first 1000 cases, all runs) and **the sawtooth's
    conditions one at a time** (40 cases: the pump alone, then with the current).
 
@@ -40,14 +40,16 @@ WITH_AND_WITHOUT_DEPTH_FIRST = (("robust (defaults)", {}),
                                 (f"with depth first ({DEPTH_FIRST} m)", {"depth_scale": DEPTH_FIRST}))
 NO_FILTER = {"tau_angle": 0.0, "tau_rate": 0.0, "tau_depth": 0.0, "tau_velocity": 0.0}
 VARIANTS = {
-    "robust (the defaults: estimator, filter, smooth target neighbourhood, buoyancy governor)": {},
+    "robust (the defaults: estimator, filter, smooth target neighbourhood, buoyancy governor, "
+    "buoyancy band)": {},
     "without the disturbance estimator (w_d = 0)": {"w_d": 0.0},
     "without the measurement filter (its four time constants 0)": NO_FILTER,
     "without the filter's bias estimate (k_bias = 0)": {"k_bias": 0.0},
     "without the smooth target neighbourhood (smooth = 0: the paper's switch and rho_e cos psi_e)":
         {"smooth": 0.0},
     "without the buoyancy governor (m0_shed = 0)": {"m0_shed": 0.0},
-    "all off (= exact law)": {"w_d": 0.0, **NO_FILTER, "smooth": 0.0, "m0_shed": 0.0},
+    "without the buoyancy band (m0_band = 0)": {"m0_band": 0.0},
+    "all off (= exact law)": {"w_d": 0.0, **NO_FILTER, "smooth": 0.0, "m0_shed": 0.0, "m0_band": 0.0},
     f"with depth first (depth_scale = {DEPTH_FIRST} m; off by default)": {"depth_scale": DEPTH_FIRST},
 }
 
@@ -128,13 +130,15 @@ def nominal() -> list[dict]:
 
 def pump_alone() -> list[dict]:
     copy = Actuators.of(glider.load_params()).slower(0.5)
-    variants = (("bc-exact", None), ("bc-robust", None), ("bc-robust", {"depth_scale": DEPTH_FIRST}))
+    variants = (("bc-exact", None), ("bc-robust", None), ("bc-robust", {"m0_band": 0.0}),
+                ("bc-robust", {"depth_scale": DEPTH_FIRST}))
     rows = []
     for scenario in SCENARIOS:
         for label, gains in variants:
             result = glider.simulate(scenario, label, actuators="vehicle", copy_actuators=copy,
                                      robust_gains=gains)
-            name = label if gains is None else f"{label}, depth_scale = {DEPTH_FIRST} m"
+            name = label if gains is None else f"{label}, " + ", ".join(f"{k} = {v:g}"
+                                                                       for k, v in gains.items())
             rows.append({"scenario": scenario, "loop": name, **case_metrics(None, result)})
     return rows
 

@@ -145,20 +145,23 @@ for _law, (_name, _doc) in PAPER_LAWS.items():
                   doc=_doc, law=_law))
 RGAINS = Arg("robust_gains", kind="robust_gains",
              doc="the robust law's settings: estimator bandwidth (1/s), filter time constants (s) "
-                 "and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)")
+                 "and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), "
+                 "buoyancy band (kg)")
 RSTATE = Arg("robust_state", kind="robust_state",
              doc="the robust law's memory: started, disturbance estimate, estimator zeta, filtered "
                  "state, the governor's shed fraction, the filter's bias estimate")
 DT_ROBUST = Arg("dt", 1, doc="control period (s)")
+U_REF = U.renamed("u_ref", "the reference's input (the virtual copy's): the centre of the buoyancy "
+                           "band; NaN where not known (no band)")
 
 
-def _robust(x, pd, dpd, ddpd, gains, rgains, p, state, dt):
-    out = robust.robust_controller(x, pd, dpd, ddpd, gains, rgains, p, state, dt)
+def _robust(x, pd, dpd, ddpd, u_ref, gains, rgains, p, state, dt):
+    out = robust.robust_controller(x, pd, dpd, ddpd, u_ref, gains, rgains, p, state, dt)
     return [out[a] for a in ("u", "u_raw", "errors", "rates", "zeta", "lyapunov", "F", "flags",
                              "x_seen")]
 
 
-register(Spec("glider_controller_robust", CONTROL, [X, PD, DPD, DDPD, K, RGAINS, P, RSTATE, DT_ROBUST],
+register(Spec("glider_controller_robust", CONTROL, [X, PD, DPD, DDPD, U_REF, K, RGAINS, P, RSTATE, DT_ROBUST],
               CONTROLLER_OUTPUTS + [X.renamed("x_seen", "the filtered state the law used")], _robust,
               doc="The robust backstepping law: the exact law with a disturbance estimator on the "
                   "zeta-chain, a measurement filter, a smooth target neighbourhood and a buoyancy governor "
@@ -177,8 +180,8 @@ RLOCAL = Arg("robust_state", kind="robust_local",
                  "the governor's shed fraction, the filter's bias estimate")
 
 
-def _robust_local(x, pd, dpd, ddpd, gains, rgains, p, state, dt):
-    out = robust.robust_controller_local(x, pd, dpd, ddpd, gains, rgains, p, state, dt)
+def _robust_local(x, pd, dpd, ddpd, u_ref, gains, rgains, p, state, dt):
+    out = robust.robust_controller_local(x, pd, dpd, ddpd, u_ref, gains, rgains, p, state, dt)
     return [out[a] for a in ("u", "u_raw", "errors", "rates", "zeta", "lyapunov", "F", "flags",
                              "x_seen")]
 
@@ -186,7 +189,7 @@ def _robust_local(x, pd, dpd, ddpd, gains, rgains, p, state, dt):
 # The robust law as the embedded export offers it (law="robust"): the measurement-centred form of
 # its memory (single-precision friendly; in exact arithmetic the law above), and its update.
 register(Spec("glider_controller_robust_local", CONTROL,
-              [X, PD, DPD, DDPD, K, RGAINS, P, RLOCAL, DT_ROBUST],
+              [X, PD, DPD, DDPD, U_REF, K, RGAINS, P, RLOCAL, DT_ROBUST],
               CONTROLLER_OUTPUTS + [X.renamed("x_seen", "the filtered state the law used")],
               _robust_local, law="robust", update="glider_robust_update_local",
               doc="The robust backstepping law, measurement-centred memory (the embedded export; "

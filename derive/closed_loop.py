@@ -200,13 +200,15 @@ def _symbolic(name: str) -> ca.Function:
 
 
 def backstepping_law(variant: Variant, seen: ca.SX, pose: ca.SX, pose_dot: ca.SX, pose_ddot: ca.SX,
-                     gains: ca.SX, c: dict, p: ca.SX, blocks: dict, dt: ca.SX) -> tuple[dict, ca.SX]:
+                     u_ref: ca.SX, gains: ca.SX, c: dict, p: ca.SX, blocks: dict,
+                     dt: ca.SX) -> tuple[dict, ca.SX]:
     """The variant's backstepping law (simplified, exact or robust) on the state it is given:
     ``(outputs by name, the state the law saw)``; the robust law filters the state it is given
-    and keeps its memory in ``blocks["robust_state"]`` with its settings ``c["robust_gains"]``."""
+    and keeps its memory in ``blocks["robust_state"]`` with its settings ``c["robust_gains"]``;
+    ``u_ref`` is the copy's input, the centre of its buoyancy band."""
     if variant.law == "bc_robust":
-        out = robust.robust_controller(seen, pose, pose_dot, pose_ddot, gains, c["robust_gains"], p,
-                                       blocks["robust_state"], dt)
+        out = robust.robust_controller(seen, pose, pose_dot, pose_ddot, u_ref, gains,
+                                       c["robust_gains"], p, blocks["robust_state"], dt)
         return out, out["x_seen"]
     ctrl = _symbolic(variant.law.split("_")[1])
     return dict(zip(ctrl.name_out(), ctrl(seen, pose, pose_dot, pose_ddot, gains, p), strict=True)), seen
@@ -255,7 +257,8 @@ def closed_loop_step(variant: Variant, s: ca.SX, u_copy: ca.SX, noise: ca.SX, *a
         out = _vertical(cfg.name)(seen, blocks["actuator"], pose, pose_dot, pose_ddot, gains, p)
         out = dict(zip(_vertical(cfg.name).name_out(), out, strict=True))
     else:
-        out, seen = backstepping_law(variant, seen, pose, pose_dot, pose_ddot, gains, c, p, blocks, dt)
+        out, seen = backstepping_law(variant, seen, pose, pose_dot, pose_ddot, u_copy, gains, c, p,
+                                     blocks, dt)
     if variant.field:
         extra["u_cmd"] = out["u"]
         u = nxt["actuator"] = field.actuate(blocks["actuator"], out["u"], c["actuators"], p_plant)

@@ -33,13 +33,14 @@ LAW_INPUTS = ("x", "pd", "dpd", "ddpd", "gains", "p")
 LAW_OUTPUTS = ("u", "u_raw", "errors", "rates", "zeta", "lyapunov", "F", "flags")
 """The signature every exported stateless law shares (the wrapper passes its buffers in this
 order)."""
-MEMORY_LAW_INPUTS = ("x", "pd", "dpd", "ddpd", "gains", "robust_gains", "p", "robust_state", "dt")
+MEMORY_LAW_INPUTS = ("x", "pd", "dpd", "ddpd", "u_ref", "gains", "robust_gains", "p", "robust_state",
+                     "dt")
 MEMORY_LAW_OUTPUTS = (*LAW_OUTPUTS, "x_seen")
 UPDATE_INPUTS = ("robust_state", "x", "zeta", "F", "u", "robust_gains", "p", "dt")
 UPDATE_OUTPUTS = ("robust_state_next",)
-"""The signatures of a law with memory (the robust law: its settings, its memory and the period
-in, the state it saw out) and of the update of its memory after the period (from the state the
-law was given, its zeta and F, and the input the actuators applied)."""
+"""The signatures of a law with memory (the robust law: the reference's input, its settings, its
+memory and the period in, the state it saw out) and of the update of its memory after the period
+(from the state the law was given, its zeta and F, and the input the actuators applied)."""
 MEMORY_KIND = "robust_local"
 """The vector a law's memory is (the wrapper's instance holds it)."""
 

@@ -434,7 +434,7 @@ def mission_step(variant, s: ca.SX, u_copy_input: ca.SX, noise: ca.SX, *args: ca
 
     # 5. the law on the dead-reckoned estimate, the actuators, the energy
     out, seen = backstepping_law(variant, obs.estimated_state(z_hat, y, 1), pose, pose_dot,
-                                 pose_ddot, gains, c, p, blocks, dt)
+                                 pose_ddot, u_copy, gains, c, p, blocks, dt)
     u = field.actuate(blocks["actuator"], out["u"], c["actuators"], p_plant)
     u = ca.if_else(frozen, blocks["actuator"], u)
     surface_flag = ca.if_else(frozen, 1, 0)

@@ -1,7 +1,7 @@
 """The robust backstepping law (``law="robust"``; ``docs/robust.md``).
 
 The exact law of :mod:`derive.tracking` (every term of the zeta-chain kept, row 2 a quadratic in
-delta), with five additions, each switchable at run time by its gain (``symbols.ROBUST_GAINS``):
+delta), with six additions, each switchable at run time by its gain (``symbols.ROBUST_GAINS``):
 
 1. **A disturbance estimator on the zeta-chain.** On the real plant
    ``zeta' = F5 + G u + d``, where ``d`` lumps model error, the current and anything else the
@@ -31,6 +31,10 @@ delta), with five additions, each switchable at run time by its gain (``symbols.
    the mass cannot hold at this speed holds it at a lower one.
 5. **Depth first** (``depth_scale``, off by default): the hybrid error's planar term weighted by
    ``1 / (1 + (z_e / depth_scale)^2)`` (:func:`derive.tracking.tracking`).
+6. **A buoyancy band** (``m0_band``): m0 within ``m0_band`` of the reference's own buoyancy
+   ``u_ref[0]`` (the virtual copy's input: the feedforward), inside the governor's limits, so that
+   the law's buoyancy turns when the reference's does, never a whole pump stroke late
+   (:func:`banded_limits`); a non-finite ``u_ref[0]`` (not known) leaves it out.
 
 The law is split in two generated functions because the estimator needs the input the actuators
 actually applied: :func:`robust_controller` (the command, from the memory) and
@@ -89,6 +93,19 @@ def governed_limits(p_vec: ca.SX, shed: ca.SX) -> tuple[ca.SX, ca.SX]:
     keep = 1 - shed
     return (ca.vertcat(keep * lower[0], lower[1], lower[2]),
             ca.vertcat(keep * upper[0], upper[1], upper[2]))
+
+
+def banded_limits(lower: ca.SX, upper: ca.SX, u_ref: ca.SX,
+                  rgains: ca.SX) -> tuple[ca.SX, ca.SX]:
+    """The limits with m0's narrowed to ``u_ref[0] +- m0_band`` (the buoyancy band): while the
+    band is on (``m0_band > 0``) and the reference's buoyancy ``u_ref[0]`` is finite. Where the
+    band and the limits do not overlap, the limit nearer the band holds (the clip is then that
+    limit); the other inputs' limits are unchanged."""
+    g = named(rgains, ROBUST_GAINS)
+    on = ca.logic_and(g["m0_band"] > 0, ca.fabs(u_ref[0]) < ca.inf)
+    low = ca.if_else(on, ca.fmin(ca.fmax(lower[0], u_ref[0] - g["m0_band"]), upper[0]), lower[0])
+    high = ca.if_else(on, ca.fmax(ca.fmin(upper[0], u_ref[0] + g["m0_band"]), lower[0]), upper[0])
+    return ca.vertcat(low, lower[1], lower[2]), ca.vertcat(high, upper[1], upper[2])
 
 
 def _shed_top(g: dict[str, ca.SX]) -> ca.SX:
@@ -172,18 +189,18 @@ def filtered_state(x: ca.SX, predicted: ca.SX, started: ca.SX, rgains: ca.SX, dt
     return ca.if_else(started > 0, predicted + gain * diff, x)
 
 
-def robust_controller(x: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, gains: ca.SX, rgains: ca.SX,
-                      p_vec: ca.SX, state: ca.SX, dt: ca.SX) -> dict[str, ca.SX]:
+def robust_controller(x: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, u_ref: ca.SX, gains: ca.SX,
+                      rgains: ca.SX, p_vec: ca.SX, state: ca.SX, dt: ca.SX) -> dict[str, ca.SX]:
     """The robust law's command from the measurement ``x`` and its memory ``state``: the
     controller's outputs (as :func:`derive.tracking.controller`) plus ``x_seen``, the filtered
     state it used."""
     parts = _parts(state)
     seen = filtered_state(x, parts["x_pred"], parts["started"], rgains, dt)
-    return _command(seen, pd, dpd, ddpd, gains, rgains, p_vec, parts)
+    return _command(seen, pd, dpd, ddpd, u_ref, gains, rgains, p_vec, parts)
 
 
-def _command(seen: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, gains: ca.SX, rgains: ca.SX,
-             p_vec: ca.SX, parts: dict[str, ca.SX]) -> dict[str, ca.SX]:
+def _command(seen: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, u_ref: ca.SX, gains: ca.SX,
+             rgains: ca.SX, p_vec: ca.SX, parts: dict[str, ca.SX]) -> dict[str, ca.SX]:
     """The exact law at the seen state, solving ``zeta' = -k zeta - d_hat``."""
     k = named(gains, GAINS)
     g = named(rgains, ROBUST_GAINS)
@@ -205,7 +222,7 @@ def _command(seen: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, gains: ca.SX, rgai
     gamma = -table[:, 4] - k_second * zeta - d_hat
     u_raw, singular, no_root = exact_law(table, gamma, u_simple[2])
     shed = governor_shed(parts["m0_shed"], parts["started"], rgains)
-    lower, upper = governed_limits(p_vec, shed)
+    lower, upper = banded_limits(*governed_limits(p_vec, shed), u_ref, rgains)
     finite = all_finite(u_raw, table, zeta, errors, d_hat, seen, shed)
     u_sat = guarded(ca.fmin(ca.fmax(u_raw, lower), upper), finite, p_vec)
     flags = ca.vertcat(ca.fabs(u_sat - u_raw) > 0, singular, ca.fabs(ca.cos(seen[4])) < COS_FLAG,
@@ -280,14 +297,15 @@ def filtered_state_local(x: ca.SX, offset: ca.SX, last: ca.SX, started: ca.SX, r
             _filter_gain(rgains, dt) * diff)
 
 
-def robust_controller_local(x: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, gains: ca.SX,
-                            rgains: ca.SX, p_vec: ca.SX, state: ca.SX, dt: ca.SX) -> dict[str, ca.SX]:
+def robust_controller_local(x: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, u_ref: ca.SX,
+                            gains: ca.SX, rgains: ca.SX, p_vec: ca.SX, state: ca.SX,
+                            dt: ca.SX) -> dict[str, ca.SX]:
     """:func:`robust_controller` with the measurement-centred memory ``state``
     (``symbols.ROBUST_LOCAL``)."""
     parts = _local_parts(state)
     seen, _, _ = filtered_state_local(x, parts["offset"], parts["last"], parts["started"], rgains,
                                       dt)
-    return _command(seen, pd, dpd, ddpd, gains, rgains, p_vec, parts)
+    return _command(seen, pd, dpd, ddpd, u_ref, gains, rgains, p_vec, parts)
 
 
 def robust_update_local(state: ca.SX, x: ca.SX, zeta: ca.SX, table: ca.SX, u: ca.SX,

@@ -76,7 +76,7 @@ PID_GAINS = tuple(f"{c}_{k}" for c in PID_CHANNELS for k in ("kp", "ki", "kd"))
 """kp, ki (1/s), kd (s) per channel, in the units of input per error."""
 
 ROBUST_GAINS = ("w_d", "tau_angle", "tau_rate", "tau_depth", "tau_velocity", "k_bias", "smooth",
-                "depth_scale", "m0_shed", "m0_restore", "m0_floor")
+                "depth_scale", "m0_shed", "m0_restore", "m0_floor", "m0_band")
 """The robust law's own settings (``docs/robust.md``): bandwidth of the disturbance estimator on the
 zeta-chain (1/s; 0: none), time constants of the measurement filter for the angles, the rates,
 depth and the linear velocities (s; 0: none), the gain of the filter's estimate of the model's
@@ -86,7 +86,8 @@ switch at eps and ``rho_e cos psi_e`` (0), the depth error (m) beyond which the 
 error's planar term fades (depth before planar position; 0: none), and the buoyancy governor: the rate (1/s, a
 fraction of m0's limit per second; 0: none) at which m0's authority is shed while the movable mass
 is at a limit pushing the same way as m0, the rate at which it is restored otherwise, and the
-fraction of the limit it never goes below."""
+fraction of the limit it never goes below; and the buoyancy band (kg; 0: none): how far m0 may
+leave the reference's own buoyancy (the virtual copy's input)."""
 FILTER_BIAS = tuple(f"{n}_bias" for n in STATE[2:])
 """The measurement filter's estimate of what the nominal model's one-period prediction misses, per
 filtered channel (z to w3; x and y are taken as measured), in the channel's units."""

@@ -353,11 +353,12 @@ int glider_controller_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_
  *   1. pd[4] (vector 'pose'): reference pose [x_d y_d z_d (m), theta_d (rad)]
  *   2. dpd[4] (vector 'pose'): its first time derivative (m/s, rad/s)
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
- *   4. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   5. robust_gains[11] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
- *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
- *   7. robust_state[30] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction, the filter's bias estimate
- *   8. dt[1]: control period (s)
+ *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
+ *   5. gains[9] (vector 'gains'): backstepping gains, in manifest order
+ *   6. robust_gains[12] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
+ *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
+ *   8. robust_state[30] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction, the filter's bias estimate
+ *   9. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. u[3] (vector 'input'): saturated input [m0 (kg), rp1 (m), delta (rad)]
  *   1. u_raw[3] (vector 'input'): unsaturated input
@@ -368,7 +369,7 @@ int glider_controller_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1539 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 174. Returns 0 on success.
+ * Cost: 1558 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 174. Returns 0 on success.
  */
 int glider_controller_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_controller_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -381,7 +382,7 @@ int glider_controller_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi
  *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
- *   5. robust_gains[11] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
+ *   5. robust_gains[12] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
  *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   7. dt[1]: control period (s)
  * Outputs (res[i]):
@@ -398,11 +399,12 @@ int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int
  *   1. pd[4] (vector 'pose'): reference pose [x_d y_d z_d (m), theta_d (rad)]
  *   2. dpd[4] (vector 'pose'): its first time derivative (m/s, rad/s)
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
- *   4. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   5. robust_gains[11] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
- *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
- *   7. robust_state[42] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the filter's bias estimate
- *   8. dt[1]: control period (s)
+ *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
+ *   5. gains[9] (vector 'gains'): backstepping gains, in manifest order
+ *   6. robust_gains[12] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
+ *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
+ *   8. robust_state[42] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the filter's bias estimate
+ *   9. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. u[3] (vector 'input'): saturated input [m0 (kg), rp1 (m), delta (rad)]
  *   1. u_raw[3] (vector 'input'): unsaturated input
@@ -413,7 +415,7 @@ int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1542 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 174. Returns 0 on success.
+ * Cost: 1561 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 174. Returns 0 on success.
  */
 int glider_controller_robust_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_controller_robust_local_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -426,7 +428,7 @@ int glider_controller_robust_local_work(casadi_int* sz_arg, casadi_int* sz_res, 
  *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
- *   5. robust_gains[11] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
+ *   5. robust_gains[12] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
  *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   7. dt[1]: control period (s)
  * Outputs (res[i]):
@@ -765,12 +767,12 @@ int glider_step_bc_exact_observer_work(casadi_int* sz_arg, casadi_int* sz_res, c
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[11] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[12] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. s_next[54]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5012 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 336. Returns 0 on success.
+ * Cost: 5030 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 337. Returns 0 on success.
  */
 int glider_step_bc_robust_state(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -786,12 +788,12 @@ int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, cas
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[11] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[12] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. s_next[60]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5789 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 352. Returns 0 on success.
+ * Cost: 5807 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 353. Returns 0 on success.
  */
 int glider_step_bc_robust_observer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_observer_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -943,7 +945,7 @@ int glider_step_bc_exact_observer_field_work(casadi_int* sz_arg, casadi_int* sz_
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[11] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[12] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
@@ -952,7 +954,7 @@ int glider_step_bc_exact_observer_field_work(casadi_int* sz_arg, casadi_int* sz_
  * Outputs (res[i]):
  *   0. s_next[61]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5810 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 419. Returns 0 on success.
+ * Cost: 5828 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 419. Returns 0 on success.
  */
 int glider_step_bc_robust_state_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -968,7 +970,7 @@ int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_re
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[11] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[12] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
@@ -977,7 +979,7 @@ int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_re
  * Outputs (res[i]):
  *   0. s_next[112]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 7030 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 481. Returns 0 on success.
+ * Cost: 7048 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 481. Returns 0 on success.
  */
 int glider_step_bc_robust_observer_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_observer_field_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -1179,7 +1181,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[11] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[12] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
@@ -1191,7 +1193,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  * Outputs (res[i]):
  *   0. s_next[193]: step state after the period
  *   1. out[162]: record of the period (manifest: rollout)
- * Cost: 9495 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 601. Returns 0 on success.
+ * Cost: 9513 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 601. Returns 0 on success.
  */
 int glider_step_mission_bc_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);

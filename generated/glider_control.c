@@ -45,7 +45,6 @@
 #define casadi_s14 CASADI_PREFIX(s14)
 #define casadi_s15 CASADI_PREFIX(s15)
 #define casadi_s16 CASADI_PREFIX(s16)
-#define casadi_s17 CASADI_PREFIX(s17)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -123,14 +122,13 @@ static const casadi_int casadi_s6[3] = {3, 5, 1};
 static const casadi_int casadi_s7[3] = {3, 9, 1};
 static const casadi_int casadi_s8[3] = {2, 1, 1};
 static const casadi_int casadi_s9[3] = {8, 1, 1};
-static const casadi_int casadi_s10[3] = {11, 1, 1};
-static const casadi_int casadi_s11[3] = {30, 1, 1};
-static const casadi_int casadi_s12[3] = {1, 1, 1};
-static const casadi_int casadi_s13[3] = {42, 1, 1};
-static const casadi_int casadi_s14[3] = {7, 1, 1};
-static const casadi_int casadi_s15[3] = {50, 1, 1};
-static const casadi_int casadi_s16[3] = {2, 3, 1};
-static const casadi_int casadi_s17[3] = {2, 4, 1};
+static const casadi_int casadi_s10[3] = {30, 1, 1};
+static const casadi_int casadi_s11[3] = {1, 1, 1};
+static const casadi_int casadi_s12[3] = {42, 1, 1};
+static const casadi_int casadi_s13[3] = {7, 1, 1};
+static const casadi_int casadi_s14[3] = {50, 1, 1};
+static const casadi_int casadi_s15[3] = {2, 3, 1};
+static const casadi_int casadi_s16[3] = {2, 4, 1};
 
 /* glider_tracking:(x[12],pd[4],dpd[4],gains[9],p[34])->(errors[5],rates[5],zeta[3]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
@@ -3921,7 +3919,7 @@ CASADI_SYMBOL_EXPORT int glider_controller_exact_work_bytes(casadi_int *sz_arg, 
   return 0;
 }
 
-/* glider_controller_robust:(x[12],pd[4],dpd[4],ddpd[4],gains[9],robust_gains[11],p[34],robust_state[30],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
+/* glider_controller_robust:(x[12],pd[4],dpd[4],ddpd[4],u_ref[3],gains[9],robust_gains[12],p[34],robust_state[30],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -3940,11 +3938,11 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a168, a169, a170, a171, a172, a173;
   a000=1.;
   a001=0.;
-  a002=arg[7]? arg[7][0] : 0;
+  a002=arg[8]? arg[8][0] : 0;
   a002=(a001<a002);
-  a003=arg[7]? arg[7][12] : 0;
-  a004=arg[8]? arg[8][0] : 0;
-  a005=arg[5]? arg[5][1] : 0;
+  a003=arg[8]? arg[8][12] : 0;
+  a004=arg[9]? arg[9][0] : 0;
+  a005=arg[6]? arg[6][1] : 0;
   a005=(a005+a004);
   a005=(a004/a005);
   a006=arg[0]? arg[0][5] : 0;
@@ -3978,12 +3976,12 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a011=tanh(a011);
   a014=casadi_sq(a011);
   a014=(a000-a014);
-  a015=arg[5]? arg[5][6] : 0;
-  a016=arg[4]? arg[4][0] : 0;
-  a017=arg[5]? arg[5][7] : 0;
+  a015=arg[6]? arg[6][6] : 0;
+  a016=arg[5]? arg[5][0] : 0;
+  a017=arg[6]? arg[6][7] : 0;
   a018=(a001<a017);
-  a019=arg[7]? arg[7][9] : 0;
-  a020=arg[5]? arg[5][3] : 0;
+  a019=arg[8]? arg[8][9] : 0;
+  a020=arg[6]? arg[6][3] : 0;
   a020=(a020+a004);
   a020=(a004/a020);
   a021=arg[0]? arg[0][2] : 0;
@@ -4006,7 +4004,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a025=(a018?a024:0);
   a025=(a025+a020);
   a025=(a016*a025);
-  a020=arg[7]? arg[7][11] : 0;
+  a020=arg[8]? arg[8][11] : 0;
   a026=arg[0]? arg[0][4] : 0;
   a027=(a026-a020);
   a027=(a005*a027);
@@ -4023,7 +4021,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a032=(a009*a029);
   a033=(a013*a032);
   a031=(a031-a033);
-  a033=arg[7]? arg[7][10] : 0;
+  a033=arg[8]? arg[8][10] : 0;
   a034=arg[0]? arg[0][3] : 0;
   a035=(a034-a033);
   a005=(a005*a035);
@@ -4047,19 +4045,19 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a038=(a037?a005:0);
   a039=(a039+a038);
   a038=(a034/a039);
-  a036=arg[6]? arg[6][9] : 0;
-  a040=arg[6]? arg[6][1] : 0;
+  a036=arg[7]? arg[7][9] : 0;
+  a040=arg[7]? arg[7][1] : 0;
   a036=(a036*a040);
   a041=sin(a033);
   a042=(a041*a005);
   a043=(a036*a042);
-  a044=arg[6]? arg[6][8] : 0;
+  a044=arg[7]? arg[7][8] : 0;
   a043=(a043/a044);
   a045=(a038*a043);
   a046=(a041/a039);
   a047=(a034*a005);
   a036=(a036*a047);
-  a048=arg[6]? arg[6][7] : 0;
+  a048=arg[7]? arg[7][7] : 0;
   a036=(a036/a048);
   a049=(a046*a036);
   a045=(a045-a049);
@@ -4074,8 +4072,8 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a054=1.0000000000000001e-18;
   a053=(a053+a054);
   a053=sqrt(a053);
-  a055=arg[4]? arg[4][8] : 0;
-  a056=arg[4]? arg[4][7] : 0;
+  a055=arg[5]? arg[5][8] : 0;
+  a056=arg[5]? arg[5][7] : 0;
   a057=(a053/a056);
   a058=casadi_sq(a057);
   a059=casadi_sq(a058);
@@ -4135,8 +4133,8 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a080=(a078*a045);
   a036=(a036+a080);
   a049=(a049-a036);
-  a036=arg[7]? arg[7][14] : 0;
-  a080=arg[5]? arg[5][4] : 0;
+  a036=arg[8]? arg[8][14] : 0;
+  a080=arg[6]? arg[6][4] : 0;
   a080=(a080+a004);
   a080=(a004/a080);
   a084=arg[0]? arg[0][7] : 0;
@@ -4146,8 +4144,8 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a036=(a002?a036:0);
   a084=(a008?a084:0);
   a036=(a036+a084);
-  a084=arg[7]? arg[7][16] : 0;
-  a085=arg[5]? arg[5][2] : 0;
+  a084=arg[8]? arg[8][16] : 0;
+  a085=arg[6]? arg[6][2] : 0;
   a085=(a085+a004);
   a004=(a004/a085);
   a085=arg[0]? arg[0][9] : 0;
@@ -4160,7 +4158,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a085=sin(a020);
   a086=(a085/a039);
   a087=(a086*a041);
-  a088=arg[7]? arg[7][17] : 0;
+  a088=arg[8]? arg[8][17] : 0;
   a089=arg[0]? arg[0][10] : 0;
   a090=(a089-a088);
   a090=(a004*a090);
@@ -4171,7 +4169,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a087=(a087*a088);
   a087=(a084+a087);
   a086=(a034*a086);
-  a089=arg[7]? arg[7][18] : 0;
+  a089=arg[8]? arg[8][18] : 0;
   a090=arg[0]? arg[0][11] : 0;
   a091=(a090-a089);
   a004=(a004*a091);
@@ -4191,8 +4189,8 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a090=(a090-a092);
   a090=(a036*a090);
   a092=(a005*a041);
-  a093=arg[6]? arg[6][5] : 0;
-  a094=arg[7]? arg[7][15] : 0;
+  a093=arg[7]? arg[7][5] : 0;
+  a094=arg[8]? arg[8][15] : 0;
   a095=arg[0]? arg[0][8] : 0;
   a096=(a095-a094);
   a096=(a080*a096);
@@ -4202,8 +4200,8 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a094=(a094+a095);
   a095=(a093*a094);
   a096=(a095*a084);
-  a097=arg[6]? arg[6][3] : 0;
-  a098=arg[7]? arg[7][13] : 0;
+  a097=arg[7]? arg[7][3] : 0;
+  a098=arg[8]? arg[8][13] : 0;
   a099=arg[0]? arg[0][6] : 0;
   a100=(a099-a098);
   a080=(a080*a100);
@@ -4227,20 +4225,20 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a080=sqrt(a080);
   a102=(a102/a080);
   a103=5.0000000000000000e-01;
-  a104=arg[6]? arg[6][0] : 0;
+  a104=arg[7]? arg[7][0] : 0;
   a104=(a103*a104);
   a104=(a104*a099);
-  a099=arg[6]? arg[6][2] : 0;
+  a099=arg[7]? arg[7][2] : 0;
   a104=(a104*a099);
-  a099=arg[6]? arg[6][17] : 0;
+  a099=arg[7]? arg[7][17] : 0;
   a080=(a036/a080);
   a105=asin(a080);
   a099=(a099*a105);
   a099=(a104*a099);
   a106=(a102*a099);
-  a107=arg[6]? arg[6][12] : 0;
+  a107=arg[7]? arg[7][12] : 0;
   a101=(a101<a100);
-  a108=arg[6]? arg[6][13] : 0;
+  a108=arg[7]? arg[7][13] : 0;
   a109=atan2(a094,a098);
   a110=casadi_sq(a109);
   a108=(a108*a110);
@@ -4251,7 +4249,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a108=(a080*a107);
   a106=(a106-a108);
   a096=(a096+a106);
-  a106=arg[6]? arg[6][4] : 0;
+  a106=arg[7]? arg[7][4] : 0;
   a096=(a096/a106);
   a108=(a092*a096);
   a090=(a090+a108);
@@ -4275,8 +4273,8 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a117=(a116*a099);
   a115=(a115+a117);
   a100=(a094/a100);
-  a117=arg[6]? arg[6][15] : 0;
-  a118=arg[6]? arg[6][16] : 0;
+  a117=arg[7]? arg[7][15] : 0;
+  a118=arg[7]? arg[7][16] : 0;
   a118=(a118*a109);
   a118=(a101?a118:0);
   a117=(a117+a118);
@@ -4316,7 +4314,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a090=(a090+a107);
   a107=arg[3]? arg[3][2] : 0;
   a090=(a090-a107);
-  a107=arg[4]? arg[4][1] : 0;
+  a107=arg[5]? arg[5][1] : 0;
   a117=(a092*a036);
   a099=(a085*a098);
   a117=(a117-a099);
@@ -4326,12 +4324,12 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a117=(a117-a099);
   a099=(a107*a117);
   a099=(a090+a099);
-  a119=arg[4]? arg[4][4] : 0;
+  a119=arg[5]? arg[5][4] : 0;
   a107=(a107*a021);
   a107=(a117+a107);
   a119=(a119*a107);
   a119=(a099+a119);
-  a120=arg[7]? arg[7][1] : 0;
+  a120=arg[8]? arg[8][1] : 0;
   a120=(a002?a120:0);
   a119=(a119+a120);
   a121=(a049*a119);
@@ -4361,7 +4359,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a127=(a127?a124:0);
   a129=(a129+a127);
   a121=(a121/a129);
-  a127=arg[6]? arg[6][18] : 0;
+  a127=arg[7]? arg[7][18] : 0;
   a127=(a104*a127);
   a124=(a102*a127);
   a124=(a124/a106);
@@ -4426,7 +4424,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a141=(a079*a141);
   a047=(a047-a141);
   a047=(a047/a054);
-  a141=arg[6]? arg[6][14] : 0;
+  a141=arg[7]? arg[7][14] : 0;
   a141=(2.*a141);
   a141=(a104*a141);
   a113=(a113*a141);
@@ -4610,7 +4608,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a158=(a004*a158);
   a072=(a044*a089);
   a072=(a072*a084);
-  a082=arg[6]? arg[6][6] : 0;
+  a082=arg[7]? arg[7][6] : 0;
   a082=(a082*a084);
   a063=(a082*a089);
   a072=(a072-a063);
@@ -4618,28 +4616,28 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a063=(a008*a094);
   a095=(a095-a063);
   a072=(a072+a095);
-  a095=arg[6]? arg[6][21] : 0;
+  a095=arg[7]? arg[7][21] : 0;
   a095=(a095*a105);
-  a063=arg[6]? arg[6][24] : 0;
+  a063=arg[7]? arg[7][24] : 0;
   a063=(a063*a084);
   a095=(a095+a063);
   a095=(a104*a095);
   a080=(a080*a095);
-  a063=arg[6]? arg[6][19] : 0;
-  a173=arg[6]? arg[6][20] : 0;
+  a063=arg[7]? arg[7][19] : 0;
+  a173=arg[7]? arg[7][20] : 0;
   a173=(a173*a109);
   a173=(a101?a173:0);
   a063=(a063+a173);
-  a173=arg[6]? arg[6][25] : 0;
+  a173=arg[7]? arg[7][25] : 0;
   a173=(a173*a088);
   a063=(a063+a173);
   a063=(a104*a063);
   a102=(a102*a063);
   a080=(a080+a102);
   a072=(a072+a080);
-  a080=arg[6]? arg[6][10] : 0;
+  a080=arg[7]? arg[7][10] : 0;
   a080=(a080*a040);
-  a040=arg[6]? arg[6][11] : 0;
+  a040=arg[7]? arg[7][11] : 0;
   a040=(a040*a085);
   a080=(a080*a040);
   a072=(a072-a080);
@@ -4661,9 +4659,9 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a100=(a100*a063);
   a100=(a101?a100:0);
   a118=(a118-a100);
-  a100=arg[6]? arg[6][22] : 0;
+  a100=arg[7]? arg[7][22] : 0;
   a100=(a100*a105);
-  a105=arg[6]? arg[6][26] : 0;
+  a105=arg[7]? arg[7][26] : 0;
   a105=(a105*a089);
   a100=(a100+a105);
   a100=(a104*a100);
@@ -4954,7 +4952,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a032=(a031*a086);
   a042=(a042+a032);
   a158=(a158+a042);
-  a042=arg[4]? arg[4][3] : 0;
+  a042=arg[5]? arg[5][3] : 0;
   a032=arg[2]? arg[2][3] : 0;
   a029=(a004-a032);
   a157=(a051*a157);
@@ -4963,7 +4961,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a157=(a029+a157);
   a157=(a042*a157);
   a158=(a158+a157);
-  a157=arg[4]? arg[4][6] : 0;
+  a157=arg[5]? arg[5][6] : 0;
   a004=(a073*a004);
   a004=(a004-a032);
   a159=(a149*a159);
@@ -4986,7 +4984,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a042=(a004+a042);
   a157=(a157*a042);
   a157=(a158+a157);
-  a051=arg[7]? arg[7][3] : 0;
+  a051=arg[8]? arg[8][3] : 0;
   a051=(a002?a051:0);
   a157=(a157+a051);
   a157=(a122*a157);
@@ -4994,15 +4992,15 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a119=(a119/a129);
   a157=(a045*a119);
   a145=(a145+a157);
-  a157=arg[4]? arg[4][2] : 0;
+  a157=arg[5]? arg[5][2] : 0;
   a067=(a157*a067);
   a150=(a150+a067);
-  a067=arg[4]? arg[4][5] : 0;
+  a067=arg[5]? arg[5][5] : 0;
   a163=(a157*a069);
   a163=(a112+a163);
   a067=(a067*a163);
   a159=(a150+a067);
-  a032=arg[7]? arg[7][2] : 0;
+  a032=arg[8]? arg[8][2] : 0;
   a032=(a002?a032:0);
   a159=(a159+a032);
   a145=(a145+a159);
@@ -5011,7 +5009,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a152=(a152*a130);
   a152=(-a152);
   a018=(a018?a152:0);
-  a152=arg[6]? arg[6][23] : 0;
+  a152=arg[7]? arg[7][23] : 0;
   a104=(a104*a152);
   a114=(a114*a104);
   a114=(a114/a044);
@@ -5337,13 +5335,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a051=(a051<a013);
   a051=(a051==a000);
   a093=(a093&&a051);
-  a051=arg[5]? arg[5][8] : 0;
+  a051=arg[6]? arg[6][8] : 0;
   a051=(a001<a051);
   a002=(a002&&a051);
-  a051=arg[7]? arg[7][19] : 0;
+  a051=arg[8]? arg[8][19] : 0;
   a032=(a051<a001);
   a032=(!a032);
-  a120=arg[5]? arg[5][10] : 0;
+  a120=arg[6]? arg[6][10] : 0;
   a120=(a000-a120);
   a120=casadi_fmax(a120,a001);
   a153=(a120<a051);
@@ -5358,38 +5356,57 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a032=(a032==a000);
   a093=(a093&&a032);
   a032=(-a121);
+  a120=arg[6]? arg[6][11] : 0;
+  a153=(a001<a120);
+  a051=arg[4]? arg[4][0] : 0;
+  a131=casadi_fabs(a051);
+  a131=(a131<a013);
+  a153=(a153&&a131);
   a000=(a000-a002);
-  a002=arg[6]? arg[6][28] : 0;
-  a013=(a000*a002);
-  a013=casadi_fmax(a032,a013);
-  a120=arg[6]? arg[6][29] : 0;
-  a000=(a000*a120);
+  a002=arg[7]? arg[7][28] : 0;
+  a131=(a000*a002);
+  a013=(a051-a120);
+  a013=casadi_fmax(a131,a013);
+  a164=arg[7]? arg[7][29] : 0;
+  a000=(a000*a164);
   a013=casadi_fmin(a013,a000);
+  a013=(a153?a013:0);
+  a006=(!a153);
+  a031=(a006?a131:0);
+  a013=(a013+a031);
+  a013=casadi_fmax(a032,a013);
+  a051=(a051+a120);
+  a051=casadi_fmin(a000,a051);
+  a051=casadi_fmax(a051,a131);
+  a153=(a153?a051:0);
+  a006=(a006?a000:0);
+  a153=(a153+a006);
+  a013=casadi_fmin(a013,a153);
   a013=(a093?a013:0);
-  a000=(!a093);
+  a153=(!a093);
   a002=casadi_fmax(a001,a002);
-  a002=casadi_fmin(a002,a120);
-  a002=(a000?a002:0);
+  a002=casadi_fmin(a002,a164);
+  a002=(a153?a002:0);
   a013=(a013+a002);
   if (res[0]!=0) res[0][0]=a013;
-  a002=arg[6]? arg[6][30] : 0;
-  a120=casadi_fmax(a119,a002);
-  a153=arg[6]? arg[6][31] : 0;
-  a120=casadi_fmin(a120,a153);
-  a120=(a093?a120:0);
+  a002=arg[7]? arg[7][30] : 0;
+  a164=casadi_fmax(a119,a002);
+  a006=arg[7]? arg[7][31] : 0;
+  a164=casadi_fmin(a164,a006);
+  a164=(a093?a164:0);
   a002=casadi_fmax(a001,a002);
-  a002=casadi_fmin(a002,a153);
-  a002=(a000?a002:0);
-  a120=(a120+a002);
-  if (res[0]!=0) res[0][1]=a120;
-  a002=arg[6]? arg[6][32] : 0;
-  a153=casadi_fmax(a073,a002);
-  a051=arg[6]? arg[6][33] : 0;
-  a153=casadi_fmin(a153,a051);
-  a093=(a093?a153:0);
+  a002=casadi_fmin(a002,a006);
+  a002=(a153?a002:0);
+  a164=(a164+a002);
+  if (res[0]!=0) res[0][1]=a164;
+  a002=arg[7]? arg[7][32] : 0;
+  a006=casadi_fmax(a073,a002);
+  a000=arg[7]? arg[7][33] : 0;
+  a006=casadi_fmin(a006,a000);
+  a093=(a093?a006:0);
   a002=casadi_fmax(a001,a002);
-  a002=casadi_fmin(a002,a051);
-  a002=(a000?a002:0);
+  a002=casadi_fmin(a002,a000);
+  a002=(a153?a002:0);
   a093=(a093+a002);
   if (res[0]!=0) res[0][2]=a093;
   if (res[1]!=0) res[1][0]=a032;
@@ -5444,10 +5461,10 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a013=casadi_fabs(a013);
   a013=(a001<a013);
   if (res[7]!=0) res[7][0]=a013;
-  a120=(a120-a119);
-  a120=casadi_fabs(a120);
-  a120=(a001<a120);
-  if (res[7]!=0) res[7][1]=a120;
+  a164=(a164-a119);
+  a164=casadi_fabs(a164);
+  a164=(a001<a164);
+  if (res[7]!=0) res[7][1]=a164;
   a093=(a093-a073);
   a093=casadi_fabs(a093);
   a093=(a001<a093);
@@ -5464,7 +5481,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a133=(a133&&a054);
   if (res[7]!=0) res[7][5]=a133;
   if (res[7]!=0) res[7][6]=a061;
-  if (res[7]!=0) res[7][7]=a000;
+  if (res[7]!=0) res[7][7]=a153;
   if (res[8]!=0) res[8][0]=a012;
   if (res[8]!=0) res[8][1]=a010;
   if (res[8]!=0) res[8][2]=a019;
@@ -5487,11 +5504,12 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   1. pd[4] (vector 'pose'): reference pose [x_d y_d z_d (m), theta_d (rad)]
  *   2. dpd[4] (vector 'pose'): its first time derivative (m/s, rad/s)
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
- *   4. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   5. robust_gains[11] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
- *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
- *   7. robust_state[30] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction, the filter's bias estimate
- *   8. dt[1]: control period (s)
+ *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
+ *   5. gains[9] (vector 'gains'): backstepping gains, in manifest order
+ *   6. robust_gains[12] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
+ *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
+ *   8. robust_state[30] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction, the filter's bias estimate
+ *   9. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. u[3] (vector 'input'): saturated input [m0 (kg), rp1 (m), delta (rad)]
  *   1. u_raw[3] (vector 'input'): unsaturated input
@@ -5502,7 +5520,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1539 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 174. Returns 0 on success.
+ * Cost: 1558 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 174. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_controller_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f4(arg, res, iw, w, mem);
@@ -5521,7 +5539,7 @@ CASADI_SYMBOL_EXPORT void glider_controller_robust_incref(void) {
 CASADI_SYMBOL_EXPORT void glider_controller_robust_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int glider_controller_robust_n_in(void) { return 9;}
+CASADI_SYMBOL_EXPORT casadi_int glider_controller_robust_n_in(void) { return 10;}
 
 CASADI_SYMBOL_EXPORT casadi_int glider_controller_robust_n_out(void) { return 9;}
 
@@ -5537,11 +5555,12 @@ CASADI_SYMBOL_EXPORT const char* glider_controller_robust_name_in(casadi_int i) 
     case 1: return "pd";
     case 2: return "dpd";
     case 3: return "ddpd";
-    case 4: return "gains";
-    case 5: return "robust_gains";
-    case 6: return "p";
-    case 7: return "robust_state";
-    case 8: return "dt";
+    case 4: return "u_ref";
+    case 5: return "gains";
+    case 6: return "robust_gains";
+    case 7: return "p";
+    case 8: return "robust_state";
+    case 9: return "dt";
     default: return 0;
   }
 }
@@ -5567,11 +5586,12 @@ CASADI_SYMBOL_EXPORT const casadi_int* glider_controller_robust_sparsity_in(casa
     case 1: return casadi_s1;
     case 2: return casadi_s1;
     case 3: return casadi_s1;
-    case 4: return casadi_s2;
-    case 5: return casadi_s10;
-    case 6: return casadi_s3;
-    case 7: return casadi_s11;
-    case 8: return casadi_s12;
+    case 4: return casadi_s5;
+    case 5: return casadi_s2;
+    case 6: return casadi_s0;
+    case 7: return casadi_s3;
+    case 8: return casadi_s10;
+    case 9: return casadi_s11;
     default: return 0;
   }
 }
@@ -5592,7 +5612,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* glider_controller_robust_sparsity_out(cas
 }
 
 CASADI_SYMBOL_EXPORT int glider_controller_robust_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 9;
+  if (sz_arg) *sz_arg = 10;
   if (sz_res) *sz_res = 9;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -5600,14 +5620,14 @@ CASADI_SYMBOL_EXPORT int glider_controller_robust_work(casadi_int *sz_arg, casad
 }
 
 CASADI_SYMBOL_EXPORT int glider_controller_robust_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 9*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 10*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 9*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* glider_robust_update:(robust_state[30],x_seen[12],zeta[3],F[3x5],u[3],robust_gains[11],p[34],dt)->(robust_state_next[30]) */
+/* glider_robust_update:(robust_state[30],x_seen[12],zeta[3],F[3x5],u[3],robust_gains[12],p[34],dt)->(robust_state_next[30]) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -7140,7 +7160,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
- *   5. robust_gains[11] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
+ *   5. robust_gains[12] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
  *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   7. dt[1]: control period (s)
  * Outputs (res[i]):
@@ -7197,21 +7217,21 @@ CASADI_SYMBOL_EXPORT const char* glider_robust_update_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* glider_robust_update_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
+    case 0: return casadi_s10;
     case 1: return casadi_s0;
     case 2: return casadi_s5;
     case 3: return casadi_s6;
     case 4: return casadi_s5;
-    case 5: return casadi_s10;
+    case 5: return casadi_s0;
     case 6: return casadi_s3;
-    case 7: return casadi_s12;
+    case 7: return casadi_s11;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* glider_robust_update_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -7232,7 +7252,7 @@ CASADI_SYMBOL_EXPORT int glider_robust_update_work_bytes(casadi_int *sz_arg, cas
   return 0;
 }
 
-/* glider_controller_robust_local:(x[12],pd[4],dpd[4],ddpd[4],gains[9],robust_gains[11],p[34],robust_state[42],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
+/* glider_controller_robust_local:(x[12],pd[4],dpd[4],ddpd[4],u_ref[3],gains[9],robust_gains[12],p[34],robust_state[42],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -7252,15 +7272,15 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a000=1.;
   a001=arg[0]? arg[0][5] : 0;
   a002=0.;
-  a003=arg[7]? arg[7][0] : 0;
+  a003=arg[8]? arg[8][0] : 0;
   a003=(a002<a003);
-  a004=arg[5]? arg[5][1] : 0;
-  a005=arg[8]? arg[8][0] : 0;
+  a004=arg[6]? arg[6][1] : 0;
+  a005=arg[9]? arg[9][0] : 0;
   a006=(a004+a005);
   a004=(a004/a006);
-  a006=arg[7]? arg[7][24] : 0;
+  a006=arg[8]? arg[8][24] : 0;
   a006=(a001-a006);
-  a007=arg[7]? arg[7][12] : 0;
+  a007=arg[8]? arg[8][12] : 0;
   a006=(a006-a007);
   a007=sin(a006);
   a006=cos(a006);
@@ -7283,17 +7303,17 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a011=tanh(a011);
   a013=casadi_sq(a011);
   a013=(a000-a013);
-  a014=arg[5]? arg[5][6] : 0;
-  a015=arg[4]? arg[4][0] : 0;
-  a016=arg[5]? arg[5][7] : 0;
+  a014=arg[6]? arg[6][6] : 0;
+  a015=arg[5]? arg[5][0] : 0;
+  a016=arg[6]? arg[6][7] : 0;
   a017=(a002<a016);
   a018=arg[0]? arg[0][2] : 0;
-  a019=arg[5]? arg[5][3] : 0;
+  a019=arg[6]? arg[6][3] : 0;
   a020=(a019+a005);
   a019=(a019/a020);
-  a020=arg[7]? arg[7][21] : 0;
+  a020=arg[8]? arg[8][21] : 0;
   a020=(a018-a020);
-  a021=arg[7]? arg[7][9] : 0;
+  a021=arg[8]? arg[8][9] : 0;
   a020=(a020-a021);
   a019=(a019*a020);
   a019=(-a019);
@@ -7313,9 +7333,9 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a024=(a024+a020);
   a024=(a015*a024);
   a020=arg[0]? arg[0][4] : 0;
-  a025=arg[7]? arg[7][23] : 0;
+  a025=arg[8]? arg[8][23] : 0;
   a025=(a020-a025);
-  a026=arg[7]? arg[7][11] : 0;
+  a026=arg[8]? arg[8][11] : 0;
   a025=(a025-a026);
   a025=(a004*a025);
   a025=(-a025);
@@ -7331,9 +7351,9 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a032=(a012*a031);
   a030=(a030-a032);
   a032=arg[0]? arg[0][3] : 0;
-  a033=arg[7]? arg[7][22] : 0;
+  a033=arg[8]? arg[8][22] : 0;
   a033=(a032-a033);
-  a034=arg[7]? arg[7][10] : 0;
+  a034=arg[8]? arg[8][10] : 0;
   a033=(a033-a034);
   a004=(a004*a033);
   a004=(-a004);
@@ -7355,19 +7375,19 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a037=(a036?a033:0);
   a038=(a038+a037);
   a037=(a004/a038);
-  a035=arg[6]? arg[6][9] : 0;
-  a039=arg[6]? arg[6][1] : 0;
+  a035=arg[7]? arg[7][9] : 0;
+  a039=arg[7]? arg[7][1] : 0;
   a035=(a035*a039);
   a040=sin(a032);
   a041=(a040*a033);
   a042=(a035*a041);
-  a043=arg[6]? arg[6][8] : 0;
+  a043=arg[7]? arg[7][8] : 0;
   a042=(a042/a043);
   a044=(a037*a042);
   a045=(a040/a038);
   a046=(a004*a033);
   a035=(a035*a046);
-  a047=arg[6]? arg[6][7] : 0;
+  a047=arg[7]? arg[7][7] : 0;
   a035=(a035/a047);
   a048=(a045*a035);
   a044=(a044-a048);
@@ -7382,8 +7402,8 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a053=1.0000000000000001e-18;
   a052=(a052+a053);
   a052=sqrt(a052);
-  a054=arg[4]? arg[4][8] : 0;
-  a055=arg[4]? arg[4][7] : 0;
+  a054=arg[5]? arg[5][8] : 0;
+  a055=arg[5]? arg[5][7] : 0;
   a056=(a052/a055);
   a057=casadi_sq(a056);
   a058=casadi_sq(a057);
@@ -7444,24 +7464,24 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a035=(a035+a079);
   a048=(a048-a035);
   a035=arg[0]? arg[0][7] : 0;
-  a079=arg[5]? arg[5][4] : 0;
+  a079=arg[6]? arg[6][4] : 0;
   a083=(a079+a005);
   a079=(a079/a083);
-  a083=arg[7]? arg[7][26] : 0;
+  a083=arg[8]? arg[8][26] : 0;
   a083=(a035-a083);
-  a084=arg[7]? arg[7][14] : 0;
+  a084=arg[8]? arg[8][14] : 0;
   a083=(a083-a084);
   a083=(a079*a083);
   a083=(-a083);
   a083=(a003?a083:0);
   a035=(a035+a083);
   a083=arg[0]? arg[0][9] : 0;
-  a084=arg[5]? arg[5][2] : 0;
+  a084=arg[6]? arg[6][2] : 0;
   a005=(a084+a005);
   a084=(a084/a005);
-  a005=arg[7]? arg[7][28] : 0;
+  a005=arg[8]? arg[8][28] : 0;
   a005=(a083-a005);
-  a085=arg[7]? arg[7][16] : 0;
+  a085=arg[8]? arg[8][16] : 0;
   a005=(a005-a085);
   a005=(a084*a005);
   a005=(-a005);
@@ -7471,9 +7491,9 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a085=(a005/a038);
   a086=(a085*a040);
   a087=arg[0]? arg[0][10] : 0;
-  a088=arg[7]? arg[7][29] : 0;
+  a088=arg[8]? arg[8][29] : 0;
   a088=(a087-a088);
-  a089=arg[7]? arg[7][17] : 0;
+  a089=arg[8]? arg[8][17] : 0;
   a088=(a088-a089);
   a088=(a084*a088);
   a088=(-a088);
@@ -7483,9 +7503,9 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a086=(a083+a086);
   a085=(a004*a085);
   a088=arg[0]? arg[0][11] : 0;
-  a089=arg[7]? arg[7][30] : 0;
+  a089=arg[8]? arg[8][30] : 0;
   a089=(a088-a089);
-  a090=arg[7]? arg[7][18] : 0;
+  a090=arg[8]? arg[8][18] : 0;
   a089=(a089-a090);
   a084=(a084*a089);
   a084=(-a084);
@@ -7503,11 +7523,11 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a084=(a084-a091);
   a084=(a035*a084);
   a091=(a033*a040);
-  a092=arg[6]? arg[6][5] : 0;
+  a092=arg[7]? arg[7][5] : 0;
   a093=arg[0]? arg[0][8] : 0;
-  a094=arg[7]? arg[7][27] : 0;
+  a094=arg[8]? arg[8][27] : 0;
   a094=(a093-a094);
-  a095=arg[7]? arg[7][15] : 0;
+  a095=arg[8]? arg[8][15] : 0;
   a094=(a094-a095);
   a094=(a079*a094);
   a094=(-a094);
@@ -7515,11 +7535,11 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a093=(a093+a094);
   a094=(a092*a093);
   a095=(a094*a083);
-  a096=arg[6]? arg[6][3] : 0;
+  a096=arg[7]? arg[7][3] : 0;
   a097=arg[0]? arg[0][6] : 0;
-  a098=arg[7]? arg[7][25] : 0;
+  a098=arg[8]? arg[8][25] : 0;
   a098=(a097-a098);
-  a099=arg[7]? arg[7][13] : 0;
+  a099=arg[8]? arg[8][13] : 0;
   a098=(a098-a099);
   a079=(a079*a098);
   a079=(-a079);
@@ -7541,20 +7561,20 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a099=sqrt(a099);
   a102=(a102/a099);
   a103=5.0000000000000000e-01;
-  a104=arg[6]? arg[6][0] : 0;
+  a104=arg[7]? arg[7][0] : 0;
   a104=(a103*a104);
   a104=(a104*a098);
-  a098=arg[6]? arg[6][2] : 0;
+  a098=arg[7]? arg[7][2] : 0;
   a104=(a104*a098);
-  a098=arg[6]? arg[6][17] : 0;
+  a098=arg[7]? arg[7][17] : 0;
   a099=(a035/a099);
   a105=asin(a099);
   a098=(a098*a105);
   a098=(a104*a098);
   a106=(a102*a098);
-  a107=arg[6]? arg[6][12] : 0;
+  a107=arg[7]? arg[7][12] : 0;
   a101=(a101<a100);
-  a108=arg[6]? arg[6][13] : 0;
+  a108=arg[7]? arg[7][13] : 0;
   a109=atan2(a093,a097);
   a110=casadi_sq(a109);
   a108=(a108*a110);
@@ -7565,7 +7585,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a108=(a099*a107);
   a106=(a106-a108);
   a095=(a095+a106);
-  a106=arg[6]? arg[6][4] : 0;
+  a106=arg[7]? arg[7][4] : 0;
   a095=(a095/a106);
   a108=(a091*a095);
   a084=(a084+a108);
@@ -7589,8 +7609,8 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a117=(a116*a098);
   a115=(a115+a117);
   a100=(a093/a100);
-  a117=arg[6]? arg[6][15] : 0;
-  a118=arg[6]? arg[6][16] : 0;
+  a117=arg[7]? arg[7][15] : 0;
+  a118=arg[7]? arg[7][16] : 0;
   a118=(a118*a109);
   a118=(a101?a118:0);
   a117=(a117+a118);
@@ -7630,7 +7650,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a084=(a084+a107);
   a107=arg[3]? arg[3][2] : 0;
   a084=(a084-a107);
-  a107=arg[4]? arg[4][1] : 0;
+  a107=arg[5]? arg[5][1] : 0;
   a117=(a091*a035);
   a098=(a005*a097);
   a117=(a117-a098);
@@ -7640,12 +7660,12 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a117=(a117-a098);
   a098=(a107*a117);
   a098=(a084+a098);
-  a119=arg[4]? arg[4][4] : 0;
+  a119=arg[5]? arg[5][4] : 0;
   a107=(a107*a019);
   a107=(a117+a107);
   a119=(a119*a107);
   a119=(a098+a119);
-  a120=arg[7]? arg[7][1] : 0;
+  a120=arg[8]? arg[8][1] : 0;
   a120=(a003?a120:0);
   a119=(a119+a120);
   a121=(a048*a119);
@@ -7675,7 +7695,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a127=(a127?a124:0);
   a129=(a129+a127);
   a121=(a121/a129);
-  a127=arg[6]? arg[6][18] : 0;
+  a127=arg[7]? arg[7][18] : 0;
   a127=(a104*a127);
   a124=(a102*a127);
   a124=(a124/a106);
@@ -7740,7 +7760,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a141=(a078*a141);
   a046=(a046-a141);
   a046=(a046/a053);
-  a141=arg[6]? arg[6][14] : 0;
+  a141=arg[7]? arg[7][14] : 0;
   a141=(2.*a141);
   a141=(a104*a141);
   a113=(a113*a141);
@@ -7924,7 +7944,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a158=(a089*a158);
   a071=(a043*a088);
   a071=(a071*a083);
-  a081=arg[6]? arg[6][6] : 0;
+  a081=arg[7]? arg[7][6] : 0;
   a081=(a081*a083);
   a062=(a081*a088);
   a071=(a071-a062);
@@ -7932,28 +7952,28 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a062=(a079*a093);
   a094=(a094-a062);
   a071=(a071+a094);
-  a094=arg[6]? arg[6][21] : 0;
+  a094=arg[7]? arg[7][21] : 0;
   a094=(a094*a105);
-  a062=arg[6]? arg[6][24] : 0;
+  a062=arg[7]? arg[7][24] : 0;
   a062=(a062*a083);
   a094=(a094+a062);
   a094=(a104*a094);
   a099=(a099*a094);
-  a062=arg[6]? arg[6][19] : 0;
-  a173=arg[6]? arg[6][20] : 0;
+  a062=arg[7]? arg[7][19] : 0;
+  a173=arg[7]? arg[7][20] : 0;
   a173=(a173*a109);
   a173=(a101?a173:0);
   a062=(a062+a173);
-  a173=arg[6]? arg[6][25] : 0;
+  a173=arg[7]? arg[7][25] : 0;
   a173=(a173*a087);
   a062=(a062+a173);
   a062=(a104*a062);
   a102=(a102*a062);
   a099=(a099+a102);
   a071=(a071+a099);
-  a099=arg[6]? arg[6][10] : 0;
+  a099=arg[7]? arg[7][10] : 0;
   a099=(a099*a039);
-  a039=arg[6]? arg[6][11] : 0;
+  a039=arg[7]? arg[7][11] : 0;
   a039=(a039*a005);
   a099=(a099*a039);
   a071=(a071-a099);
@@ -7975,9 +7995,9 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a100=(a100*a062);
   a100=(a101?a100:0);
   a118=(a118-a100);
-  a100=arg[6]? arg[6][22] : 0;
+  a100=arg[7]? arg[7][22] : 0;
   a100=(a100*a105);
-  a105=arg[6]? arg[6][26] : 0;
+  a105=arg[7]? arg[7][26] : 0;
   a105=(a105*a088);
   a100=(a100+a105);
   a100=(a104*a100);
@@ -8268,7 +8288,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a031=(a030*a085);
   a041=(a041+a031);
   a158=(a158+a041);
-  a041=arg[4]? arg[4][3] : 0;
+  a041=arg[5]? arg[5][3] : 0;
   a031=arg[2]? arg[2][3] : 0;
   a028=(a089-a031);
   a157=(a050*a157);
@@ -8277,7 +8297,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a157=(a028+a157);
   a157=(a041*a157);
   a158=(a158+a157);
-  a157=arg[4]? arg[4][6] : 0;
+  a157=arg[5]? arg[5][6] : 0;
   a089=(a072*a089);
   a089=(a089-a031);
   a159=(a149*a159);
@@ -8300,7 +8320,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a041=(a089+a041);
   a157=(a157*a041);
   a157=(a158+a157);
-  a050=arg[7]? arg[7][3] : 0;
+  a050=arg[8]? arg[8][3] : 0;
   a050=(a003?a050:0);
   a157=(a157+a050);
   a157=(a122*a157);
@@ -8308,15 +8328,15 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a119=(a119/a129);
   a157=(a044*a119);
   a145=(a145+a157);
-  a157=arg[4]? arg[4][2] : 0;
+  a157=arg[5]? arg[5][2] : 0;
   a066=(a157*a066);
   a150=(a150+a066);
-  a066=arg[4]? arg[4][5] : 0;
+  a066=arg[5]? arg[5][5] : 0;
   a163=(a157*a068);
   a163=(a112+a163);
   a066=(a066*a163);
   a159=(a150+a066);
-  a031=arg[7]? arg[7][2] : 0;
+  a031=arg[8]? arg[8][2] : 0;
   a031=(a003?a031:0);
   a159=(a159+a031);
   a145=(a145+a159);
@@ -8325,7 +8345,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a152=(a152*a130);
   a152=(-a152);
   a017=(a017?a152:0);
-  a152=arg[6]? arg[6][23] : 0;
+  a152=arg[7]? arg[7][23] : 0;
   a104=(a104*a152);
   a114=(a114*a104);
   a114=(a114/a043);
@@ -8651,13 +8671,13 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a050=(a050<a012);
   a050=(a050==a000);
   a092=(a092&&a050);
-  a050=arg[5]? arg[5][8] : 0;
+  a050=arg[6]? arg[6][8] : 0;
   a050=(a002<a050);
   a003=(a003&&a050);
-  a050=arg[7]? arg[7][31] : 0;
+  a050=arg[8]? arg[8][31] : 0;
   a031=(a050<a002);
   a031=(!a031);
-  a120=arg[5]? arg[5][10] : 0;
+  a120=arg[6]? arg[6][10] : 0;
   a120=(a000-a120);
   a120=casadi_fmax(a120,a002);
   a153=(a120<a050);
@@ -8672,38 +8692,57 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a031=(a031==a000);
   a092=(a092&&a031);
   a031=(-a121);
+  a120=arg[6]? arg[6][11] : 0;
+  a153=(a002<a120);
+  a050=arg[4]? arg[4][0] : 0;
+  a131=casadi_fabs(a050);
+  a131=(a131<a012);
+  a153=(a153&&a131);
   a000=(a000-a003);
-  a003=arg[6]? arg[6][28] : 0;
-  a012=(a000*a003);
-  a012=casadi_fmax(a031,a012);
-  a120=arg[6]? arg[6][29] : 0;
-  a000=(a000*a120);
+  a003=arg[7]? arg[7][28] : 0;
+  a131=(a000*a003);
+  a012=(a050-a120);
+  a012=casadi_fmax(a131,a012);
+  a164=arg[7]? arg[7][29] : 0;
+  a000=(a000*a164);
   a012=casadi_fmin(a012,a000);
+  a012=(a153?a012:0);
+  a007=(!a153);
+  a030=(a007?a131:0);
+  a012=(a012+a030);
+  a012=casadi_fmax(a031,a012);
+  a050=(a050+a120);
+  a050=casadi_fmin(a000,a050);
+  a050=casadi_fmax(a050,a131);
+  a153=(a153?a050:0);
+  a007=(a007?a000:0);
+  a153=(a153+a007);
+  a012=casadi_fmin(a012,a153);
   a012=(a092?a012:0);
-  a000=(!a092);
+  a153=(!a092);
   a003=casadi_fmax(a002,a003);
-  a003=casadi_fmin(a003,a120);
-  a003=(a000?a003:0);
+  a003=casadi_fmin(a003,a164);
+  a003=(a153?a003:0);
   a012=(a012+a003);
   if (res[0]!=0) res[0][0]=a012;
-  a003=arg[6]? arg[6][30] : 0;
-  a120=casadi_fmax(a119,a003);
-  a153=arg[6]? arg[6][31] : 0;
-  a120=casadi_fmin(a120,a153);
-  a120=(a092?a120:0);
+  a003=arg[7]? arg[7][30] : 0;
+  a164=casadi_fmax(a119,a003);
+  a007=arg[7]? arg[7][31] : 0;
+  a164=casadi_fmin(a164,a007);
+  a164=(a092?a164:0);
   a003=casadi_fmax(a002,a003);
-  a003=casadi_fmin(a003,a153);
-  a003=(a000?a003:0);
-  a120=(a120+a003);
-  if (res[0]!=0) res[0][1]=a120;
-  a003=arg[6]? arg[6][32] : 0;
-  a153=casadi_fmax(a072,a003);
-  a050=arg[6]? arg[6][33] : 0;
-  a153=casadi_fmin(a153,a050);
-  a092=(a092?a153:0);
+  a003=casadi_fmin(a003,a007);
+  a003=(a153?a003:0);
+  a164=(a164+a003);
+  if (res[0]!=0) res[0][1]=a164;
+  a003=arg[7]? arg[7][32] : 0;
+  a007=casadi_fmax(a072,a003);
+  a000=arg[7]? arg[7][33] : 0;
+  a007=casadi_fmin(a007,a000);
+  a092=(a092?a007:0);
   a003=casadi_fmax(a002,a003);
-  a003=casadi_fmin(a003,a050);
-  a003=(a000?a003:0);
+  a003=casadi_fmin(a003,a000);
+  a003=(a153?a003:0);
   a092=(a092+a003);
   if (res[0]!=0) res[0][2]=a092;
   if (res[1]!=0) res[1][0]=a031;
@@ -8758,10 +8797,10 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a012=casadi_fabs(a012);
   a012=(a002<a012);
   if (res[7]!=0) res[7][0]=a012;
-  a120=(a120-a119);
-  a120=casadi_fabs(a120);
-  a120=(a002<a120);
-  if (res[7]!=0) res[7][1]=a120;
+  a164=(a164-a119);
+  a164=casadi_fabs(a164);
+  a164=(a002<a164);
+  if (res[7]!=0) res[7][1]=a164;
   a092=(a092-a072);
   a092=casadi_fabs(a092);
   a092=(a002<a092);
@@ -8778,7 +8817,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a133=(a133&&a053);
   if (res[7]!=0) res[7][5]=a133;
   if (res[7]!=0) res[7][6]=a060;
-  if (res[7]!=0) res[7][7]=a000;
+  if (res[7]!=0) res[7][7]=a153;
   if (res[8]!=0) res[8][0]=a010;
   if (res[8]!=0) res[8][1]=a008;
   if (res[8]!=0) res[8][2]=a018;
@@ -8801,11 +8840,12 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   1. pd[4] (vector 'pose'): reference pose [x_d y_d z_d (m), theta_d (rad)]
  *   2. dpd[4] (vector 'pose'): its first time derivative (m/s, rad/s)
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
- *   4. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   5. robust_gains[11] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
- *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
- *   7. robust_state[42] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the filter's bias estimate
- *   8. dt[1]: control period (s)
+ *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
+ *   5. gains[9] (vector 'gains'): backstepping gains, in manifest order
+ *   6. robust_gains[12] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
+ *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
+ *   8. robust_state[42] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the filter's bias estimate
+ *   9. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. u[3] (vector 'input'): saturated input [m0 (kg), rp1 (m), delta (rad)]
  *   1. u_raw[3] (vector 'input'): unsaturated input
@@ -8816,7 +8856,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1542 CasADi instructions. Work: sz_arg 9, sz_res 9, sz_iw 0, sz_w 174. Returns 0 on success.
+ * Cost: 1561 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 174. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_controller_robust_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f6(arg, res, iw, w, mem);
@@ -8835,7 +8875,7 @@ CASADI_SYMBOL_EXPORT void glider_controller_robust_local_incref(void) {
 CASADI_SYMBOL_EXPORT void glider_controller_robust_local_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int glider_controller_robust_local_n_in(void) { return 9;}
+CASADI_SYMBOL_EXPORT casadi_int glider_controller_robust_local_n_in(void) { return 10;}
 
 CASADI_SYMBOL_EXPORT casadi_int glider_controller_robust_local_n_out(void) { return 9;}
 
@@ -8851,11 +8891,12 @@ CASADI_SYMBOL_EXPORT const char* glider_controller_robust_local_name_in(casadi_i
     case 1: return "pd";
     case 2: return "dpd";
     case 3: return "ddpd";
-    case 4: return "gains";
-    case 5: return "robust_gains";
-    case 6: return "p";
-    case 7: return "robust_state";
-    case 8: return "dt";
+    case 4: return "u_ref";
+    case 5: return "gains";
+    case 6: return "robust_gains";
+    case 7: return "p";
+    case 8: return "robust_state";
+    case 9: return "dt";
     default: return 0;
   }
 }
@@ -8881,11 +8922,12 @@ CASADI_SYMBOL_EXPORT const casadi_int* glider_controller_robust_local_sparsity_i
     case 1: return casadi_s1;
     case 2: return casadi_s1;
     case 3: return casadi_s1;
-    case 4: return casadi_s2;
-    case 5: return casadi_s10;
-    case 6: return casadi_s3;
-    case 7: return casadi_s13;
+    case 4: return casadi_s5;
+    case 5: return casadi_s2;
+    case 6: return casadi_s0;
+    case 7: return casadi_s3;
     case 8: return casadi_s12;
+    case 9: return casadi_s11;
     default: return 0;
   }
 }
@@ -8906,7 +8948,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* glider_controller_robust_local_sparsity_o
 }
 
 CASADI_SYMBOL_EXPORT int glider_controller_robust_local_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 9;
+  if (sz_arg) *sz_arg = 10;
   if (sz_res) *sz_res = 9;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -8914,14 +8956,14 @@ CASADI_SYMBOL_EXPORT int glider_controller_robust_local_work(casadi_int *sz_arg,
 }
 
 CASADI_SYMBOL_EXPORT int glider_controller_robust_local_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 9*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 10*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 9*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* glider_robust_update_local:(robust_state[42],x[12],zeta[3],F[3x5],u[3],robust_gains[11],p[34],dt)->(robust_state_next[42]) */
+/* glider_robust_update_local:(robust_state[42],x[12],zeta[3],F[3x5],u[3],robust_gains[12],p[34],dt)->(robust_state_next[42]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -10599,7 +10641,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
- *   5. robust_gains[11] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor)
+ *   5. robust_gains[12] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
  *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   7. dt[1]: control period (s)
  * Outputs (res[i]):
@@ -10656,21 +10698,21 @@ CASADI_SYMBOL_EXPORT const char* glider_robust_update_local_name_out(casadi_int 
 
 CASADI_SYMBOL_EXPORT const casadi_int* glider_robust_update_local_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s13;
+    case 0: return casadi_s12;
     case 1: return casadi_s0;
     case 2: return casadi_s5;
     case 3: return casadi_s6;
     case 4: return casadi_s5;
-    case 5: return casadi_s10;
+    case 5: return casadi_s0;
     case 6: return casadi_s3;
-    case 7: return casadi_s12;
+    case 7: return casadi_s11;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* glider_robust_update_local_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s13;
+    case 0: return casadi_s12;
     default: return 0;
   }
 }
@@ -11175,11 +11217,11 @@ CASADI_SYMBOL_EXPORT const casadi_int* glider_pid_sparsity_in(casadi_int i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
     case 2: return casadi_s1;
-    case 3: return casadi_s14;
+    case 3: return casadi_s13;
     case 4: return casadi_s2;
     case 5: return casadi_s2;
     case 6: return casadi_s3;
-    case 7: return casadi_s12;
+    case 7: return casadi_s11;
     default: return 0;
   }
 }
@@ -11192,7 +11234,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* glider_pid_sparsity_out(casadi_int i) {
     case 3: return casadi_s5;
     case 4: return casadi_s8;
     case 5: return casadi_s9;
-    case 6: return casadi_s14;
+    case 6: return casadi_s13;
     default: return 0;
   }
 }
@@ -12732,7 +12774,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* glider_glide_vertical_controller_sparsity
     case 3: return casadi_s1;
     case 4: return casadi_s1;
     case 5: return casadi_s2;
-    case 6: return casadi_s15;
+    case 6: return casadi_s14;
     default: return 0;
   }
 }
@@ -12744,9 +12786,9 @@ CASADI_SYMBOL_EXPORT const casadi_int* glider_glide_vertical_controller_sparsity
     case 2: return casadi_s4;
     case 3: return casadi_s5;
     case 4: return casadi_s8;
-    case 5: return casadi_s16;
+    case 5: return casadi_s15;
     case 6: return casadi_s9;
-    case 7: return casadi_s17;
+    case 7: return casadi_s16;
     default: return 0;
   }
 }

@@ -40,23 +40,29 @@ class ReferencePoint:
         ``[x_d, y_d, z_d (m), theta_d (rad)]``.
     pose_dot, pose_ddot : ndarray (4,)
         Its first and second time derivatives (per s, per s^2).
+    u : ndarray (3,) or None
+        The reference's own input, the virtual copy's ``[m0, rp1, delta]``: the robust law's
+        buoyancy band is centred on its m0 (``RobustGains.m0_band``). None: not known (no band).
     """
 
     pose: np.ndarray
     pose_dot: np.ndarray
     pose_ddot: np.ndarray
+    u: np.ndarray | None = None
 
     @classmethod
-    def of(cls, pose, pose_dot, pose_ddot) -> ReferencePoint:
-        """A validated reference point (three finite 4-vectors).
+    def of(cls, pose, pose_dot, pose_ddot, u=None) -> ReferencePoint:
+        """A validated reference point (three finite 4-vectors, and the copy's input if known).
 
         Parameters
         ----------
         pose, pose_dot, pose_ddot : array_like (4,)
             The pose and its first two derivatives.
+        u : array_like (3,), optional
+            The reference's input (the virtual copy's).
         """
         return cls(as_vector(pose, 4, "p_d"), as_vector(pose_dot, 4, "dp_d"),
-                   as_vector(pose_ddot, 4, "ddp_d"))
+                   as_vector(pose_ddot, 4, "ddp_d"), None if u is None else as_vector(u, 3, "u_ref"))
 
 
 def _nan(n: int) -> np.ndarray:
@@ -234,6 +240,10 @@ class RobustGains(NamedVector):
         The rate at which it is restored otherwise (fraction of the limit per second).
     m0_floor : float
         The fraction of m0's limit the governor never goes below (at most 1).
+    m0_band : float
+        Buoyancy band (kg; 0: none): m0 stays within this of the reference's own buoyancy (the
+        virtual copy's input, :attr:`ReferencePoint.u`), inside the governor's limits, so that the
+        law's buoyancy turns when the reference's does.
     """
 
     w_d: float
@@ -247,6 +257,7 @@ class RobustGains(NamedVector):
     m0_shed: float
     m0_restore: float
     m0_floor: float
+    m0_band: float
 
     VECTOR = "robust_gains"
 
@@ -431,7 +442,9 @@ class BacksteppingController:
                 self.reset()
             if self._pending is not None:       # the last command was applied as given
                 self.applied(self._pending[3])
-            out = self.function.evaluate(robust_state=self.memory, dt=float(dt), **inputs)
+            u_ref = (np.full(3, math.nan) if reference.u is None
+                     else as_vector(reference.u, 3, "reference.u"))
+            out = self.function.evaluate(robust_state=self.memory, dt=float(dt), u_ref=u_ref, **inputs)
             self._pending = (out["x_seen"], out["zeta"], np.array(out["F"]), out["u"], float(dt))
         else:
             out = self.function.evaluate(**inputs)

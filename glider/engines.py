@@ -318,7 +318,7 @@ def run_python(setup: RunSetup, progress: bool = False) -> Records:
             u_copy = act_copy = field_run.actuate_copy.evaluate(position=act_copy,
                                                                 command=u_copy)["next"]
         ref = pose_fn.evaluate(x=xc, u=u_copy)
-        reference = ReferencePoint(ref["pose"], ref["pose_dot"], ref["pose_ddot"])
+        reference = ReferencePoint(ref["pose"], ref["pose_dot"], ref["pose_ddot"], u_copy)
         if not all(np.isfinite(v).all() for v in ref.values()):
             steps, reason = k, 3
             break

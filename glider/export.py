@@ -298,9 +298,10 @@ class _Oracle:
         self.flag = vector("flags").index("non_finite")
         self.started = vector("robust_local").index("started")
 
-    def law_outputs(self, x, pose, pose_dot, pose_ddot, memory=None) -> dict[str, np.ndarray]:
-        """``glider_law`` (``glider_robust_law`` with its memory), without the guard."""
-        extra = {"robust_state": memory} if self.robust else {}
+    def law_outputs(self, x, pose, pose_dot, pose_ddot, u_ref, memory=None) -> dict[str, np.ndarray]:
+        """``glider_law`` (``glider_robust_law`` with its memory and the reference's input),
+        without the guard."""
+        extra = {"robust_state": memory, "u_ref": u_ref} if self.robust else {}
         out = self.law.evaluate(x=x, pd=pose, dpd=pose_dot, ddpd=pose_ddot, **extra)
         return {k: v.ravel(order="F") for k, v in out.items()}
 
@@ -344,7 +345,7 @@ class _Oracle:
             out = self.pid.evaluate(x=x_hat, pd=ref[0:4], dpd=ref[4:8], pid_state=g["pid_state"])
             out.update(x_seen=x_hat, F=np.zeros(15))
         else:
-            out = self.law_outputs(x_hat, ref[0:4], ref[4:8], ref[8:12], g["robust"])
+            out = self.law_outputs(x_hat, ref[0:4], ref[4:8], ref[8:12], ref[12:15], g["robust"])
         u, flags = out["u"].copy(), out["flags"].copy()
         if flags[self.flag]:
             status |= 1
@@ -432,13 +433,21 @@ def _runs(params: Params, law: str, gains, obs_gains, pid_gains, robust_gains, d
     return scenarios, runs
 
 
+def _copy_inputs(setup, n: int) -> np.ndarray:
+    """The copy's input over the first ``n`` periods of a run (the reference's ``u``)."""
+    u = np.asarray(setup.u_copy, dtype=float)
+    return np.array(u[:n]) if u.ndim == 2 else np.tile(u, (n, 1))
+
+
 def _measurements(result, setup, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The first ``n`` periods of a run as the library sees them: measurements, references
-    (pose, pose_dot, pose_ddot) and the first measurement with the first velocity estimate."""
+    (pose, pose_dot, pose_ddot and the copy's input u) and the first measurement with the first
+    velocity estimate."""
     measure, start = function("glider_measure"), function("glider_observer_start")
     b = result.blocks
     ys = np.array([measure.evaluate(x=b["x"][k], noise=setup.noise[k])["y"] for k in range(n)])
-    refs = np.concatenate([b["pose"][:n], b["pose_dot"][:n], b["pose_ddot"][:n]], axis=1)
+    refs = np.concatenate([b["pose"][:n], b["pose_dot"][:n], b["pose_ddot"][:n],
+                           _copy_inputs(setup, n)], axis=1)
     z0 = start.evaluate(x=setup.start, noise=setup.noise[0], init_error=setup.init_error)["z_hat"]
     return ys, refs, np.concatenate([ys[0], z0[3:6]])
 
@@ -469,8 +478,8 @@ def _robust_law_cases(oracle: _Oracle, scenarios, runs, rng, q, limits) -> tuple
     law_in.append(bad)
     n_memory = len(vector("robust_local"))
     for row in law_in:
-        x, ref, memory, u = row[0:12], row[12:24], row[24:24 + n_memory], row[24 + n_memory:27 + n_memory]
-        out = oracle.law_outputs(x, ref[0:4], ref[4:8], ref[8:12], memory)
+        x, ref, memory, u = row[0:12], row[12:27], row[27:27 + n_memory], row[27 + n_memory:30 + n_memory]
+        out = oracle.law_outputs(x, ref[0:4], ref[4:8], ref[8:12], ref[12:15], memory)
         status = 1 if out["flags"][oracle.flag] else 0
         nxt, bit = oracle.advance(memory, x, out["zeta"], out["F"], u)
         law_out.append(np.concatenate([out[k] for k in ("u", "u_raw", "errors", "rates", "zeta",
@@ -494,19 +503,20 @@ def _golden_source(params: Params, law: str, law_function: str, update_function:
     else:
         law_in, law_out = [], []
         for name in scenarios:
-            result, _ = runs["bc", name]
+            result, setup = runs["bc", name]
             b = result.blocks
             n = b["x"].shape[0]
             picks = [0, *sorted(rng.choice(np.arange(1, n), LAW_CASES_PER_SCENARIO - 1,
                                            replace=False))]
+            u_copy = _copy_inputs(setup, n)
             for k in picks:
                 law_in.append(q(np.concatenate([b["x_hat"][k], b["pose"][k], b["pose_dot"][k],
-                                                b["pose_ddot"][k]])))
+                                                b["pose_ddot"][k], u_copy[k]])))
         bad = law_in[1].copy()
         bad[5] = math.nan  # psi: the safe input
         law_in.append(bad)
         for row in law_in:
-            out = oracle.law_outputs(row[0:12], row[12:16], row[16:20], row[20:24])
+            out = oracle.law_outputs(row[0:12], row[12:16], row[16:20], row[20:24], row[24:27])
             law_out.append(np.concatenate([out[k] for k in ("u", "u_raw", "errors", "rates", "zeta",
                                                             "lyapunov", "F", "flags")]))
     sequences = {}
@@ -537,7 +547,7 @@ def _golden_source(params: Params, law: str, law_function: str, update_function:
     rtol, atol = (FLOAT32_RTOL, FLOAT32_ATOL) if single else (DOUBLE_RTOL, 0.0)
     blocks, law_blocks = _sequence_blocks(oracle.robust), _law_blocks(oracle.robust)
     memory = f" robust_state[{len(vector('robust_local'))}] u_applied[3]"
-    law_inputs = "x[12] pose[4] pose_dot[4] pose_ddot[4]" + (memory if oracle.robust else "")
+    law_inputs = "x[12] pose[4] pose_dot[4] pose_ddot[4] u_ref[3]" + (memory if oracle.robust else "")
     law_outputs = ("u u_raw errors rates zeta lyapunov F (column-major) flags" + (
         " x_seen robust_state_next status" if oracle.robust else ""))
     parts = [
@@ -566,7 +576,7 @@ def _golden_source(params: Params, law: str, law_function: str, update_function:
                   _table(f"golden_{key}_y", list(ys), f"{label}: the measurement of each "
                          f"period (period {NAN_PERIOD} has a NaN)"),
                   _table(f"golden_{key}_ref", list(refs), f"{label}: pose[4] pose_dot[4] "
-                         "pose_ddot[4] of each period"),
+                         "pose_ddot[4] u[3] of each period"),
                   _table(f"golden_{key}_out", rows, f"{label}: the row after each period")]
     parts.append(_table("golden_two_applied", list(applied), "two-phase: reported (0/1) and the "
                         f"applied input [3] of each period (period {NAN_APPLIED_PERIOD}: "
@@ -589,7 +599,8 @@ def _example_header(params: Params, single: bool) -> str:
     except SteadyStateError:
         x, note = np.zeros(12), "no steady glide found at half the upper limits: zeros"
     pose = function("glider_pose", p=params).evaluate(x=x, u=u)
-    values = {"pose": q(pose["pose"]), "pose_dot": q(pose["pose_dot"]), "velocity": q(x[6:9]),
+    values = {"pose": q(pose["pose"]), "pose_dot": q(pose["pose_dot"]), "input": q(u),
+              "velocity": q(x[6:9]),
               "measurement": q(np.concatenate([x[0:6], x[9:12]]))}
     lines = [f"/* example_glide.h - {note} (vehicle {params.name}); written by `glider export c`. */",
              "#ifndef EXAMPLE_GLIDE_H", "#define EXAMPLE_GLIDE_H", '#include "glider_robot.h"']
@@ -748,7 +759,8 @@ class HostLibrary:
                         *([("robust_gains", arr("robust_gains"))] if robust else []), ("dt", real)]
 
         class Reference(ctypes.Structure):
-            _fields_ = [("pose", arr("pose")), ("pose_dot", arr("pose")), ("pose_ddot", arr("pose"))]
+            _fields_ = [("pose", arr("pose")), ("pose_dot", arr("pose")), ("pose_ddot", arr("pose")),
+                        ("u", arr("input"))]
 
         class Output(ctypes.Structure):
             _fields_ = [("u", arr("input")), ("u_raw", arr("input")), ("errors", arr("errors")),
@@ -791,10 +803,11 @@ class HostLibrary:
         data = np.ascontiguousarray(values, dtype=self.dtype)
         return data, data.ctypes.data_as(ctypes.POINTER(self._real))
 
-    def _reference(self, pose, pose_dot, pose_ddot):
+    def _reference(self, pose, pose_dot, pose_ddot, u_ref=None):
         ref = self.Reference()
-        ref.pose[:], ref.pose_dot[:], ref.pose_ddot[:] = (
-            np.asarray(a, dtype=self.dtype).tolist() for a in (pose, pose_dot, pose_ddot))
+        u_ref = np.full(3, math.nan) if u_ref is None else u_ref
+        ref.pose[:], ref.pose_dot[:], ref.pose_ddot[:], ref.u[:] = (
+            np.asarray(a, dtype=self.dtype).tolist() for a in (pose, pose_dot, pose_ddot, u_ref))
         return ref
 
     def start(self, y0, v0, controller: str = "bc"):
@@ -816,7 +829,7 @@ class HostLibrary:
             raise GliderError(f"glider_init returned {status}")
         return g
 
-    def evaluate_law(self, x, pose, pose_dot, pose_ddot, memory=None):
+    def evaluate_law(self, x, pose, pose_dot, pose_ddot, memory=None, u_ref=None):
         """One ``glider_law`` (``glider_robust_law`` for the robust law) with the exported
         vehicle's config: returns the output struct.
 
@@ -828,8 +841,10 @@ class HostLibrary:
             The reference.
         memory : array_like (robust_local,), optional
             The robust law's memory (vector ``robust_local``; default zeros, a fresh start).
+        u_ref : array_like (3,), optional
+            The reference's input (the copy's; default NaN: not known, no buoyancy band).
         """
-        ref, out = self._reference(pose, pose_dot, pose_ddot), self.Output()
+        ref, out = self._reference(pose, pose_dot, pose_ddot, u_ref), self.Output()
         _, xp = self._vec(x)
         if self.robust:
             _, mp = self._vec(np.zeros(len(vector("robust_local"))) if memory is None else memory)
@@ -867,7 +882,7 @@ class HostLibrary:
             raise GliderError(f"glider_robust_advance returned {status}")
         return mem.astype(np.float64), status
 
-    def step(self, g, y, pose, pose_dot, pose_ddot):
+    def step(self, g, y, pose, pose_dot, pose_ddot, u_ref=None):
         """One ``glider_step``: returns the output struct (its arrays in the library's type).
 
         Parameters
@@ -878,10 +893,12 @@ class HostLibrary:
             The measurement.
         pose, pose_dot, pose_ddot : array_like (4,)
             The reference.
+        u_ref : array_like (3,), optional
+            The reference's input (the copy's; default NaN: not known).
         """
-        return self._call("glider_step", g, y, pose, pose_dot, pose_ddot)
+        return self._call("glider_step", g, y, pose, pose_dot, pose_ddot, u_ref)
 
-    def control_step(self, g, y, pose, pose_dot, pose_ddot):
+    def control_step(self, g, y, pose, pose_dot, pose_ddot, u_ref=None):
         """One ``glider_control_step`` (phase 1 of the two-phase step): the output struct.
 
         Parameters
@@ -892,8 +909,10 @@ class HostLibrary:
             The measurement.
         pose, pose_dot, pose_ddot : array_like (4,)
             The reference.
+        u_ref : array_like (3,), optional
+            The reference's input (the copy's; default NaN: not known).
         """
-        return self._call("glider_control_step", g, y, pose, pose_dot, pose_ddot)
+        return self._call("glider_control_step", g, y, pose, pose_dot, pose_ddot, u_ref)
 
     def applied(self, g, u) -> int:
         """``glider_control_applied`` (phase 2): returns its status (negative: an error code).
@@ -908,8 +927,8 @@ class HostLibrary:
         _, up = self._vec(u)
         return int(self._lib.glider_control_applied(ctypes.byref(g), up))
 
-    def _call(self, name: str, g, y, pose, pose_dot, pose_ddot):
-        ref, out = self._reference(pose, pose_dot, pose_ddot), self.Output()
+    def _call(self, name: str, g, y, pose, pose_dot, pose_ddot, u_ref=None):
+        ref, out = self._reference(pose, pose_dot, pose_ddot, u_ref), self.Output()
         _, yp = self._vec(y)
         status = getattr(self._lib, name)(ctypes.byref(g), yp, ctypes.byref(ref), ctypes.byref(out))
         if status < 0:
@@ -1009,12 +1028,12 @@ def run_in_loop(library: HostLibrary, scenario: str, params: Params | None = Non
         ref = pose_fn.evaluate(x=xc, u=u_copy)
         y = measure.evaluate(x=x, noise=setup.noise[k])["y"]
         if two_phase:
-            out = library.control_step(g, y, ref["pose"], ref["pose_dot"], ref["pose_ddot"])
+            out = library.control_step(g, y, ref["pose"], ref["pose_dot"], ref["pose_ddot"], u_copy)
             command = np.array(out.u[:], dtype=np.float64)
             u = position = act.evaluate(position=position, command=command)["next"]
             status = out.status | library.applied(g, u)
         else:
-            out = library.step(g, y, ref["pose"], ref["pose_dot"], ref["pose_ddot"])
+            out = library.step(g, y, ref["pose"], ref["pose_dot"], ref["pose_ddot"], u_copy)
             u = command = np.array(out.u[:], dtype=np.float64)
             status = out.status
         rec["x"][k], rec["x_copy"][k], rec["u"][k], rec["u_cmd"][k] = x - shift, xc - shift, u, command

@@ -123,7 +123,8 @@ def random_robust_gains(rng):
                   tau_depth=rng.uniform(0, 8), tau_velocity=rng.uniform(0, 8),
                   k_bias=rng.choice([0.0, rng.uniform(0.05, 1.0)]), smooth=float(rng.uniform() < 0.7),
                   depth_scale=rng.choice([0.0, rng.uniform(0.02, 1.0)]), m0_shed=rng.uniform(0, 0.2),
-                  m0_restore=rng.uniform(0, 0.05), m0_floor=rng.uniform(0, 1))
+                  m0_restore=rng.uniform(0, 0.05), m0_floor=rng.uniform(0, 1),
+                  m0_band=rng.choice([0.0, rng.uniform(0.005, 0.1)]))
     return np.array([values[k] for k in vector("robust_gains")])
 
 
@@ -200,6 +201,7 @@ def sample_inputs(name: str, signature: dict, rng: np.random.Generator, params, 
         "gains": lambda: DEFAULT_GAINS * rng.uniform(0.8, 1.25, DEFAULT_GAINS.size),
         "u": lambda: vehicle_input("u"),
         "u_now": lambda: vehicle_input("u_now"),
+        "u_ref": lambda: vehicle_input("u_ref") if rng.uniform() < 0.9 else np.full(3, np.nan),
         "p": vehicle_vector,
         "z": lambda: np.array([rng.uniform(0.1, 0.4), *rng.uniform(-0.05, 0.05, 2),
                                rng.uniform(-0.2, 0.2), rng.uniform(-0.6, 0.6),

@@ -406,7 +406,8 @@ def test_the_governor_clips_m0_and_meets_a_bad_memory_with_the_safe_input(params
         law = function("glider_controller_robust", p=params, gains=glider.BacksteppingGains.default(),
                        robust_gains=g)
         memory = _started_memory(x, shed, started)
-        out = law.evaluate(x=x, pd=pd, dpd=np.zeros(4), ddpd=np.zeros(4), robust_state=memory, dt=0.02)
+        out = law.evaluate(x=x, pd=pd, dpd=np.zeros(4), ddpd=np.zeros(4), robust_state=memory, dt=0.02,
+                           u_ref=np.full(3, math.nan))             # no reference input: no band
         return out["u"], dict(zip(flags, out["flags"], strict=True))
 
     u, f = command(0.0)
@@ -419,3 +420,50 @@ def test_the_governor_clips_m0_and_meets_a_bad_memory_with_the_safe_input(params
     assert command(-1.0)[0][0] == upper
     u, f = command(math.nan)
     assert f["non_finite"] and np.array_equal(u, np.clip(0.0, params.limits.lower, params.limits.upper))
+
+
+def test_the_buoyancy_band_keeps_m0_near_the_reference_input(params):
+    """glider_controller_robust asked for full buoyancy (target far below): with the band on, m0
+    stays within m0_band of the reference's m0 and is flagged saturated; the governor's limits
+    still bound it (the nearer limit holds where band and limits do not overlap); without a
+    reference input (NaN) or with m0_band = 0 the limit is the vehicle's; rp1 and delta are not
+    touched."""
+    x = glider.steady_state(params, [0.05, 0.005, 0.0]).x
+    pd = np.array([x[0] + 1.0, x[1], x[2] + 1.0, x[4]])
+    flags = vector("flags")
+    lower, upper = params.limits.lower[0], params.limits.upper[0]
+
+    def command(u_ref0: float, shed: float = 0.0, **gains):
+        g = dataclasses.replace(RobustGains.default(), **NO_FILTER, **gains)
+        law = function("glider_controller_robust", p=params, gains=glider.BacksteppingGains.default(),
+                       robust_gains=g)
+        out = law.evaluate(x=x, pd=pd, dpd=np.zeros(4), ddpd=np.zeros(4), dt=0.02,
+                           robust_state=_started_memory(x, shed), u_ref=np.array([u_ref0, 0.005, 0.0]))
+        return out["u"], dict(zip(flags, out["flags"], strict=True))
+
+    free, _ = command(math.nan)
+    assert free[0] == upper
+    u, f = command(0.02, m0_band=0.03)
+    assert u[0] == pytest.approx(0.05, rel=1e-12) and f["saturated_m0"]
+    assert np.array_equal(u[1:], free[1:])
+    assert command(-0.09, m0_band=0.03)[0][0] == pytest.approx(-0.06, rel=1e-12)
+    assert command(0.02, m0_band=0.0)[0][0] == upper                  # band off
+    assert command(0.2, m0_band=0.05)[0][0] == upper                  # band above the limits
+    assert command(-0.3, m0_band=0.05)[0][0] == lower                 # band below: the lower limit
+    assert command(0.09, shed=0.4, m0_band=0.05)[0][0] == pytest.approx(0.6 * upper, rel=1e-12)
+
+
+def test_the_buoyancy_band_halves_the_sawtooth_pump_loss(params):
+    """The nominal plant in still water with full state, the vehicle's actuators and the copy at
+    half their rates (the depth-first test's run): without the band the law holds its buoyancy
+    at the limit after the start, turns a whole pump stroke late at every reversal and stalls
+    (nose one way, buoyancy the other); with the packaged band (m0 within 0.05 kg of the copy's)
+    its buoyancy turns with the copy's, and the errors after 150 s fall to at most 3/4 (measured:
+    planar 14.6 -> 7.3 m, depth 2.04 -> 1.29 m)."""
+    copy = Actuators.of(params).slower(0.5)
+    assert RobustGains.default().m0_band == 0.05
+    runs = {b: glider.simulate("sawtooth", "bc-robust", params=params, actuators="vehicle",
+                               copy_actuators=copy, robust_gains={"m0_band": b}).metrics["rms_after"]
+            for b in (0.0, 0.05)}
+    assert runs[0.05]["rho_e"] < 0.75 * runs[0.0]["rho_e"], runs
+    assert runs[0.05]["z_e"] < 0.75 * runs[0.0]["z_e"], runs

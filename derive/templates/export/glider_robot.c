@@ -28,7 +28,7 @@
  * by derive/export.py): the pointer arrays are filled completely, without a zeroing memset. */
 #define GLIDER_ASSERT(name, cond) typedef char glider_assert_##name[(cond) ? 1 : -1]
 #if GLIDER_ROBUST
-GLIDER_ASSERT(law_args, GLIDER_LAW_SZ_ARG == 9 && GLIDER_LAW_SZ_RES == 9);
+GLIDER_ASSERT(law_args, GLIDER_LAW_SZ_ARG == 10 && GLIDER_LAW_SZ_RES == 9);
 GLIDER_ASSERT(update_args, GLIDER_UPDATE_SZ_ARG == 8 && GLIDER_UPDATE_SZ_RES == 1);
 #else
 GLIDER_ASSERT(law_args, GLIDER_LAW_SZ_ARG == 6 && GLIDER_LAW_SZ_RES == 8);
@@ -169,11 +169,12 @@ int glider_robust_law(const glider_config *c, const glider_real robust_state[GLI
     arg[1] = ref->pose;
     arg[2] = ref->pose_dot;
     arg[3] = ref->pose_ddot;
-    arg[4] = c->gains;
-    arg[5] = c->robust_gains;
-    arg[6] = c->p;
-    arg[7] = robust_state;
-    arg[8] = &c->dt;
+    arg[4] = ref->u;
+    arg[5] = c->gains;
+    arg[6] = c->robust_gains;
+    arg[7] = c->p;
+    arg[8] = robust_state;
+    arg[9] = &c->dt;
     res[0] = out->u;
     res[1] = out->u_raw;
     res[2] = out->errors;

@@ -115,7 +115,9 @@ typedef struct glider_config {
                                                     the hybrid error's planar term fades; 0:
                                                     none), m0_shed, m0_restore (1/s, the
                                                     buoyancy governor's rates; 0: none),
-                                                    m0_floor (at most 1; k_bias too) */
+                                                    m0_floor (at most 1; k_bias too),
+                                                    m0_band (kg, the buoyancy band around
+                                                    ref->u's m0; 0: none) */
 #endif
     glider_real dt;                          /**< control period (s): the observer's RK4 step, the
                                                   PID's sample time, the robust law's period */
@@ -129,6 +131,11 @@ typedef struct glider_reference {
     glider_real pose[GLIDER_N_POSE];       /**< [x_d y_d z_d (m), theta_d (rad)] */
     glider_real pose_dot[GLIDER_N_POSE];   /**< (m/s, rad/s) */
     glider_real pose_ddot[GLIDER_N_POSE];  /**< (m/s^2, rad/s^2) */
+    glider_real u[GLIDER_N_INPUT];         /**< the reference's own input, the virtual copy's
+                                                [m0 (kg), rp1 (m), delta (rad)]: the robust law
+                                                keeps m0 within m0_band of its m0 (the buoyancy
+                                                band); NaN where not known (no band). The other
+                                                laws do not read it. */
 } glider_reference;
 
 /** One evaluation of the controller. */

@@ -45,7 +45,6 @@ extern "C" {
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s10 CASADI_PREFIX(s10)
-#define casadi_s11 CASADI_PREFIX(s11)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -100,18 +99,17 @@ int glider_controller_robust_local_casadi_real_size(void) { return (int) sizeof(
 
 static const casadi_int casadi_s0[3] = {12, 1, 1};
 static const casadi_int casadi_s1[3] = {4, 1, 1};
-static const casadi_int casadi_s2[3] = {9, 1, 1};
-static const casadi_int casadi_s3[3] = {11, 1, 1};
+static const casadi_int casadi_s2[3] = {3, 1, 1};
+static const casadi_int casadi_s3[3] = {9, 1, 1};
 static const casadi_int casadi_s4[3] = {34, 1, 1};
 static const casadi_int casadi_s5[3] = {42, 1, 1};
 static const casadi_int casadi_s6[3] = {1, 1, 1};
-static const casadi_int casadi_s7[3] = {3, 1, 1};
-static const casadi_int casadi_s8[3] = {5, 1, 1};
-static const casadi_int casadi_s9[3] = {2, 1, 1};
-static const casadi_int casadi_s10[3] = {3, 5, 1};
-static const casadi_int casadi_s11[3] = {8, 1, 1};
+static const casadi_int casadi_s7[3] = {5, 1, 1};
+static const casadi_int casadi_s8[3] = {2, 1, 1};
+static const casadi_int casadi_s9[3] = {3, 5, 1};
+static const casadi_int casadi_s10[3] = {8, 1, 1};
 
-/* glider_controller_robust_local:(x[12],pd[4],dpd[4],ddpd[4],gains[9],robust_gains[11],p[34],robust_state[42],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
+/* glider_controller_robust_local:(x[12],pd[4],dpd[4],ddpd[4],u_ref[3],gains[9],robust_gains[12],p[34],robust_state[42],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)iw; (void)w; (void)mem;
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
@@ -132,15 +130,15 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a000=1.f;
   a001=arg[0]? arg[0][5] : 0;
   a002=0.f;
-  a003=arg[7]? arg[7][0] : 0;
+  a003=arg[8]? arg[8][0] : 0;
   a003=(a002<a003);
-  a004=GLIDER_CONST(arg[5], ROBUST, 1);
-  a005=GLIDER_CONST(arg[8], DT, 0);
+  a004=GLIDER_CONST(arg[6], ROBUST, 1);
+  a005=GLIDER_CONST(arg[9], DT, 0);
   a006=(a004+a005);
   a004=(a004/a006);
-  a006=arg[7]? arg[7][24] : 0;
+  a006=arg[8]? arg[8][24] : 0;
   a006=(a001-a006);
-  a007=arg[7]? arg[7][12] : 0;
+  a007=arg[8]? arg[8][12] : 0;
   a006=(a006-a007);
   a007=sinf(a006);
   a006=cosf(a006);
@@ -163,17 +161,17 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a011=tanhf(a011);
   a013=casadi_sq(a011);
   a013=(a000-a013);
-  a014=GLIDER_CONST(arg[5], ROBUST, 6);
-  a015=GLIDER_CONST(arg[4], GAINS, 0);
-  a016=GLIDER_CONST(arg[5], ROBUST, 7);
+  a014=GLIDER_CONST(arg[6], ROBUST, 6);
+  a015=GLIDER_CONST(arg[5], GAINS, 0);
+  a016=GLIDER_CONST(arg[6], ROBUST, 7);
   a017=(a002<a016);
   a018=arg[0]? arg[0][2] : 0;
-  a019=GLIDER_CONST(arg[5], ROBUST, 3);
+  a019=GLIDER_CONST(arg[6], ROBUST, 3);
   a020=(a019+a005);
   a019=(a019/a020);
-  a020=arg[7]? arg[7][21] : 0;
+  a020=arg[8]? arg[8][21] : 0;
   a020=(a018-a020);
-  a021=arg[7]? arg[7][9] : 0;
+  a021=arg[8]? arg[8][9] : 0;
   a020=(a020-a021);
   a019=(a019*a020);
   a019=(-a019);
@@ -193,9 +191,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a024=(a024+a020);
   a024=(a015*a024);
   a020=arg[0]? arg[0][4] : 0;
-  a025=arg[7]? arg[7][23] : 0;
+  a025=arg[8]? arg[8][23] : 0;
   a025=(a020-a025);
-  a026=arg[7]? arg[7][11] : 0;
+  a026=arg[8]? arg[8][11] : 0;
   a025=(a025-a026);
   a025=(a004*a025);
   a025=(-a025);
@@ -211,9 +209,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a032=(a012*a031);
   a030=(a030-a032);
   a032=arg[0]? arg[0][3] : 0;
-  a033=arg[7]? arg[7][22] : 0;
+  a033=arg[8]? arg[8][22] : 0;
   a033=(a032-a033);
-  a034=arg[7]? arg[7][10] : 0;
+  a034=arg[8]? arg[8][10] : 0;
   a033=(a033-a034);
   a004=(a004*a033);
   a004=(-a004);
@@ -235,19 +233,19 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a037=(a036?a033:0);
   a038=(a038+a037);
   a037=(a004/a038);
-  a035=GLIDER_CONST(arg[6], P, 9);
-  a039=GLIDER_CONST(arg[6], P, 1);
+  a035=GLIDER_CONST(arg[7], P, 9);
+  a039=GLIDER_CONST(arg[7], P, 1);
   a035=(a035*a039);
   a040=sinf(a032);
   a041=(a040*a033);
   a042=(a035*a041);
-  a043=GLIDER_CONST(arg[6], P, 8);
+  a043=GLIDER_CONST(arg[7], P, 8);
   a042=(a042/a043);
   a044=(a037*a042);
   a045=(a040/a038);
   a046=(a004*a033);
   a035=(a035*a046);
-  a047=GLIDER_CONST(arg[6], P, 7);
+  a047=GLIDER_CONST(arg[7], P, 7);
   a035=(a035/a047);
   a048=(a045*a035);
   a044=(a044-a048);
@@ -262,8 +260,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a053=1.0000000000000001e-18f;
   a052=(a052+a053);
   a052=sqrtf(a052);
-  a054=GLIDER_CONST(arg[4], GAINS, 8);
-  a055=GLIDER_CONST(arg[4], GAINS, 7);
+  a054=GLIDER_CONST(arg[5], GAINS, 8);
+  a055=GLIDER_CONST(arg[5], GAINS, 7);
   a056=(a052/a055);
   a057=casadi_sq(a056);
   a058=casadi_sq(a057);
@@ -324,24 +322,24 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a035=(a035+a079);
   a048=(a048-a035);
   a035=arg[0]? arg[0][7] : 0;
-  a079=GLIDER_CONST(arg[5], ROBUST, 4);
+  a079=GLIDER_CONST(arg[6], ROBUST, 4);
   a083=(a079+a005);
   a079=(a079/a083);
-  a083=arg[7]? arg[7][26] : 0;
+  a083=arg[8]? arg[8][26] : 0;
   a083=(a035-a083);
-  a084=arg[7]? arg[7][14] : 0;
+  a084=arg[8]? arg[8][14] : 0;
   a083=(a083-a084);
   a083=(a079*a083);
   a083=(-a083);
   a083=(a003?a083:0);
   a035=(a035+a083);
   a083=arg[0]? arg[0][9] : 0;
-  a084=GLIDER_CONST(arg[5], ROBUST, 2);
+  a084=GLIDER_CONST(arg[6], ROBUST, 2);
   a005=(a084+a005);
   a084=(a084/a005);
-  a005=arg[7]? arg[7][28] : 0;
+  a005=arg[8]? arg[8][28] : 0;
   a005=(a083-a005);
-  a085=arg[7]? arg[7][16] : 0;
+  a085=arg[8]? arg[8][16] : 0;
   a005=(a005-a085);
   a005=(a084*a005);
   a005=(-a005);
@@ -351,9 +349,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a085=(a005/a038);
   a086=(a085*a040);
   a087=arg[0]? arg[0][10] : 0;
-  a088=arg[7]? arg[7][29] : 0;
+  a088=arg[8]? arg[8][29] : 0;
   a088=(a087-a088);
-  a089=arg[7]? arg[7][17] : 0;
+  a089=arg[8]? arg[8][17] : 0;
   a088=(a088-a089);
   a088=(a084*a088);
   a088=(-a088);
@@ -363,9 +361,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a086=(a083+a086);
   a085=(a004*a085);
   a088=arg[0]? arg[0][11] : 0;
-  a089=arg[7]? arg[7][30] : 0;
+  a089=arg[8]? arg[8][30] : 0;
   a089=(a088-a089);
-  a090=arg[7]? arg[7][18] : 0;
+  a090=arg[8]? arg[8][18] : 0;
   a089=(a089-a090);
   a084=(a084*a089);
   a084=(-a084);
@@ -383,11 +381,11 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a084=(a084-a091);
   a084=(a035*a084);
   a091=(a033*a040);
-  a092=GLIDER_CONST(arg[6], P, 5);
+  a092=GLIDER_CONST(arg[7], P, 5);
   a093=arg[0]? arg[0][8] : 0;
-  a094=arg[7]? arg[7][27] : 0;
+  a094=arg[8]? arg[8][27] : 0;
   a094=(a093-a094);
-  a095=arg[7]? arg[7][15] : 0;
+  a095=arg[8]? arg[8][15] : 0;
   a094=(a094-a095);
   a094=(a079*a094);
   a094=(-a094);
@@ -395,11 +393,11 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a093=(a093+a094);
   a094=(a092*a093);
   a095=(a094*a083);
-  a096=GLIDER_CONST(arg[6], P, 3);
+  a096=GLIDER_CONST(arg[7], P, 3);
   a097=arg[0]? arg[0][6] : 0;
-  a098=arg[7]? arg[7][25] : 0;
+  a098=arg[8]? arg[8][25] : 0;
   a098=(a097-a098);
-  a099=arg[7]? arg[7][13] : 0;
+  a099=arg[8]? arg[8][13] : 0;
   a098=(a098-a099);
   a079=(a079*a098);
   a079=(-a079);
@@ -421,20 +419,20 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a099=sqrtf(a099);
   a102=(a102/a099);
   a103=5.0000000000000000e-01f;
-  a104=GLIDER_CONST(arg[6], P, 0);
+  a104=GLIDER_CONST(arg[7], P, 0);
   a104=(a103*a104);
   a104=(a104*a098);
-  a098=GLIDER_CONST(arg[6], P, 2);
+  a098=GLIDER_CONST(arg[7], P, 2);
   a104=(a104*a098);
-  a098=GLIDER_CONST(arg[6], P, 17);
+  a098=GLIDER_CONST(arg[7], P, 17);
   a099=(a035/a099);
   a105=asinf(a099);
   a098=(a098*a105);
   a098=(a104*a098);
   a106=(a102*a098);
-  a107=GLIDER_CONST(arg[6], P, 12);
+  a107=GLIDER_CONST(arg[7], P, 12);
   a101=(a101<a100);
-  a108=GLIDER_CONST(arg[6], P, 13);
+  a108=GLIDER_CONST(arg[7], P, 13);
   a109=atan2f(a093,a097);
   a110=casadi_sq(a109);
   a108=(a108*a110);
@@ -445,7 +443,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a108=(a099*a107);
   a106=(a106-a108);
   a095=(a095+a106);
-  a106=GLIDER_CONST(arg[6], P, 4);
+  a106=GLIDER_CONST(arg[7], P, 4);
   a095=(a095/a106);
   a108=(a091*a095);
   a084=(a084+a108);
@@ -469,8 +467,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a117=(a116*a098);
   a115=(a115+a117);
   a100=(a093/a100);
-  a117=GLIDER_CONST(arg[6], P, 15);
-  a118=GLIDER_CONST(arg[6], P, 16);
+  a117=GLIDER_CONST(arg[7], P, 15);
+  a118=GLIDER_CONST(arg[7], P, 16);
   a118=(a118*a109);
   a118=(a101?a118:0);
   a117=(a117+a118);
@@ -510,7 +508,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a084=(a084+a107);
   a107=arg[3]? arg[3][2] : 0;
   a084=(a084-a107);
-  a107=GLIDER_CONST(arg[4], GAINS, 1);
+  a107=GLIDER_CONST(arg[5], GAINS, 1);
   a117=(a091*a035);
   a098=(a005*a097);
   a117=(a117-a098);
@@ -520,12 +518,12 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a117=(a117-a098);
   a098=(a107*a117);
   a098=(a084+a098);
-  a119=GLIDER_CONST(arg[4], GAINS, 4);
+  a119=GLIDER_CONST(arg[5], GAINS, 4);
   a107=(a107*a019);
   a107=(a117+a107);
   a119=(a119*a107);
   a119=(a098+a119);
-  a120=arg[7]? arg[7][1] : 0;
+  a120=arg[8]? arg[8][1] : 0;
   a120=(a003?a120:0);
   a119=(a119+a120);
   a121=(a048*a119);
@@ -555,7 +553,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a127=(a127?a124:0);
   a129=(a129+a127);
   a121=(a121/a129);
-  a127=GLIDER_CONST(arg[6], P, 18);
+  a127=GLIDER_CONST(arg[7], P, 18);
   a127=(a104*a127);
   a124=(a102*a127);
   a124=(a124/a106);
@@ -620,7 +618,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a141=(a078*a141);
   a046=(a046-a141);
   a046=(a046/a053);
-  a141=GLIDER_CONST(arg[6], P, 14);
+  a141=GLIDER_CONST(arg[7], P, 14);
   a141=(2.f*a141);
   a141=(a104*a141);
   a113=(a113*a141);
@@ -804,7 +802,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a158=(a089*a158);
   a071=(a043*a088);
   a071=(a071*a083);
-  a081=GLIDER_CONST(arg[6], P, 6);
+  a081=GLIDER_CONST(arg[7], P, 6);
   a081=(a081*a083);
   a062=(a081*a088);
   a071=(a071-a062);
@@ -812,28 +810,28 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a062=(a079*a093);
   a094=(a094-a062);
   a071=(a071+a094);
-  a094=GLIDER_CONST(arg[6], P, 21);
+  a094=GLIDER_CONST(arg[7], P, 21);
   a094=(a094*a105);
-  a062=GLIDER_CONST(arg[6], P, 24);
+  a062=GLIDER_CONST(arg[7], P, 24);
   a062=(a062*a083);
   a094=(a094+a062);
   a094=(a104*a094);
   a099=(a099*a094);
-  a062=GLIDER_CONST(arg[6], P, 19);
-  a173=GLIDER_CONST(arg[6], P, 20);
+  a062=GLIDER_CONST(arg[7], P, 19);
+  a173=GLIDER_CONST(arg[7], P, 20);
   a173=(a173*a109);
   a173=(a101?a173:0);
   a062=(a062+a173);
-  a173=GLIDER_CONST(arg[6], P, 25);
+  a173=GLIDER_CONST(arg[7], P, 25);
   a173=(a173*a087);
   a062=(a062+a173);
   a062=(a104*a062);
   a102=(a102*a062);
   a099=(a099+a102);
   a071=(a071+a099);
-  a099=GLIDER_CONST(arg[6], P, 10);
+  a099=GLIDER_CONST(arg[7], P, 10);
   a099=(a099*a039);
-  a039=GLIDER_CONST(arg[6], P, 11);
+  a039=GLIDER_CONST(arg[7], P, 11);
   a039=(a039*a005);
   a099=(a099*a039);
   a071=(a071-a099);
@@ -855,9 +853,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a100=(a100*a062);
   a100=(a101?a100:0);
   a118=(a118-a100);
-  a100=GLIDER_CONST(arg[6], P, 22);
+  a100=GLIDER_CONST(arg[7], P, 22);
   a100=(a100*a105);
-  a105=GLIDER_CONST(arg[6], P, 26);
+  a105=GLIDER_CONST(arg[7], P, 26);
   a105=(a105*a088);
   a100=(a100+a105);
   a100=(a104*a100);
@@ -1148,7 +1146,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a031=(a030*a085);
   a041=(a041+a031);
   a158=(a158+a041);
-  a041=GLIDER_CONST(arg[4], GAINS, 3);
+  a041=GLIDER_CONST(arg[5], GAINS, 3);
   a031=arg[2]? arg[2][3] : 0;
   a028=(a089-a031);
   a157=(a050*a157);
@@ -1157,7 +1155,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a157=(a028+a157);
   a157=(a041*a157);
   a158=(a158+a157);
-  a157=GLIDER_CONST(arg[4], GAINS, 6);
+  a157=GLIDER_CONST(arg[5], GAINS, 6);
   a089=(a072*a089);
   a089=(a089-a031);
   a159=(a149*a159);
@@ -1180,7 +1178,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a041=(a089+a041);
   a157=(a157*a041);
   a157=(a158+a157);
-  a050=arg[7]? arg[7][3] : 0;
+  a050=arg[8]? arg[8][3] : 0;
   a050=(a003?a050:0);
   a157=(a157+a050);
   a157=(a122*a157);
@@ -1188,15 +1186,15 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a119=(a119/a129);
   a157=(a044*a119);
   a145=(a145+a157);
-  a157=GLIDER_CONST(arg[4], GAINS, 2);
+  a157=GLIDER_CONST(arg[5], GAINS, 2);
   a066=(a157*a066);
   a150=(a150+a066);
-  a066=GLIDER_CONST(arg[4], GAINS, 5);
+  a066=GLIDER_CONST(arg[5], GAINS, 5);
   a163=(a157*a068);
   a163=(a112+a163);
   a066=(a066*a163);
   a159=(a150+a066);
-  a031=arg[7]? arg[7][2] : 0;
+  a031=arg[8]? arg[8][2] : 0;
   a031=(a003?a031:0);
   a159=(a159+a031);
   a145=(a145+a159);
@@ -1205,7 +1203,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a152=(a152*a130);
   a152=(-a152);
   a017=(a017?a152:0);
-  a152=GLIDER_CONST(arg[6], P, 23);
+  a152=GLIDER_CONST(arg[7], P, 23);
   a104=(a104*a152);
   a114=(a114*a104);
   a114=(a114/a043);
@@ -1531,13 +1529,13 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a050=(a050<a012);
   a050=(a050==a000);
   a092=(a092&&a050);
-  a050=GLIDER_CONST(arg[5], ROBUST, 8);
+  a050=GLIDER_CONST(arg[6], ROBUST, 8);
   a050=(a002<a050);
   a003=(a003&&a050);
-  a050=arg[7]? arg[7][31] : 0;
+  a050=arg[8]? arg[8][31] : 0;
   a031=(a050<a002);
   a031=(!a031);
-  a120=GLIDER_CONST(arg[5], ROBUST, 10);
+  a120=GLIDER_CONST(arg[6], ROBUST, 10);
   a120=(a000-a120);
   a120=casadi_fmax(a120,a002);
   a153=(a120<a050);
@@ -1552,38 +1550,57 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a031=(a031==a000);
   a092=(a092&&a031);
   a031=(-a121);
+  a120=GLIDER_CONST(arg[6], ROBUST, 11);
+  a153=(a002<a120);
+  a050=arg[4]? arg[4][0] : 0;
+  a131=casadi_fabs(a050);
+  a131=(a131<a012);
+  a153=(a153&&a131);
   a000=(a000-a003);
-  a003=GLIDER_CONST(arg[6], P, 28);
-  a012=(a000*a003);
-  a012=casadi_fmax(a031,a012);
-  a120=GLIDER_CONST(arg[6], P, 29);
-  a000=(a000*a120);
+  a003=GLIDER_CONST(arg[7], P, 28);
+  a131=(a000*a003);
+  a012=(a050-a120);
+  a012=casadi_fmax(a131,a012);
+  a164=GLIDER_CONST(arg[7], P, 29);
+  a000=(a000*a164);
   a012=casadi_fmin(a012,a000);
+  a012=(a153?a012:0);
+  a007=(!a153);
+  a030=(a007?a131:0);
+  a012=(a012+a030);
+  a012=casadi_fmax(a031,a012);
+  a050=(a050+a120);
+  a050=casadi_fmin(a000,a050);
+  a050=casadi_fmax(a050,a131);
+  a153=(a153?a050:0);
+  a007=(a007?a000:0);
+  a153=(a153+a007);
+  a012=casadi_fmin(a012,a153);
   a012=(a092?a012:0);
-  a000=(!a092);
+  a153=(!a092);
   a003=casadi_fmax(a002,a003);
-  a003=casadi_fmin(a003,a120);
-  a003=(a000?a003:0);
+  a003=casadi_fmin(a003,a164);
+  a003=(a153?a003:0);
   a012=(a012+a003);
   if (res[0]!=0) res[0][0]=a012;
-  a003=GLIDER_CONST(arg[6], P, 30);
-  a120=casadi_fmax(a119,a003);
-  a153=GLIDER_CONST(arg[6], P, 31);
-  a120=casadi_fmin(a120,a153);
-  a120=(a092?a120:0);
+  a003=GLIDER_CONST(arg[7], P, 30);
+  a164=casadi_fmax(a119,a003);
+  a007=GLIDER_CONST(arg[7], P, 31);
+  a164=casadi_fmin(a164,a007);
+  a164=(a092?a164:0);
   a003=casadi_fmax(a002,a003);
-  a003=casadi_fmin(a003,a153);
-  a003=(a000?a003:0);
-  a120=(a120+a003);
-  if (res[0]!=0) res[0][1]=a120;
-  a003=GLIDER_CONST(arg[6], P, 32);
-  a153=casadi_fmax(a072,a003);
-  a050=GLIDER_CONST(arg[6], P, 33);
-  a153=casadi_fmin(a153,a050);
-  a092=(a092?a153:0);
+  a003=casadi_fmin(a003,a007);
+  a003=(a153?a003:0);
+  a164=(a164+a003);
+  if (res[0]!=0) res[0][1]=a164;
+  a003=GLIDER_CONST(arg[7], P, 32);
+  a007=casadi_fmax(a072,a003);
+  a000=GLIDER_CONST(arg[7], P, 33);
+  a007=casadi_fmin(a007,a000);
+  a092=(a092?a007:0);
   a003=casadi_fmax(a002,a003);
-  a003=casadi_fmin(a003,a050);
-  a003=(a000?a003:0);
+  a003=casadi_fmin(a003,a000);
+  a003=(a153?a003:0);
   a092=(a092+a003);
   if (res[0]!=0) res[0][2]=a092;
   if (res[1]!=0) res[1][0]=a031;
@@ -1638,10 +1655,10 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a012=casadi_fabs(a012);
   a012=(a002<a012);
   if (res[7]!=0) res[7][0]=a012;
-  a120=(a120-a119);
-  a120=casadi_fabs(a120);
-  a120=(a002<a120);
-  if (res[7]!=0) res[7][1]=a120;
+  a164=(a164-a119);
+  a164=casadi_fabs(a164);
+  a164=(a002<a164);
+  if (res[7]!=0) res[7][1]=a164;
   a092=(a092-a072);
   a092=casadi_fabs(a092);
   a092=(a002<a092);
@@ -1658,7 +1675,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a133=(a133&&a053);
   if (res[7]!=0) res[7][5]=a133;
   if (res[7]!=0) res[7][6]=a060;
-  if (res[7]!=0) res[7][7]=a000;
+  if (res[7]!=0) res[7][7]=a153;
   if (res[8]!=0) res[8][0]=a010;
   if (res[8]!=0) res[8][1]=a008;
   if (res[8]!=0) res[8][2]=a018;
@@ -1681,11 +1698,12 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   1. pd[4]: reference pose [x_d y_d z_d (m), theta_d (rad)]
  *   2. dpd[4]: its first time derivative (m/s, rad/s)
  *   3. ddpd[4]: its second time derivative (m/s^2, rad/s^2)
- *   4. gains[9]: backstepping gains, in manifest order [constant: GLIDER_CONST(.., GAINS, ..); baked as GLIDER_BAKED_GAINS_<i>]
- *   5. robust_gains[11]: the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor) [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
- *   6. p[34]: vehicle parameters and actuator limits, in manifest order [constant: GLIDER_CONST(.., P, ..); baked as GLIDER_BAKED_P_<i>]
- *   7. robust_state[42]: the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the filter's bias estimate
- *   8. dt[1]: control period (s) [constant: GLIDER_CONST(.., DT, ..); baked as GLIDER_BAKED_DT_<i>]
+ *   4. u_ref[3]: the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
+ *   5. gains[9]: backstepping gains, in manifest order [constant: GLIDER_CONST(.., GAINS, ..); baked as GLIDER_BAKED_GAINS_<i>]
+ *   6. robust_gains[12]: the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
+ *   7. p[34]: vehicle parameters and actuator limits, in manifest order [constant: GLIDER_CONST(.., P, ..); baked as GLIDER_BAKED_P_<i>]
+ *   8. robust_state[42]: the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the filter's bias estimate
+ *   9. dt[1]: control period (s) [constant: GLIDER_CONST(.., DT, ..); baked as GLIDER_BAKED_DT_<i>]
  * Outputs (res[i]):
  *   0. u[3]: saturated input [m0 (kg), rp1 (m), delta (rad)]
  *   1. u_raw[3]: unsaturated input
@@ -1696,7 +1714,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8]: diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12]: the filtered state the law used
- * Cost: 1542 CasADi instructions. No work arrays (pass iw = w = 0, mem = 0). Returns 0.
+ * Cost: 1561 CasADi instructions. No work arrays (pass iw = w = 0, mem = 0). Returns 0.
  */
 int glider_controller_robust_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f0(arg, res, iw, w, mem);
@@ -1716,7 +1734,7 @@ void glider_controller_robust_local_incref(void) {
 void glider_controller_robust_local_decref(void) {
 }
 
-casadi_int glider_controller_robust_local_n_in(void) { return 9;}
+casadi_int glider_controller_robust_local_n_in(void) { return 10;}
 
 casadi_int glider_controller_robust_local_n_out(void) { return 9;}
 
@@ -1732,11 +1750,12 @@ const char* glider_controller_robust_local_name_in(casadi_int i) {
     case 1: return "pd";
     case 2: return "dpd";
     case 3: return "ddpd";
-    case 4: return "gains";
-    case 5: return "robust_gains";
-    case 6: return "p";
-    case 7: return "robust_state";
-    case 8: return "dt";
+    case 4: return "u_ref";
+    case 5: return "gains";
+    case 6: return "robust_gains";
+    case 7: return "p";
+    case 8: return "robust_state";
+    case 9: return "dt";
     default: return 0;
   }
 }
@@ -1764,30 +1783,31 @@ const casadi_int* glider_controller_robust_local_sparsity_in(casadi_int i) {
     case 3: return casadi_s1;
     case 4: return casadi_s2;
     case 5: return casadi_s3;
-    case 6: return casadi_s4;
-    case 7: return casadi_s5;
-    case 8: return casadi_s6;
+    case 6: return casadi_s0;
+    case 7: return casadi_s4;
+    case 8: return casadi_s5;
+    case 9: return casadi_s6;
     default: return 0;
   }
 }
 
 const casadi_int* glider_controller_robust_local_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
-    case 1: return casadi_s7;
-    case 2: return casadi_s8;
-    case 3: return casadi_s8;
-    case 4: return casadi_s7;
-    case 5: return casadi_s9;
-    case 6: return casadi_s10;
-    case 7: return casadi_s11;
+    case 0: return casadi_s2;
+    case 1: return casadi_s2;
+    case 2: return casadi_s7;
+    case 3: return casadi_s7;
+    case 4: return casadi_s2;
+    case 5: return casadi_s8;
+    case 6: return casadi_s9;
+    case 7: return casadi_s10;
     case 8: return casadi_s0;
     default: return 0;
   }
 }
 
 int glider_controller_robust_local_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 9;
+  if (sz_arg) *sz_arg = 10;
   if (sz_res) *sz_res = 9;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -1795,7 +1815,7 @@ int glider_controller_robust_local_work(casadi_int *sz_arg, casadi_int* sz_res, 
 }
 
 int glider_controller_robust_local_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 9*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 10*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 9*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);

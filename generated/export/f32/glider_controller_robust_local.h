@@ -37,7 +37,7 @@ const casadi_int* glider_controller_robust_local_sparsity_in(casadi_int i);
 const casadi_int* glider_controller_robust_local_sparsity_out(casadi_int i);
 int glider_controller_robust_local_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 int glider_controller_robust_local_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define glider_controller_robust_local_SZ_ARG 9
+#define glider_controller_robust_local_SZ_ARG 10
 #define glider_controller_robust_local_SZ_RES 9
 #define glider_controller_robust_local_SZ_IW 0
 #define glider_controller_robust_local_SZ_W 0

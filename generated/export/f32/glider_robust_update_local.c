@@ -48,7 +48,6 @@ extern "C" {
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
 #define casadi_s5 CASADI_PREFIX(s5)
-#define casadi_s6 CASADI_PREFIX(s6)
 #define casadi_sq CASADI_PREFIX(sq)
 
 static casadi_real casadi_sq(casadi_real x) { return x*x;}
@@ -97,11 +96,10 @@ static const casadi_int casadi_s0[3] = {42, 1, 1};
 static const casadi_int casadi_s1[3] = {12, 1, 1};
 static const casadi_int casadi_s2[3] = {3, 1, 1};
 static const casadi_int casadi_s3[3] = {3, 5, 1};
-static const casadi_int casadi_s4[3] = {11, 1, 1};
-static const casadi_int casadi_s5[3] = {34, 1, 1};
-static const casadi_int casadi_s6[3] = {1, 1, 1};
+static const casadi_int casadi_s4[3] = {34, 1, 1};
+static const casadi_int casadi_s5[3] = {1, 1, 1};
 
-/* glider_robust_update_local:(robust_state[42],x[12],zeta[3],F[3x5],u[3],robust_gains[11],p[34],dt)->(robust_state_next[42]) */
+/* glider_robust_update_local:(robust_state[42],x[12],zeta[3],F[3x5],u[3],robust_gains[12],p[34],dt)->(robust_state_next[42]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)iw; (void)w; (void)mem;
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
@@ -1780,7 +1778,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   2. zeta[3]: [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3]: the input the actuators applied over the period
- *   5. robust_gains[11]: the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor) [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
+ *   5. robust_gains[12]: the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
  *   6. p[34]: vehicle parameters and actuator limits, in manifest order [constant: GLIDER_CONST(.., P, ..); baked as GLIDER_BAKED_P_<i>]
  *   7. dt[1]: control period (s) [constant: GLIDER_CONST(.., DT, ..); baked as GLIDER_BAKED_DT_<i>]
  * Outputs (res[i]):
@@ -1843,9 +1841,9 @@ const casadi_int* glider_robust_update_local_sparsity_in(casadi_int i) {
     case 2: return casadi_s2;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
-    case 5: return casadi_s4;
-    case 6: return casadi_s5;
-    case 7: return casadi_s6;
+    case 5: return casadi_s1;
+    case 6: return casadi_s4;
+    case 7: return casadi_s5;
     default: return 0;
   }
 }

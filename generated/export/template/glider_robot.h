@@ -181,8 +181,8 @@ enum {
     GLIDER_PID_GAINS_psi_e_ki = 7,
     GLIDER_PID_GAINS_psi_e_kd = 8
 };
-/* robust_gains[11]: w_d tau_angle tau_rate tau_depth tau_velocity k_bias smooth depth_scale m0_shed m0_restore m0_floor */
-#define GLIDER_N_ROBUST_GAINS 11
+/* robust_gains[12]: w_d tau_angle tau_rate tau_depth tau_velocity k_bias smooth depth_scale m0_shed m0_restore m0_floor m0_band */
+#define GLIDER_N_ROBUST_GAINS 12
 enum {
     GLIDER_ROBUST_GAINS_w_d = 0,
     GLIDER_ROBUST_GAINS_tau_angle = 1,
@@ -194,7 +194,8 @@ enum {
     GLIDER_ROBUST_GAINS_depth_scale = 7,
     GLIDER_ROBUST_GAINS_m0_shed = 8,
     GLIDER_ROBUST_GAINS_m0_restore = 9,
-    GLIDER_ROBUST_GAINS_m0_floor = 10
+    GLIDER_ROBUST_GAINS_m0_floor = 10,
+    GLIDER_ROBUST_GAINS_m0_band = 11
 };
 /* pid_state[7]: int_z_e int_xi int_psi_e prev_z_e prev_xi prev_psi_e started */
 #define GLIDER_N_PID_STATE 7
@@ -362,7 +363,9 @@ typedef struct glider_config {
                                                     the hybrid error's planar term fades; 0:
                                                     none), m0_shed, m0_restore (1/s, the
                                                     buoyancy governor's rates; 0: none),
-                                                    m0_floor (at most 1; k_bias too) */
+                                                    m0_floor (at most 1; k_bias too),
+                                                    m0_band (kg, the buoyancy band around
+                                                    ref->u's m0; 0: none) */
 #endif
     glider_real dt;                          /**< control period (s): the observer's RK4 step, the
                                                   PID's sample time, the robust law's period */
@@ -376,6 +379,11 @@ typedef struct glider_reference {
     glider_real pose[GLIDER_N_POSE];       /**< [x_d y_d z_d (m), theta_d (rad)] */
     glider_real pose_dot[GLIDER_N_POSE];   /**< (m/s, rad/s) */
     glider_real pose_ddot[GLIDER_N_POSE];  /**< (m/s^2, rad/s^2) */
+    glider_real u[GLIDER_N_INPUT];         /**< the reference's own input, the virtual copy's
+                                                [m0 (kg), rp1 (m), delta (rad)]: the robust law
+                                                keeps m0 within m0_band of its m0 (the buoyancy
+                                                band); NaN where not known (no band). The other
+                                                laws do not read it. */
 } glider_reference;
 
 /** One evaluation of the controller. */

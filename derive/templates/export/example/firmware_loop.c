@@ -43,6 +43,8 @@ static void reference_at(unsigned long period, glider_reference *ref)
         ref->pose_dot[i] = example_glide_pose_dot[i];
         ref->pose_ddot[i] = 0;
     }
+    for (i = 0; i < GLIDER_N_INPUT; i++)
+        ref->u[i] = example_glide_input[i];  /* the glide's own input (the robust law's band) */
 }
 
 int main(void)

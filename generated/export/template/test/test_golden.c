@@ -94,11 +94,14 @@ static void unload(double *to, const glider_real *from, int n)
     for (i = 0; i < n; i++) to[i] = (double)from[i];
 }
 
+#define GOLDEN_LAW_MEMORY (GLIDER_N_STATE + 3 * GLIDER_N_POSE + GLIDER_N_INPUT) /* a law case's
+                                                        memory: after x and the reference */
 static void reference_of(glider_reference *ref, const double *r)
 {
     load(ref->pose, r, 4);
     load(ref->pose_dot, r + 4, 4);
     load(ref->pose_ddot, r + 8, 4);
+    load(ref->u, r + 12, GLIDER_N_INPUT);
 }
 
 /* The law cases' output blocks (names, sizes, which must match exactly): golden_vectors.h. */
@@ -142,8 +145,8 @@ static void count_advance(void)
     for (k = 0; k < GOLDEN_N_LAW; k++) {
         load(x, golden_law_in[k], GLIDER_N_STATE);
         reference_of(&ref, golden_law_in[k] + GLIDER_N_STATE);
-        load(memory, golden_law_in[k] + 24, GLIDER_N_ROBUST_LOCAL);
-        load(u, golden_law_in[k] + 24 + GLIDER_N_ROBUST_LOCAL, GLIDER_N_INPUT);
+        load(memory, golden_law_in[k] + GOLDEN_LAW_MEMORY, GLIDER_N_ROBUST_LOCAL);
+        load(u, golden_law_in[k] + GOLDEN_LAW_MEMORY + GLIDER_N_ROBUST_LOCAL, GLIDER_N_INPUT);
         (void)glider_robust_law(&glider_vehicle, memory, x, &ref, &out);
         (void)advance(memory, x, &out, u, 1);
     }
@@ -164,8 +167,8 @@ static long test_law(void)
         int status;
         load(x, golden_law_in[k], GLIDER_N_STATE);
         reference_of(&ref, golden_law_in[k] + GLIDER_N_STATE);
-        load(memory, golden_law_in[k] + 24, GLIDER_N_ROBUST_LOCAL);
-        load(u, golden_law_in[k] + 24 + GLIDER_N_ROBUST_LOCAL, GLIDER_N_INPUT);
+        load(memory, golden_law_in[k] + GOLDEN_LAW_MEMORY, GLIDER_N_ROBUST_LOCAL);
+        load(u, golden_law_in[k] + GOLDEN_LAW_MEMORY + GLIDER_N_ROBUST_LOCAL, GLIDER_N_INPUT);
         bench_mark();
         status = glider_robust_law(&glider_vehicle, memory, x, &ref, &out);
         bench_mark();
