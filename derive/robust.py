@@ -29,7 +29,7 @@ delta), with six additions, each switchable at run time by its gain (``symbols.R
    ``1 - s``, where the memory ``s`` grows while the movable mass is held at a limit pushing the
    same way as the buoyancy and shrinks otherwise (:func:`governor_step`): a plant whose pitch
    the mass cannot hold at this speed holds it at a lower one.
-5. **Depth first** (``depth_scale``, off by default): the hybrid error's planar term weighted by
+5. **Depth first** (``depth_scale``): the hybrid error's planar term weighted by
    ``1 / (1 + (z_e / depth_scale)^2)`` (:func:`derive.tracking.tracking`).
 6. **A buoyancy band** (``m0_band``): m0 within ``m0_band`` of the reference's own buoyancy
    ``u_ref[0]`` (the virtual copy's input: the feedforward), inside the governor's limits, so that

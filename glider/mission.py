@@ -172,8 +172,9 @@ class Mission:
     robust : dict
         Overrides of the robust law's settings (``w_d``, the filter's ``tau_angle``,
         ``tau_rate``, ``tau_depth``, ``tau_velocity`` and ``k_bias``, ``smooth``,
-        ``depth_scale``, the buoyancy governor's ``m0_shed``, ``m0_restore``, ``m0_floor``;
-        default: the packaged ones).
+        ``depth_scale``, the buoyancy governor's ``m0_shed``, ``m0_restore``, ``m0_floor``,
+        the buoyancy band's ``m0_band``, centred on guidance's buoyancy; default: the packaged
+        ones).
     guidance : dict
         The copy's dive setting and heading loop (``m0``, ``rp1``, ``heading_gain``,
         ``rate_gain``, ``delta_max``, ``inflexion_lead``).

@@ -324,8 +324,10 @@ def test_depth_first_ends_the_sawtooth_limit_cycle_with_the_vehicle_pump(params)
     first (depth_scale = 0.05 m) the same law tracks to centimetres."""
     copy = Actuators.of(params).slower(0.5)
     runs = {ds: glider.simulate("sawtooth", "bc-robust", params=params, actuators="vehicle",
-                                copy_actuators=copy, robust_gains={"depth_scale": ds}).metrics["rms_after"]
+                                copy_actuators=copy,
+                                robust_gains={"depth_scale": ds, "m0_band": 0.0}).metrics["rms_after"]
             for ds in (0.0, 0.05)}
+    assert RobustGains.default().depth_scale == 0.05                  # the packaged setting
     assert runs[0.0]["z_e"] > 1.0 and runs[0.0]["rho_e"] > 5.0, runs[0.0]
     assert runs[0.05]["z_e"] < 0.01 and runs[0.05]["rho_e"] < 0.05, runs[0.05]
 
@@ -455,7 +457,7 @@ def test_the_buoyancy_band_keeps_m0_near_the_reference_input(params):
 
 def test_the_buoyancy_band_halves_the_sawtooth_pump_loss(params):
     """The nominal plant in still water with full state, the vehicle's actuators and the copy at
-    half their rates (the depth-first test's run): without the band the law holds its buoyancy
+    half their rates (the depth-first test's run, depth first off): without the band the law holds its buoyancy
     at the limit after the start, turns a whole pump stroke late at every reversal and stalls
     (nose one way, buoyancy the other); with the packaged band (m0 within 0.05 kg of the copy's)
     its buoyancy turns with the copy's, and the errors after 150 s fall to at most 3/4 (measured:
@@ -463,7 +465,8 @@ def test_the_buoyancy_band_halves_the_sawtooth_pump_loss(params):
     copy = Actuators.of(params).slower(0.5)
     assert RobustGains.default().m0_band == 0.05
     runs = {b: glider.simulate("sawtooth", "bc-robust", params=params, actuators="vehicle",
-                               copy_actuators=copy, robust_gains={"m0_band": b}).metrics["rms_after"]
+                               copy_actuators=copy,
+                               robust_gains={"m0_band": b, "depth_scale": 0.0}).metrics["rms_after"]
             for b in (0.0, 0.05)}
     assert runs[0.05]["rho_e"] < 0.75 * runs[0.0]["rho_e"], runs
     assert runs[0.05]["z_e"] < 0.75 * runs[0.0]["z_e"], runs
