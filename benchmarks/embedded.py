@@ -282,8 +282,8 @@ def _robust_loop(lib, absolute, scenario: str, case: dict) -> np.ndarray:
         ref = pose.evaluate(x=xc, u=setup.u_copy[k])
         y = measure.evaluate(x=x, noise=setup.noise[k])["y"]
         (x_hat,) = estimate(r_hat, anchor, y, a["obs_gains"])
-        out = law(x_hat, ref["pose"], ref["pose_dot"], ref["pose_ddot"], a["gains"], a["robust_gains"],
-                  a["p"], memory, setup.dt)
+        out = law(x_hat, ref["pose"], ref["pose_dot"], ref["pose_ddot"], setup.u_copy[k], a["gains"],
+                  a["robust_gains"], a["p"], memory, setup.dt)
         u = out[0]
         (memory,) = update(memory, out[8], out[4], out[6], u, a["robust_gains"], a["p"], setup.dt)
         xs[k] = x - shift
