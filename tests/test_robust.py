@@ -457,8 +457,8 @@ def test_the_buoyancy_band_keeps_m0_near_the_reference_input(params):
 
 def test_the_buoyancy_band_halves_the_sawtooth_pump_loss(params):
     """The nominal plant in still water with full state, the vehicle's actuators and the copy at
-    half their rates (the depth-first test's run, depth first off): without the band the law holds its buoyancy
-    at the limit after the start, turns a whole pump stroke late at every reversal and stalls
+    half their rates (the depth-first test's run, depth first off): without the band the law holds
+    its buoyancy at the limit after the start, turns a whole pump stroke late at every reversal and stalls
     (nose one way, buoyancy the other); with the packaged band (m0 within 0.05 kg of the copy's)
     its buoyancy turns with the copy's, and the errors after 150 s fall to at most 3/4 (measured:
     planar 14.6 -> 7.3 m, depth 2.04 -> 1.29 m)."""
