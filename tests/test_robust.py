@@ -378,14 +378,19 @@ def test_the_buoyancy_governor_leaves_the_wrong_branch(params):
     without the governor the robust law ends with m0 and the movable mass at their limits most of
     the time, the pitch too flat and depth lost by metres (4 m RMS after 150 s); with it (the
     packaged settings) m0 is shed until the mass regains the pitch, and depth holds to decimetres
-    (0.3 m), the planar error lower too."""
+    (0.3 m), the planar error lower too. Both without the buoyancy band: with it (0.035 kg), m0
+    never reaches the branch (at most 0.085 kg on this 0.05 kg spiral) and depth holds without the
+    governor as well (3e-6 m)."""
     copy = Actuators.of(params).slower(0.5)
     plant = params.replace(m3=params.m3 * 1.08)
     runs = {shed: glider.simulate("spiral", "bc-robust", params=params, plant_params=plant,
                                   actuators="vehicle", copy_actuators=copy,
-                                  robust_gains={"m0_shed": shed})
+                                  robust_gains={"m0_shed": shed, "m0_band": 0.0})
             for shed in (0.0, RobustGains.default().m0_shed)}
     off, on = runs.values()
+    banded = glider.simulate("spiral", "bc-robust", params=params, plant_params=plant,
+                             actuators="vehicle", copy_actuators=copy, robust_gains={"m0_shed": 0.0})
+    assert banded.metrics["rms_after"]["z_e"] < 0.01, banded.metrics["rms_after"]
     assert off.metrics["rms_after"]["z_e"] > 3.0, off.metrics["rms_after"]
     assert off.metrics["saturated_fraction"]["m0"] > 0.9, off.metrics["saturated_fraction"]
     assert off.metrics["saturated_fraction"]["rp1"] > 0.5, off.metrics["saturated_fraction"]
@@ -459,14 +464,15 @@ def test_the_buoyancy_band_halves_the_sawtooth_pump_loss(params):
     """The nominal plant in still water with full state, the vehicle's actuators and the copy at
     half their rates (the depth-first test's run, depth first off): without the band the law holds
     its buoyancy at the limit after the start, turns a whole pump stroke late at every reversal and stalls
-    (nose one way, buoyancy the other); with the packaged band (m0 within 0.05 kg of the copy's)
+    (nose one way, buoyancy the other); with the packaged band (m0 within 0.035 kg of the copy's)
     its buoyancy turns with the copy's, and the errors after 150 s fall to at most 3/4 (measured:
-    planar 14.6 -> 7.3 m, depth 2.04 -> 1.29 m)."""
+    planar 14.6 -> 6.4 m, depth 2.04 -> 0.88 m)."""
     copy = Actuators.of(params).slower(0.5)
-    assert RobustGains.default().m0_band == 0.05
+    band = RobustGains.default().m0_band
+    assert band == 0.035
     runs = {b: glider.simulate("sawtooth", "bc-robust", params=params, actuators="vehicle",
                                copy_actuators=copy,
                                robust_gains={"m0_band": b, "depth_scale": 0.0}).metrics["rms_after"]
-            for b in (0.0, 0.05)}
-    assert runs[0.05]["rho_e"] < 0.75 * runs[0.0]["rho_e"], runs
-    assert runs[0.05]["z_e"] < 0.75 * runs[0.0]["z_e"], runs
+            for b in (0.0, band)}
+    assert runs[band]["rho_e"] < 0.75 * runs[0.0]["rho_e"], runs
+    assert runs[band]["z_e"] < 0.75 * runs[0.0]["z_e"], runs
