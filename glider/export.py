@@ -80,6 +80,10 @@ EXACT_BLOCKS = {"flags", "started", "status", "applied"}
 LAW_BLOCKS = (("u", 3), ("u_raw", 3), ("errors", 5), ("rates", 5), ("zeta", 3), ("lyapunov", 2),
               ("F", 15), ("flags", 8))
 """The blocks of a law case's output (the robust law's add ``x_seen``, its memory and the status)."""
+REF_WIDTH = 15
+"""A reference row of the golden vectors, as ``glider_reference``: pose[4], pose_dot[4],
+pose_ddot[4], u[3] (a law case's row is x[12], then this, then the robust law's memory and the
+applied input)."""
 
 
 @dataclass(frozen=True)
@@ -298,11 +302,12 @@ class _Oracle:
         self.flag = vector("flags").index("non_finite")
         self.started = vector("robust_local").index("started")
 
-    def law_outputs(self, x, pose, pose_dot, pose_ddot, u_ref, memory=None) -> dict[str, np.ndarray]:
+    def law_outputs(self, x, ref, memory=None) -> dict[str, np.ndarray]:
         """``glider_law`` (``glider_robust_law`` with its memory and the reference's input),
-        without the guard."""
-        extra = {"robust_state": memory, "u_ref": u_ref} if self.robust else {}
-        out = self.law.evaluate(x=x, pd=pose, dpd=pose_dot, ddpd=pose_ddot, **extra)
+        without the guard; ``ref`` is a reference row (:data:`REF_WIDTH`: pose, pose_dot,
+        pose_ddot, u)."""
+        extra = {"robust_state": memory, "u_ref": ref[12:15]} if self.robust else {}
+        out = self.law.evaluate(x=x, pd=ref[0:4], dpd=ref[4:8], ddpd=ref[8:12], **extra)
         return {k: v.ravel(order="F") for k, v in out.items()}
 
     def advance(self, memory, x, zeta, table, u) -> tuple[np.ndarray, int]:
@@ -345,7 +350,7 @@ class _Oracle:
             out = self.pid.evaluate(x=x_hat, pd=ref[0:4], dpd=ref[4:8], pid_state=g["pid_state"])
             out.update(x_seen=x_hat, F=np.zeros(15))
         else:
-            out = self.law_outputs(x_hat, ref[0:4], ref[4:8], ref[8:12], ref[12:15], g["robust"])
+            out = self.law_outputs(x_hat, ref, g["robust"])
         u, flags = out["u"].copy(), out["flags"].copy()
         if flags[self.flag]:
             status |= 1
@@ -478,8 +483,9 @@ def _robust_law_cases(oracle: _Oracle, scenarios, runs, rng, q, limits) -> tuple
     law_in.append(bad)
     n_memory = len(vector("robust_local"))
     for row in law_in:
-        x, ref, memory, u = row[0:12], row[12:27], row[27:27 + n_memory], row[27 + n_memory:30 + n_memory]
-        out = oracle.law_outputs(x, ref[0:4], ref[4:8], ref[8:12], ref[12:15], memory)
+        at = 12 + REF_WIDTH
+        x, ref, memory, u = row[0:12], row[12:at], row[at:at + n_memory], row[at + n_memory:at + n_memory + 3]
+        out = oracle.law_outputs(x, ref, memory)
         status = 1 if out["flags"][oracle.flag] else 0
         nxt, bit = oracle.advance(memory, x, out["zeta"], out["F"], u)
         law_out.append(np.concatenate([out[k] for k in ("u", "u_raw", "errors", "rates", "zeta",
@@ -516,7 +522,7 @@ def _golden_source(params: Params, law: str, law_function: str, update_function:
         bad[5] = math.nan  # psi: the safe input
         law_in.append(bad)
         for row in law_in:
-            out = oracle.law_outputs(row[0:12], row[12:16], row[16:20], row[20:24], row[24:27])
+            out = oracle.law_outputs(row[0:12], row[12:12 + REF_WIDTH])
             law_out.append(np.concatenate([out[k] for k in ("u", "u_raw", "errors", "rates", "zeta",
                                                             "lyapunov", "F", "flags")]))
     sequences = {}
