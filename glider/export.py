@@ -565,6 +565,8 @@ def _golden_source(params: Params, law: str, law_function: str, update_function:
         f"/* The bound: {'float32' if single else 'double'} (glider/export.py). */",
         f"static const double golden_rtol = {rtol!r};", f"static const double golden_atol = {atol!r};",
         f"#define GOLDEN_N_LAW {len(law_in)}",
+        f"#define GOLDEN_LAW_MEMORY {12 + REF_WIDTH}  /* a law case's memory: after x[12] and the "
+        "reference */",
         f"/* a law case's output row: {' '.join(f'{n}[{s}]' for n, s in law_blocks)} */",
         *_block_tables("law", law_blocks),
         f"/* a sequence's row: {' '.join(f'{n}[{s}]' for n, s in blocks)} */",

@@ -74,13 +74,13 @@ int main(void)
     load(ref.pose_ddot, golden_law_in[0] + 20, 4);
     load(ref.u, golden_law_in[0] + 24, GLIDER_N_INPUT);
 #if GLIDER_ROBUST
-    load(memory, golden_law_in[1] + 27, GLIDER_N_ROBUST_LOCAL);  /* a started memory */
+    load(memory, golden_law_in[1] + GOLDEN_LAW_MEMORY, GLIDER_N_ROBUST_LOCAL);  /* a started memory */
     load(x, golden_law_in[1], GLIDER_N_STATE);
     load(ref.pose, golden_law_in[1] + 12, 4);
     load(ref.pose_dot, golden_law_in[1] + 16, 4);
     load(ref.pose_ddot, golden_law_in[1] + 20, 4);
     load(ref.u, golden_law_in[1] + 24, GLIDER_N_INPUT);
-    load(u_applied, golden_law_in[1] + 27 + GLIDER_N_ROBUST_LOCAL, 3);
+    load(u_applied, golden_law_in[1] + GOLDEN_LAW_MEMORY + GLIDER_N_ROBUST_LOCAL, 3);
 #endif
     load(y, golden_bc_y[0], GLIDER_N_MEASUREMENT);
     load(v0, golden_bc_init + GLIDER_N_MEASUREMENT, 3);

@@ -94,8 +94,6 @@ static void unload(double *to, const glider_real *from, int n)
     for (i = 0; i < n; i++) to[i] = (double)from[i];
 }
 
-#define GOLDEN_LAW_MEMORY (GLIDER_N_STATE + 3 * GLIDER_N_POSE + GLIDER_N_INPUT) /* a law case's
-                                                        memory: after x and the reference */
 static void reference_of(glider_reference *ref, const double *r)
 {
     load(ref->pose, r, 4);
