@@ -27,9 +27,25 @@ ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_VEHICLE = ROOT / "glider" / "data" / "vehicles" / "default.toml"
 
 
+def _default_sigint() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
+@pytest.fixture(autouse=True)
+def _sigint_delivered():
+    """Ctrl-C as a terminal delivers it, whatever the test run inherited: a shell without job
+    control starts background commands with SIGINT ignored, and an ignored SIGINT interrupts
+    nothing (the tests below would then see their runs finish)."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
+
+
 def _glider(*args, **kwargs) -> subprocess.Popen:
+    """``glider`` in a subprocess, with SIGINT at its default disposition (see above)."""
     return subprocess.Popen([sys.executable, "-m", "glider", *args], cwd=ROOT,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kwargs)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=_default_sigint, **kwargs)
 
 
 def _vehicle(tmp_path, old: str, new: str) -> Path:
