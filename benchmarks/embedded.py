@@ -285,7 +285,8 @@ def _robust_loop(lib, absolute, scenario: str, case: dict) -> np.ndarray:
         out = law(x_hat, ref["pose"], ref["pose_dot"], ref["pose_ddot"], setup.u_copy[k], a["gains"],
                   a["robust_gains"], a["p"], memory, setup.dt)
         u = out[0]
-        (memory,) = update(memory, out[8], out[4], out[6], u, a["robust_gains"], a["p"], setup.dt)
+        (memory,) = update(memory, out[8], out[4], out[6], u, setup.u_copy[k], a["robust_gains"],
+                           a["p"], setup.dt)
         xs[k] = x - shift
         (r_hat,) = step(r_hat, anchor, y, u, a["p"], a["obs_gains"], setup.dt)
         anchor = y[0:3].astype(dtype).astype(np.float64)

@@ -149,7 +149,8 @@ RGAINS = Arg("robust_gains", kind="robust_gains",
                  "buoyancy band (kg)")
 RSTATE = Arg("robust_state", kind="robust_state",
              doc="the robust law's memory: started, disturbance estimate, estimator zeta, filtered "
-                 "state, the governor's shed fraction, the filter's bias estimate")
+                 "state, the governor's shed fraction, the band's trim ratio, the filter's bias "
+                 "estimate")
 DT_ROBUST = Arg("dt", 1, doc="control period (s)")
 U_REF = U.renamed("u_ref", "the reference's input (the virtual copy's): the centre of the buoyancy "
                            "band; NaN where not known (no band)")
@@ -169,15 +170,16 @@ register(Spec("glider_controller_robust", CONTROL, [X, PD, DPD, DDPD, U_REF, K, 
 register(Spec("glider_robust_update", CONTROL,
               [RSTATE, X.renamed("x_seen", "the filtered state the law used"),
                ZETA, Arg("F", 3, 5, doc="the law's coefficient table"),
-               U.renamed("u", "the input the actuators applied over the period"), RGAINS, P, DT_ROBUST],
+               U.renamed("u", "the input the actuators applied over the period"), U_REF, RGAINS, P,
+               DT_ROBUST],
               [RSTATE.renamed("robust_state_next", "the robust law's memory after the period")],
-              lambda st, xs, z, f, u, g, p, dt: [robust.robust_update(st, xs, z, f, u, g, p, dt)],
-              doc="The robust law's memory after one period (estimator and governor steps with the "
-                  "applied input)."))
+              lambda st, xs, z, f, u, ur, g, p, dt: [robust.robust_update(st, xs, z, f, u, ur, g, p, dt)],
+              doc="The robust law's memory after one period (estimator, governor and band-trim "
+                  "steps with the applied input)."))
 RLOCAL = Arg("robust_state", kind="robust_local",
              doc="the robust law's memory, measurement-centred: started, disturbance estimate, "
                  "estimator zeta, the prediction's offset from the last state given, that state, "
-                 "the governor's shed fraction, the filter's bias estimate")
+                 "the governor's shed fraction, the band's trim ratio, the filter's bias estimate")
 
 
 def _robust_local(x, pd, dpd, ddpd, u_ref, gains, rgains, p, state, dt):
@@ -197,9 +199,11 @@ register(Spec("glider_controller_robust_local", CONTROL,
 register(Spec("glider_robust_update_local", CONTROL,
               [RLOCAL, X.renamed("x", "the state the law was given this period"),
                ZETA, Arg("F", 3, 5, doc="the law's coefficient table"),
-               U.renamed("u", "the input the actuators applied over the period"), RGAINS, P, DT_ROBUST],
+               U.renamed("u", "the input the actuators applied over the period"), U_REF, RGAINS, P,
+               DT_ROBUST],
               [RLOCAL.renamed("robust_state_next", "the robust law's memory after the period")],
-              lambda st, x, z, f, u, g, p, dt: [robust.robust_update_local(st, x, z, f, u, g, p, dt)],
+              lambda st, x, z, f, u, ur, g, p, dt: [robust.robust_update_local(st, x, z, f, u, ur, g, p,
+                                                                                dt)],
               doc="The robust law's measurement-centred memory after one period (estimator step "
                   "with the applied input; the prediction relative to x)."))
 PID_STATE = Arg("pid_state", kind="pid_state", doc="the PID's memory: integrals, previous errors, "

@@ -274,7 +274,7 @@ def closed_loop_step(variant: Variant, s: ca.SX, u_copy: ca.SX, noise: ca.SX, *a
         nxt["pid_state"] = out["pid_state"]
     if variant.law == "bc_robust":
         nxt["robust_state"] = robust.robust_update(blocks["robust_state"], out["x_seen"], out["zeta"],
-                                                   out["F"], u, c["robust_gains"], p, dt)
+                                                   out["F"], u, u_copy, c["robust_gains"], p, dt)
     if variant.feedback == "observer":
         nxt["observer_state"] = obs.observer_step(z_hat, y, u, p, c["obs_gains"], dt)
     if variant.law == "bc_vertical":

@@ -36,7 +36,7 @@ order)."""
 MEMORY_LAW_INPUTS = ("x", "pd", "dpd", "ddpd", "u_ref", "gains", "robust_gains", "p", "robust_state",
                      "dt")
 MEMORY_LAW_OUTPUTS = (*LAW_OUTPUTS, "x_seen")
-UPDATE_INPUTS = ("robust_state", "x", "zeta", "F", "u", "robust_gains", "p", "dt")
+UPDATE_INPUTS = ("robust_state", "x", "zeta", "F", "u", "u_ref", "robust_gains", "p", "dt")
 UPDATE_OUTPUTS = ("robust_state_next",)
 """The signatures of a law with memory (the robust law: the reference's input, its settings, its
 memory and the period in, the state it saw out) and of the update of its memory after the period

@@ -464,7 +464,7 @@ def mission_step(variant, s: ca.SX, u_copy_input: ca.SX, noise: ca.SX, *args: ca
     nxt["copy_actuator"] = u_copy
     if variant.law == "bc_robust":
         updated = robust.robust_update(blocks["robust_state"], out["x_seen"], out["zeta"], out["F"],
-                                       u, c["robust_gains"], p, dt)
+                                       u, u_copy, c["robust_gains"], p, dt)
         nxt["robust_state"] = ca.if_else(frozen, blocks["robust_state"], updated)
     mission_next = ca.vertcat(*(new[name] for name in MISSION_STATE))
     nxt["mission_state"] = mission_next

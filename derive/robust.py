@@ -34,7 +34,11 @@ delta), with six additions, each switchable at run time by its gain (``symbols.R
 6. **A buoyancy band** (``m0_band``): m0 within ``m0_band`` of the reference's own buoyancy
    ``u_ref[0]`` (the virtual copy's input: the feedforward), inside the governor's limits, so that
    the law's buoyancy turns when the reference's does, never a whole pump stroke late
-   (:func:`banded_limits`); a non-finite ``u_ref[0]`` (not known) leaves it out.
+   (:func:`banded_limits`); a non-finite ``u_ref[0]`` (not known) leaves it out. The band's
+   centre is ``u_ref[0] (1 + r)``, where the memory ``r`` learns the plant's trim as a ratio to
+   the reference's buoyancy (``tau_trim``; :func:`trim_step`): a plant that needs more buoyancy
+   than the copy for the same motion (a heavier drag, a head current) gets it, and the band still
+   bounds the law's catching up.
 
 The law is split in two generated functions because the estimator needs the input the actuators
 actually applied: :func:`robust_controller` (the command, from the memory) and
@@ -69,7 +73,8 @@ def _named_parts(s: dict[str, ca.SX]) -> dict[str, ca.SX]:
     return {"started": s["started"],
             "d_hat": ca.vertcat(s["d_hat1"], s["d_hat2"], s["d_hat3"]),
             "zeta_hat": ca.vertcat(s["zeta_hat1"], s["zeta_hat2"], s["zeta_hat3"]),
-            "m0_shed": s["m0_shed"], "bias": ca.vertcat(*(s[n] for n in FILTER_BIAS))}
+            "m0_shed": s["m0_shed"], "m0_ratio": s["m0_ratio"],
+            "bias": ca.vertcat(*(s[n] for n in FILTER_BIAS))}
 
 
 def _restarted_unless(finite: ca.SX, *blocks: ca.SX) -> ca.SX:
@@ -95,17 +100,70 @@ def governed_limits(p_vec: ca.SX, shed: ca.SX) -> tuple[ca.SX, ca.SX]:
             ca.vertcat(keep * upper[0], upper[1], upper[2]))
 
 
-def banded_limits(lower: ca.SX, upper: ca.SX, u_ref: ca.SX,
-                  rgains: ca.SX) -> tuple[ca.SX, ca.SX]:
-    """The limits with m0's narrowed to ``u_ref[0] +- m0_band`` (the buoyancy band): while the
-    band is on (``m0_band > 0``) and the reference's buoyancy ``u_ref[0]`` is finite. Where the
-    band and the limits do not overlap, the limit nearer the band holds (the clip is then that
-    limit); the other inputs' limits are unchanged."""
+def banded_limits(lower: ca.SX, upper: ca.SX, u_ref: ca.SX, rgains: ca.SX,
+                  ratio: ca.SX | float = 0.0) -> tuple[ca.SX, ca.SX]:
+    """The limits with m0's narrowed to ``c +- m0_band`` around the band's centre
+    ``c = u_ref[0] (1 + ratio)`` (the buoyancy band; ``ratio``: the learned trim,
+    :func:`trim_ratio`): while the band is on (``m0_band > 0``) and the reference's buoyancy
+    ``u_ref[0]`` is finite. Where the band and the limits do not overlap, the limit nearer the
+    band holds (the clip is then that limit); the other inputs' limits are unchanged."""
     g = named(rgains, ROBUST_GAINS)
     on = ca.logic_and(g["m0_band"] > 0, ca.fabs(u_ref[0]) < ca.inf)
-    low = ca.if_else(on, ca.fmin(ca.fmax(lower[0], u_ref[0] - g["m0_band"]), upper[0]), lower[0])
-    high = ca.if_else(on, ca.fmax(ca.fmin(upper[0], u_ref[0] + g["m0_band"]), lower[0]), upper[0])
+    centre = u_ref[0] * (1 + ratio)
+    low = ca.if_else(on, ca.fmin(ca.fmax(lower[0], centre - g["m0_band"]), upper[0]), lower[0])
+    high = ca.if_else(on, ca.fmax(ca.fmin(upper[0], centre + g["m0_band"]), lower[0]), upper[0])
     return ca.vertcat(low, lower[1], lower[2]), ca.vertcat(high, upper[1], upper[2])
+
+
+TRIM_RATIO = (-0.5, 1.0)
+"""The range of the band's learned trim ratio: its centre between half and twice the reference's
+buoyancy."""
+
+TRIM_GATE = 0.25
+"""The band's trim is learned only while the reference's buoyancy is at least this fraction of
+m0's upper limit (not through a reversal, where the ratio to a buoyancy near zero means
+nothing)."""
+
+
+def trim_ratio(state_ratio: ca.SX, started: ca.SX, rgains: ca.SX) -> ca.SX:
+    """The trim ratio the band applies: the memory's, clamped to :data:`TRIM_RATIO`, once the
+    memory has started and while the learning is on (``tau_trim > 0``); else 0, so that
+    ``tau_trim = 0`` gives the band centred on the reference's buoyancy whatever the memory
+    holds. A non-finite memory value stays non-finite: the law's finite check meets it with the
+    safe input."""
+    g = named(rgains, ROBUST_GAINS)
+    low, high = TRIM_RATIO
+    clamped = ca.if_else(state_ratio < low, low, ca.if_else(state_ratio > high, high, state_ratio))
+    return ca.if_else(ca.logic_and(started > 0, g["tau_trim"] > 0), clamped, 0)
+
+
+def trim_step(ratio: ca.SX, u: ca.SX, u_ref: ca.SX, rgains: ca.SX, p_vec: ca.SX,
+              dt: ca.SX) -> ca.SX:
+    """One period of the band's trim learning from the applied input ``u``: the ratio moves
+    toward ``u[0] / u_ref[0] - 1`` (what the plant was given, relative to the reference) with
+    ``a = dt / (tau_trim + dt)``, while the band and the learning are on and the reference's
+    buoyancy is finite and at least :data:`TRIM_GATE` of m0's upper limit; else it is held.
+    Clamped to :data:`TRIM_RATIO`. Why: a plant that needs more (less) buoyancy than the copy for
+    the copy's motion keeps its m0 at the band's edge; the centre follows it there, at most
+    ``m0_band`` per ``tau_trim``, so that a lasting need is met and a catch-up stays bounded
+    (docs/robust.md, section 6)."""
+    g = named(rgains, ROBUST_GAINS)
+    _, upper = limits(p_vec)
+    m0_ref = u_ref[0]
+    learning = ca.logic_and(ca.logic_and(g["tau_trim"] > 0, g["m0_band"] > 0),
+                            ca.logic_and(ca.fabs(m0_ref) >= TRIM_GATE * upper[0],
+                                         ca.fabs(m0_ref) < ca.inf))
+    a = dt / (g["tau_trim"] + dt)
+    moved = ratio + a * (u[0] / m0_ref - 1 - ratio)
+    low, high = TRIM_RATIO
+    return ca.fmin(ca.fmax(ca.if_else(learning, moved, ratio), low), high)
+
+
+def _trim(parts: dict[str, ca.SX], u: ca.SX, u_ref: ca.SX, rgains: ca.SX, p_vec: ca.SX,
+          dt: ca.SX) -> tuple[ca.SX, ca.SX]:
+    """The trim ratio applied this period and the next one (both memory forms)."""
+    ratio = trim_ratio(parts["m0_ratio"], parts["started"], rgains)
+    return ratio, trim_step(ratio, u, u_ref, rgains, p_vec, dt)
 
 
 def _shed_top(g: dict[str, ca.SX]) -> ca.SX:
@@ -222,8 +280,9 @@ def _command(seen: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, u_ref: ca.SX, gain
     gamma = -table[:, 4] - k_second * zeta - d_hat
     u_raw, singular, no_root = exact_law(table, gamma, u_simple[2])
     shed = governor_shed(parts["m0_shed"], parts["started"], rgains)
-    lower, upper = banded_limits(*governed_limits(p_vec, shed), u_ref, rgains)
-    finite = all_finite(u_raw, table, zeta, errors, d_hat, seen, shed)
+    ratio = trim_ratio(parts["m0_ratio"], parts["started"], rgains)
+    lower, upper = banded_limits(*governed_limits(p_vec, shed), u_ref, rgains, ratio)
+    finite = all_finite(u_raw, table, zeta, errors, d_hat, seen, shed, ratio)
     u_sat = guarded(ca.fmin(ca.fmax(u_raw, lower), upper), finite, p_vec)
     flags = ca.vertcat(ca.fabs(u_sat - u_raw) > 0, singular, ca.fabs(ca.cos(seen[4])) < COS_FLAG,
                        no_root, near, ca.logic_not(finite))
@@ -231,12 +290,13 @@ def _command(seen: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, u_ref: ca.SX, gain
             "lyapunov": lyapunov(errors, zeta), "F": table, "flags": flags, "x_seen": seen}
 
 
-def robust_update(state: ca.SX, x_seen: ca.SX, zeta: ca.SX, table: ca.SX, u: ca.SX,
+def robust_update(state: ca.SX, x_seen: ca.SX, zeta: ca.SX, table: ca.SX, u: ca.SX, u_ref: ca.SX,
                   rgains: ca.SX, p_vec: ca.SX, dt: ca.SX) -> ca.SX:
     """The robust law's memory after the period: the model's prediction of the next state (one
     RK4 step of the nominal model from the state it used, under the input ``u`` the actuators
     applied, plus the filter's bias estimate :func:`bias_step`), and one Euler step of the
-    disturbance estimator with that input. A non-finite
+    disturbance estimator with that input, the buoyancy governor's and the band's trim
+    (:func:`trim_step`, against the reference's input ``u_ref``). A non-finite
     value (which the law's ``non_finite`` flag has already met with the safe input) restarts
     it."""
     parts = _parts(state)
@@ -245,9 +305,11 @@ def robust_update(state: ca.SX, x_seen: ca.SX, zeta: ca.SX, table: ca.SX, u: ca.
     bias_next = bias_step(parts["bias"], innovation, parts["started"], rgains, dt)
     predicted = rk4_step(x_seen, u, p_vec, dt) + ca.vertcat(0, 0, bias_next)
     shed, shed_next = _governor(parts, u, rgains, p_vec, dt)
-    finite = all_finite(zeta_hat_next, d_hat_next, predicted, shed, shed_next, bias_next)
+    ratio, ratio_next = _trim(parts, u, u_ref, rgains, p_vec, dt)
+    finite = all_finite(zeta_hat_next, d_hat_next, predicted, shed, shed_next, ratio, ratio_next,
+                        bias_next)
     return _restarted_unless(finite, ca.SX(1), d_hat_next, zeta_hat_next, predicted, shed_next,
-                             bias_next)
+                             ratio_next, bias_next)
 
 
 def _estimator_step(parts: dict[str, ca.SX], zeta: ca.SX, table: ca.SX, u: ca.SX, rgains: ca.SX,
@@ -308,7 +370,7 @@ def robust_controller_local(x: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, u_ref:
     return _command(seen, pd, dpd, ddpd, u_ref, gains, rgains, p_vec, parts)
 
 
-def robust_update_local(state: ca.SX, x: ca.SX, zeta: ca.SX, table: ca.SX, u: ca.SX,
+def robust_update_local(state: ca.SX, x: ca.SX, zeta: ca.SX, table: ca.SX, u: ca.SX, u_ref: ca.SX,
                         rgains: ca.SX, p_vec: ca.SX, dt: ca.SX) -> ca.SX:
     """:func:`robust_update` with the measurement-centred memory: from the state ``x`` the law
     was given (it recomputes the seen state from it and the memory), its ``zeta`` and ``F`` and
@@ -323,6 +385,8 @@ def robust_update_local(state: ca.SX, x: ca.SX, zeta: ca.SX, table: ca.SX, u: ca
     bias_next = bias_step(parts["bias"], innovation, parts["started"], rgains, dt)
     offset_next = correction + rk4_increment(seen, u, p_vec, dt) + ca.vertcat(0, 0, bias_next)
     shed, shed_next = _governor(parts, u, rgains, p_vec, dt)
-    finite = all_finite(zeta_hat_next, d_hat_next, offset_next, x, shed, shed_next, bias_next)
+    ratio, ratio_next = _trim(parts, u, u_ref, rgains, p_vec, dt)
+    finite = all_finite(zeta_hat_next, d_hat_next, offset_next, x, shed, shed_next, ratio,
+                        ratio_next, bias_next)
     return _restarted_unless(finite, ca.SX(1), d_hat_next, zeta_hat_next, offset_next, x,
-                             shed_next, bias_next)
+                             shed_next, ratio_next, bias_next)

@@ -45,6 +45,7 @@
 #define casadi_s14 CASADI_PREFIX(s14)
 #define casadi_s15 CASADI_PREFIX(s15)
 #define casadi_s16 CASADI_PREFIX(s16)
+#define casadi_s17 CASADI_PREFIX(s17)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -122,13 +123,14 @@ static const casadi_int casadi_s6[3] = {3, 5, 1};
 static const casadi_int casadi_s7[3] = {3, 9, 1};
 static const casadi_int casadi_s8[3] = {2, 1, 1};
 static const casadi_int casadi_s9[3] = {8, 1, 1};
-static const casadi_int casadi_s10[3] = {30, 1, 1};
-static const casadi_int casadi_s11[3] = {1, 1, 1};
-static const casadi_int casadi_s12[3] = {42, 1, 1};
-static const casadi_int casadi_s13[3] = {7, 1, 1};
-static const casadi_int casadi_s14[3] = {50, 1, 1};
-static const casadi_int casadi_s15[3] = {2, 3, 1};
-static const casadi_int casadi_s16[3] = {2, 4, 1};
+static const casadi_int casadi_s10[3] = {13, 1, 1};
+static const casadi_int casadi_s11[3] = {31, 1, 1};
+static const casadi_int casadi_s12[3] = {1, 1, 1};
+static const casadi_int casadi_s13[3] = {43, 1, 1};
+static const casadi_int casadi_s14[3] = {7, 1, 1};
+static const casadi_int casadi_s15[3] = {50, 1, 1};
+static const casadi_int casadi_s16[3] = {2, 3, 1};
+static const casadi_int casadi_s17[3] = {2, 4, 1};
 
 /* glider_tracking:(x[12],pd[4],dpd[4],gains[9],p[34])->(errors[5],rates[5],zeta[3]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
@@ -3919,7 +3921,7 @@ CASADI_SYMBOL_EXPORT int glider_controller_exact_work_bytes(casadi_int *sz_arg, 
   return 0;
 }
 
-/* glider_controller_robust:(x[12],pd[4],dpd[4],ddpd[4],u_ref[3],gains[9],robust_gains[12],p[34],robust_state[30],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
+/* glider_controller_robust:(x[12],pd[4],dpd[4],ddpd[4],u_ref[3],gains[9],robust_gains[13],p[34],robust_state[31],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -5114,16 +5116,16 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a066=sqrt(a066);
   a031=(a031*a066);
   a159=(a159+a031);
-  a055=(a055*a159);
-  a159=(a092<a001);
-  a031=(a159?a128:0);
-  a159=(!a159);
-  a159=(a159?a126:0);
-  a031=(a031+a159);
-  a031=(a155?a031:0);
+  a159=(a055*a159);
+  a031=(a092<a001);
+  a066=(a031?a128:0);
+  a031=(!a031);
+  a031=(a031?a126:0);
+  a066=(a066+a031);
+  a066=(a155?a066:0);
   a092=(a054?a092:0);
-  a031=(a031+a092);
-  a031=(a055/a031);
+  a066=(a066+a092);
+  a066=(a159/a066);
   a157=(a157*a112);
   a086=(a086+a157);
   a086=(a086+a067);
@@ -5140,28 +5142,28 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a067=(a067?a038:0);
   a092=(a092+a067);
   a086=(a086/a092);
-  a092=(a031+a086);
+  a092=(a066+a086);
   a092=casadi_fabs(a092);
-  a067=casadi_fabs(a055);
+  a067=casadi_fabs(a159);
   a067=(a067<a126);
-  a038=(a055<a001);
+  a038=(a159<a001);
   a128=(a038?a128:0);
   a038=(!a038);
   a038=(a038?a126:0);
   a128=(a128+a038);
   a128=(a067?a128:0);
   a038=(!a067);
-  a038=(a038?a055:0);
+  a038=(a038?a159:0);
   a128=(a128+a038);
   a145=(a145/a128);
   a086=(a145+a086);
   a086=casadi_fabs(a086);
   a092=(a092<a086);
-  a031=(a092?a031:0);
+  a066=(a092?a066:0);
   a092=(!a092);
   a092=(a092?a145:0);
-  a031=(a031+a092);
-  a006=(a006?a031:0);
+  a066=(a066+a092);
+  a006=(a006?a066:0);
   a013=(a013+a006);
   a013=(a054?a013:0);
   a073=(a073+a013);
@@ -5337,79 +5339,100 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a093=(a093&&a051);
   a051=arg[6]? arg[6][8] : 0;
   a051=(a001<a051);
-  a002=(a002&&a051);
-  a051=arg[8]? arg[8][19] : 0;
-  a032=(a051<a001);
-  a032=(!a032);
-  a120=arg[6]? arg[6][10] : 0;
-  a120=(a000-a120);
-  a120=casadi_fmax(a120,a001);
-  a153=(a120<a051);
-  a120=(a153?a120:0);
+  a051=(a002&&a051);
+  a032=arg[8]? arg[8][19] : 0;
+  a120=(a032<a001);
+  a120=(!a120);
+  a153=arg[6]? arg[6][10] : 0;
+  a153=(a000-a153);
+  a153=casadi_fmax(a153,a001);
+  a131=(a153<a032);
+  a153=(a131?a153:0);
+  a131=(!a131);
+  a131=(a131?a032:0);
+  a153=(a153+a131);
+  a120=(a120?a153:0);
+  a051=(a051?a120:0);
+  a120=casadi_fabs(a051);
+  a120=(a120<a013);
+  a120=(a120==a000);
+  a093=(a093&&a120);
+  a120=arg[6]? arg[6][12] : 0;
+  a120=(a001<a120);
+  a002=(a002&&a120);
+  a120=arg[8]? arg[8][20] : 0;
+  a153=(a120<a055);
+  a055=(a153?a055:0);
   a153=(!a153);
-  a153=(a153?a051:0);
-  a120=(a120+a153);
-  a032=(a032?a120:0);
-  a002=(a002?a032:0);
-  a032=casadi_fabs(a002);
-  a032=(a032<a013);
-  a032=(a032==a000);
-  a093=(a093&&a032);
-  a032=(-a121);
-  a120=arg[6]? arg[6][11] : 0;
-  a153=(a001<a120);
-  a051=arg[4]? arg[4][0] : 0;
-  a131=casadi_fabs(a051);
-  a131=(a131<a013);
-  a153=(a153&&a131);
-  a000=(a000-a002);
-  a002=arg[7]? arg[7][28] : 0;
-  a131=(a000*a002);
-  a013=(a051-a120);
-  a013=casadi_fmax(a131,a013);
-  a164=arg[7]? arg[7][29] : 0;
-  a000=(a000*a164);
-  a013=casadi_fmin(a013,a000);
-  a013=(a153?a013:0);
-  a006=(!a153);
-  a031=(a006?a131:0);
-  a013=(a013+a031);
-  a013=casadi_fmax(a032,a013);
-  a051=(a051+a120);
-  a051=casadi_fmin(a000,a051);
-  a051=casadi_fmax(a051,a131);
-  a153=(a153?a051:0);
-  a006=(a006?a000:0);
-  a153=(a153+a006);
-  a013=casadi_fmin(a013,a153);
-  a013=(a093?a013:0);
-  a153=(!a093);
-  a002=casadi_fmax(a001,a002);
+  a131=(a000<a120);
+  a032=(a131?a000:0);
+  a131=(!a131);
+  a131=(a131?a120:0);
+  a032=(a032+a131);
+  a153=(a153?a032:0);
+  a055=(a055+a153);
+  a002=(a002?a055:0);
+  a055=casadi_fabs(a002);
+  a055=(a055<a013);
+  a055=(a055==a000);
+  a093=(a093&&a055);
+  a055=(-a121);
+  a153=arg[6]? arg[6][11] : 0;
+  a032=(a001<a153);
+  a131=arg[4]? arg[4][0] : 0;
+  a120=casadi_fabs(a131);
+  a120=(a120<a013);
+  a032=(a032&&a120);
+  a051=(a000-a051);
+  a120=arg[7]? arg[7][28] : 0;
+  a013=(a051*a120);
+  a000=(a000+a002);
+  a131=(a131*a000);
+  a000=(a131-a153);
+  a000=casadi_fmax(a013,a000);
+  a002=arg[7]? arg[7][29] : 0;
+  a051=(a051*a002);
+  a000=casadi_fmin(a000,a051);
+  a000=(a032?a000:0);
+  a164=(!a032);
+  a006=(a164?a013:0);
+  a000=(a000+a006);
+  a000=casadi_fmax(a055,a000);
+  a131=(a131+a153);
+  a131=casadi_fmin(a051,a131);
+  a131=casadi_fmax(a131,a013);
+  a032=(a032?a131:0);
+  a164=(a164?a051:0);
+  a032=(a032+a164);
+  a000=casadi_fmin(a000,a032);
+  a000=(a093?a000:0);
+  a032=(!a093);
+  a120=casadi_fmax(a001,a120);
+  a120=casadi_fmin(a120,a002);
+  a120=(a032?a120:0);
+  a000=(a000+a120);
+  if (res[0]!=0) res[0][0]=a000;
+  a120=arg[7]? arg[7][30] : 0;
+  a002=casadi_fmax(a119,a120);
+  a164=arg[7]? arg[7][31] : 0;
   a002=casadi_fmin(a002,a164);
-  a002=(a153?a002:0);
-  a013=(a013+a002);
-  if (res[0]!=0) res[0][0]=a013;
-  a002=arg[7]? arg[7][30] : 0;
-  a164=casadi_fmax(a119,a002);
-  a006=arg[7]? arg[7][31] : 0;
-  a164=casadi_fmin(a164,a006);
-  a164=(a093?a164:0);
-  a002=casadi_fmax(a001,a002);
-  a002=casadi_fmin(a002,a006);
-  a002=(a153?a002:0);
-  a164=(a164+a002);
-  if (res[0]!=0) res[0][1]=a164;
-  a002=arg[7]? arg[7][32] : 0;
-  a006=casadi_fmax(a073,a002);
-  a000=arg[7]? arg[7][33] : 0;
-  a006=casadi_fmin(a006,a000);
-  a093=(a093?a006:0);
-  a002=casadi_fmax(a001,a002);
-  a002=casadi_fmin(a002,a000);
-  a002=(a153?a002:0);
-  a093=(a093+a002);
+  a002=(a093?a002:0);
+  a120=casadi_fmax(a001,a120);
+  a120=casadi_fmin(a120,a164);
+  a120=(a032?a120:0);
+  a002=(a002+a120);
+  if (res[0]!=0) res[0][1]=a002;
+  a120=arg[7]? arg[7][32] : 0;
+  a164=casadi_fmax(a073,a120);
+  a051=arg[7]? arg[7][33] : 0;
+  a164=casadi_fmin(a164,a051);
+  a093=(a093?a164:0);
+  a120=casadi_fmax(a001,a120);
+  a120=casadi_fmin(a120,a051);
+  a120=(a032?a120:0);
+  a093=(a093+a120);
   if (res[0]!=0) res[0][2]=a093;
-  if (res[1]!=0) res[1][0]=a032;
+  if (res[1]!=0) res[1][0]=a055;
   if (res[1]!=0) res[1][1]=a119;
   if (res[1]!=0) res[1][2]=a073;
   if (res[2]!=0) res[2][0]=a053;
@@ -5457,14 +5480,14 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[6]!=0) res[6][12]=a099;
   if (res[6]!=0) res[6][13]=a150;
   if (res[6]!=0) res[6][14]=a158;
-  a013=(a013+a121);
-  a013=casadi_fabs(a013);
-  a013=(a001<a013);
-  if (res[7]!=0) res[7][0]=a013;
-  a164=(a164-a119);
-  a164=casadi_fabs(a164);
-  a164=(a001<a164);
-  if (res[7]!=0) res[7][1]=a164;
+  a000=(a000+a121);
+  a000=casadi_fabs(a000);
+  a000=(a001<a000);
+  if (res[7]!=0) res[7][0]=a000;
+  a002=(a002-a119);
+  a002=casadi_fabs(a002);
+  a002=(a001<a002);
+  if (res[7]!=0) res[7][1]=a002;
   a093=(a093-a073);
   a093=casadi_fabs(a093);
   a093=(a001<a093);
@@ -5481,7 +5504,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a133=(a133&&a054);
   if (res[7]!=0) res[7][5]=a133;
   if (res[7]!=0) res[7][6]=a061;
-  if (res[7]!=0) res[7][7]=a153;
+  if (res[7]!=0) res[7][7]=a032;
   if (res[8]!=0) res[8][0]=a012;
   if (res[8]!=0) res[8][1]=a010;
   if (res[8]!=0) res[8][2]=a019;
@@ -5506,9 +5529,9 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
  *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
  *   5. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   6. robust_gains[12] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
+ *   6. robust_gains[13] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
- *   8. robust_state[30] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction, the filter's bias estimate
+ *   8. robust_state[31] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
  *   9. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. u[3] (vector 'input'): saturated input [m0 (kg), rp1 (m), delta (rad)]
@@ -5520,7 +5543,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1558 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 174. Returns 0 on success.
+ * Cost: 1579 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 174. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_controller_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f4(arg, res, iw, w, mem);
@@ -5588,10 +5611,10 @@ CASADI_SYMBOL_EXPORT const casadi_int* glider_controller_robust_sparsity_in(casa
     case 3: return casadi_s1;
     case 4: return casadi_s5;
     case 5: return casadi_s2;
-    case 6: return casadi_s0;
+    case 6: return casadi_s10;
     case 7: return casadi_s3;
-    case 8: return casadi_s10;
-    case 9: return casadi_s11;
+    case 8: return casadi_s11;
+    case 9: return casadi_s12;
     default: return 0;
   }
 }
@@ -5627,7 +5650,7 @@ CASADI_SYMBOL_EXPORT int glider_controller_robust_work_bytes(casadi_int *sz_arg,
   return 0;
 }
 
-/* glider_robust_update:(robust_state[30],x_seen[12],zeta[3],F[3x5],u[3],robust_gains[12],p[34],dt)->(robust_state_next[30]) */
+/* glider_robust_update:(robust_state[31],x_seen[12],zeta[3],F[3x5],u[3],u_ref[3],robust_gains[13],p[34],dt)->(robust_state_next[31]) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -5651,7 +5674,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a005=arg[2]? arg[2][0] : 0;
   a006=(a004?a005:0);
   a003=(a003+a006);
-  a006=arg[7]? arg[7][0] : 0;
+  a006=arg[8]? arg[8][0] : 0;
   a007=arg[3]? arg[3][12] : 0;
   a008=arg[3]? arg[3][0] : 0;
   a009=arg[4]? arg[4][0] : 0;
@@ -5672,7 +5695,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a008=arg[0]? arg[0][1] : 0;
   a008=(a002?a008:0);
   a007=(a007+a008);
-  a013=arg[5]? arg[5][0] : 0;
+  a013=arg[6]? arg[6][0] : 0;
   a014=(2.*a013);
   a005=(a005-a003);
   a015=(a014*a005);
@@ -5826,14 +5849,14 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a042=(a004+a042);
   a043=cos(a042);
   a044=(a040*a043);
-  a045=arg[6]? arg[6][4] : 0;
+  a045=arg[7]? arg[7][4] : 0;
   a046=(a045*a031);
   a047=(a046*a039);
-  a048=arg[6]? arg[6][5] : 0;
+  a048=arg[7]? arg[7][5] : 0;
   a049=(a048*a025);
   a050=(a049*a035);
   a047=(a047-a050);
-  a050=arg[6]? arg[6][1] : 0;
+  a050=arg[7]? arg[7][1] : 0;
   a051=(a009*a050);
   a052=(a051*a024);
   a047=(a047-a052);
@@ -5859,38 +5882,38 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a054=sqrt(a054);
   a055=(a055/a054);
   a058=(a059*a055);
-  a060=arg[6]? arg[6][0] : 0;
+  a060=arg[7]? arg[7][0] : 0;
   a028=(a028*a060);
   a053=(a028*a053);
-  a060=arg[6]? arg[6][2] : 0;
+  a060=arg[7]? arg[7][2] : 0;
   a053=(a053*a060);
-  a061=arg[6]? arg[6][12] : 0;
-  a062=arg[6]? arg[6][13] : 0;
+  a061=arg[7]? arg[7][12] : 0;
+  a062=arg[7]? arg[7][13] : 0;
   a063=atan2(a025,a023);
   a064=casadi_sq(a063);
   a064=(a062*a064);
   a064=(a056?a064:0);
   a064=(a056?a064:0);
   a064=(a061+a064);
-  a065=arg[6]? arg[6][14] : 0;
+  a065=arg[7]? arg[7][14] : 0;
   a065=(a065*a010);
   a064=(a064+a065);
   a064=(a053*a064);
   a010=(a058*a064);
   a054=(a031/a054);
   a066=(a059*a054);
-  a067=arg[6]? arg[6][17] : 0;
+  a067=arg[7]? arg[7][17] : 0;
   a068=asin(a054);
   a069=(a067*a068);
-  a070=arg[6]? arg[6][18] : 0;
+  a070=arg[7]? arg[7][18] : 0;
   a070=(a070*a012);
   a069=(a069+a070);
   a069=(a053*a069);
   a071=(a066*a069);
   a010=(a010+a071);
   a057=(a025/a057);
-  a071=arg[6]? arg[6][15] : 0;
-  a072=arg[6]? arg[6][16] : 0;
+  a071=arg[7]? arg[7][15] : 0;
+  a072=arg[7]? arg[7][16] : 0;
   a073=(a072*a063);
   a073=(a056?a073:0);
   a073=(a071+a073);
@@ -5900,7 +5923,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a074=(a056?a074:0);
   a010=(a010+a074);
   a047=(a047-a010);
-  a010=arg[6]? arg[6][3] : 0;
+  a010=arg[7]? arg[7][3] : 0;
   a047=(a047/a010);
   a074=(a032*a047);
   a074=(a023+a074);
@@ -5978,10 +6001,10 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a044=(a044?a043:0);
   a073=(a073+a044);
   a044=(a078/a073);
-  a079=arg[6]? arg[6][8] : 0;
+  a079=arg[7]? arg[7][8] : 0;
   a069=(a079*a039);
   a087=(a069*a076);
-  a088=arg[6]? arg[6][6] : 0;
+  a088=arg[7]? arg[7][6] : 0;
   a089=(a088*a076);
   a090=(a089*a039);
   a087=(a087-a090);
@@ -5989,37 +6012,37 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a091=(a081*a025);
   a090=(a090-a091);
   a087=(a087+a090);
-  a090=arg[6]? arg[6][21] : 0;
+  a090=arg[7]? arg[7][21] : 0;
   a091=(a090*a068);
-  a092=arg[6]? arg[6][24] : 0;
+  a092=arg[7]? arg[7][24] : 0;
   a093=(a092*a076);
   a091=(a091+a093);
   a091=(a053*a091);
   a054=(a054*a091);
-  a093=arg[6]? arg[6][19] : 0;
-  a094=arg[6]? arg[6][20] : 0;
+  a093=arg[7]? arg[7][19] : 0;
+  a094=arg[7]? arg[7][20] : 0;
   a063=(a094*a063);
   a063=(a056?a063:0);
   a063=(a093+a063);
-  a095=arg[6]? arg[6][25] : 0;
+  a095=arg[7]? arg[7][25] : 0;
   a096=(a095*a035);
   a063=(a063+a096);
   a063=(a053*a063);
   a055=(a055*a063);
   a054=(a054+a055);
   a087=(a087+a054);
-  a054=arg[6]? arg[6][10] : 0;
+  a054=arg[7]? arg[7][10] : 0;
   a054=(a054*a050);
-  a055=arg[6]? arg[6][11] : 0;
+  a055=arg[7]? arg[7][11] : 0;
   a096=(a055*a024);
   a096=(a054*a096);
   a087=(a087-a096);
-  a096=arg[6]? arg[6][9] : 0;
+  a096=arg[7]? arg[7][9] : 0;
   a096=(a096*a050);
   a084=(a011*a084);
   a084=(a096*a084);
   a087=(a087-a084);
-  a084=arg[6]? arg[6][7] : 0;
+  a084=arg[7]? arg[7][7] : 0;
   a087=(a087/a084);
   a050=(a032*a087);
   a050=(a035+a050);
@@ -6038,12 +6061,12 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a086=(a086*a063);
   a086=(a056?a086:0);
   a085=(a085-a086);
-  a086=arg[6]? arg[6][22] : 0;
+  a086=arg[7]? arg[7][22] : 0;
   a068=(a086*a068);
-  a081=arg[6]? arg[6][26] : 0;
+  a081=arg[7]? arg[7][26] : 0;
   a099=(a081*a039);
   a068=(a068+a099);
-  a099=arg[6]? arg[6][23] : 0;
+  a099=arg[7]? arg[7][23] : 0;
   a099=(a099*a012);
   a068=(a068+a099);
   a053=(a053*a068);
@@ -6540,11 +6563,11 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a027=(a027+a056);
   a027=(a020*a027);
   a027=(a082+a027);
-  a056=arg[5]? arg[5][5] : 0;
+  a056=arg[6]? arg[6][5] : 0;
   a100=(a001<a056);
   a100=(a002&&a100);
-  a073=arg[0]? arg[0][20] : 0;
-  a078=arg[5]? arg[5][3] : 0;
+  a073=arg[0]? arg[0][21] : 0;
+  a078=arg[6]? arg[6][3] : 0;
   a078=(a078+a006);
   a078=(a006/a078);
   a078=(a056*a078);
@@ -6662,8 +6685,8 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a077=(a077+a136);
   a077=(a020*a077);
   a077=(a026+a077);
-  a136=arg[0]? arg[0][21] : 0;
-  a129=arg[5]? arg[5][1] : 0;
+  a136=arg[0]? arg[0][22] : 0;
+  a129=arg[6]? arg[6][1] : 0;
   a129=(a129+a006);
   a129=(a006/a129);
   a129=(a056*a129);
@@ -6687,7 +6710,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a041=(a041+a116);
   a041=(a020*a041);
   a041=(a004+a041);
-  a116=arg[0]? arg[0][22] : 0;
+  a116=arg[0]? arg[0][23] : 0;
   a068=arg[0]? arg[0][11] : 0;
   a004=(a004-a068);
   a004=(a129*a004);
@@ -6710,7 +6733,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a033=(a033+a101);
   a033=(a020*a033);
   a033=(a017+a033);
-  a101=arg[0]? arg[0][23] : 0;
+  a101=arg[0]? arg[0][24] : 0;
   a036=arg[0]? arg[0][12] : 0;
   a017=(a017-a036);
   a036=sin(a017);
@@ -6789,8 +6812,8 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a047=(a047+a103);
   a047=(a020*a047);
   a047=(a023+a047);
-  a103=arg[0]? arg[0][24] : 0;
-  a065=arg[5]? arg[5][4] : 0;
+  a103=arg[0]? arg[0][25] : 0;
+  a065=arg[6]? arg[6][4] : 0;
   a065=(a065+a006);
   a065=(a006/a065);
   a065=(a056*a065);
@@ -6823,7 +6846,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a080=(a080+a109);
   a080=(a020*a080);
   a080=(a031+a080);
-  a109=arg[0]? arg[0][25] : 0;
+  a109=arg[0]? arg[0][26] : 0;
   a045=arg[0]? arg[0][14] : 0;
   a031=(a031-a045);
   a031=(a065*a031);
@@ -6859,7 +6882,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a075=(a075+a139);
   a075=(a020*a075);
   a075=(a025+a075);
-  a139=arg[0]? arg[0][26] : 0;
+  a139=arg[0]? arg[0][27] : 0;
   a048=arg[0]? arg[0][15] : 0;
   a025=(a025-a048);
   a065=(a065*a025);
@@ -6912,8 +6935,8 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a098=(a098+a107);
   a098=(a020*a098);
   a098=(a076+a098);
-  a107=arg[0]? arg[0][27] : 0;
-  a017=arg[5]? arg[5][2] : 0;
+  a107=arg[0]? arg[0][28] : 0;
+  a017=arg[6]? arg[6][2] : 0;
   a017=(a017+a006);
   a017=(a006/a017);
   a056=(a056*a017);
@@ -6953,7 +6976,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a087=(a087+a065);
   a087=(a020*a087);
   a087=(a035+a087);
-  a065=arg[0]? arg[0][28] : 0;
+  a065=arg[0]? arg[0][29] : 0;
   a084=arg[0]? arg[0][17] : 0;
   a035=(a035-a084);
   a035=(a056*a035);
@@ -6990,7 +7013,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a089=(a089+a088);
   a020=(a020*a089);
   a020=(a039+a020);
-  a089=arg[0]? arg[0][29] : 0;
+  a089=arg[0]? arg[0][30] : 0;
   a088=arg[0]? arg[0][18] : 0;
   a039=(a039-a088);
   a056=(a056*a039);
@@ -7001,94 +7024,143 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a089=(a089<a015);
   a089=(a089==a000);
   a007=(a007&&a089);
-  a089=arg[5]? arg[5][8] : 0;
+  a089=arg[6]? arg[6][8] : 0;
   a056=(a001<a089);
-  a002=(a002&&a056);
-  a056=arg[0]? arg[0][19] : 0;
-  a039=(a056<a001);
-  a039=(!a039);
-  a088=arg[5]? arg[5][10] : 0;
-  a088=(a000-a088);
-  a088=casadi_fmax(a088,a001);
-  a079=(a088<a056);
-  a096=(a079?a088:0);
-  a079=(!a079);
-  a079=(a079?a056:0);
-  a096=(a096+a079);
-  a039=(a039?a096:0);
-  a002=(a002?a039:0);
-  a039=casadi_fabs(a002);
-  a039=(a039<a015);
-  a039=(a039==a000);
-  a007=(a007&&a039);
-  a039=arg[6]? arg[6][31] : 0;
-  a096=1.0000000000000000e-03;
-  a079=arg[6]? arg[6][30] : 0;
-  a056=(a039-a079);
-  a096=(a096*a056);
-  a039=(a039-a096);
-  a039=(a039<=a011);
-  a056=(a001<a009);
-  a039=(a039&&a056);
-  a079=(a079+a096);
-  a011=(a011<=a079);
-  a009=(a009<a001);
-  a011=(a011&&a009);
-  a039=(a039||a011);
-  a089=(a039?a089:0);
-  a039=(!a039);
-  a011=arg[5]? arg[5][9] : 0;
+  a056=(a002&&a056);
+  a039=arg[0]? arg[0][19] : 0;
+  a088=(a039<a001);
+  a088=(!a088);
+  a079=arg[6]? arg[6][10] : 0;
+  a079=(a000-a079);
+  a079=casadi_fmax(a079,a001);
+  a096=(a079<a039);
+  a110=(a096?a079:0);
+  a096=(!a096);
+  a096=(a096?a039:0);
+  a110=(a110+a096);
+  a088=(a088?a110:0);
+  a056=(a056?a088:0);
+  a088=casadi_fabs(a056);
+  a088=(a088<a015);
+  a088=(a088==a000);
+  a007=(a007&&a088);
+  a088=arg[7]? arg[7][31] : 0;
+  a110=1.0000000000000000e-03;
+  a096=arg[7]? arg[7][30] : 0;
+  a039=(a088-a096);
+  a110=(a110*a039);
+  a088=(a088-a110);
+  a088=(a088<=a011);
+  a039=(a001<a009);
+  a088=(a088&&a039);
+  a096=(a096+a110);
+  a011=(a011<=a096);
+  a096=(a009<a001);
+  a011=(a011&&a096);
+  a088=(a088||a011);
+  a089=(a088?a089:0);
+  a088=(!a088);
+  a011=arg[6]? arg[6][9] : 0;
   a011=(-a011);
-  a039=(a039?a011:0);
-  a089=(a089+a039);
-  a006=(a006*a089);
-  a002=(a002+a006);
-  a002=casadi_fmax(a002,a001);
-  a002=casadi_fmin(a002,a088);
-  a088=casadi_fabs(a002);
-  a088=(a088<a015);
-  a088=(a088==a000);
-  a007=(a007&&a088);
-  a088=casadi_fabs(a073);
-  a088=(a088<a015);
-  a088=(a088==a000);
-  a007=(a007&&a088);
-  a088=casadi_fabs(a136);
-  a088=(a088<a015);
-  a088=(a088==a000);
-  a007=(a007&&a088);
-  a088=casadi_fabs(a116);
-  a088=(a088<a015);
-  a088=(a088==a000);
-  a007=(a007&&a088);
-  a088=casadi_fabs(a101);
-  a088=(a088<a015);
-  a088=(a088==a000);
-  a007=(a007&&a088);
-  a088=casadi_fabs(a103);
-  a088=(a088<a015);
-  a088=(a088==a000);
-  a007=(a007&&a088);
-  a088=casadi_fabs(a109);
-  a088=(a088<a015);
-  a088=(a088==a000);
-  a007=(a007&&a088);
-  a088=casadi_fabs(a139);
-  a088=(a088<a015);
-  a088=(a088==a000);
-  a007=(a007&&a088);
-  a088=casadi_fabs(a107);
-  a088=(a088<a015);
-  a088=(a088==a000);
-  a007=(a007&&a088);
-  a088=casadi_fabs(a065);
-  a088=(a088<a015);
-  a088=(a088==a000);
-  a007=(a007&&a088);
-  a088=casadi_fabs(a100);
-  a088=(a088<a015);
-  a088=(a088==a000);
-  a007=(a007&&a088);
+  a088=(a088?a011:0);
+  a089=(a089+a088);
+  a089=(a006*a089);
+  a056=(a056+a089);
+  a056=casadi_fmax(a056,a001);
+  a056=casadi_fmin(a056,a079);
+  a079=casadi_fabs(a056);
+  a079=(a079<a015);
+  a079=(a079==a000);
+  a007=(a007&&a079);
+  a079=arg[6]? arg[6][12] : 0;
+  a089=(a001<a079);
+  a002=(a002&&a089);
+  a088=arg[0]? arg[0][20] : 0;
+  a011=-5.0000000000000000e-01;
+  a096=(a088<a011);
+  a110=(a096?a011:0);
+  a096=(!a096);
+  a039=(a000<a088);
+  a051=(a039?a000:0);
+  a039=(!a039);
+  a039=(a039?a088:0);
+  a051=(a051+a039);
+  a096=(a096?a051:0);
+  a110=(a110+a096);
+  a002=(a002?a110:0);
+  a110=casadi_fabs(a002);
+  a110=(a110<a015);
+  a110=(a110==a000);
+  a007=(a007&&a110);
+  a110=arg[6]? arg[6][11] : 0;
+  a001=(a001<a110);
+  a089=(a089&&a001);
+  a001=2.5000000000000000e-01;
+  a110=arg[7]? arg[7][29] : 0;
+  a001=(a001*a110);
+  a110=arg[5]? arg[5][0] : 0;
+  a096=casadi_fabs(a110);
+  a001=(a001<=a096);
+  a096=(a096<a015);
+  a001=(a001&&a096);
+  a089=(a089&&a001);
+  a079=(a079+a006);
+  a006=(a006/a079);
+  a009=(a009/a110);
+  a009=(a009-a000);
+  a009=(a009-a002);
+  a006=(a006*a009);
+  a006=(a002+a006);
+  a006=(a089?a006:0);
+  a089=(!a089);
+  a089=(a089?a002:0);
+  a006=(a006+a089);
+  a006=casadi_fmax(a006,a011);
+  a006=casadi_fmin(a006,a000);
+  a011=casadi_fabs(a006);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a073);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a136);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a116);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a101);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a103);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a109);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a139);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a107);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a065);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a100);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
   a000=(a007?a000:0);
   if (res[0]!=0) res[0][0]=a000;
   a008=(a007?a008:0);
@@ -7127,45 +7199,48 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][17]=a087;
   a020=(a007?a020:0);
   if (res[0]!=0) res[0][18]=a020;
-  a002=(a007?a002:0);
-  if (res[0]!=0) res[0][19]=a002;
+  a056=(a007?a056:0);
+  if (res[0]!=0) res[0][19]=a056;
+  a006=(a007?a006:0);
+  if (res[0]!=0) res[0][20]=a006;
   a073=(a007?a073:0);
-  if (res[0]!=0) res[0][20]=a073;
+  if (res[0]!=0) res[0][21]=a073;
   a136=(a007?a136:0);
-  if (res[0]!=0) res[0][21]=a136;
+  if (res[0]!=0) res[0][22]=a136;
   a116=(a007?a116:0);
-  if (res[0]!=0) res[0][22]=a116;
+  if (res[0]!=0) res[0][23]=a116;
   a101=(a007?a101:0);
-  if (res[0]!=0) res[0][23]=a101;
+  if (res[0]!=0) res[0][24]=a101;
   a103=(a007?a103:0);
-  if (res[0]!=0) res[0][24]=a103;
+  if (res[0]!=0) res[0][25]=a103;
   a109=(a007?a109:0);
-  if (res[0]!=0) res[0][25]=a109;
+  if (res[0]!=0) res[0][26]=a109;
   a139=(a007?a139:0);
-  if (res[0]!=0) res[0][26]=a139;
+  if (res[0]!=0) res[0][27]=a139;
   a107=(a007?a107:0);
-  if (res[0]!=0) res[0][27]=a107;
+  if (res[0]!=0) res[0][28]=a107;
   a065=(a007?a065:0);
-  if (res[0]!=0) res[0][28]=a065;
+  if (res[0]!=0) res[0][29]=a065;
   a007=(a007?a100:0);
-  if (res[0]!=0) res[0][29]=a007;
+  if (res[0]!=0) res[0][30]=a007;
   return 0;
 }
 
 /*
- * glider_robust_update: The robust law's memory after one period (estimator and governor steps with the applied input).
+ * glider_robust_update: The robust law's memory after one period (estimator, governor and band-trim steps with the applied input).
  * Inputs (arg[i], dense, column-major):
- *   0. robust_state[30] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction, the filter's bias estimate
+ *   0. robust_state[31] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
  *   1. x_seen[12] (vector 'state'): the filtered state the law used
  *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
- *   5. robust_gains[12] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
- *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
- *   7. dt[1]: control period (s)
+ *   5. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
+ *   6. robust_gains[13] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
+ *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
+ *   8. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. robust_state_next[30] (vector 'robust_state'): the robust law's memory after the period
- * Cost: 1508 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 140. Returns 0 on success.
+ *   0. robust_state_next[31] (vector 'robust_state'): the robust law's memory after the period
+ * Cost: 1559 CasADi instructions. Work: sz_arg 9, sz_res 1, sz_iw 0, sz_w 140. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_robust_update(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f5(arg, res, iw, w, mem);
@@ -7184,7 +7259,7 @@ CASADI_SYMBOL_EXPORT void glider_robust_update_incref(void) {
 CASADI_SYMBOL_EXPORT void glider_robust_update_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int glider_robust_update_n_in(void) { return 8;}
+CASADI_SYMBOL_EXPORT casadi_int glider_robust_update_n_in(void) { return 9;}
 
 CASADI_SYMBOL_EXPORT casadi_int glider_robust_update_n_out(void) { return 1;}
 
@@ -7201,9 +7276,10 @@ CASADI_SYMBOL_EXPORT const char* glider_robust_update_name_in(casadi_int i) {
     case 2: return "zeta";
     case 3: return "F";
     case 4: return "u";
-    case 5: return "robust_gains";
-    case 6: return "p";
-    case 7: return "dt";
+    case 5: return "u_ref";
+    case 6: return "robust_gains";
+    case 7: return "p";
+    case 8: return "dt";
     default: return 0;
   }
 }
@@ -7217,27 +7293,28 @@ CASADI_SYMBOL_EXPORT const char* glider_robust_update_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* glider_robust_update_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s10;
+    case 0: return casadi_s11;
     case 1: return casadi_s0;
     case 2: return casadi_s5;
     case 3: return casadi_s6;
     case 4: return casadi_s5;
-    case 5: return casadi_s0;
-    case 6: return casadi_s3;
-    case 7: return casadi_s11;
+    case 5: return casadi_s5;
+    case 6: return casadi_s10;
+    case 7: return casadi_s3;
+    case 8: return casadi_s12;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* glider_robust_update_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s10;
+    case 0: return casadi_s11;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int glider_robust_update_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 8;
+  if (sz_arg) *sz_arg = 9;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -7245,14 +7322,14 @@ CASADI_SYMBOL_EXPORT int glider_robust_update_work(casadi_int *sz_arg, casadi_in
 }
 
 CASADI_SYMBOL_EXPORT int glider_robust_update_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 8*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 9*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* glider_controller_robust_local:(x[12],pd[4],dpd[4],ddpd[4],u_ref[3],gains[9],robust_gains[12],p[34],robust_state[42],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
+/* glider_controller_robust_local:(x[12],pd[4],dpd[4],ddpd[4],u_ref[3],gains[9],robust_gains[13],p[34],robust_state[43],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -8450,16 +8527,16 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a065=sqrt(a065);
   a030=(a030*a065);
   a159=(a159+a030);
-  a054=(a054*a159);
-  a159=(a091<a002);
-  a030=(a159?a128:0);
-  a159=(!a159);
-  a159=(a159?a126:0);
-  a030=(a030+a159);
-  a030=(a155?a030:0);
+  a159=(a054*a159);
+  a030=(a091<a002);
+  a065=(a030?a128:0);
+  a030=(!a030);
+  a030=(a030?a126:0);
+  a065=(a065+a030);
+  a065=(a155?a065:0);
   a091=(a053?a091:0);
-  a030=(a030+a091);
-  a030=(a054/a030);
+  a065=(a065+a091);
+  a065=(a159/a065);
   a157=(a157*a112);
   a085=(a085+a157);
   a085=(a085+a066);
@@ -8476,28 +8553,28 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a066=(a066?a037:0);
   a091=(a091+a066);
   a085=(a085/a091);
-  a091=(a030+a085);
+  a091=(a065+a085);
   a091=casadi_fabs(a091);
-  a066=casadi_fabs(a054);
+  a066=casadi_fabs(a159);
   a066=(a066<a126);
-  a037=(a054<a002);
+  a037=(a159<a002);
   a128=(a037?a128:0);
   a037=(!a037);
   a037=(a037?a126:0);
   a128=(a128+a037);
   a128=(a066?a128:0);
   a037=(!a066);
-  a037=(a037?a054:0);
+  a037=(a037?a159:0);
   a128=(a128+a037);
   a145=(a145/a128);
   a085=(a145+a085);
   a085=casadi_fabs(a085);
   a091=(a091<a085);
-  a030=(a091?a030:0);
+  a065=(a091?a065:0);
   a091=(!a091);
   a091=(a091?a145:0);
-  a030=(a030+a091);
-  a007=(a007?a030:0);
+  a065=(a065+a091);
+  a007=(a007?a065:0);
   a012=(a012+a007);
   a012=(a053?a012:0);
   a072=(a072+a012);
@@ -8673,79 +8750,100 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a092=(a092&&a050);
   a050=arg[6]? arg[6][8] : 0;
   a050=(a002<a050);
-  a003=(a003&&a050);
-  a050=arg[8]? arg[8][31] : 0;
-  a031=(a050<a002);
-  a031=(!a031);
-  a120=arg[6]? arg[6][10] : 0;
-  a120=(a000-a120);
-  a120=casadi_fmax(a120,a002);
-  a153=(a120<a050);
-  a120=(a153?a120:0);
+  a050=(a003&&a050);
+  a031=arg[8]? arg[8][31] : 0;
+  a120=(a031<a002);
+  a120=(!a120);
+  a153=arg[6]? arg[6][10] : 0;
+  a153=(a000-a153);
+  a153=casadi_fmax(a153,a002);
+  a131=(a153<a031);
+  a153=(a131?a153:0);
+  a131=(!a131);
+  a131=(a131?a031:0);
+  a153=(a153+a131);
+  a120=(a120?a153:0);
+  a050=(a050?a120:0);
+  a120=casadi_fabs(a050);
+  a120=(a120<a012);
+  a120=(a120==a000);
+  a092=(a092&&a120);
+  a120=arg[6]? arg[6][12] : 0;
+  a120=(a002<a120);
+  a003=(a003&&a120);
+  a120=arg[8]? arg[8][32] : 0;
+  a153=(a120<a054);
+  a054=(a153?a054:0);
   a153=(!a153);
-  a153=(a153?a050:0);
-  a120=(a120+a153);
-  a031=(a031?a120:0);
-  a003=(a003?a031:0);
-  a031=casadi_fabs(a003);
-  a031=(a031<a012);
-  a031=(a031==a000);
-  a092=(a092&&a031);
-  a031=(-a121);
-  a120=arg[6]? arg[6][11] : 0;
-  a153=(a002<a120);
-  a050=arg[4]? arg[4][0] : 0;
-  a131=casadi_fabs(a050);
-  a131=(a131<a012);
-  a153=(a153&&a131);
-  a000=(a000-a003);
-  a003=arg[7]? arg[7][28] : 0;
-  a131=(a000*a003);
-  a012=(a050-a120);
-  a012=casadi_fmax(a131,a012);
-  a164=arg[7]? arg[7][29] : 0;
-  a000=(a000*a164);
-  a012=casadi_fmin(a012,a000);
-  a012=(a153?a012:0);
-  a007=(!a153);
-  a030=(a007?a131:0);
-  a012=(a012+a030);
-  a012=casadi_fmax(a031,a012);
-  a050=(a050+a120);
-  a050=casadi_fmin(a000,a050);
-  a050=casadi_fmax(a050,a131);
-  a153=(a153?a050:0);
-  a007=(a007?a000:0);
-  a153=(a153+a007);
-  a012=casadi_fmin(a012,a153);
-  a012=(a092?a012:0);
-  a153=(!a092);
-  a003=casadi_fmax(a002,a003);
+  a131=(a000<a120);
+  a031=(a131?a000:0);
+  a131=(!a131);
+  a131=(a131?a120:0);
+  a031=(a031+a131);
+  a153=(a153?a031:0);
+  a054=(a054+a153);
+  a003=(a003?a054:0);
+  a054=casadi_fabs(a003);
+  a054=(a054<a012);
+  a054=(a054==a000);
+  a092=(a092&&a054);
+  a054=(-a121);
+  a153=arg[6]? arg[6][11] : 0;
+  a031=(a002<a153);
+  a131=arg[4]? arg[4][0] : 0;
+  a120=casadi_fabs(a131);
+  a120=(a120<a012);
+  a031=(a031&&a120);
+  a050=(a000-a050);
+  a120=arg[7]? arg[7][28] : 0;
+  a012=(a050*a120);
+  a000=(a000+a003);
+  a131=(a131*a000);
+  a000=(a131-a153);
+  a000=casadi_fmax(a012,a000);
+  a003=arg[7]? arg[7][29] : 0;
+  a050=(a050*a003);
+  a000=casadi_fmin(a000,a050);
+  a000=(a031?a000:0);
+  a164=(!a031);
+  a007=(a164?a012:0);
+  a000=(a000+a007);
+  a000=casadi_fmax(a054,a000);
+  a131=(a131+a153);
+  a131=casadi_fmin(a050,a131);
+  a131=casadi_fmax(a131,a012);
+  a031=(a031?a131:0);
+  a164=(a164?a050:0);
+  a031=(a031+a164);
+  a000=casadi_fmin(a000,a031);
+  a000=(a092?a000:0);
+  a031=(!a092);
+  a120=casadi_fmax(a002,a120);
+  a120=casadi_fmin(a120,a003);
+  a120=(a031?a120:0);
+  a000=(a000+a120);
+  if (res[0]!=0) res[0][0]=a000;
+  a120=arg[7]? arg[7][30] : 0;
+  a003=casadi_fmax(a119,a120);
+  a164=arg[7]? arg[7][31] : 0;
   a003=casadi_fmin(a003,a164);
-  a003=(a153?a003:0);
-  a012=(a012+a003);
-  if (res[0]!=0) res[0][0]=a012;
-  a003=arg[7]? arg[7][30] : 0;
-  a164=casadi_fmax(a119,a003);
-  a007=arg[7]? arg[7][31] : 0;
-  a164=casadi_fmin(a164,a007);
-  a164=(a092?a164:0);
-  a003=casadi_fmax(a002,a003);
-  a003=casadi_fmin(a003,a007);
-  a003=(a153?a003:0);
-  a164=(a164+a003);
-  if (res[0]!=0) res[0][1]=a164;
-  a003=arg[7]? arg[7][32] : 0;
-  a007=casadi_fmax(a072,a003);
-  a000=arg[7]? arg[7][33] : 0;
-  a007=casadi_fmin(a007,a000);
-  a092=(a092?a007:0);
-  a003=casadi_fmax(a002,a003);
-  a003=casadi_fmin(a003,a000);
-  a003=(a153?a003:0);
-  a092=(a092+a003);
+  a003=(a092?a003:0);
+  a120=casadi_fmax(a002,a120);
+  a120=casadi_fmin(a120,a164);
+  a120=(a031?a120:0);
+  a003=(a003+a120);
+  if (res[0]!=0) res[0][1]=a003;
+  a120=arg[7]? arg[7][32] : 0;
+  a164=casadi_fmax(a072,a120);
+  a050=arg[7]? arg[7][33] : 0;
+  a164=casadi_fmin(a164,a050);
+  a092=(a092?a164:0);
+  a120=casadi_fmax(a002,a120);
+  a120=casadi_fmin(a120,a050);
+  a120=(a031?a120:0);
+  a092=(a092+a120);
   if (res[0]!=0) res[0][2]=a092;
-  if (res[1]!=0) res[1][0]=a031;
+  if (res[1]!=0) res[1][0]=a054;
   if (res[1]!=0) res[1][1]=a119;
   if (res[1]!=0) res[1][2]=a072;
   if (res[2]!=0) res[2][0]=a052;
@@ -8793,14 +8891,14 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[6]!=0) res[6][12]=a098;
   if (res[6]!=0) res[6][13]=a150;
   if (res[6]!=0) res[6][14]=a158;
-  a012=(a012+a121);
-  a012=casadi_fabs(a012);
-  a012=(a002<a012);
-  if (res[7]!=0) res[7][0]=a012;
-  a164=(a164-a119);
-  a164=casadi_fabs(a164);
-  a164=(a002<a164);
-  if (res[7]!=0) res[7][1]=a164;
+  a000=(a000+a121);
+  a000=casadi_fabs(a000);
+  a000=(a002<a000);
+  if (res[7]!=0) res[7][0]=a000;
+  a003=(a003-a119);
+  a003=casadi_fabs(a003);
+  a003=(a002<a003);
+  if (res[7]!=0) res[7][1]=a003;
   a092=(a092-a072);
   a092=casadi_fabs(a092);
   a092=(a002<a092);
@@ -8817,7 +8915,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a133=(a133&&a053);
   if (res[7]!=0) res[7][5]=a133;
   if (res[7]!=0) res[7][6]=a060;
-  if (res[7]!=0) res[7][7]=a153;
+  if (res[7]!=0) res[7][7]=a031;
   if (res[8]!=0) res[8][0]=a010;
   if (res[8]!=0) res[8][1]=a008;
   if (res[8]!=0) res[8][2]=a018;
@@ -8842,9 +8940,9 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
  *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
  *   5. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   6. robust_gains[12] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
+ *   6. robust_gains[13] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
- *   8. robust_state[42] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the filter's bias estimate
+ *   8. robust_state[43] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
  *   9. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. u[3] (vector 'input'): saturated input [m0 (kg), rp1 (m), delta (rad)]
@@ -8856,7 +8954,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1561 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 174. Returns 0 on success.
+ * Cost: 1582 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 174. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_controller_robust_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f6(arg, res, iw, w, mem);
@@ -8924,10 +9022,10 @@ CASADI_SYMBOL_EXPORT const casadi_int* glider_controller_robust_local_sparsity_i
     case 3: return casadi_s1;
     case 4: return casadi_s5;
     case 5: return casadi_s2;
-    case 6: return casadi_s0;
+    case 6: return casadi_s10;
     case 7: return casadi_s3;
-    case 8: return casadi_s12;
-    case 9: return casadi_s11;
+    case 8: return casadi_s13;
+    case 9: return casadi_s12;
     default: return 0;
   }
 }
@@ -8963,7 +9061,7 @@ CASADI_SYMBOL_EXPORT int glider_controller_robust_local_work_bytes(casadi_int *s
   return 0;
 }
 
-/* glider_robust_update_local:(robust_state[42],x[12],zeta[3],F[3x5],u[3],robust_gains[12],p[34],dt)->(robust_state_next[42]) */
+/* glider_robust_update_local:(robust_state[43],x[12],zeta[3],F[3x5],u[3],u_ref[3],robust_gains[13],p[34],dt)->(robust_state_next[43]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -8989,7 +9087,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a005=arg[2]? arg[2][0] : 0;
   a006=(a004?a005:0);
   a003=(a003+a006);
-  a006=arg[7]? arg[7][0] : 0;
+  a006=arg[8]? arg[8][0] : 0;
   a007=arg[3]? arg[3][12] : 0;
   a008=arg[3]? arg[3][0] : 0;
   a009=arg[4]? arg[4][0] : 0;
@@ -9010,7 +9108,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a008=arg[0]? arg[0][1] : 0;
   a008=(a002?a008:0);
   a007=(a007+a008);
-  a013=arg[5]? arg[5][0] : 0;
+  a013=arg[6]? arg[6][0] : 0;
   a014=(2.*a013);
   a005=(a005-a003);
   a015=(a014*a005);
@@ -9107,7 +9205,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a013=6.;
   a013=(a006/a013);
   a020=arg[1]? arg[1][5] : 0;
-  a017=arg[5]? arg[5][1] : 0;
+  a017=arg[6]? arg[6][1] : 0;
   a005=(a017+a006);
   a017=(a017/a005);
   a004=arg[0]? arg[0][24] : 0;
@@ -9134,7 +9232,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a028=cos(a027);
   a029=(a023*a028);
   a030=arg[1]? arg[1][6] : 0;
-  a031=arg[5]? arg[5][4] : 0;
+  a031=arg[6]? arg[6][4] : 0;
   a032=(a031+a006);
   a031=(a031/a032);
   a033=arg[0]? arg[0][25] : 0;
@@ -9205,7 +9303,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a056=(a056+a052);
   a052=(a041/a056);
   a054=arg[1]? arg[1][10] : 0;
-  a057=arg[5]? arg[5][2] : 0;
+  a057=arg[6]? arg[6][2] : 0;
   a058=(a057+a006);
   a057=(a057/a058);
   a059=arg[0]? arg[0][29] : 0;
@@ -9239,14 +9337,14 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a069=(a027+a069);
   a070=cos(a069);
   a071=(a067*a070);
-  a072=arg[6]? arg[6][4] : 0;
+  a072=arg[7]? arg[7][4] : 0;
   a073=(a072*a048);
   a074=(a073*a066);
-  a075=arg[6]? arg[6][5] : 0;
+  a075=arg[7]? arg[7][5] : 0;
   a076=(a075*a050);
   a077=(a076*a061);
   a074=(a074-a077);
-  a077=arg[6]? arg[6][1] : 0;
+  a077=arg[7]? arg[7][1] : 0;
   a078=(a009*a077);
   a079=(a078*a036);
   a074=(a074-a079);
@@ -9272,38 +9370,38 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a081=sqrt(a081);
   a082=(a082/a081);
   a085=(a086*a082);
-  a087=arg[6]? arg[6][0] : 0;
+  a087=arg[7]? arg[7][0] : 0;
   a042=(a042*a087);
   a080=(a042*a080);
-  a087=arg[6]? arg[6][2] : 0;
+  a087=arg[7]? arg[7][2] : 0;
   a080=(a080*a087);
-  a088=arg[6]? arg[6][12] : 0;
-  a089=arg[6]? arg[6][13] : 0;
+  a088=arg[7]? arg[7][12] : 0;
+  a089=arg[7]? arg[7][13] : 0;
   a090=atan2(a050,a035);
   a091=casadi_sq(a090);
   a091=(a089*a091);
   a091=(a083?a091:0);
   a091=(a083?a091:0);
   a091=(a088+a091);
-  a092=arg[6]? arg[6][14] : 0;
+  a092=arg[7]? arg[7][14] : 0;
   a092=(a092*a010);
   a091=(a091+a092);
   a091=(a080*a091);
   a010=(a085*a091);
   a081=(a048/a081);
   a093=(a086*a081);
-  a094=arg[6]? arg[6][17] : 0;
+  a094=arg[7]? arg[7][17] : 0;
   a095=asin(a081);
   a096=(a094*a095);
-  a097=arg[6]? arg[6][18] : 0;
+  a097=arg[7]? arg[7][18] : 0;
   a097=(a097*a012);
   a096=(a096+a097);
   a096=(a080*a096);
   a098=(a093*a096);
   a010=(a010+a098);
   a084=(a050/a084);
-  a098=arg[6]? arg[6][15] : 0;
-  a099=arg[6]? arg[6][16] : 0;
+  a098=arg[7]? arg[7][15] : 0;
+  a099=arg[7]? arg[7][16] : 0;
   a100=(a099*a090);
   a100=(a083?a100:0);
   a100=(a098+a100);
@@ -9313,7 +9411,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a101=(a083?a101:0);
   a010=(a010+a101);
   a074=(a074-a010);
-  a010=arg[6]? arg[6][3] : 0;
+  a010=arg[7]? arg[7][3] : 0;
   a074=(a074/a010);
   a101=(a051*a074);
   a101=(a035+a101);
@@ -9399,10 +9497,10 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a071=(a071?a070:0);
   a100=(a100+a071);
   a071=(a107/a100);
-  a108=arg[6]? arg[6][8] : 0;
+  a108=arg[7]? arg[7][8] : 0;
   a096=(a108*a066);
   a116=(a096*a105);
-  a117=arg[6]? arg[6][6] : 0;
+  a117=arg[7]? arg[7][6] : 0;
   a118=(a117*a105);
   a119=(a118*a066);
   a116=(a116-a119);
@@ -9410,37 +9508,37 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a120=(a110*a050);
   a119=(a119-a120);
   a116=(a116+a119);
-  a119=arg[6]? arg[6][21] : 0;
+  a119=arg[7]? arg[7][21] : 0;
   a120=(a119*a095);
-  a121=arg[6]? arg[6][24] : 0;
+  a121=arg[7]? arg[7][24] : 0;
   a122=(a121*a105);
   a120=(a120+a122);
   a120=(a080*a120);
   a081=(a081*a120);
-  a122=arg[6]? arg[6][19] : 0;
-  a123=arg[6]? arg[6][20] : 0;
+  a122=arg[7]? arg[7][19] : 0;
+  a123=arg[7]? arg[7][20] : 0;
   a090=(a123*a090);
   a090=(a083?a090:0);
   a090=(a122+a090);
-  a124=arg[6]? arg[6][25] : 0;
+  a124=arg[7]? arg[7][25] : 0;
   a125=(a124*a061);
   a090=(a090+a125);
   a090=(a080*a090);
   a082=(a082*a090);
   a081=(a081+a082);
   a116=(a116+a081);
-  a081=arg[6]? arg[6][10] : 0;
+  a081=arg[7]? arg[7][10] : 0;
   a081=(a081*a077);
-  a082=arg[6]? arg[6][11] : 0;
+  a082=arg[7]? arg[7][11] : 0;
   a125=(a082*a036);
   a125=(a081*a125);
   a116=(a116-a125);
-  a125=arg[6]? arg[6][9] : 0;
+  a125=arg[7]? arg[7][9] : 0;
   a125=(a125*a077);
   a113=(a011*a113);
   a113=(a125*a113);
   a116=(a116-a113);
-  a113=arg[6]? arg[6][7] : 0;
+  a113=arg[7]? arg[7][7] : 0;
   a116=(a116/a113);
   a077=(a051*a116);
   a077=(a061+a077);
@@ -9459,12 +9557,12 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a115=(a115*a090);
   a115=(a083?a115:0);
   a114=(a114-a115);
-  a115=arg[6]? arg[6][22] : 0;
+  a115=arg[7]? arg[7][22] : 0;
   a095=(a115*a095);
-  a110=arg[6]? arg[6][26] : 0;
+  a110=arg[7]? arg[7][26] : 0;
   a128=(a110*a066);
   a095=(a095+a128);
-  a128=arg[6]? arg[6][23] : 0;
+  a128=arg[7]? arg[7][23] : 0;
   a128=(a128*a012);
   a095=(a095+a128);
   a080=(a080*a095);
@@ -9922,7 +10020,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a043=(a043<a015);
   a043=(a043==a000);
   a007=(a007&&a043);
-  a043=arg[5]? arg[5][3] : 0;
+  a043=arg[6]? arg[6][3] : 0;
   a022=(a043+a006);
   a043=(a043/a022);
   a135=arg[1]? arg[1][2] : 0;
@@ -9968,10 +10066,10 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a041=(a041+a083);
   a041=(a013*a041);
   a043=(a043+a041);
-  a041=arg[5]? arg[5][5] : 0;
+  a041=arg[6]? arg[6][5] : 0;
   a083=(a001<a041);
   a083=(a002&&a083);
-  a129=arg[0]? arg[0][32] : 0;
+  a129=arg[0]? arg[0][33] : 0;
   a022=(a006/a022);
   a100=(a041*a022);
   a022=(a022*a126);
@@ -10087,7 +10185,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a106=(a106+a156);
   a106=(a013*a106);
   a017=(a017+a106);
-  a106=arg[0]? arg[0][33] : 0;
+  a106=arg[0]? arg[0][34] : 0;
   a005=(a006/a005);
   a156=(a041*a005);
   a039=(a005*a039);
@@ -10109,7 +10207,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a068=(a068+a140);
   a068=(a013*a068);
   a026=(a026+a068);
-  a068=arg[0]? arg[0][34] : 0;
+  a068=arg[0]? arg[0][35] : 0;
   a025=(a005*a025);
   a025=(a156*a025);
   a068=(a068+a025);
@@ -10131,7 +10229,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a052=(a052+a130);
   a052=(a013*a052);
   a004=(a004+a052);
-  a052=arg[0]? arg[0][35] : 0;
+  a052=arg[0]? arg[0][36] : 0;
   a005=(a005*a014);
   a156=(a156*a005);
   a052=(a052+a156);
@@ -10206,7 +10304,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a074=(a074+a132);
   a074=(a013*a074);
   a034=(a034+a074);
-  a074=arg[0]? arg[0][36] : 0;
+  a074=arg[0]? arg[0][37] : 0;
   a032=(a006/a032);
   a132=(a041*a032);
   a033=(a032*a033);
@@ -10237,7 +10335,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a109=(a109+a137);
   a109=(a013*a109);
   a047=(a047+a109);
-  a109=arg[0]? arg[0][37] : 0;
+  a109=arg[0]? arg[0][38] : 0;
   a046=(a032*a046);
   a046=(a132*a046);
   a109=(a109+a046);
@@ -10272,7 +10370,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a102=(a102+a166);
   a102=(a013*a102);
   a031=(a031+a102);
-  a102=arg[0]? arg[0][38] : 0;
+  a102=arg[0]? arg[0][39] : 0;
   a032=(a032*a049);
   a132=(a132*a032);
   a102=(a102+a132);
@@ -10324,7 +10422,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a127=(a127+a136);
   a127=(a013*a127);
   a057=(a057+a127);
-  a127=arg[0]? arg[0][39] : 0;
+  a127=arg[0]? arg[0][40] : 0;
   a058=(a006/a058);
   a041=(a041*a058);
   a104=(a058*a104);
@@ -10362,7 +10460,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a116=(a116+a132);
   a116=(a013*a116);
   a060=(a060+a116);
-  a116=arg[0]? arg[0][40] : 0;
+  a116=arg[0]? arg[0][41] : 0;
   a059=(a058*a059);
   a059=(a041*a059);
   a116=(a116+a059);
@@ -10398,7 +10496,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a118=(a118+a117);
   a013=(a013*a118);
   a065=(a065+a013);
-  a013=arg[0]? arg[0][41] : 0;
+  a013=arg[0]? arg[0][42] : 0;
   a058=(a058*a064);
   a041=(a041*a058);
   a013=(a013+a041);
@@ -10458,94 +10556,143 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a058=(a058<a015);
   a058=(a058==a000);
   a007=(a007&&a058);
-  a058=arg[5]? arg[5][8] : 0;
+  a058=arg[6]? arg[6][8] : 0;
   a064=(a001<a058);
-  a002=(a002&&a064);
-  a064=arg[0]? arg[0][31] : 0;
-  a118=(a064<a001);
-  a118=(!a118);
-  a117=arg[5]? arg[5][10] : 0;
-  a117=(a000-a117);
-  a117=casadi_fmax(a117,a001);
-  a108=(a117<a064);
-  a125=(a108?a117:0);
-  a108=(!a108);
-  a108=(a108?a064:0);
-  a125=(a125+a108);
-  a118=(a118?a125:0);
-  a002=(a002?a118:0);
-  a118=casadi_fabs(a002);
-  a118=(a118<a015);
-  a118=(a118==a000);
-  a007=(a007&&a118);
-  a118=arg[6]? arg[6][31] : 0;
-  a125=1.0000000000000000e-03;
-  a108=arg[6]? arg[6][30] : 0;
-  a064=(a118-a108);
-  a125=(a125*a064);
-  a118=(a118-a125);
-  a118=(a118<=a011);
-  a064=(a001<a009);
-  a118=(a118&&a064);
-  a108=(a108+a125);
-  a011=(a011<=a108);
-  a009=(a009<a001);
-  a011=(a011&&a009);
-  a118=(a118||a011);
-  a058=(a118?a058:0);
-  a118=(!a118);
-  a011=arg[5]? arg[5][9] : 0;
+  a064=(a002&&a064);
+  a118=arg[0]? arg[0][31] : 0;
+  a117=(a118<a001);
+  a117=(!a117);
+  a108=arg[6]? arg[6][10] : 0;
+  a108=(a000-a108);
+  a108=casadi_fmax(a108,a001);
+  a125=(a108<a118);
+  a147=(a125?a108:0);
+  a125=(!a125);
+  a125=(a125?a118:0);
+  a147=(a147+a125);
+  a117=(a117?a147:0);
+  a064=(a064?a117:0);
+  a117=casadi_fabs(a064);
+  a117=(a117<a015);
+  a117=(a117==a000);
+  a007=(a007&&a117);
+  a117=arg[7]? arg[7][31] : 0;
+  a147=1.0000000000000000e-03;
+  a125=arg[7]? arg[7][30] : 0;
+  a118=(a117-a125);
+  a147=(a147*a118);
+  a117=(a117-a147);
+  a117=(a117<=a011);
+  a118=(a001<a009);
+  a117=(a117&&a118);
+  a125=(a125+a147);
+  a011=(a011<=a125);
+  a125=(a009<a001);
+  a011=(a011&&a125);
+  a117=(a117||a011);
+  a058=(a117?a058:0);
+  a117=(!a117);
+  a011=arg[6]? arg[6][9] : 0;
   a011=(-a011);
-  a118=(a118?a011:0);
-  a058=(a058+a118);
-  a006=(a006*a058);
-  a002=(a002+a006);
-  a002=casadi_fmax(a002,a001);
-  a002=casadi_fmin(a002,a117);
-  a117=casadi_fabs(a002);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a129);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a106);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a068);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a052);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a074);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a109);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a102);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a127);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a116);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a083);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
+  a117=(a117?a011:0);
+  a058=(a058+a117);
+  a058=(a006*a058);
+  a064=(a064+a058);
+  a064=casadi_fmax(a064,a001);
+  a064=casadi_fmin(a064,a108);
+  a108=casadi_fabs(a064);
+  a108=(a108<a015);
+  a108=(a108==a000);
+  a007=(a007&&a108);
+  a108=arg[6]? arg[6][12] : 0;
+  a058=(a001<a108);
+  a002=(a002&&a058);
+  a117=arg[0]? arg[0][32] : 0;
+  a011=-5.0000000000000000e-01;
+  a125=(a117<a011);
+  a147=(a125?a011:0);
+  a125=(!a125);
+  a118=(a000<a117);
+  a078=(a118?a000:0);
+  a118=(!a118);
+  a118=(a118?a117:0);
+  a078=(a078+a118);
+  a125=(a125?a078:0);
+  a147=(a147+a125);
+  a002=(a002?a147:0);
+  a147=casadi_fabs(a002);
+  a147=(a147<a015);
+  a147=(a147==a000);
+  a007=(a007&&a147);
+  a147=arg[6]? arg[6][11] : 0;
+  a001=(a001<a147);
+  a058=(a058&&a001);
+  a001=2.5000000000000000e-01;
+  a147=arg[7]? arg[7][29] : 0;
+  a001=(a001*a147);
+  a147=arg[5]? arg[5][0] : 0;
+  a125=casadi_fabs(a147);
+  a001=(a001<=a125);
+  a125=(a125<a015);
+  a001=(a001&&a125);
+  a058=(a058&&a001);
+  a108=(a108+a006);
+  a006=(a006/a108);
+  a009=(a009/a147);
+  a009=(a009-a000);
+  a009=(a009-a002);
+  a006=(a006*a009);
+  a006=(a002+a006);
+  a006=(a058?a006:0);
+  a058=(!a058);
+  a058=(a058?a002:0);
+  a006=(a006+a058);
+  a006=casadi_fmax(a006,a011);
+  a006=casadi_fmin(a006,a000);
+  a011=casadi_fabs(a006);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a129);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a106);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a068);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a052);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a074);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a109);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a102);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a127);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a116);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a083);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
   a000=(a007?a000:0);
   if (res[0]!=0) res[0][0]=a000;
   a008=(a007?a008:0);
@@ -10608,45 +10755,48 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][29]=a054;
   a063=(a007?a063:0);
   if (res[0]!=0) res[0][30]=a063;
-  a002=(a007?a002:0);
-  if (res[0]!=0) res[0][31]=a002;
+  a064=(a007?a064:0);
+  if (res[0]!=0) res[0][31]=a064;
+  a006=(a007?a006:0);
+  if (res[0]!=0) res[0][32]=a006;
   a129=(a007?a129:0);
-  if (res[0]!=0) res[0][32]=a129;
+  if (res[0]!=0) res[0][33]=a129;
   a106=(a007?a106:0);
-  if (res[0]!=0) res[0][33]=a106;
+  if (res[0]!=0) res[0][34]=a106;
   a068=(a007?a068:0);
-  if (res[0]!=0) res[0][34]=a068;
+  if (res[0]!=0) res[0][35]=a068;
   a052=(a007?a052:0);
-  if (res[0]!=0) res[0][35]=a052;
+  if (res[0]!=0) res[0][36]=a052;
   a074=(a007?a074:0);
-  if (res[0]!=0) res[0][36]=a074;
+  if (res[0]!=0) res[0][37]=a074;
   a109=(a007?a109:0);
-  if (res[0]!=0) res[0][37]=a109;
+  if (res[0]!=0) res[0][38]=a109;
   a102=(a007?a102:0);
-  if (res[0]!=0) res[0][38]=a102;
+  if (res[0]!=0) res[0][39]=a102;
   a127=(a007?a127:0);
-  if (res[0]!=0) res[0][39]=a127;
+  if (res[0]!=0) res[0][40]=a127;
   a116=(a007?a116:0);
-  if (res[0]!=0) res[0][40]=a116;
+  if (res[0]!=0) res[0][41]=a116;
   a007=(a007?a083:0);
-  if (res[0]!=0) res[0][41]=a007;
+  if (res[0]!=0) res[0][42]=a007;
   return 0;
 }
 
 /*
  * glider_robust_update_local: The robust law's measurement-centred memory after one period (estimator step with the applied input; the prediction relative to x).
  * Inputs (arg[i], dense, column-major):
- *   0. robust_state[42] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the filter's bias estimate
+ *   0. robust_state[43] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
  *   1. x[12] (vector 'state'): the state the law was given this period
  *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
- *   5. robust_gains[12] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
- *   6. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
- *   7. dt[1]: control period (s)
+ *   5. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
+ *   6. robust_gains[13] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
+ *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
+ *   8. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. robust_state_next[42] (vector 'robust_local'): the robust law's memory after the period
- * Cost: 1651 CasADi instructions. Work: sz_arg 8, sz_res 1, sz_iw 0, sz_w 167. Returns 0 on success.
+ *   0. robust_state_next[43] (vector 'robust_local'): the robust law's memory after the period
+ * Cost: 1702 CasADi instructions. Work: sz_arg 9, sz_res 1, sz_iw 0, sz_w 167. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_robust_update_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f7(arg, res, iw, w, mem);
@@ -10665,7 +10815,7 @@ CASADI_SYMBOL_EXPORT void glider_robust_update_local_incref(void) {
 CASADI_SYMBOL_EXPORT void glider_robust_update_local_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int glider_robust_update_local_n_in(void) { return 8;}
+CASADI_SYMBOL_EXPORT casadi_int glider_robust_update_local_n_in(void) { return 9;}
 
 CASADI_SYMBOL_EXPORT casadi_int glider_robust_update_local_n_out(void) { return 1;}
 
@@ -10682,9 +10832,10 @@ CASADI_SYMBOL_EXPORT const char* glider_robust_update_local_name_in(casadi_int i
     case 2: return "zeta";
     case 3: return "F";
     case 4: return "u";
-    case 5: return "robust_gains";
-    case 6: return "p";
-    case 7: return "dt";
+    case 5: return "u_ref";
+    case 6: return "robust_gains";
+    case 7: return "p";
+    case 8: return "dt";
     default: return 0;
   }
 }
@@ -10698,27 +10849,28 @@ CASADI_SYMBOL_EXPORT const char* glider_robust_update_local_name_out(casadi_int 
 
 CASADI_SYMBOL_EXPORT const casadi_int* glider_robust_update_local_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s12;
+    case 0: return casadi_s13;
     case 1: return casadi_s0;
     case 2: return casadi_s5;
     case 3: return casadi_s6;
     case 4: return casadi_s5;
-    case 5: return casadi_s0;
-    case 6: return casadi_s3;
-    case 7: return casadi_s11;
+    case 5: return casadi_s5;
+    case 6: return casadi_s10;
+    case 7: return casadi_s3;
+    case 8: return casadi_s12;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* glider_robust_update_local_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s12;
+    case 0: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int glider_robust_update_local_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 8;
+  if (sz_arg) *sz_arg = 9;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -10726,7 +10878,7 @@ CASADI_SYMBOL_EXPORT int glider_robust_update_local_work(casadi_int *sz_arg, cas
 }
 
 CASADI_SYMBOL_EXPORT int glider_robust_update_local_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 8*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 9*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
@@ -11217,11 +11369,11 @@ CASADI_SYMBOL_EXPORT const casadi_int* glider_pid_sparsity_in(casadi_int i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
     case 2: return casadi_s1;
-    case 3: return casadi_s13;
+    case 3: return casadi_s14;
     case 4: return casadi_s2;
     case 5: return casadi_s2;
     case 6: return casadi_s3;
-    case 7: return casadi_s11;
+    case 7: return casadi_s12;
     default: return 0;
   }
 }
@@ -11234,7 +11386,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* glider_pid_sparsity_out(casadi_int i) {
     case 3: return casadi_s5;
     case 4: return casadi_s8;
     case 5: return casadi_s9;
-    case 6: return casadi_s13;
+    case 6: return casadi_s14;
     default: return 0;
   }
 }
@@ -12774,7 +12926,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* glider_glide_vertical_controller_sparsity
     case 3: return casadi_s1;
     case 4: return casadi_s1;
     case 5: return casadi_s2;
-    case 6: return casadi_s14;
+    case 6: return casadi_s15;
     default: return 0;
   }
 }
@@ -12786,9 +12938,9 @@ CASADI_SYMBOL_EXPORT const casadi_int* glider_glide_vertical_controller_sparsity
     case 2: return casadi_s4;
     case 3: return casadi_s5;
     case 4: return casadi_s8;
-    case 5: return casadi_s15;
+    case 5: return casadi_s16;
     case 6: return casadi_s9;
-    case 7: return casadi_s16;
+    case 7: return casadi_s17;
     default: return 0;
   }
 }

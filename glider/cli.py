@@ -560,9 +560,9 @@ def build_parser() -> argparse.ArgumentParser:
     report.add_argument("--partial", action="store_true",
                         help="report an unfinished campaign's stored cases (said so in the titles)")
     report.add_argument("--feasibility", action="store_true",
-                        help="decide per case whether the plant can trim to the reference (steady-state "
-                             "solver, about 60 ms a case) and give the percentiles of feasible and "
-                             "infeasible cases apart")
+                        help="decide per case whether the plant can trim to the reference over the "
+                             "ground in the case's current (steady-state solver, 0.05-0.4 s a case) "
+                             "and give the percentiles of feasible and infeasible cases apart")
     report.add_argument("--debug", action="store_true", default=argparse.SUPPRESS,
                         help="show tracebacks on errors")
     report.set_defaults(func=_cmd_report)

@@ -243,7 +243,12 @@ class RobustGains(NamedVector):
     m0_band : float
         Buoyancy band (kg; 0: none): m0 stays within this of the reference's own buoyancy (the
         virtual copy's input, :attr:`ReferencePoint.u`), inside the governor's limits, so that the
-        law's buoyancy turns when the reference's does.
+        law's buoyancy turns when the reference's does; its centre is the reference's buoyancy
+        times ``1 + r``, where ``r`` is a learned trim ratio (:attr:`tau_trim`).
+    tau_trim : float
+        Time constant (s; 0: none) with which the band's centre learns the plant's trim: ``r``
+        moves toward the applied m0 over the reference's, minus 1, while the reference's buoyancy
+        is at least a quarter of m0's limit; ``r`` within [-0.5, 1].
     """
 
     w_d: float
@@ -258,6 +263,7 @@ class RobustGains(NamedVector):
     m0_restore: float
     m0_floor: float
     m0_band: float
+    tau_trim: float
 
     VECTOR = "robust_gains"
 
@@ -445,7 +451,7 @@ class BacksteppingController:
             u_ref = (np.full(3, math.nan) if reference.u is None
                      else as_vector(reference.u, 3, "reference.u"))
             out = self.function.evaluate(robust_state=self.memory, dt=float(dt), u_ref=u_ref, **inputs)
-            self._pending = (out["x_seen"], out["zeta"], np.array(out["F"]), out["u"], float(dt))
+            self._pending = (out["x_seen"], out["zeta"], np.array(out["F"]), out["u"], float(dt), u_ref)
         else:
             out = self.function.evaluate(**inputs)
         return ControlOutput(
@@ -465,10 +471,11 @@ class BacksteppingController:
         """
         if self.law != "robust" or self._pending is None:
             return
-        seen, zeta, table, _, dt = self._pending
+        seen, zeta, table, _, dt, u_ref = self._pending
         self._pending = None
         self.memory = self._update.evaluate(robust_state=self.memory, x_seen=seen, zeta=zeta,
-                                            F=table, u=as_vector(u, 3, "u"), dt=dt)["robust_state_next"]
+                                            F=table, u=as_vector(u, 3, "u"), u_ref=u_ref,
+                                            dt=dt)["robust_state_next"]
 
     def gains_dict(self) -> dict[str, float]:
         """The gains in use, by name."""

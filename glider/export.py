@@ -73,7 +73,7 @@ NAN_APPLIED_PERIOD = 90
 period ``NAN_APPLIED_PERIOD`` (refused: the same)."""
 STATUS_ENOSTEP, STATUS_EINVAL = -5, -1
 MEMORY_BLOCKS = (("started", 1), ("d_hat", 3), ("zeta_hat", 3), ("d_pred", 12), ("last", 12),
-                 ("m0_shed", 1), ("bias", 10))
+                 ("m0_shed", 1), ("m0_ratio", 1), ("bias", 10))
 """The robust law's memory (vector ``robust_local``) as the golden test compares it."""
 EXACT_BLOCKS = {"flags", "started", "status", "applied"}
 """The golden test's blocks that must match exactly (the others: within the bound)."""
@@ -310,10 +310,11 @@ class _Oracle:
         out = self.law.evaluate(x=x, pd=ref[0:4], dpd=ref[4:8], ddpd=ref[8:12], **extra)
         return {k: v.ravel(order="F") for k, v in out.items()}
 
-    def advance(self, memory, x, zeta, table, u) -> tuple[np.ndarray, int]:
+    def advance(self, memory, x, zeta, table, u, u_ref) -> tuple[np.ndarray, int]:
         """``glider_robust_advance``: the memory after the period and the status bit."""
         nxt = self.update.evaluate(robust_state=memory, x=x, zeta=zeta,
-                                   F=np.reshape(table, (3, 5), order="F"), u=u)["robust_state_next"]
+                                   F=np.reshape(table, (3, 5), order="F"), u=u,
+                                   u_ref=u_ref)["robust_state_next"]
         return nxt, 0 if nxt[self.started] != 0 else 4
 
     def start(self, controller: str, init: np.ndarray) -> dict:
@@ -329,7 +330,7 @@ class _Oracle:
             return STATUS_ENOSTEP
         if not np.isfinite(u).all():
             return STATUS_EINVAL
-        y, _, x, zeta, table = g["pending"]
+        y, _, x, zeta, table, u_ref = g["pending"]
         status = 0
         r_next = self.step.evaluate(r_hat=g["r_hat"], anchor=g["anchor"], y=y, u=u)["r_hat_next"]
         if np.isfinite(r_next).all() and np.isfinite(y[0:3]).all():
@@ -337,7 +338,7 @@ class _Oracle:
         else:
             status |= 2
         if self.robust and g["controller"] == "bc":
-            g["robust"], bit = self.advance(g["robust"], x, zeta, table, u)
+            g["robust"], bit = self.advance(g["robust"], x, zeta, table, u, u_ref)
             status |= bit
         g["pending"] = None
         return status
@@ -361,7 +362,7 @@ class _Oracle:
                 g["pid_state"] = out["pid_state_next"]
             else:
                 status |= 2
-        g["pending"] = (y.copy(), u, x_hat, out["zeta"], out["F"])
+        g["pending"] = (y.copy(), u, x_hat, out["zeta"], out["F"], ref[12:15].copy())
         return {**out, "u": u, "flags": flags, "x_hat": x_hat}, status
 
     def row(self, g: dict, out: dict, status: int, applied: int) -> np.ndarray:
@@ -487,7 +488,7 @@ def _robust_law_cases(oracle: _Oracle, scenarios, runs, rng, q, limits) -> tuple
         x, ref, memory, u = row[0:12], row[12:at], row[at:at + n_memory], row[at + n_memory:at + n_memory + 3]
         out = oracle.law_outputs(x, ref, memory)
         status = 1 if out["flags"][oracle.flag] else 0
-        nxt, bit = oracle.advance(memory, x, out["zeta"], out["F"], u)
+        nxt, bit = oracle.advance(memory, x, out["zeta"], out["F"], u, ref[12:15])
         law_out.append(np.concatenate([out[k] for k in ("u", "u_raw", "errors", "rates", "zeta",
                                                         "lyapunov", "F", "flags", "x_seen")]
                                       + [nxt, [status | bit]]))
@@ -784,7 +785,8 @@ class HostLibrary:
                         ("pending", ctypes.c_int), ("y_pending", arr("measurement")),
                         ("u_pending", arr("input")),
                         *([("x_pending", arr("state")), ("zeta_pending", arr("zeta")),
-                           ("F_pending", arr(15))] if robust else []),
+                           ("F_pending", arr(15)), ("u_ref_pending", arr("input"))]
+                          if robust else []),
                         ("steps", ctypes.c_ulong)]
 
         self._lib.glider_sizeof.restype = ctypes.c_size_t
@@ -802,7 +804,7 @@ class HostLibrary:
         self._lib.glider_control_applied.argtypes = [ptr, vec]
         if robust:
             self._lib.glider_robust_law.argtypes = [ptr, vec, vec, ptr, ptr]
-            self._lib.glider_robust_advance.argtypes = [ptr, vec, vec, vec, vec, vec]
+            self._lib.glider_robust_advance.argtypes = [ptr, vec, vec, vec, vec, vec, vec]
         else:
             self._lib.glider_law.argtypes = [ptr, vec, ptr, ptr]
         self.vehicle = Config.in_dll(self._lib, "glider_vehicle")
@@ -867,7 +869,7 @@ class HostLibrary:
             raise GliderError(f"the law returned {status}")
         return out
 
-    def advance(self, memory, x, out, u) -> tuple[np.ndarray, int]:
+    def advance(self, memory, x, out, u, u_ref) -> tuple[np.ndarray, int]:
         """``glider_robust_advance``: the robust law's memory after the period and the status.
 
         Parameters
@@ -880,12 +882,15 @@ class HostLibrary:
             What the law gave (its zeta and F are used).
         u : array_like (3,)
             The input the actuators applied over the period.
+        u_ref : array_like (3,)
+            The reference's input the law was given (NaN: not known).
         """
         if not self.robust:
             raise ArgumentError(f"advance: the {self.law} law has no memory")
         (mem, mp), (_, xp), (_, up) = self._vec(memory), self._vec(x), self._vec(u)
-        (_, zp), (_, fp) = self._vec(out.zeta[:]), self._vec(out.F[:])
-        status = self._lib.glider_robust_advance(ctypes.addressof(self.vehicle), mp, xp, zp, fp, up)
+        (_, zp), (_, fp), (_, rp) = self._vec(out.zeta[:]), self._vec(out.F[:]), self._vec(u_ref)
+        status = self._lib.glider_robust_advance(ctypes.addressof(self.vehicle), mp, xp, zp, fp, up,
+                                                 rp)
         if status < 0:
             raise GliderError(f"glider_robust_advance returned {status}")
         return mem.astype(np.float64), status

@@ -8,6 +8,14 @@ the steady-state solver on the plant) and says whether it matches within a toler
 
 A scenario's steady conditions are its segments' inputs; a segment whose input is a sine table is
 checked at the sine's two extremes (the steady motions its slow input sweeps between).
+
+In a current the plant has to follow the copy over the ground, so the motion it must hold through
+the water is the copy's less the current (:func:`water_motions`), on the courses where the copy
+holds that condition (:func:`condition_courses`): a straight leg on its one course, a sine's
+extreme on the courses the copy flies at those instants. A constant turn sweeps every course and
+its water-relative motion is not steady; the plant must hold, quasi-steadily, its two extremes:
+the current dead ahead (speed ``V + c``, turn rate ``V w / (V + c)``) and dead astern (``V - c``,
+``V w / (V - c)``).
 """
 
 from __future__ import annotations
@@ -76,6 +84,120 @@ def steady_conditions(scenario: Scenario) -> list[np.ndarray]:
     return points
 
 
+def condition_courses(scenario: Scenario, params: Params) -> dict[int, list[float] | None]:
+    """Where the copy holds each steady condition (index into :func:`steady_conditions`): the
+    courses (rad, the direction of its horizontal velocity) it flies them on.
+
+    The copy is flown once (:func:`glider.reference.virtual_copy`). A constant segment whose
+    condition is straight (steady turn rate below the turn tolerance) is held on the copy's course
+    at the segment's end; a constant turn sweeps every course (None); a sine table is at its
+    extremes at known instants, and the copy's courses there are taken. A condition no instant
+    was found for is taken as sweeping every course (None, the stricter check).
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario.
+    params : Params
+        The nominal vehicle the copy flies.
+    """
+    from .reference import virtual_copy
+
+    points = steady_conditions(scenario)
+    out: dict[int, list[float] | None] = {i: [] for i in range(len(points))}
+    ref = None
+    ends = [s.start for s in scenario.segments[1:]] + [scenario.duration]
+
+    def course_at(t: float) -> float:
+        k = min(int(np.searchsorted(ref.t, t - 1e-9)), len(ref.t) - 1)
+        return float(math.atan2(ref.pose_dot[k, 1], ref.pose_dot[k, 0]))
+
+    def add(i: int, course: float) -> None:
+        if out[i] is not None and not any(abs(math.remainder(course - c, 2 * math.pi)) < 1e-3
+                                          for c in out[i]):
+            out[i].append(course)
+
+    for segment, end in zip(scenario.segments, ends, strict=True):
+        sines = [(j, v) for j, v in enumerate(segment.inputs) if isinstance(v, Sine)]
+        if not sines:
+            i = _index(points, np.asarray(segment.inputs, float))
+            if abs(motion(params, points[i])[2]) > TOLERANCE["turn"]:
+                out[i] = None
+                continue
+            ref = ref if ref is not None else virtual_copy(scenario, params)
+            add(i, course_at(end))
+            continue
+        ref = ref if ref is not None else virtual_copy(scenario, params)
+        for j, v in sines:
+            # offset + amplitude sin(2 pi t / period + phase) is extreme at phase angle pi/2 + k pi
+            first = math.ceil(((2 * math.pi * segment.start / v.period + v.phase) - math.pi / 2) / math.pi)
+            k = first
+            while True:
+                t = (math.pi / 2 + k * math.pi - v.phase) * v.period / (2 * math.pi)
+                if t >= end:
+                    break
+                if t >= segment.start:
+                    u = np.array([w if not isinstance(w, Sine) else
+                                  (w.offset + w.amplitude * math.sin(2 * math.pi * t / w.period + w.phase))
+                                  for w in segment.inputs])
+                    u[j] = v.offset + (v.amplitude if k % 2 == 0 else -v.amplitude)
+                    found = [q for q, pt in enumerate(points) if np.allclose(pt, u, rtol=0, atol=1e-12)]
+                    if found:
+                        add(found[0], course_at(t))
+                k += 1
+    return {i: (None if c is not None and not c else c) for i, c in out.items()}
+
+
+def _index(points: list[np.ndarray], u: np.ndarray) -> int:
+    return next(j for j, q in enumerate(points) if np.array_equal(q, u))
+
+
+def water_motions(target: np.ndarray, courses: list[float] | None,
+                  current: tuple[float, float]) -> list[np.ndarray]:
+    """The motions through the water that follow the copy's steady ``target`` over the ground.
+
+    On a course ``chi`` the copy's ground velocity is ``V (cos chi, sin chi)`` and its
+    acceleration ``V w (-sin chi, cos chi)`` (turn rate ``w``); through the water the plant must
+    fly ``v_w = v_g - c`` turning at ``(v_w x a) / |v_w|^2`` (the current is uniform, so the
+    accelerations are the same), at the same sink rate. Where the copy sweeps every course
+    (``courses`` None) the two extremes: the current dead ahead (speed ``V + c``, turn rate
+    ``V w / (V + c)``) and dead astern (``V - c``, ``V w / (V - c)``).
+
+    Parameters
+    ----------
+    target : ndarray (3,)
+        The copy's horizontal speed, sink rate and turn rate.
+    courses : list of float or None
+        The copy's courses where it holds the condition (rad); None: every course.
+    current : (float, float)
+        The uniform current (north, east) in m/s.
+
+    Raises
+    ------
+    GliderError
+        Where the plant would have to stand still in the water (a current as fast as the copy).
+    """
+    speed, sink, turn = (float(v) for v in target)
+    c = np.asarray(current, float)
+    if not np.any(c):
+        return [np.array(target, float)]
+    cs = float(np.hypot(*c))
+    if courses is None:
+        if cs >= speed:
+            raise GliderError(f"a current of {cs:.3f} m/s is not slower than the copy's {speed:.3f} m/s")
+        return [np.array([speed + cs, sink, turn * speed / (speed + cs)]),
+                np.array([speed - cs, sink, turn * speed / (speed - cs)])]
+    out = []
+    for chi in courses:
+        v_w = speed * np.array([math.cos(chi), math.sin(chi)]) - c
+        a = speed * turn * np.array([-math.sin(chi), math.cos(chi)])
+        norm2 = float(v_w @ v_w)
+        if norm2 <= 1e-12:
+            raise GliderError(f"a current of {cs:.3f} m/s cancels the copy's {speed:.3f} m/s")
+        out.append(np.array([math.sqrt(norm2), sink, float(v_w[0] * a[1] - v_w[1] * a[0]) / norm2]))
+    return out
+
+
 def motion(params: Params, u: np.ndarray) -> np.ndarray:
     """Horizontal speed, sink rate and turn rate of the steady state at inputs ``u``.
 
@@ -90,7 +212,8 @@ def motion(params: Params, u: np.ndarray) -> np.ndarray:
     return np.array([s.speed * math.cos(s.glide_angle), s.descent_rate, s.turn_rate])
 
 
-def closest_trim(plant: Params, params: Params, u_ref: np.ndarray) -> Trim:
+def closest_trim(plant: Params, params: Params, u_ref: np.ndarray,
+                 target: np.ndarray | None = None) -> Trim:
     """The plant's trim closest to the copy's steady motion at ``u_ref``.
 
     Parameters
@@ -101,8 +224,10 @@ def closest_trim(plant: Params, params: Params, u_ref: np.ndarray) -> Trim:
         The nominal vehicle the copy flies.
     u_ref : ndarray (3,)
         The copy's inputs.
+    target : ndarray (3,), optional
+        The motion to hold through the water (default: the copy's at ``u_ref``, still water).
     """
-    target = motion(params, u_ref)
+    target = motion(params, u_ref) if target is None else np.asarray(target, float)
     lower, upper = plant.limits.lower, plant.limits.upper
     scale = (upper - lower) / 2
     tol = np.maximum(TOLERANCE["relative"] * np.abs(target),
@@ -124,7 +249,9 @@ def closest_trim(plant: Params, params: Params, u_ref: np.ndarray) -> Trim:
                 bool(np.all(np.abs(best.fun) <= 1.0)), float(np.max(np.abs(inputs - centre) / scale)))
 
 
-def feasible(plant: Params, params: Params, scenario: Scenario) -> tuple[bool, list[Trim]]:
+def feasible(plant: Params, params: Params, scenario: Scenario,
+             current: tuple[float, float] = (0.0, 0.0),
+             courses: dict[int, list[float] | None] | None = None) -> tuple[bool, list[Trim]]:
     """Whether the plant can follow every steady condition of the scenario's copy.
 
     Parameters
@@ -135,19 +262,39 @@ def feasible(plant: Params, params: Params, scenario: Scenario) -> tuple[bool, l
         The nominal vehicle.
     scenario : Scenario
         The scenario.
+    current : (float, float)
+        A uniform current (north, east) in m/s: the plant follows the copy over the ground
+        (:func:`water_motions`).
+    courses : dict, optional
+        :func:`condition_courses` of the scenario, if already at hand (computed when needed).
 
     Returns
     -------
     (bool, list of Trim)
-        All feasible, and the trim of each condition.
+        All feasible, and the trim of each motion (one per condition in still water); not
+        feasible, with the trims so far, where the plant would have to stand still in the water
+        (a current as fast as the copy).
     """
-    trims = [closest_trim(plant, params, u) for u in steady_conditions(scenario)]
+    points = steady_conditions(scenario)
+    if np.any(np.asarray(current, float)) and courses is None:
+        courses = condition_courses(scenario, params)
+    trims = []
+    for i, u in enumerate(points):
+        if np.any(np.asarray(current, float)):
+            try:
+                targets = water_motions(motion(params, u), courses[i], current)
+            except GliderError:          # a current as fast as the copy: no trim holds it
+                return False, trims
+        else:
+            targets = [None]
+        trims += [closest_trim(plant, params, u, target) for target in targets]
     return all(t.feasible for t in trims), trims
 
 
 def campaign_feasibility(data, params: Params | None = None) -> np.ndarray:
     """Per case of a stored campaign, whether its plant is :func:`feasible` for the campaign's
-    scenario (the plant rebuilt from the stored factors; the current is not part of a trim).
+    scenario in the case's current (the plant rebuilt from the stored factors, the current from
+    ``current.speed`` and ``current.heading``; still water where they are not stored).
 
     Parameters
     ----------
@@ -182,8 +329,13 @@ def campaign_feasibility(data, params: Params | None = None) -> np.ndarray:
     inputs = np.asarray(data["inputs"].values) if names else np.zeros((record["runs"], 0))
     done = done_cases(data)
     out = np.zeros(record["runs"], bool)
+    courses = None
     for case in np.flatnonzero(done):
-        factors = {n[len("factor."):]: float(v) for n, v in zip(names, inputs[case], strict=True)
-                   if n.startswith("factor.")}
-        out[case] = feasible(perturbed_plant(params, factors, follow), params, scenario)[0]
+        row = dict(zip(names, (float(v) for v in inputs[case]), strict=True))
+        factors = {n[len("factor."):]: v for n, v in row.items() if n.startswith("factor.")}
+        speed, heading = row.get("current.speed", 0.0), row.get("current.heading", 0.0)
+        current = (speed * math.cos(heading), speed * math.sin(heading))
+        if speed and courses is None:
+            courses = condition_courses(scenario, params)
+        out[case] = feasible(perturbed_plant(params, factors, follow), params, scenario, current, courses)[0]
     return out

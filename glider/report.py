@@ -371,8 +371,8 @@ def write_report(data, out, prefix: str = "sweep", feasible: np.ndarray | None =
         apart = {"feasible": percentiles(data, feasible), "infeasible": percentiles(data, ~feasible)}
         parts += ["## Feasible and infeasible plants", "",
                   f"{int((feasible & done).sum())} of {int(done.sum())} stored cases have a trim within "
-                  "the input limits that matches every steady segment of the reference "
-                  "(glider.feasibility); the others are infeasible.", "",
+                  "the input limits that matches every steady segment of the reference over the "
+                  "ground, in the case's current (glider.feasibility); the others are infeasible.", "",
                   "### Over the feasible cases", "", percentile_table(data, rows=apart["feasible"]),
                   "### Over the infeasible cases", "", percentile_table(data, rows=apart["infeasible"])]
         numbers.update(feasible=feasible.tolist(), percentiles_feasible=apart["feasible"],

@@ -332,15 +332,16 @@ def test_depth_first_ends_the_sawtooth_limit_cycle_with_the_vehicle_pump(params)
     assert runs[0.05]["z_e"] < 0.01 and runs[0.05]["rho_e"] < 0.05, runs[0.05]
 
 
-def _started_memory(x: np.ndarray, shed: float, started: float = 1.0) -> np.ndarray:
-    """The robust law's memory (package form) with the prediction at ``x`` and the governor's
-    shed fraction ``shed``, the estimator at zero."""
+def _started_memory(x: np.ndarray, shed: float, started: float = 1.0, ratio: float = 0.0) -> np.ndarray:
+    """The robust law's memory (package form) with the prediction at ``x``, the governor's
+    shed fraction ``shed`` and the band's trim ratio ``ratio``, the estimator at zero."""
     names = vector("robust_state")
     memory = np.zeros(len(names))
     memory[names.index("started")] = started
     start = names.index("x_pred")
     memory[start:start + 12] = x
     memory[names.index("m0_shed")] = shed
+    memory[names.index("m0_ratio")] = ratio
     return memory
 
 
@@ -378,9 +379,9 @@ def test_the_buoyancy_governor_leaves_the_wrong_branch(params):
     without the governor the robust law ends with m0 and the movable mass at their limits most of
     the time, the pitch too flat and depth lost by metres (4 m RMS after 150 s); with it (the
     packaged settings) m0 is shed until the mass regains the pitch, and depth holds to decimetres
-    (0.3 m), the planar error lower too. Both without the buoyancy band: with it (0.035 kg), m0
-    never reaches the branch (at most 0.085 kg on this 0.05 kg spiral) and depth holds without the
-    governor as well (3e-6 m)."""
+    (0.3 m), the planar error lower too. Both without the buoyancy band: with it (0.015 kg around
+    its learned trim), m0 never reaches the branch (at most 0.071 kg on this 0.05 kg spiral) and
+    depth holds without the governor as well (7e-6 m)."""
     copy = Actuators.of(params).slower(0.5)
     plant = params.replace(m3=params.m3 * 1.08)
     runs = {shed: glider.simulate("spiral", "bc-robust", params=params, plant_params=plant,
@@ -464,15 +465,74 @@ def test_the_buoyancy_band_halves_the_sawtooth_pump_loss(params):
     """The nominal plant in still water with full state, the vehicle's actuators and the copy at
     half their rates (the depth-first test's run, depth first off): without the band the law holds
     its buoyancy at the limit after the start, turns a whole pump stroke late at every reversal and stalls
-    (nose one way, buoyancy the other); with the packaged band (m0 within 0.035 kg of the copy's)
-    its buoyancy turns with the copy's, and the errors after 150 s fall to at most 3/4 (measured:
-    planar 14.6 -> 6.4 m, depth 2.04 -> 0.88 m)."""
+    (nose one way, buoyancy the other); with the packaged band (m0 within 0.015 kg of the copy's
+    times its learned trim) its buoyancy turns with the copy's, and the errors after 150 s fall to
+    at most 3/4 (measured: planar 14.6 -> 1.37 m, depth 2.04 -> 0.32 m); the band centred on the
+    copy's buoyancy alone (no learned trim) does so too (6.0 m, 0.61 m), and the trim lowers both
+    further."""
     copy = Actuators.of(params).slower(0.5)
-    band = RobustGains.default().m0_band
-    assert band == 0.035
-    runs = {b: glider.simulate("sawtooth", "bc-robust", params=params, actuators="vehicle",
+    band, tau = RobustGains.default().m0_band, RobustGains.default().tau_trim
+    assert (band, tau) == (0.015, 50.0)
+    variants = {"off": {"m0_band": 0.0}, "centred": {"tau_trim": 0.0}, "packaged": {}}
+    runs = {k: glider.simulate("sawtooth", "bc-robust", params=params, actuators="vehicle",
                                copy_actuators=copy,
-                               robust_gains={"m0_band": b, "depth_scale": 0.0}).metrics["rms_after"]
-            for b in (0.0, band)}
-    assert runs[band]["rho_e"] < 0.75 * runs[0.0]["rho_e"], runs
-    assert runs[band]["z_e"] < 0.75 * runs[0.0]["z_e"], runs
+                               robust_gains={**g, "depth_scale": 0.0}).metrics["rms_after"]
+            for k, g in variants.items()}
+    for k in ("centred", "packaged"):
+        assert runs[k]["rho_e"] < 0.75 * runs["off"]["rho_e"], runs
+        assert runs[k]["z_e"] < 0.75 * runs["off"]["z_e"], runs
+    assert runs["packaged"]["rho_e"] < runs["centred"]["rho_e"], runs
+    assert runs["packaged"]["z_e"] < runs["centred"]["z_e"], runs
+
+
+def test_the_band_centre_learns_the_plants_trim(params):
+    """glider_robust_update's trim ratio r, one period at a time: it moves toward the applied m0
+    over the reference's, minus 1, with a = dt / (tau_trim + dt); it is held while the reference's
+    buoyancy is below a quarter of m0's limit (a reversal), not known (NaN), or the learning or the
+    band is off; it stays within [-0.5, 1]."""
+    gains = dataclasses.replace(RobustGains.default(), tau_trim=10.0)
+    names = vector("robust_state")
+    x = glider.steady_state(params, [0.05, 0.005, 0.0]).x
+    quarter = 0.25 * params.limits.upper[0]
+
+    def ratio_after(r: float, m0: float, m0_ref: float, g=gains, dt: float = 0.5) -> float:
+        update = function("glider_robust_update", robust_gains=g, p=params)
+        out = update.evaluate(robust_state=_started_memory(x, 0.0, ratio=r), x_seen=x, zeta=np.zeros(3),
+                              F=np.zeros((3, 5)), u=np.array([m0, 0.005, 0.0]),
+                              u_ref=np.array([m0_ref, 0.005, 0.0]), dt=dt)["robust_state_next"]
+        return float(out[names.index("m0_ratio")])
+
+    a = 0.5 / 10.5
+    assert ratio_after(0.1, 0.075, 0.05) == pytest.approx(0.1 + a * (0.5 - 0.1), abs=1e-12)
+    assert ratio_after(0.1, -0.06, -0.04) == pytest.approx(0.1 + a * (0.5 - 0.1), abs=1e-12)  # a climb
+    assert ratio_after(0.3, 0.03, 0.05) == pytest.approx(0.3 + a * (-0.4 - 0.3), abs=1e-12)  # lighter
+    assert ratio_after(0.3, 0.09, 0.99 * quarter) == 0.3                       # a reversal: held
+    assert ratio_after(0.3, 0.09, math.nan) == 0.3                             # not known: held
+    assert ratio_after(0.3, 0.09, 0.05, dataclasses.replace(gains, tau_trim=0.0)) == 0.0  # off: 0
+    assert ratio_after(0.3, 0.09, 0.05, dataclasses.replace(gains, m0_band=0.0)) == 0.3   # no band
+    assert ratio_after(0.95, 0.1, quarter, dt=50.0) == 1.0                     # at most 1
+    assert ratio_after(-0.45, 0.0, 0.05, dt=50.0) == -0.5                      # at least -0.5
+    assert ratio_after(1.4, 0.05, 0.05, dt=1e-9) == pytest.approx(1.0, abs=1e-9)  # memory clamped
+
+
+def test_the_band_is_centred_on_the_learned_trim(params):
+    """glider_controller_robust asked for full buoyancy: with a learned ratio r the band's centre
+    is the reference's m0 times 1 + r (r clamped to [-0.5, 1]); a memory that has not started, or
+    tau_trim = 0, centres it on the reference's m0."""
+    x = glider.steady_state(params, [0.05, 0.005, 0.0]).x
+    pd = np.array([x[0] + 1.0, x[1], x[2] + 1.0, x[4]])
+
+    def m0(ratio: float, started: float = 1.0, **gains) -> float:
+        g = dataclasses.replace(RobustGains.default(), **NO_FILTER, m0_band=0.015, **gains)
+        law = function("glider_controller_robust", p=params, gains=glider.BacksteppingGains.default(),
+                       robust_gains=g)
+        out = law.evaluate(x=x, pd=pd, dpd=np.zeros(4), ddpd=np.zeros(4), dt=0.02,
+                           robust_state=_started_memory(x, 0.0, started, ratio),
+                           u_ref=np.array([0.04, 0.005, 0.0]))
+        return float(out["u"][0])
+
+    assert m0(0.5) == pytest.approx(0.04 * 1.5 + 0.015, rel=1e-12)
+    assert m0(0.0) == pytest.approx(0.055, rel=1e-12)
+    assert m0(3.0) == pytest.approx(0.04 * 2 + 0.015, rel=1e-12)                  # r at most 1
+    assert m0(0.5, started=0.0) == pytest.approx(0.055, rel=1e-12)
+    assert m0(0.5, tau_trim=0.0) == pytest.approx(0.055, rel=1e-12)

@@ -5,6 +5,7 @@ commanded inputs' total variation per run, and feasibility apart in the report."
 from __future__ import annotations
 
 import dataclasses
+import math
 from pathlib import Path
 
 import numpy as np
@@ -24,7 +25,7 @@ from glider.batch import (
     run_sweep,
 )
 from glider.control import RobustGains
-from glider.feasibility import campaign_feasibility, feasible
+from glider.feasibility import campaign_feasibility, condition_courses, feasible, water_motions
 from glider.field import Actuators
 from glider.loops import LoopSpec
 from glider.metrics import total_variation_per_s
@@ -121,12 +122,14 @@ def test_feasibility_apart_in_the_report(params, tmp_path):
     make_case's plant; the report then gives the feasible and infeasible cases' percentiles."""
     spec = parse_sweep_spec({**BASE, "runs": 6, "seed": 3, "duration": 20.0, "controllers": ["bc-exact"],
                              "params_rel_std": {"m1": 0.1, "m3": 0.25, "mbar": 0.25},
-                             "params_follow": {"m_rb": "m1"}})
+                             "params_follow": {"m_rb": "m1"}, "current": {"random_speed": [0.0, 0.05]}})
     run_sweep(spec, params, workers=1, progress=False, store=tmp_path / "c")
     data = open_store(tmp_path / "c")
     got = campaign_feasibility(data)
     scenario = load_scenario("spiral")
-    expected = [feasible(c.plant_params, params, scenario)[0] for c in iter_cases(spec, params)]
+    expected = [feasible(c.plant_params, params, scenario, c.current.uniform[0:2])[0]
+                for c in iter_cases(spec, params)]
+    assert all(np.hypot(*c.current.uniform[0:2]) > 0 for c in iter_cases(spec, params))
     assert got.tolist() == expected
     assert 0 < sum(expected) < 6  # m3 and mbar off by 25 %: a plant that cannot trim to the spiral
     with OutputDir(tmp_path / "r", "test", {}) as out:
@@ -138,3 +141,44 @@ def test_feasibility_apart_in_the_report(params, tmp_path):
     with pytest.raises(glider.GliderError, match="m3"):
         campaign_feasibility(data, other)
     assert np.isfinite(data["tv_delta"].values).all()
+
+
+def test_feasibility_in_a_current_is_over_the_ground(params):
+    """In a current the plant follows the copy over the ground: on the sawtooth's straight legs
+    (the copy's course 0) a head current adds to the speed through the water and a following one
+    takes from it, a cross current adds in quadrature; on a course of a turn the water-relative
+    turn rate is (v_w x a) / |v_w|^2; a constant turn sweeps every course, and its two extremes are
+    checked (V + c at V w / (V + c), V - c at V w / (V - c)); a sine's extremes are held on the
+    copy's courses at those instants. The nominal plant then needs more buoyancy against the
+    current than with it, and a current it cannot outrun at its limits is infeasible."""
+    sawtooth, spiral = load_scenario("sawtooth"), load_scenario("spiral")
+    assert condition_courses(sawtooth, params) == {0: [0.0], 1: [0.0]}
+    assert condition_courses(spiral, params) == {0: None}
+    target = np.array([0.25, 0.13, 0.0])
+    np.testing.assert_allclose(water_motions(target, [0.0], (-0.04, 0.0))[0], [0.29, 0.13, 0.0])
+    np.testing.assert_allclose(water_motions(target, [0.0], (0.04, 0.0))[0], [0.21, 0.13, 0.0])
+    np.testing.assert_allclose(water_motions(target, [0.0], (0.0, 0.05))[0],
+                               [np.hypot(0.25, 0.05), 0.13, 0.0])
+    np.testing.assert_allclose(water_motions(target, [0.0], (0.0, 0.0))[0], target)
+    turning = np.array([0.2, 0.1, 0.15])
+    ahead, astern = water_motions(turning, None, (0.03, -0.04))
+    np.testing.assert_allclose(ahead, [0.25, 0.1, 0.15 * 0.2 / 0.25])
+    np.testing.assert_allclose(astern, [0.15, 0.1, 0.15 * 0.2 / 0.15])
+    np.testing.assert_allclose(water_motions(turning, [0.0], (-0.04, 0.0))[0],
+                               [0.24, 0.1, 0.15 * 0.2 / 0.24])              # head current on this course
+    np.testing.assert_allclose(water_motions(turning, [math.pi / 2], (-0.04, 0.0))[0][0], np.hypot(0.2, 0.04))
+    arbitrary = condition_courses(load_scenario("arbitrary"), params)
+    assert sorted(arbitrary) == [0, 1, 2, 3]
+    assert all(c is not None and len(c) >= 1 for c in arbitrary.values())   # a sine's extremes: courses
+    with pytest.raises(glider.GliderError, match="current"):
+        water_motions(turning, None, (0.3, 0.0))
+    still_ok, still = feasible(params, params, sawtooth)
+    head_ok, head = feasible(params, params, sawtooth, (-0.04, 0.0))
+    tail_ok, tail = feasible(params, params, sawtooth, (0.04, 0.0))
+    assert still_ok and head_ok and tail_ok
+    np.testing.assert_allclose(still[0].inputs, [0.05, 0.005, 0.0], atol=1e-4)   # the copy's own
+    assert head[0].inputs[0] > 0.065 > 0.05 > 0.04 > tail[0].inputs[0]          # dive: heavier into it
+    assert head[1].inputs[0] < -0.065 and tail[1].inputs[0] > -0.04             # climb: lighter into it
+    assert not feasible(params, params, sawtooth, (-0.12, 0.0))[0]
+    assert len(feasible(params, params, spiral, (0.02, 0.0))[1]) == 2
+    assert not feasible(params, params, spiral, (0.3, 0.0))[0]                  # faster than the copy

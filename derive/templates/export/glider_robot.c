@@ -29,7 +29,7 @@
 #define GLIDER_ASSERT(name, cond) typedef char glider_assert_##name[(cond) ? 1 : -1]
 #if GLIDER_ROBUST
 GLIDER_ASSERT(law_args, GLIDER_LAW_SZ_ARG == 10 && GLIDER_LAW_SZ_RES == 9);
-GLIDER_ASSERT(update_args, GLIDER_UPDATE_SZ_ARG == 8 && GLIDER_UPDATE_SZ_RES == 1);
+GLIDER_ASSERT(update_args, GLIDER_UPDATE_SZ_ARG == 9 && GLIDER_UPDATE_SZ_RES == 1);
 #else
 GLIDER_ASSERT(law_args, GLIDER_LAW_SZ_ARG == 6 && GLIDER_LAW_SZ_RES == 8);
 #endif
@@ -190,21 +190,23 @@ int glider_robust_law(const glider_config *c, const glider_real robust_state[GLI
 
 int glider_robust_advance(const glider_config *c, glider_real robust_state[GLIDER_N_ROBUST_LOCAL],
                           const glider_real x[GLIDER_N_STATE], const glider_real zeta[GLIDER_N_ZETA],
-                          const glider_real F[15], const glider_real u_applied[GLIDER_N_INPUT])
+                          const glider_real F[15], const glider_real u_applied[GLIDER_N_INPUT],
+                          const glider_real u_ref[GLIDER_N_INPUT])
 {
     const glider_real *arg[GLIDER_UPDATE_SZ_ARG];
     glider_real *res[GLIDER_UPDATE_SZ_RES];
     glider_real next[GLIDER_N_ROBUST_LOCAL];
     if (c == NULL || robust_state == NULL || x == NULL || zeta == NULL || F == NULL
-        || u_applied == NULL) return GLIDER_EINVAL;
+        || u_applied == NULL || u_ref == NULL) return GLIDER_EINVAL;
     arg[0] = robust_state;
     arg[1] = x;
     arg[2] = zeta;
     arg[3] = F;
     arg[4] = u_applied;
-    arg[5] = c->robust_gains;
-    arg[6] = c->p;
-    arg[7] = &c->dt;
+    arg[5] = u_ref;
+    arg[6] = c->robust_gains;
+    arg[7] = c->p;
+    arg[8] = &c->dt;
     res[0] = next;
     if (GLIDER_UPDATE_FN(arg, res, 0, 0, 0)) return GLIDER_EGENERATED;
     copy(robust_state, next, GLIDER_N_ROBUST_LOCAL);  /* finite: the update restarts otherwise */
@@ -283,7 +285,7 @@ int glider_control_applied(glider *g, const glider_real u_applied[GLIDER_N_INPUT
 #if GLIDER_ROBUST
     if (g->controller == GLIDER_BACKSTEPPING) {
         int advanced = glider_robust_advance(g->config, g->robust_state, g->x_pending,
-                                             g->zeta_pending, g->F_pending, u);
+                                             g->zeta_pending, g->F_pending, u, g->u_ref_pending);
         if (advanced < 0) return advanced;
         status |= advanced;
     }
@@ -325,6 +327,7 @@ int glider_control_step(glider *g, const glider_real y[GLIDER_N_MEASUREMENT],
     copy(g->x_pending, out->x_hat, GLIDER_N_STATE);
     copy(g->zeta_pending, out->zeta, GLIDER_N_ZETA);
     copy(g->F_pending, out->F, 15);
+    copy(g->u_ref_pending, ref->u, GLIDER_N_INPUT);
 #endif
     g->pending = 1;
     g->steps++;

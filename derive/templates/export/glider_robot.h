@@ -175,7 +175,8 @@ typedef struct glider {
                                                     the model's prediction of this period's state
                                                     as its offset from the state the law was given
                                                     last period, that state, the buoyancy
-                                                    governor's shed fraction, and the filter's
+                                                    governor's shed fraction, the buoyancy band's
+                                                    learned trim ratio, and the filter's
                                                     estimate of the model's error per period */
 #endif
     /* The period glider_control_step ran and glider_control_applied has not closed yet. */
@@ -186,6 +187,7 @@ typedef struct glider {
     glider_real x_pending[GLIDER_N_STATE];        /**< the state the law was given */
     glider_real zeta_pending[GLIDER_N_ZETA];      /**< the law's zeta */
     glider_real F_pending[15];                    /**< the law's coefficient table */
+    glider_real u_ref_pending[GLIDER_N_INPUT];    /**< the reference's input it was given */
 #endif
     unsigned long steps;                          /**< periods run (control steps) */
 } glider;
@@ -251,12 +253,14 @@ int glider_robust_law(const glider_config *config,
 
 /** The robust law's memory after the period, in place: x, zeta and F are what glider_robust_law
  *  was given and gave (x, out->zeta, out->F), u_applied the input the actuators applied over the
- *  period. Returns GLIDER_OK or GLIDER_MEMORY_RESTARTED (a non-finite value: zeros, a fresh
- *  start). */
+ *  period, u_ref the reference's input it was given (ref->u; the buoyancy band's trim learns the
+ *  applied m0 over it; NaN: not learned). Returns GLIDER_OK or GLIDER_MEMORY_RESTARTED (a
+ *  non-finite value: zeros, a fresh start). */
 int glider_robust_advance(const glider_config *config,
                           glider_real robust_state[GLIDER_N_ROBUST_LOCAL],
                           const glider_real x[GLIDER_N_STATE], const glider_real zeta[GLIDER_N_ZETA],
-                          const glider_real F[15], const glider_real u_applied[GLIDER_N_INPUT]);
+                          const glider_real F[15], const glider_real u_applied[GLIDER_N_INPUT],
+                          const glider_real u_ref[GLIDER_N_INPUT]);
 #else
 /** The backstepping law (stateless) at the state x seen and the reference. Returns GLIDER_OK or
  *  GLIDER_SAFE_INPUT (out->x_hat and out->status are not written). */

@@ -48,6 +48,7 @@ extern "C" {
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
 #define casadi_s5 CASADI_PREFIX(s5)
+#define casadi_s6 CASADI_PREFIX(s6)
 #define casadi_sq CASADI_PREFIX(sq)
 
 static casadi_real casadi_sq(casadi_real x) { return x*x;}
@@ -92,14 +93,15 @@ void glider_robust_update_local_casadi_version(int* major, int* minor, int* patc
 int glider_robust_update_local_casadi_int_size(void) { return (int) sizeof(casadi_int); }
 int glider_robust_update_local_casadi_real_size(void) { return (int) sizeof(casadi_real); }
 
-static const casadi_int casadi_s0[3] = {42, 1, 1};
+static const casadi_int casadi_s0[3] = {43, 1, 1};
 static const casadi_int casadi_s1[3] = {12, 1, 1};
 static const casadi_int casadi_s2[3] = {3, 1, 1};
 static const casadi_int casadi_s3[3] = {3, 5, 1};
-static const casadi_int casadi_s4[3] = {34, 1, 1};
-static const casadi_int casadi_s5[3] = {1, 1, 1};
+static const casadi_int casadi_s4[3] = {13, 1, 1};
+static const casadi_int casadi_s5[3] = {34, 1, 1};
+static const casadi_int casadi_s6[3] = {1, 1, 1};
 
-/* glider_robust_update_local:(robust_state[42],x[12],zeta[3],F[3x5],u[3],robust_gains[12],p[34],dt)->(robust_state_next[42]) */
+/* glider_robust_update_local:(robust_state[43],x[12],zeta[3],F[3x5],u[3],u_ref[3],robust_gains[13],p[34],dt)->(robust_state_next[43]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)iw; (void)w; (void)mem;
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
@@ -126,7 +128,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a005=arg[2]? arg[2][0] : 0;
   a006=(a004?a005:0);
   a003=(a003+a006);
-  a006=GLIDER_CONST(arg[7], DT, 0);
+  a006=GLIDER_CONST(arg[8], DT, 0);
   a007=arg[3]? arg[3][12] : 0;
   a008=arg[3]? arg[3][0] : 0;
   a009=arg[4]? arg[4][0] : 0;
@@ -147,7 +149,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a008=arg[0]? arg[0][1] : 0;
   a008=(a002?a008:0);
   a007=(a007+a008);
-  a013=GLIDER_CONST(arg[5], ROBUST, 0);
+  a013=GLIDER_CONST(arg[6], ROBUST, 0);
   a014=(2.f*a013);
   a005=(a005-a003);
   a015=(a014*a005);
@@ -244,7 +246,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a013=6.f;
   a013=(a006/a013);
   a020=arg[1]? arg[1][5] : 0;
-  a017=GLIDER_CONST(arg[5], ROBUST, 1);
+  a017=GLIDER_CONST(arg[6], ROBUST, 1);
   a005=(a017+a006);
   a017=(a017/a005);
   a004=arg[0]? arg[0][24] : 0;
@@ -271,7 +273,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a028=cosf(a027);
   a029=(a023*a028);
   a030=arg[1]? arg[1][6] : 0;
-  a031=GLIDER_CONST(arg[5], ROBUST, 4);
+  a031=GLIDER_CONST(arg[6], ROBUST, 4);
   a032=(a031+a006);
   a031=(a031/a032);
   a033=arg[0]? arg[0][25] : 0;
@@ -342,7 +344,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a056=(a056+a052);
   a052=(a041/a056);
   a054=arg[1]? arg[1][10] : 0;
-  a057=GLIDER_CONST(arg[5], ROBUST, 2);
+  a057=GLIDER_CONST(arg[6], ROBUST, 2);
   a058=(a057+a006);
   a057=(a057/a058);
   a059=arg[0]? arg[0][29] : 0;
@@ -376,14 +378,14 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a069=(a027+a069);
   a070=cosf(a069);
   a071=(a067*a070);
-  a072=GLIDER_CONST(arg[6], P, 4);
+  a072=GLIDER_CONST(arg[7], P, 4);
   a073=(a072*a048);
   a074=(a073*a066);
-  a075=GLIDER_CONST(arg[6], P, 5);
+  a075=GLIDER_CONST(arg[7], P, 5);
   a076=(a075*a050);
   a077=(a076*a061);
   a074=(a074-a077);
-  a077=GLIDER_CONST(arg[6], P, 1);
+  a077=GLIDER_CONST(arg[7], P, 1);
   a078=(a009*a077);
   a079=(a078*a036);
   a074=(a074-a079);
@@ -409,38 +411,38 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a081=sqrtf(a081);
   a082=(a082/a081);
   a085=(a086*a082);
-  a087=GLIDER_CONST(arg[6], P, 0);
+  a087=GLIDER_CONST(arg[7], P, 0);
   a042=(a042*a087);
   a080=(a042*a080);
-  a087=GLIDER_CONST(arg[6], P, 2);
+  a087=GLIDER_CONST(arg[7], P, 2);
   a080=(a080*a087);
-  a088=GLIDER_CONST(arg[6], P, 12);
-  a089=GLIDER_CONST(arg[6], P, 13);
+  a088=GLIDER_CONST(arg[7], P, 12);
+  a089=GLIDER_CONST(arg[7], P, 13);
   a090=atan2f(a050,a035);
   a091=casadi_sq(a090);
   a091=(a089*a091);
   a091=(a083?a091:0);
   a091=(a083?a091:0);
   a091=(a088+a091);
-  a092=GLIDER_CONST(arg[6], P, 14);
+  a092=GLIDER_CONST(arg[7], P, 14);
   a092=(a092*a010);
   a091=(a091+a092);
   a091=(a080*a091);
   a010=(a085*a091);
   a081=(a048/a081);
   a093=(a086*a081);
-  a094=GLIDER_CONST(arg[6], P, 17);
+  a094=GLIDER_CONST(arg[7], P, 17);
   a095=asinf(a081);
   a096=(a094*a095);
-  a097=GLIDER_CONST(arg[6], P, 18);
+  a097=GLIDER_CONST(arg[7], P, 18);
   a097=(a097*a012);
   a096=(a096+a097);
   a096=(a080*a096);
   a098=(a093*a096);
   a010=(a010+a098);
   a084=(a050/a084);
-  a098=GLIDER_CONST(arg[6], P, 15);
-  a099=GLIDER_CONST(arg[6], P, 16);
+  a098=GLIDER_CONST(arg[7], P, 15);
+  a099=GLIDER_CONST(arg[7], P, 16);
   a100=(a099*a090);
   a100=(a083?a100:0);
   a100=(a098+a100);
@@ -450,7 +452,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a101=(a083?a101:0);
   a010=(a010+a101);
   a074=(a074-a010);
-  a010=GLIDER_CONST(arg[6], P, 3);
+  a010=GLIDER_CONST(arg[7], P, 3);
   a074=(a074/a010);
   a101=(a051*a074);
   a101=(a035+a101);
@@ -536,10 +538,10 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a071=(a071?a070:0);
   a100=(a100+a071);
   a071=(a107/a100);
-  a108=GLIDER_CONST(arg[6], P, 8);
+  a108=GLIDER_CONST(arg[7], P, 8);
   a096=(a108*a066);
   a116=(a096*a105);
-  a117=GLIDER_CONST(arg[6], P, 6);
+  a117=GLIDER_CONST(arg[7], P, 6);
   a118=(a117*a105);
   a119=(a118*a066);
   a116=(a116-a119);
@@ -547,37 +549,37 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a120=(a110*a050);
   a119=(a119-a120);
   a116=(a116+a119);
-  a119=GLIDER_CONST(arg[6], P, 21);
+  a119=GLIDER_CONST(arg[7], P, 21);
   a120=(a119*a095);
-  a121=GLIDER_CONST(arg[6], P, 24);
+  a121=GLIDER_CONST(arg[7], P, 24);
   a122=(a121*a105);
   a120=(a120+a122);
   a120=(a080*a120);
   a081=(a081*a120);
-  a122=GLIDER_CONST(arg[6], P, 19);
-  a123=GLIDER_CONST(arg[6], P, 20);
+  a122=GLIDER_CONST(arg[7], P, 19);
+  a123=GLIDER_CONST(arg[7], P, 20);
   a090=(a123*a090);
   a090=(a083?a090:0);
   a090=(a122+a090);
-  a124=GLIDER_CONST(arg[6], P, 25);
+  a124=GLIDER_CONST(arg[7], P, 25);
   a125=(a124*a061);
   a090=(a090+a125);
   a090=(a080*a090);
   a082=(a082*a090);
   a081=(a081+a082);
   a116=(a116+a081);
-  a081=GLIDER_CONST(arg[6], P, 10);
+  a081=GLIDER_CONST(arg[7], P, 10);
   a081=(a081*a077);
-  a082=GLIDER_CONST(arg[6], P, 11);
+  a082=GLIDER_CONST(arg[7], P, 11);
   a125=(a082*a036);
   a125=(a081*a125);
   a116=(a116-a125);
-  a125=GLIDER_CONST(arg[6], P, 9);
+  a125=GLIDER_CONST(arg[7], P, 9);
   a125=(a125*a077);
   a113=(a011*a113);
   a113=(a125*a113);
   a116=(a116-a113);
-  a113=GLIDER_CONST(arg[6], P, 7);
+  a113=GLIDER_CONST(arg[7], P, 7);
   a116=(a116/a113);
   a077=(a051*a116);
   a077=(a061+a077);
@@ -596,12 +598,12 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a115=(a115*a090);
   a115=(a083?a115:0);
   a114=(a114-a115);
-  a115=GLIDER_CONST(arg[6], P, 22);
+  a115=GLIDER_CONST(arg[7], P, 22);
   a095=(a115*a095);
-  a110=GLIDER_CONST(arg[6], P, 26);
+  a110=GLIDER_CONST(arg[7], P, 26);
   a128=(a110*a066);
   a095=(a095+a128);
-  a128=GLIDER_CONST(arg[6], P, 23);
+  a128=GLIDER_CONST(arg[7], P, 23);
   a128=(a128*a012);
   a095=(a095+a128);
   a080=(a080*a095);
@@ -1059,7 +1061,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a043=(a043<a015);
   a043=(a043==a000);
   a007=(a007&&a043);
-  a043=GLIDER_CONST(arg[5], ROBUST, 3);
+  a043=GLIDER_CONST(arg[6], ROBUST, 3);
   a022=(a043+a006);
   a043=(a043/a022);
   a135=arg[1]? arg[1][2] : 0;
@@ -1105,10 +1107,10 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a041=(a041+a083);
   a041=(a013*a041);
   a043=(a043+a041);
-  a041=GLIDER_CONST(arg[5], ROBUST, 5);
+  a041=GLIDER_CONST(arg[6], ROBUST, 5);
   a083=(a001<a041);
   a083=(a002&&a083);
-  a129=arg[0]? arg[0][32] : 0;
+  a129=arg[0]? arg[0][33] : 0;
   a022=(a006/a022);
   a100=(a041*a022);
   a022=(a022*a126);
@@ -1224,7 +1226,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a106=(a106+a156);
   a106=(a013*a106);
   a017=(a017+a106);
-  a106=arg[0]? arg[0][33] : 0;
+  a106=arg[0]? arg[0][34] : 0;
   a005=(a006/a005);
   a156=(a041*a005);
   a039=(a005*a039);
@@ -1246,7 +1248,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a068=(a068+a140);
   a068=(a013*a068);
   a026=(a026+a068);
-  a068=arg[0]? arg[0][34] : 0;
+  a068=arg[0]? arg[0][35] : 0;
   a025=(a005*a025);
   a025=(a156*a025);
   a068=(a068+a025);
@@ -1268,7 +1270,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a052=(a052+a130);
   a052=(a013*a052);
   a004=(a004+a052);
-  a052=arg[0]? arg[0][35] : 0;
+  a052=arg[0]? arg[0][36] : 0;
   a005=(a005*a014);
   a156=(a156*a005);
   a052=(a052+a156);
@@ -1343,7 +1345,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a074=(a074+a132);
   a074=(a013*a074);
   a034=(a034+a074);
-  a074=arg[0]? arg[0][36] : 0;
+  a074=arg[0]? arg[0][37] : 0;
   a032=(a006/a032);
   a132=(a041*a032);
   a033=(a032*a033);
@@ -1374,7 +1376,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a109=(a109+a137);
   a109=(a013*a109);
   a047=(a047+a109);
-  a109=arg[0]? arg[0][37] : 0;
+  a109=arg[0]? arg[0][38] : 0;
   a046=(a032*a046);
   a046=(a132*a046);
   a109=(a109+a046);
@@ -1409,7 +1411,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a102=(a102+a166);
   a102=(a013*a102);
   a031=(a031+a102);
-  a102=arg[0]? arg[0][38] : 0;
+  a102=arg[0]? arg[0][39] : 0;
   a032=(a032*a049);
   a132=(a132*a032);
   a102=(a102+a132);
@@ -1461,7 +1463,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a127=(a127+a136);
   a127=(a013*a127);
   a057=(a057+a127);
-  a127=arg[0]? arg[0][39] : 0;
+  a127=arg[0]? arg[0][40] : 0;
   a058=(a006/a058);
   a041=(a041*a058);
   a104=(a058*a104);
@@ -1499,7 +1501,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a116=(a116+a132);
   a116=(a013*a116);
   a060=(a060+a116);
-  a116=arg[0]? arg[0][40] : 0;
+  a116=arg[0]? arg[0][41] : 0;
   a059=(a058*a059);
   a059=(a041*a059);
   a116=(a116+a059);
@@ -1535,7 +1537,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a118=(a118+a117);
   a013=(a013*a118);
   a065=(a065+a013);
-  a013=arg[0]? arg[0][41] : 0;
+  a013=arg[0]? arg[0][42] : 0;
   a058=(a058*a064);
   a041=(a041*a058);
   a013=(a013+a041);
@@ -1595,94 +1597,143 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a058=(a058<a015);
   a058=(a058==a000);
   a007=(a007&&a058);
-  a058=GLIDER_CONST(arg[5], ROBUST, 8);
+  a058=GLIDER_CONST(arg[6], ROBUST, 8);
   a064=(a001<a058);
-  a002=(a002&&a064);
-  a064=arg[0]? arg[0][31] : 0;
-  a118=(a064<a001);
-  a118=(!a118);
-  a117=GLIDER_CONST(arg[5], ROBUST, 10);
-  a117=(a000-a117);
-  a117=casadi_fmax(a117,a001);
-  a108=(a117<a064);
-  a125=(a108?a117:0);
-  a108=(!a108);
-  a108=(a108?a064:0);
-  a125=(a125+a108);
-  a118=(a118?a125:0);
-  a002=(a002?a118:0);
-  a118=casadi_fabs(a002);
-  a118=(a118<a015);
-  a118=(a118==a000);
-  a007=(a007&&a118);
-  a118=GLIDER_CONST(arg[6], P, 31);
-  a125=1.0000000000000000e-03f;
-  a108=GLIDER_CONST(arg[6], P, 30);
-  a064=(a118-a108);
-  a125=(a125*a064);
-  a118=(a118-a125);
-  a118=(a118<=a011);
-  a064=(a001<a009);
-  a118=(a118&&a064);
-  a108=(a108+a125);
-  a011=(a011<=a108);
-  a009=(a009<a001);
-  a011=(a011&&a009);
-  a118=(a118||a011);
-  a058=(a118?a058:0);
-  a118=(!a118);
-  a011=GLIDER_CONST(arg[5], ROBUST, 9);
+  a064=(a002&&a064);
+  a118=arg[0]? arg[0][31] : 0;
+  a117=(a118<a001);
+  a117=(!a117);
+  a108=GLIDER_CONST(arg[6], ROBUST, 10);
+  a108=(a000-a108);
+  a108=casadi_fmax(a108,a001);
+  a125=(a108<a118);
+  a147=(a125?a108:0);
+  a125=(!a125);
+  a125=(a125?a118:0);
+  a147=(a147+a125);
+  a117=(a117?a147:0);
+  a064=(a064?a117:0);
+  a117=casadi_fabs(a064);
+  a117=(a117<a015);
+  a117=(a117==a000);
+  a007=(a007&&a117);
+  a117=GLIDER_CONST(arg[7], P, 31);
+  a147=1.0000000000000000e-03f;
+  a125=GLIDER_CONST(arg[7], P, 30);
+  a118=(a117-a125);
+  a147=(a147*a118);
+  a117=(a117-a147);
+  a117=(a117<=a011);
+  a118=(a001<a009);
+  a117=(a117&&a118);
+  a125=(a125+a147);
+  a011=(a011<=a125);
+  a125=(a009<a001);
+  a011=(a011&&a125);
+  a117=(a117||a011);
+  a058=(a117?a058:0);
+  a117=(!a117);
+  a011=GLIDER_CONST(arg[6], ROBUST, 9);
   a011=(-a011);
-  a118=(a118?a011:0);
-  a058=(a058+a118);
-  a006=(a006*a058);
-  a002=(a002+a006);
-  a002=casadi_fmax(a002,a001);
-  a002=casadi_fmin(a002,a117);
-  a117=casadi_fabs(a002);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a129);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a106);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a068);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a052);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a074);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a109);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a102);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a127);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a116);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
-  a117=casadi_fabs(a083);
-  a117=(a117<a015);
-  a117=(a117==a000);
-  a007=(a007&&a117);
+  a117=(a117?a011:0);
+  a058=(a058+a117);
+  a058=(a006*a058);
+  a064=(a064+a058);
+  a064=casadi_fmax(a064,a001);
+  a064=casadi_fmin(a064,a108);
+  a108=casadi_fabs(a064);
+  a108=(a108<a015);
+  a108=(a108==a000);
+  a007=(a007&&a108);
+  a108=GLIDER_CONST(arg[6], ROBUST, 12);
+  a058=(a001<a108);
+  a002=(a002&&a058);
+  a117=arg[0]? arg[0][32] : 0;
+  a011=-5.0000000000000000e-01f;
+  a125=(a117<a011);
+  a147=(a125?a011:0);
+  a125=(!a125);
+  a118=(a000<a117);
+  a078=(a118?a000:0);
+  a118=(!a118);
+  a118=(a118?a117:0);
+  a078=(a078+a118);
+  a125=(a125?a078:0);
+  a147=(a147+a125);
+  a002=(a002?a147:0);
+  a147=casadi_fabs(a002);
+  a147=(a147<a015);
+  a147=(a147==a000);
+  a007=(a007&&a147);
+  a147=GLIDER_CONST(arg[6], ROBUST, 11);
+  a001=(a001<a147);
+  a058=(a058&&a001);
+  a001=2.5000000000000000e-01f;
+  a147=GLIDER_CONST(arg[7], P, 29);
+  a001=(a001*a147);
+  a147=arg[5]? arg[5][0] : 0;
+  a125=casadi_fabs(a147);
+  a001=(a001<=a125);
+  a125=(a125<a015);
+  a001=(a001&&a125);
+  a058=(a058&&a001);
+  a108=(a108+a006);
+  a006=(a006/a108);
+  a009=(a009/a147);
+  a009=(a009-a000);
+  a009=(a009-a002);
+  a006=(a006*a009);
+  a006=(a002+a006);
+  a006=(a058?a006:0);
+  a058=(!a058);
+  a058=(a058?a002:0);
+  a006=(a006+a058);
+  a006=casadi_fmax(a006,a011);
+  a006=casadi_fmin(a006,a000);
+  a011=casadi_fabs(a006);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a129);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a106);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a068);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a052);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a074);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a109);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a102);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a127);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a116);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
+  a011=casadi_fabs(a083);
+  a011=(a011<a015);
+  a011=(a011==a000);
+  a007=(a007&&a011);
   a000=(a007?a000:0);
   if (res[0]!=0) res[0][0]=a000;
   a008=(a007?a008:0);
@@ -1745,45 +1796,48 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][29]=a054;
   a063=(a007?a063:0);
   if (res[0]!=0) res[0][30]=a063;
-  a002=(a007?a002:0);
-  if (res[0]!=0) res[0][31]=a002;
+  a064=(a007?a064:0);
+  if (res[0]!=0) res[0][31]=a064;
+  a006=(a007?a006:0);
+  if (res[0]!=0) res[0][32]=a006;
   a129=(a007?a129:0);
-  if (res[0]!=0) res[0][32]=a129;
+  if (res[0]!=0) res[0][33]=a129;
   a106=(a007?a106:0);
-  if (res[0]!=0) res[0][33]=a106;
+  if (res[0]!=0) res[0][34]=a106;
   a068=(a007?a068:0);
-  if (res[0]!=0) res[0][34]=a068;
+  if (res[0]!=0) res[0][35]=a068;
   a052=(a007?a052:0);
-  if (res[0]!=0) res[0][35]=a052;
+  if (res[0]!=0) res[0][36]=a052;
   a074=(a007?a074:0);
-  if (res[0]!=0) res[0][36]=a074;
+  if (res[0]!=0) res[0][37]=a074;
   a109=(a007?a109:0);
-  if (res[0]!=0) res[0][37]=a109;
+  if (res[0]!=0) res[0][38]=a109;
   a102=(a007?a102:0);
-  if (res[0]!=0) res[0][38]=a102;
+  if (res[0]!=0) res[0][39]=a102;
   a127=(a007?a127:0);
-  if (res[0]!=0) res[0][39]=a127;
+  if (res[0]!=0) res[0][40]=a127;
   a116=(a007?a116:0);
-  if (res[0]!=0) res[0][40]=a116;
+  if (res[0]!=0) res[0][41]=a116;
   a007=(a007?a083:0);
-  if (res[0]!=0) res[0][41]=a007;
+  if (res[0]!=0) res[0][42]=a007;
   return 0;
 }
 
 /*
  * glider_robust_update_local: The robust law's measurement-centred memory after one period (estimator step with the applied input; the prediction relative to x).
  * Inputs (arg[i], dense, column-major; SI units):
- *   0. robust_state[42]: the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the filter's bias estimate
+ *   0. robust_state[43]: the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
  *   1. x[12]: the state the law was given this period
  *   2. zeta[3]: [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3]: the input the actuators applied over the period
- *   5. robust_gains[12]: the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
- *   6. p[34]: vehicle parameters and actuator limits, in manifest order [constant: GLIDER_CONST(.., P, ..); baked as GLIDER_BAKED_P_<i>]
- *   7. dt[1]: control period (s) [constant: GLIDER_CONST(.., DT, ..); baked as GLIDER_BAKED_DT_<i>]
+ *   5. u_ref[3]: the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
+ *   6. robust_gains[13]: the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
+ *   7. p[34]: vehicle parameters and actuator limits, in manifest order [constant: GLIDER_CONST(.., P, ..); baked as GLIDER_BAKED_P_<i>]
+ *   8. dt[1]: control period (s) [constant: GLIDER_CONST(.., DT, ..); baked as GLIDER_BAKED_DT_<i>]
  * Outputs (res[i]):
- *   0. robust_state_next[42]: the robust law's memory after the period
- * Cost: 1651 CasADi instructions. No work arrays (pass iw = w = 0, mem = 0). Returns 0.
+ *   0. robust_state_next[43]: the robust law's memory after the period
+ * Cost: 1702 CasADi instructions. No work arrays (pass iw = w = 0, mem = 0). Returns 0.
  */
 int glider_robust_update_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f0(arg, res, iw, w, mem);
@@ -1803,7 +1857,7 @@ void glider_robust_update_local_incref(void) {
 void glider_robust_update_local_decref(void) {
 }
 
-casadi_int glider_robust_update_local_n_in(void) { return 8;}
+casadi_int glider_robust_update_local_n_in(void) { return 9;}
 
 casadi_int glider_robust_update_local_n_out(void) { return 1;}
 
@@ -1820,9 +1874,10 @@ const char* glider_robust_update_local_name_in(casadi_int i) {
     case 2: return "zeta";
     case 3: return "F";
     case 4: return "u";
-    case 5: return "robust_gains";
-    case 6: return "p";
-    case 7: return "dt";
+    case 5: return "u_ref";
+    case 6: return "robust_gains";
+    case 7: return "p";
+    case 8: return "dt";
     default: return 0;
   }
 }
@@ -1841,9 +1896,10 @@ const casadi_int* glider_robust_update_local_sparsity_in(casadi_int i) {
     case 2: return casadi_s2;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
-    case 5: return casadi_s1;
+    case 5: return casadi_s2;
     case 6: return casadi_s4;
     case 7: return casadi_s5;
+    case 8: return casadi_s6;
     default: return 0;
   }
 }
@@ -1856,7 +1912,7 @@ const casadi_int* glider_robust_update_local_sparsity_out(casadi_int i) {
 }
 
 int glider_robust_update_local_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 8;
+  if (sz_arg) *sz_arg = 9;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -1864,7 +1920,7 @@ int glider_robust_update_local_work(casadi_int *sz_arg, casadi_int* sz_res, casa
 }
 
 int glider_robust_update_local_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 8*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 9*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);

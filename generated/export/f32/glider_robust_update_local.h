@@ -37,7 +37,7 @@ const casadi_int* glider_robust_update_local_sparsity_in(casadi_int i);
 const casadi_int* glider_robust_update_local_sparsity_out(casadi_int i);
 int glider_robust_update_local_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 int glider_robust_update_local_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define glider_robust_update_local_SZ_ARG 8
+#define glider_robust_update_local_SZ_ARG 9
 #define glider_robust_update_local_SZ_RES 1
 #define glider_robust_update_local_SZ_IW 0
 #define glider_robust_update_local_SZ_W 0

@@ -45,6 +45,7 @@ extern "C" {
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s10 CASADI_PREFIX(s10)
+#define casadi_s11 CASADI_PREFIX(s11)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -101,15 +102,16 @@ static const casadi_int casadi_s0[3] = {12, 1, 1};
 static const casadi_int casadi_s1[3] = {4, 1, 1};
 static const casadi_int casadi_s2[3] = {3, 1, 1};
 static const casadi_int casadi_s3[3] = {9, 1, 1};
-static const casadi_int casadi_s4[3] = {34, 1, 1};
-static const casadi_int casadi_s5[3] = {42, 1, 1};
-static const casadi_int casadi_s6[3] = {1, 1, 1};
-static const casadi_int casadi_s7[3] = {5, 1, 1};
-static const casadi_int casadi_s8[3] = {2, 1, 1};
-static const casadi_int casadi_s9[3] = {3, 5, 1};
-static const casadi_int casadi_s10[3] = {8, 1, 1};
+static const casadi_int casadi_s4[3] = {13, 1, 1};
+static const casadi_int casadi_s5[3] = {34, 1, 1};
+static const casadi_int casadi_s6[3] = {43, 1, 1};
+static const casadi_int casadi_s7[3] = {1, 1, 1};
+static const casadi_int casadi_s8[3] = {5, 1, 1};
+static const casadi_int casadi_s9[3] = {2, 1, 1};
+static const casadi_int casadi_s10[3] = {3, 5, 1};
+static const casadi_int casadi_s11[3] = {8, 1, 1};
 
-/* glider_controller_robust_local:(x[12],pd[4],dpd[4],ddpd[4],u_ref[3],gains[9],robust_gains[12],p[34],robust_state[42],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
+/* glider_controller_robust_local:(x[12],pd[4],dpd[4],ddpd[4],u_ref[3],gains[9],robust_gains[13],p[34],robust_state[43],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)iw; (void)w; (void)mem;
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
@@ -1308,16 +1310,16 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a065=sqrt(a065);
   a030=(a030*a065);
   a159=(a159+a030);
-  a054=(a054*a159);
-  a159=(a091<a002);
-  a030=(a159?a128:0);
-  a159=(!a159);
-  a159=(a159?a126:0);
-  a030=(a030+a159);
-  a030=(a155?a030:0);
+  a159=(a054*a159);
+  a030=(a091<a002);
+  a065=(a030?a128:0);
+  a030=(!a030);
+  a030=(a030?a126:0);
+  a065=(a065+a030);
+  a065=(a155?a065:0);
   a091=(a053?a091:0);
-  a030=(a030+a091);
-  a030=(a054/a030);
+  a065=(a065+a091);
+  a065=(a159/a065);
   a157=(a157*a112);
   a085=(a085+a157);
   a085=(a085+a066);
@@ -1334,28 +1336,28 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a066=(a066?a037:0);
   a091=(a091+a066);
   a085=(a085/a091);
-  a091=(a030+a085);
+  a091=(a065+a085);
   a091=casadi_fabs(a091);
-  a066=casadi_fabs(a054);
+  a066=casadi_fabs(a159);
   a066=(a066<a126);
-  a037=(a054<a002);
+  a037=(a159<a002);
   a128=(a037?a128:0);
   a037=(!a037);
   a037=(a037?a126:0);
   a128=(a128+a037);
   a128=(a066?a128:0);
   a037=(!a066);
-  a037=(a037?a054:0);
+  a037=(a037?a159:0);
   a128=(a128+a037);
   a145=(a145/a128);
   a085=(a145+a085);
   a085=casadi_fabs(a085);
   a091=(a091<a085);
-  a030=(a091?a030:0);
+  a065=(a091?a065:0);
   a091=(!a091);
   a091=(a091?a145:0);
-  a030=(a030+a091);
-  a007=(a007?a030:0);
+  a065=(a065+a091);
+  a007=(a007?a065:0);
   a012=(a012+a007);
   a012=(a053?a012:0);
   a072=(a072+a012);
@@ -1531,79 +1533,100 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a092=(a092&&a050);
   a050=GLIDER_CONST(arg[6], ROBUST, 8);
   a050=(a002<a050);
-  a003=(a003&&a050);
-  a050=arg[8]? arg[8][31] : 0;
-  a031=(a050<a002);
-  a031=(!a031);
-  a120=GLIDER_CONST(arg[6], ROBUST, 10);
-  a120=(a000-a120);
-  a120=casadi_fmax(a120,a002);
-  a153=(a120<a050);
-  a120=(a153?a120:0);
+  a050=(a003&&a050);
+  a031=arg[8]? arg[8][31] : 0;
+  a120=(a031<a002);
+  a120=(!a120);
+  a153=GLIDER_CONST(arg[6], ROBUST, 10);
+  a153=(a000-a153);
+  a153=casadi_fmax(a153,a002);
+  a131=(a153<a031);
+  a153=(a131?a153:0);
+  a131=(!a131);
+  a131=(a131?a031:0);
+  a153=(a153+a131);
+  a120=(a120?a153:0);
+  a050=(a050?a120:0);
+  a120=casadi_fabs(a050);
+  a120=(a120<a012);
+  a120=(a120==a000);
+  a092=(a092&&a120);
+  a120=GLIDER_CONST(arg[6], ROBUST, 12);
+  a120=(a002<a120);
+  a003=(a003&&a120);
+  a120=arg[8]? arg[8][32] : 0;
+  a153=(a120<a054);
+  a054=(a153?a054:0);
   a153=(!a153);
-  a153=(a153?a050:0);
-  a120=(a120+a153);
-  a031=(a031?a120:0);
-  a003=(a003?a031:0);
-  a031=casadi_fabs(a003);
-  a031=(a031<a012);
-  a031=(a031==a000);
-  a092=(a092&&a031);
-  a031=(-a121);
-  a120=GLIDER_CONST(arg[6], ROBUST, 11);
-  a153=(a002<a120);
-  a050=arg[4]? arg[4][0] : 0;
-  a131=casadi_fabs(a050);
-  a131=(a131<a012);
-  a153=(a153&&a131);
-  a000=(a000-a003);
-  a003=GLIDER_CONST(arg[7], P, 28);
-  a131=(a000*a003);
-  a012=(a050-a120);
-  a012=casadi_fmax(a131,a012);
-  a164=GLIDER_CONST(arg[7], P, 29);
-  a000=(a000*a164);
-  a012=casadi_fmin(a012,a000);
-  a012=(a153?a012:0);
-  a007=(!a153);
-  a030=(a007?a131:0);
-  a012=(a012+a030);
-  a012=casadi_fmax(a031,a012);
-  a050=(a050+a120);
-  a050=casadi_fmin(a000,a050);
-  a050=casadi_fmax(a050,a131);
-  a153=(a153?a050:0);
-  a007=(a007?a000:0);
-  a153=(a153+a007);
-  a012=casadi_fmin(a012,a153);
-  a012=(a092?a012:0);
-  a153=(!a092);
-  a003=casadi_fmax(a002,a003);
+  a131=(a000<a120);
+  a031=(a131?a000:0);
+  a131=(!a131);
+  a131=(a131?a120:0);
+  a031=(a031+a131);
+  a153=(a153?a031:0);
+  a054=(a054+a153);
+  a003=(a003?a054:0);
+  a054=casadi_fabs(a003);
+  a054=(a054<a012);
+  a054=(a054==a000);
+  a092=(a092&&a054);
+  a054=(-a121);
+  a153=GLIDER_CONST(arg[6], ROBUST, 11);
+  a031=(a002<a153);
+  a131=arg[4]? arg[4][0] : 0;
+  a120=casadi_fabs(a131);
+  a120=(a120<a012);
+  a031=(a031&&a120);
+  a050=(a000-a050);
+  a120=GLIDER_CONST(arg[7], P, 28);
+  a012=(a050*a120);
+  a000=(a000+a003);
+  a131=(a131*a000);
+  a000=(a131-a153);
+  a000=casadi_fmax(a012,a000);
+  a003=GLIDER_CONST(arg[7], P, 29);
+  a050=(a050*a003);
+  a000=casadi_fmin(a000,a050);
+  a000=(a031?a000:0);
+  a164=(!a031);
+  a007=(a164?a012:0);
+  a000=(a000+a007);
+  a000=casadi_fmax(a054,a000);
+  a131=(a131+a153);
+  a131=casadi_fmin(a050,a131);
+  a131=casadi_fmax(a131,a012);
+  a031=(a031?a131:0);
+  a164=(a164?a050:0);
+  a031=(a031+a164);
+  a000=casadi_fmin(a000,a031);
+  a000=(a092?a000:0);
+  a031=(!a092);
+  a120=casadi_fmax(a002,a120);
+  a120=casadi_fmin(a120,a003);
+  a120=(a031?a120:0);
+  a000=(a000+a120);
+  if (res[0]!=0) res[0][0]=a000;
+  a120=GLIDER_CONST(arg[7], P, 30);
+  a003=casadi_fmax(a119,a120);
+  a164=GLIDER_CONST(arg[7], P, 31);
   a003=casadi_fmin(a003,a164);
-  a003=(a153?a003:0);
-  a012=(a012+a003);
-  if (res[0]!=0) res[0][0]=a012;
-  a003=GLIDER_CONST(arg[7], P, 30);
-  a164=casadi_fmax(a119,a003);
-  a007=GLIDER_CONST(arg[7], P, 31);
-  a164=casadi_fmin(a164,a007);
-  a164=(a092?a164:0);
-  a003=casadi_fmax(a002,a003);
-  a003=casadi_fmin(a003,a007);
-  a003=(a153?a003:0);
-  a164=(a164+a003);
-  if (res[0]!=0) res[0][1]=a164;
-  a003=GLIDER_CONST(arg[7], P, 32);
-  a007=casadi_fmax(a072,a003);
-  a000=GLIDER_CONST(arg[7], P, 33);
-  a007=casadi_fmin(a007,a000);
-  a092=(a092?a007:0);
-  a003=casadi_fmax(a002,a003);
-  a003=casadi_fmin(a003,a000);
-  a003=(a153?a003:0);
-  a092=(a092+a003);
+  a003=(a092?a003:0);
+  a120=casadi_fmax(a002,a120);
+  a120=casadi_fmin(a120,a164);
+  a120=(a031?a120:0);
+  a003=(a003+a120);
+  if (res[0]!=0) res[0][1]=a003;
+  a120=GLIDER_CONST(arg[7], P, 32);
+  a164=casadi_fmax(a072,a120);
+  a050=GLIDER_CONST(arg[7], P, 33);
+  a164=casadi_fmin(a164,a050);
+  a092=(a092?a164:0);
+  a120=casadi_fmax(a002,a120);
+  a120=casadi_fmin(a120,a050);
+  a120=(a031?a120:0);
+  a092=(a092+a120);
   if (res[0]!=0) res[0][2]=a092;
-  if (res[1]!=0) res[1][0]=a031;
+  if (res[1]!=0) res[1][0]=a054;
   if (res[1]!=0) res[1][1]=a119;
   if (res[1]!=0) res[1][2]=a072;
   if (res[2]!=0) res[2][0]=a052;
@@ -1651,14 +1674,14 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[6]!=0) res[6][12]=a098;
   if (res[6]!=0) res[6][13]=a150;
   if (res[6]!=0) res[6][14]=a158;
-  a012=(a012+a121);
-  a012=casadi_fabs(a012);
-  a012=(a002<a012);
-  if (res[7]!=0) res[7][0]=a012;
-  a164=(a164-a119);
-  a164=casadi_fabs(a164);
-  a164=(a002<a164);
-  if (res[7]!=0) res[7][1]=a164;
+  a000=(a000+a121);
+  a000=casadi_fabs(a000);
+  a000=(a002<a000);
+  if (res[7]!=0) res[7][0]=a000;
+  a003=(a003-a119);
+  a003=casadi_fabs(a003);
+  a003=(a002<a003);
+  if (res[7]!=0) res[7][1]=a003;
   a092=(a092-a072);
   a092=casadi_fabs(a092);
   a092=(a002<a092);
@@ -1675,7 +1698,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a133=(a133&&a053);
   if (res[7]!=0) res[7][5]=a133;
   if (res[7]!=0) res[7][6]=a060;
-  if (res[7]!=0) res[7][7]=a153;
+  if (res[7]!=0) res[7][7]=a031;
   if (res[8]!=0) res[8][0]=a010;
   if (res[8]!=0) res[8][1]=a008;
   if (res[8]!=0) res[8][2]=a018;
@@ -1700,9 +1723,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   3. ddpd[4]: its second time derivative (m/s^2, rad/s^2)
  *   4. u_ref[3]: the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
  *   5. gains[9]: backstepping gains, in manifest order [constant: GLIDER_CONST(.., GAINS, ..); baked as GLIDER_BAKED_GAINS_<i>]
- *   6. robust_gains[12]: the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
+ *   6. robust_gains[13]: the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
  *   7. p[34]: vehicle parameters and actuator limits, in manifest order [constant: GLIDER_CONST(.., P, ..); baked as GLIDER_BAKED_P_<i>]
- *   8. robust_state[42]: the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the filter's bias estimate
+ *   8. robust_state[43]: the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
  *   9. dt[1]: control period (s) [constant: GLIDER_CONST(.., DT, ..); baked as GLIDER_BAKED_DT_<i>]
  * Outputs (res[i]):
  *   0. u[3]: saturated input [m0 (kg), rp1 (m), delta (rad)]
@@ -1714,7 +1737,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8]: diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12]: the filtered state the law used
- * Cost: 1561 CasADi instructions. No work arrays (pass iw = w = 0, mem = 0). Returns 0.
+ * Cost: 1582 CasADi instructions. No work arrays (pass iw = w = 0, mem = 0). Returns 0.
  */
 int glider_controller_robust_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f0(arg, res, iw, w, mem);
@@ -1783,10 +1806,10 @@ const casadi_int* glider_controller_robust_local_sparsity_in(casadi_int i) {
     case 3: return casadi_s1;
     case 4: return casadi_s2;
     case 5: return casadi_s3;
-    case 6: return casadi_s0;
-    case 7: return casadi_s4;
-    case 8: return casadi_s5;
-    case 9: return casadi_s6;
+    case 6: return casadi_s4;
+    case 7: return casadi_s5;
+    case 8: return casadi_s6;
+    case 9: return casadi_s7;
     default: return 0;
   }
 }
@@ -1795,12 +1818,12 @@ const casadi_int* glider_controller_robust_local_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
     case 1: return casadi_s2;
-    case 2: return casadi_s7;
-    case 3: return casadi_s7;
+    case 2: return casadi_s8;
+    case 3: return casadi_s8;
     case 4: return casadi_s2;
-    case 5: return casadi_s8;
-    case 6: return casadi_s9;
-    case 7: return casadi_s10;
+    case 5: return casadi_s9;
+    case 6: return casadi_s10;
+    case 7: return casadi_s11;
     case 8: return casadi_s0;
     default: return 0;
   }

@@ -181,8 +181,8 @@ enum {
     GLIDER_PID_GAINS_psi_e_ki = 7,
     GLIDER_PID_GAINS_psi_e_kd = 8
 };
-/* robust_gains[12]: w_d tau_angle tau_rate tau_depth tau_velocity k_bias smooth depth_scale m0_shed m0_restore m0_floor m0_band */
-#define GLIDER_N_ROBUST_GAINS 12
+/* robust_gains[13]: w_d tau_angle tau_rate tau_depth tau_velocity k_bias smooth depth_scale m0_shed m0_restore m0_floor m0_band tau_trim */
+#define GLIDER_N_ROBUST_GAINS 13
 enum {
     GLIDER_ROBUST_GAINS_w_d = 0,
     GLIDER_ROBUST_GAINS_tau_angle = 1,
@@ -195,7 +195,8 @@ enum {
     GLIDER_ROBUST_GAINS_m0_shed = 8,
     GLIDER_ROBUST_GAINS_m0_restore = 9,
     GLIDER_ROBUST_GAINS_m0_floor = 10,
-    GLIDER_ROBUST_GAINS_m0_band = 11
+    GLIDER_ROBUST_GAINS_m0_band = 11,
+    GLIDER_ROBUST_GAINS_tau_trim = 12
 };
 /* pid_state[7]: int_z_e int_xi int_psi_e prev_z_e prev_xi prev_psi_e started */
 #define GLIDER_N_PID_STATE 7
@@ -225,8 +226,8 @@ enum {
     GLIDER_ANCHOR_y_anchor = 1,
     GLIDER_ANCHOR_z_anchor = 2
 };
-/* robust_local[42]: started d_hat1 d_hat2 d_hat3 zeta_hat1 zeta_hat2 zeta_hat3 dx_pred dy_pred dz_pred dphi_pred dtheta_pred dpsi_pred dv1_pred dv2_pred dv3_pred dw1_pred dw2_pred dw3_pred x_last y_last z_last phi_last theta_last psi_last v1_last v2_last v3_last w1_last w2_last w3_last m0_shed z_bias phi_bias theta_bias psi_bias v1_bias v2_bias v3_bias w1_bias w2_bias w3_bias */
-#define GLIDER_N_ROBUST_LOCAL 42
+/* robust_local[43]: started d_hat1 d_hat2 d_hat3 zeta_hat1 zeta_hat2 zeta_hat3 dx_pred dy_pred dz_pred dphi_pred dtheta_pred dpsi_pred dv1_pred dv2_pred dv3_pred dw1_pred dw2_pred dw3_pred x_last y_last z_last phi_last theta_last psi_last v1_last v2_last v3_last w1_last w2_last w3_last m0_shed m0_ratio z_bias phi_bias theta_bias psi_bias v1_bias v2_bias v3_bias w1_bias w2_bias w3_bias */
+#define GLIDER_N_ROBUST_LOCAL 43
 enum {
     GLIDER_ROBUST_LOCAL_started = 0,
     GLIDER_ROBUST_LOCAL_d_hat1 = 1,
@@ -260,16 +261,17 @@ enum {
     GLIDER_ROBUST_LOCAL_w2_last = 29,
     GLIDER_ROBUST_LOCAL_w3_last = 30,
     GLIDER_ROBUST_LOCAL_m0_shed = 31,
-    GLIDER_ROBUST_LOCAL_z_bias = 32,
-    GLIDER_ROBUST_LOCAL_phi_bias = 33,
-    GLIDER_ROBUST_LOCAL_theta_bias = 34,
-    GLIDER_ROBUST_LOCAL_psi_bias = 35,
-    GLIDER_ROBUST_LOCAL_v1_bias = 36,
-    GLIDER_ROBUST_LOCAL_v2_bias = 37,
-    GLIDER_ROBUST_LOCAL_v3_bias = 38,
-    GLIDER_ROBUST_LOCAL_w1_bias = 39,
-    GLIDER_ROBUST_LOCAL_w2_bias = 40,
-    GLIDER_ROBUST_LOCAL_w3_bias = 41
+    GLIDER_ROBUST_LOCAL_m0_ratio = 32,
+    GLIDER_ROBUST_LOCAL_z_bias = 33,
+    GLIDER_ROBUST_LOCAL_phi_bias = 34,
+    GLIDER_ROBUST_LOCAL_theta_bias = 35,
+    GLIDER_ROBUST_LOCAL_psi_bias = 36,
+    GLIDER_ROBUST_LOCAL_v1_bias = 37,
+    GLIDER_ROBUST_LOCAL_v2_bias = 38,
+    GLIDER_ROBUST_LOCAL_v3_bias = 39,
+    GLIDER_ROBUST_LOCAL_w1_bias = 40,
+    GLIDER_ROBUST_LOCAL_w2_bias = 41,
+    GLIDER_ROBUST_LOCAL_w3_bias = 42
 };
 /* errors[5]: rho_e psi_e z_e theta_e xi */
 #define GLIDER_N_ERRORS 5
@@ -423,7 +425,8 @@ typedef struct glider {
                                                     the model's prediction of this period's state
                                                     as its offset from the state the law was given
                                                     last period, that state, the buoyancy
-                                                    governor's shed fraction, and the filter's
+                                                    governor's shed fraction, the buoyancy band's
+                                                    learned trim ratio, and the filter's
                                                     estimate of the model's error per period */
 #endif
     /* The period glider_control_step ran and glider_control_applied has not closed yet. */
@@ -434,6 +437,7 @@ typedef struct glider {
     glider_real x_pending[GLIDER_N_STATE];        /**< the state the law was given */
     glider_real zeta_pending[GLIDER_N_ZETA];      /**< the law's zeta */
     glider_real F_pending[15];                    /**< the law's coefficient table */
+    glider_real u_ref_pending[GLIDER_N_INPUT];    /**< the reference's input it was given */
 #endif
     unsigned long steps;                          /**< periods run (control steps) */
 } glider;
@@ -499,12 +503,14 @@ int glider_robust_law(const glider_config *config,
 
 /** The robust law's memory after the period, in place: x, zeta and F are what glider_robust_law
  *  was given and gave (x, out->zeta, out->F), u_applied the input the actuators applied over the
- *  period. Returns GLIDER_OK or GLIDER_MEMORY_RESTARTED (a non-finite value: zeros, a fresh
- *  start). */
+ *  period, u_ref the reference's input it was given (ref->u; the buoyancy band's trim learns the
+ *  applied m0 over it; NaN: not learned). Returns GLIDER_OK or GLIDER_MEMORY_RESTARTED (a
+ *  non-finite value: zeros, a fresh start). */
 int glider_robust_advance(const glider_config *config,
                           glider_real robust_state[GLIDER_N_ROBUST_LOCAL],
                           const glider_real x[GLIDER_N_STATE], const glider_real zeta[GLIDER_N_ZETA],
-                          const glider_real F[15], const glider_real u_applied[GLIDER_N_INPUT]);
+                          const glider_real F[15], const glider_real u_applied[GLIDER_N_INPUT],
+                          const glider_real u_ref[GLIDER_N_INPUT]);
 #else
 /** The backstepping law (stateless) at the state x seen and the reference. Returns GLIDER_OK or
  *  GLIDER_SAFE_INPUT (out->x_hat and out->status are not written). */

@@ -33,7 +33,7 @@ static void call_advance(void)
 {
     int i;
     for (i = 0; i < GLIDER_N_ROBUST_LOCAL; i++) memory_work[i] = memory[i];
-    (void)glider_robust_advance(&glider_vehicle, memory_work, x, out.zeta, out.F, u_applied);
+    (void)glider_robust_advance(&glider_vehicle, memory_work, x, out.zeta, out.F, u_applied, ref.u);
 }
 #else
 static void call_law(void) { (void)glider_law(&glider_vehicle, x, &ref, &out); }

@@ -124,11 +124,11 @@ static void law_row(double *got, const glider_output *out)
 #if GLIDER_ROBUST
 /* glider_robust_advance, bracketed by bench_mark() when counted (a group of its own). */
 static int advance(glider_real *memory, const glider_real *x, const glider_output *out,
-                   const glider_real *u, int counted)
+                   const glider_real *u, const glider_reference *ref, int counted)
 {
     int status;
     if (counted) bench_mark();
-    status = glider_robust_advance(&glider_vehicle, memory, x, out->zeta, out->F, u);
+    status = glider_robust_advance(&glider_vehicle, memory, x, out->zeta, out->F, u, ref->u);
     if (counted) bench_mark();
     return status;
 }
@@ -146,7 +146,7 @@ static void count_advance(void)
         load(memory, golden_law_in[k] + GOLDEN_LAW_MEMORY, GLIDER_N_ROBUST_LOCAL);
         load(u, golden_law_in[k] + GOLDEN_LAW_MEMORY + GLIDER_N_ROBUST_LOCAL, GLIDER_N_INPUT);
         (void)glider_robust_law(&glider_vehicle, memory, x, &ref, &out);
-        (void)advance(memory, x, &out, u, 1);
+        (void)advance(memory, x, &out, u, &ref, 1);
     }
 }
 #endif
@@ -170,7 +170,7 @@ static long test_law(void)
         bench_mark();
         status = glider_robust_law(&glider_vehicle, memory, x, &ref, &out);
         bench_mark();
-        status |= advance(memory, x, &out, u, 0);
+        status |= advance(memory, x, &out, u, &ref, 0);
         law_row(got, &out);
         unload(got + 44, out.x_seen, 12);
         unload(got + 56, memory, GLIDER_N_ROBUST_LOCAL);
