@@ -152,8 +152,9 @@ RSTATE = Arg("robust_state", kind="robust_state",
                  "state, the governor's shed fraction, the band's trim ratio, the filter's bias "
                  "estimate")
 DT_ROBUST = Arg("dt", 1, doc="control period (s)")
-U_REF = U.renamed("u_ref", "the reference's input (the virtual copy's): the centre of the buoyancy "
-                           "band; NaN where not known (no band)")
+U_REF = U.renamed("u_ref", "the reference's input (the virtual copy's): its m0 times 1 + the learned "
+                           "trim ratio is the centre of the buoyancy band; NaN where not known (no "
+                           "band, the ratio held)")
 
 
 def _robust(x, pd, dpd, ddpd, u_ref, gains, rgains, p, state, dt):

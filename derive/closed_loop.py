@@ -205,7 +205,7 @@ def backstepping_law(variant: Variant, seen: ca.SX, pose: ca.SX, pose_dot: ca.SX
     """The variant's backstepping law (simplified, exact or robust) on the state it is given:
     ``(outputs by name, the state the law saw)``; the robust law filters the state it is given
     and keeps its memory in ``blocks["robust_state"]`` with its settings ``c["robust_gains"]``;
-    ``u_ref`` is the copy's input, the centre of its buoyancy band."""
+    ``u_ref`` is the copy's input, from which its buoyancy band is centred."""
     if variant.law == "bc_robust":
         out = robust.robust_controller(seen, pose, pose_dot, pose_ddot, u_ref, gains,
                                        c["robust_gains"], p, blocks["robust_state"], dt)

@@ -154,9 +154,11 @@ def trim_step(ratio: ca.SX, u: ca.SX, u_ref: ca.SX, rgains: ca.SX, p_vec: ca.SX,
                             ca.logic_and(ca.fabs(m0_ref) >= TRIM_GATE * upper[0],
                                          ca.fabs(m0_ref) < ca.inf))
     a = dt / (g["tau_trim"] + dt)
-    moved = ratio + a * (u[0] / m0_ref - 1 - ratio)
+    moved = ca.if_else(learning, ratio + a * (u[0] / m0_ref - 1 - ratio), ratio)
     low, high = TRIM_RATIO
-    return ca.fmin(ca.fmax(ca.if_else(learning, moved, ratio), low), high)
+    # clamped by comparisons, not fmin/fmax: a non-finite value stays non-finite (and restarts the
+    # memory) instead of becoming a limit
+    return ca.if_else(moved < low, low, ca.if_else(moved > high, high, moved))
 
 
 def _trim(parts: dict[str, ca.SX], u: ca.SX, u_ref: ca.SX, rgains: ca.SX, p_vec: ca.SX,

@@ -353,7 +353,7 @@ int glider_controller_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_
  *   1. pd[4] (vector 'pose'): reference pose [x_d y_d z_d (m), theta_d (rad)]
  *   2. dpd[4] (vector 'pose'): its first time derivative (m/s, rad/s)
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
- *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
+ *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
  *   5. gains[9] (vector 'gains'): backstepping gains, in manifest order
  *   6. robust_gains[13] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
@@ -382,13 +382,13 @@ int glider_controller_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi
  *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
- *   5. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
+ *   5. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
  *   6. robust_gains[13] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   8. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. robust_state_next[31] (vector 'robust_state'): the robust law's memory after the period
- * Cost: 1559 CasADi instructions. Work: sz_arg 9, sz_res 1, sz_iw 0, sz_w 140. Returns 0 on success.
+ * Cost: 1567 CasADi instructions. Work: sz_arg 9, sz_res 1, sz_iw 0, sz_w 140. Returns 0 on success.
  */
 int glider_robust_update(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -400,7 +400,7 @@ int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int
  *   1. pd[4] (vector 'pose'): reference pose [x_d y_d z_d (m), theta_d (rad)]
  *   2. dpd[4] (vector 'pose'): its first time derivative (m/s, rad/s)
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
- *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
+ *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
  *   5. gains[9] (vector 'gains'): backstepping gains, in manifest order
  *   6. robust_gains[13] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
@@ -429,13 +429,13 @@ int glider_controller_robust_local_work(casadi_int* sz_arg, casadi_int* sz_res, 
  *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
- *   5. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
+ *   5. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
  *   6. robust_gains[13] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   8. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. robust_state_next[43] (vector 'robust_local'): the robust law's memory after the period
- * Cost: 1702 CasADi instructions. Work: sz_arg 9, sz_res 1, sz_iw 0, sz_w 167. Returns 0 on success.
+ * Cost: 1710 CasADi instructions. Work: sz_arg 9, sz_res 1, sz_iw 0, sz_w 167. Returns 0 on success.
  */
 int glider_robust_update_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_robust_update_local_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -774,7 +774,7 @@ int glider_step_bc_exact_observer_work(casadi_int* sz_arg, casadi_int* sz_res, c
  * Outputs (res[i]):
  *   0. s_next[55]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5077 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 337. Returns 0 on success.
+ * Cost: 5085 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 337. Returns 0 on success.
  */
 int glider_step_bc_robust_state(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -795,7 +795,7 @@ int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, cas
  * Outputs (res[i]):
  *   0. s_next[61]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5854 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 353. Returns 0 on success.
+ * Cost: 5862 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 353. Returns 0 on success.
  */
 int glider_step_bc_robust_observer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_observer_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -956,7 +956,7 @@ int glider_step_bc_exact_observer_field_work(casadi_int* sz_arg, casadi_int* sz_
  * Outputs (res[i]):
  *   0. s_next[62]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5875 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 419. Returns 0 on success.
+ * Cost: 5883 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 419. Returns 0 on success.
  */
 int glider_step_bc_robust_state_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -981,7 +981,7 @@ int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_re
  * Outputs (res[i]):
  *   0. s_next[113]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 7095 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 481. Returns 0 on success.
+ * Cost: 7103 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 481. Returns 0 on success.
  */
 int glider_step_bc_robust_observer_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_observer_field_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -1195,7 +1195,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  * Outputs (res[i]):
  *   0. s_next[194]: step state after the period
  *   1. out[162]: record of the period (manifest: rollout)
- * Cost: 9563 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 601. Returns 0 on success.
+ * Cost: 9571 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 601. Returns 0 on success.
  */
 int glider_step_mission_bc_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);

@@ -5527,7 +5527,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   1. pd[4] (vector 'pose'): reference pose [x_d y_d z_d (m), theta_d (rad)]
  *   2. dpd[4] (vector 'pose'): its first time derivative (m/s, rad/s)
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
- *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
+ *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
  *   5. gains[9] (vector 'gains'): backstepping gains, in manifest order
  *   6. robust_gains[13] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
@@ -7115,52 +7115,60 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a089=(!a089);
   a089=(a089?a002:0);
   a006=(a006+a089);
-  a006=casadi_fmax(a006,a011);
-  a006=casadi_fmin(a006,a000);
-  a011=casadi_fabs(a006);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a073);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a136);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a116);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a101);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a103);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a109);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a139);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a107);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a065);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a100);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
+  a089=(a006<a011);
+  a011=(a089?a011:0);
+  a089=(!a089);
+  a002=(a000<a006);
+  a009=(a002?a000:0);
+  a002=(!a002);
+  a002=(a002?a006:0);
+  a009=(a009+a002);
+  a089=(a089?a009:0);
+  a011=(a011+a089);
+  a089=casadi_fabs(a011);
+  a089=(a089<a015);
+  a089=(a089==a000);
+  a007=(a007&&a089);
+  a089=casadi_fabs(a073);
+  a089=(a089<a015);
+  a089=(a089==a000);
+  a007=(a007&&a089);
+  a089=casadi_fabs(a136);
+  a089=(a089<a015);
+  a089=(a089==a000);
+  a007=(a007&&a089);
+  a089=casadi_fabs(a116);
+  a089=(a089<a015);
+  a089=(a089==a000);
+  a007=(a007&&a089);
+  a089=casadi_fabs(a101);
+  a089=(a089<a015);
+  a089=(a089==a000);
+  a007=(a007&&a089);
+  a089=casadi_fabs(a103);
+  a089=(a089<a015);
+  a089=(a089==a000);
+  a007=(a007&&a089);
+  a089=casadi_fabs(a109);
+  a089=(a089<a015);
+  a089=(a089==a000);
+  a007=(a007&&a089);
+  a089=casadi_fabs(a139);
+  a089=(a089<a015);
+  a089=(a089==a000);
+  a007=(a007&&a089);
+  a089=casadi_fabs(a107);
+  a089=(a089<a015);
+  a089=(a089==a000);
+  a007=(a007&&a089);
+  a089=casadi_fabs(a065);
+  a089=(a089<a015);
+  a089=(a089==a000);
+  a007=(a007&&a089);
+  a089=casadi_fabs(a100);
+  a089=(a089<a015);
+  a089=(a089==a000);
+  a007=(a007&&a089);
   a000=(a007?a000:0);
   if (res[0]!=0) res[0][0]=a000;
   a008=(a007?a008:0);
@@ -7201,8 +7209,8 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][18]=a020;
   a056=(a007?a056:0);
   if (res[0]!=0) res[0][19]=a056;
-  a006=(a007?a006:0);
-  if (res[0]!=0) res[0][20]=a006;
+  a011=(a007?a011:0);
+  if (res[0]!=0) res[0][20]=a011;
   a073=(a007?a073:0);
   if (res[0]!=0) res[0][21]=a073;
   a136=(a007?a136:0);
@@ -7234,13 +7242,13 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
- *   5. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
+ *   5. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
  *   6. robust_gains[13] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   8. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. robust_state_next[31] (vector 'robust_state'): the robust law's memory after the period
- * Cost: 1559 CasADi instructions. Work: sz_arg 9, sz_res 1, sz_iw 0, sz_w 140. Returns 0 on success.
+ * Cost: 1567 CasADi instructions. Work: sz_arg 9, sz_res 1, sz_iw 0, sz_w 140. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_robust_update(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f5(arg, res, iw, w, mem);
@@ -8938,7 +8946,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   1. pd[4] (vector 'pose'): reference pose [x_d y_d z_d (m), theta_d (rad)]
  *   2. dpd[4] (vector 'pose'): its first time derivative (m/s, rad/s)
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
- *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
+ *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
  *   5. gains[9] (vector 'gains'): backstepping gains, in manifest order
  *   6. robust_gains[13] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
@@ -10647,52 +10655,60 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a058=(!a058);
   a058=(a058?a002:0);
   a006=(a006+a058);
-  a006=casadi_fmax(a006,a011);
-  a006=casadi_fmin(a006,a000);
-  a011=casadi_fabs(a006);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a129);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a106);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a068);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a052);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a074);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a109);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a102);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a127);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a116);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a083);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
+  a058=(a006<a011);
+  a011=(a058?a011:0);
+  a058=(!a058);
+  a002=(a000<a006);
+  a009=(a002?a000:0);
+  a002=(!a002);
+  a002=(a002?a006:0);
+  a009=(a009+a002);
+  a058=(a058?a009:0);
+  a011=(a011+a058);
+  a058=casadi_fabs(a011);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a129);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a106);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a068);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a052);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a074);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a109);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a102);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a127);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a116);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a083);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
   a000=(a007?a000:0);
   if (res[0]!=0) res[0][0]=a000;
   a008=(a007?a008:0);
@@ -10757,8 +10773,8 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][30]=a063;
   a064=(a007?a064:0);
   if (res[0]!=0) res[0][31]=a064;
-  a006=(a007?a006:0);
-  if (res[0]!=0) res[0][32]=a006;
+  a011=(a007?a011:0);
+  if (res[0]!=0) res[0][32]=a011;
   a129=(a007?a129:0);
   if (res[0]!=0) res[0][33]=a129;
   a106=(a007?a106:0);
@@ -10790,13 +10806,13 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
- *   5. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
+ *   5. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
  *   6. robust_gains[13] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   8. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. robust_state_next[43] (vector 'robust_local'): the robust law's memory after the period
- * Cost: 1702 CasADi instructions. Work: sz_arg 9, sz_res 1, sz_iw 0, sz_w 167. Returns 0 on success.
+ * Cost: 1710 CasADi instructions. Work: sz_arg 9, sz_res 1, sz_iw 0, sz_w 167. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_robust_update_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f7(arg, res, iw, w, mem);

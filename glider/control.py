@@ -42,7 +42,8 @@ class ReferencePoint:
         Its first and second time derivatives (per s, per s^2).
     u : ndarray (3,) or None
         The reference's own input, the virtual copy's ``[m0, rp1, delta]``: the robust law's
-        buoyancy band is centred on its m0 (``RobustGains.m0_band``). None: not known (no band).
+        buoyancy band is centred on its m0 times 1 + the learned trim ratio
+        (``RobustGains.m0_band``, ``tau_trim``). None: not known (no band, the ratio held).
     """
 
     pose: np.ndarray

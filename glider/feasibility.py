@@ -294,7 +294,8 @@ def feasible(plant: Params, params: Params, scenario: Scenario,
 def campaign_feasibility(data, params: Params | None = None) -> np.ndarray:
     """Per case of a stored campaign, whether its plant is :func:`feasible` for the campaign's
     scenario in the case's current (the plant rebuilt from the stored factors, the current from
-    ``current.speed`` and ``current.heading``; still water where they are not stored).
+    ``current.speed`` and ``current.heading``; where they are not stored, the uniform part of the
+    campaign's fixed current, else still water: a tide or a depth profile is not part of a trim).
 
     Parameters
     ----------
@@ -329,13 +330,17 @@ def campaign_feasibility(data, params: Params | None = None) -> np.ndarray:
     inputs = np.asarray(data["inputs"].values) if names else np.zeros((record["runs"], 0))
     done = done_cases(data)
     out = np.zeros(record["runs"], bool)
+    fixed = (record["spec"].get("current") or {}).get("uniform") or (0.0, 0.0, 0.0)
     courses = None
     for case in np.flatnonzero(done):
         row = dict(zip(names, (float(v) for v in inputs[case]), strict=True))
         factors = {n[len("factor."):]: v for n, v in row.items() if n.startswith("factor.")}
-        speed, heading = row.get("current.speed", 0.0), row.get("current.heading", 0.0)
-        current = (speed * math.cos(heading), speed * math.sin(heading))
-        if speed and courses is None:
+        if "current.speed" in row:
+            speed, heading = row["current.speed"], row["current.heading"]
+            current = (speed * math.cos(heading), speed * math.sin(heading))
+        else:
+            current = (float(fixed[0]), float(fixed[1]))
+        if any(current) and courses is None:
             courses = condition_courses(scenario, params)
         out[case] = feasible(perturbed_plant(params, factors, follow), params, scenario, current, courses)[0]
     return out

@@ -56,7 +56,7 @@ class Reference:
         k : int
             Sample index.
         """
-        return ReferencePoint(self.pose[k], self.pose_dot[k], self.pose_ddot[k])
+        return ReferencePoint(self.pose[k], self.pose_dot[k], self.pose_ddot[k], self.u[k])
 
     def truncated(self, n: int) -> Reference:
         """The first ``n`` samples.

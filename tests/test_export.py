@@ -24,6 +24,7 @@ from glider._native import function
 from glider.cli import main
 from glider.errors import ArgumentError
 from glider.export import HostLibrary, export_c, export_laws, export_manifest, run_in_loop, source_dir
+from glider.scenario import load_scenario
 from tests.conftest import relative_error
 from tests.samplers import sample_inputs
 
@@ -233,8 +234,8 @@ def test_local_robust_law_is_the_robust_law(lib, params, p_vec, rng):
         for key, value in want.items():
             worst["law"] = max(worst["law"], relative_error(got[key], value))
         u = rng.uniform(params.limits.lower, params.limits.upper)
-        common = dict(zeta=want["zeta"], F=want["F"], u=u, robust_gains=inputs["robust_gains"],
-                      p=inputs["p"], dt=inputs["dt"])
+        common = dict(zeta=want["zeta"], F=want["F"], u=u, u_ref=inputs["u_ref"],
+                      robust_gains=inputs["robust_gains"], p=inputs["p"], dt=inputs["dt"])
         nxt = update(robust_state=absolute, x_seen=want["x_seen"], **common)["robust_state_next"]
         nxt_local = update_local(robust_state=_local_memory(absolute, last), x=inputs["x"],
                                  **common)["robust_state_next"]
@@ -259,6 +260,7 @@ def test_local_robust_law_takes_a_heading_that_wraps(params):
                                                        if k != "gains"})
     size = len(vector("robust_local"))
     memory = {"continuous": np.zeros(size), "wrapped": np.zeros(size)}
+    u_copy = load_scenario("spiral").inputs_at(run.t)     # the band and its trim on
     for k in range(run.x.shape[0]):
         outs = {}
         for form in memory:
@@ -266,9 +268,9 @@ def test_local_robust_law_takes_a_heading_that_wraps(params):
             if form == "wrapped":
                 x[5] = math.atan2(math.sin(x[5]), math.cos(x[5]))
             out = law(x=x, pd=run.blocks["pose"][k], dpd=run.blocks["pose_dot"][k],
-                      ddpd=run.blocks["pose_ddot"][k], robust_state=memory[form])
+                      ddpd=run.blocks["pose_ddot"][k], u_ref=u_copy[k], robust_state=memory[form])
             memory[form] = update(robust_state=memory[form], x=x, zeta=out["zeta"], F=out["F"],
-                                  u=run.u[k])["robust_state_next"]
+                                  u=run.u[k], u_ref=u_copy[k])["robust_state_next"]
             outs[form] = out
         assert np.abs(outs["wrapped"]["u"] - outs["continuous"]["u"]).max() <= 1e-9, k
         turns = (memory["continuous"] - memory["wrapped"]) / (2 * np.pi)

@@ -467,7 +467,7 @@ def test_the_buoyancy_band_halves_the_sawtooth_pump_loss(params):
     its buoyancy at the limit after the start, turns a whole pump stroke late at every reversal and stalls
     (nose one way, buoyancy the other); with the packaged band (m0 within 0.015 kg of the copy's
     times its learned trim) its buoyancy turns with the copy's, and the errors after 150 s fall to
-    at most 3/4 (measured: planar 14.6 -> 1.37 m, depth 2.04 -> 0.32 m); the band centred on the
+    less than half (measured: planar 14.6 -> 1.37 m, depth 2.04 -> 0.32 m); the band centred on the
     copy's buoyancy alone (no learned trim) does so too (6.0 m, 0.61 m), and the trim lowers both
     further."""
     copy = Actuators.of(params).slower(0.5)
@@ -479,8 +479,8 @@ def test_the_buoyancy_band_halves_the_sawtooth_pump_loss(params):
                                robust_gains={**g, "depth_scale": 0.0}).metrics["rms_after"]
             for k, g in variants.items()}
     for k in ("centred", "packaged"):
-        assert runs[k]["rho_e"] < 0.75 * runs["off"]["rho_e"], runs
-        assert runs[k]["z_e"] < 0.75 * runs["off"]["z_e"], runs
+        assert runs[k]["rho_e"] < 0.5 * runs["off"]["rho_e"], runs
+        assert runs[k]["z_e"] < 0.5 * runs["off"]["z_e"], runs
     assert runs["packaged"]["rho_e"] < runs["centred"]["rho_e"], runs
     assert runs["packaged"]["z_e"] < runs["centred"]["z_e"], runs
 
@@ -513,6 +513,12 @@ def test_the_band_centre_learns_the_plants_trim(params):
     assert ratio_after(0.95, 0.1, quarter, dt=50.0) == 1.0                     # at most 1
     assert ratio_after(-0.45, 0.0, 0.05, dt=50.0) == -0.5                      # at least -0.5
     assert ratio_after(1.4, 0.05, 0.05, dt=1e-9) == pytest.approx(1.0, abs=1e-9)  # memory clamped
+    # a non-finite applied m0 is not clamped into a finite ratio: the whole memory restarts
+    assert ratio_after(0.3, 0.09, 0.05) != 0.0 and ratio_after(0.3, math.nan, 0.05) == 0.0
+    memory = function("glider_robust_update", robust_gains=gains, p=params).evaluate(
+        robust_state=_started_memory(x, 0.0, ratio=0.3), x_seen=x, zeta=np.zeros(3), F=np.zeros((3, 5)),
+        u=np.array([math.nan, 0.005, 0.0]), u_ref=np.array([0.05, 0.005, 0.0]), dt=0.5)["robust_state_next"]
+    assert not np.any(memory)
 
 
 def test_the_band_is_centred_on_the_learned_trim(params):
@@ -534,5 +540,6 @@ def test_the_band_is_centred_on_the_learned_trim(params):
     assert m0(0.5) == pytest.approx(0.04 * 1.5 + 0.015, rel=1e-12)
     assert m0(0.0) == pytest.approx(0.055, rel=1e-12)
     assert m0(3.0) == pytest.approx(0.04 * 2 + 0.015, rel=1e-12)                  # r at most 1
+    assert m0(-0.9) == pytest.approx(0.04 * 0.5 + 0.015, rel=1e-12)                # r at least -0.5
     assert m0(0.5, started=0.0) == pytest.approx(0.055, rel=1e-12)
     assert m0(0.5, tau_trim=0.0) == pytest.approx(0.055, rel=1e-12)

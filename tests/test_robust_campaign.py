@@ -30,6 +30,7 @@ from glider.field import Actuators
 from glider.loops import LoopSpec
 from glider.metrics import total_variation_per_s
 from glider.outputs import OutputDir
+from glider.reference import virtual_copy
 from glider.report import write_report
 from glider.scenario import load_scenario
 from glider.store import open_store
@@ -170,6 +171,14 @@ def test_feasibility_in_a_current_is_over_the_ground(params):
     arbitrary = condition_courses(load_scenario("arbitrary"), params)
     assert sorted(arbitrary) == [0, 1, 2, 3]
     assert all(c is not None and len(c) >= 1 for c in arbitrary.values())   # a sine's extremes: courses
+    copy = virtual_copy(load_scenario("arbitrary"), params)
+
+    def course(t):   # the copy's course at t (delta = 0.6 sin(2 pi t / 80): +0.6 at 20 s, -0.6 at 60 s)
+        k = int(round(t / 0.02))
+        return math.atan2(copy.pose_dot[k, 1], copy.pose_dot[k, 0])
+
+    assert arbitrary[1][0] == pytest.approx(course(20.0), abs=1e-9)     # (0.05, 5 mm, +0.6 rad)
+    assert arbitrary[0][0] == pytest.approx(course(60.0), abs=1e-9)     # (0.05, 5 mm, -0.6 rad)
     with pytest.raises(glider.GliderError, match="current"):
         water_motions(turning, None, (0.3, 0.0))
     still_ok, still = feasible(params, params, sawtooth)
@@ -182,3 +191,28 @@ def test_feasibility_in_a_current_is_over_the_ground(params):
     assert not feasible(params, params, sawtooth, (-0.12, 0.0))[0]
     assert len(feasible(params, params, spiral, (0.02, 0.0))[1]) == 2
     assert not feasible(params, params, spiral, (0.3, 0.0))[0]                  # faster than the copy
+
+
+def test_campaign_feasibility_reads_each_cases_current(params, tmp_path):
+    """On the sawtooth (straight legs on the copy's course 0) a strong random current makes some
+    plants infeasible (a head current too fast to outrun, a following one that asks for a glide
+    too slow) and others not: campaign_feasibility decides as
+    feasible() does with each case's current (north = speed cos heading, east = speed sin heading);
+    a campaign with a fixed current uses its uniform part."""
+    spec = parse_sweep_spec({"scenario": "sawtooth", "runs": 6, "seed": 5, "duration": 5.0,
+                             "controllers": ["bc-exact"], "params_rel_std": {"m1": 0.02},
+                             "current": {"random_speed": [0.08, 0.15]}})
+    run_sweep(spec, params, workers=1, progress=False, store=tmp_path / "c")
+    got = campaign_feasibility(open_store(tmp_path / "c"))
+    scenario = load_scenario("sawtooth")
+    cases = list(iter_cases(spec, params))
+    expected = [feasible(c.plant_params, params, scenario, c.current.uniform[0:2])[0] for c in cases]
+    assert got.tolist() == expected and 0 < sum(expected) < 6
+    swapped = [feasible(c.plant_params, params, scenario, c.current.uniform[1::-1])[0] for c in cases]
+    assert swapped != expected             # north and east matter: the test sees a heading mix-up
+    for north, ok in ((-0.12, False), (0.04, True)):
+        fixed = parse_sweep_spec({"scenario": "sawtooth", "runs": 2, "seed": 4, "duration": 5.0,
+                                  "controllers": ["bc-exact"], "params_rel_std": {"m1": 0.02},
+                                  "current": {"uniform": [north, 0.0, 0.0]}})
+        run_sweep(fixed, params, workers=1, progress=False, store=tmp_path / f"f{north}", overwrite=True)
+        assert campaign_feasibility(open_store(tmp_path / f"f{north}")).tolist() == [ok, ok]

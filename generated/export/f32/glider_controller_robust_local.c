@@ -1721,7 +1721,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   1. pd[4]: reference pose [x_d y_d z_d (m), theta_d (rad)]
  *   2. dpd[4]: its first time derivative (m/s, rad/s)
  *   3. ddpd[4]: its second time derivative (m/s^2, rad/s^2)
- *   4. u_ref[3]: the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
+ *   4. u_ref[3]: the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
  *   5. gains[9]: backstepping gains, in manifest order [constant: GLIDER_CONST(.., GAINS, ..); baked as GLIDER_BAKED_GAINS_<i>]
  *   6. robust_gains[13]: the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
  *   7. p[34]: vehicle parameters and actuator limits, in manifest order [constant: GLIDER_CONST(.., P, ..); baked as GLIDER_BAKED_P_<i>]

@@ -1688,52 +1688,60 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a058=(!a058);
   a058=(a058?a002:0);
   a006=(a006+a058);
-  a006=casadi_fmax(a006,a011);
-  a006=casadi_fmin(a006,a000);
-  a011=casadi_fabs(a006);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a129);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a106);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a068);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a052);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a074);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a109);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a102);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a127);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a116);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
-  a011=casadi_fabs(a083);
-  a011=(a011<a015);
-  a011=(a011==a000);
-  a007=(a007&&a011);
+  a058=(a006<a011);
+  a011=(a058?a011:0);
+  a058=(!a058);
+  a002=(a000<a006);
+  a009=(a002?a000:0);
+  a002=(!a002);
+  a002=(a002?a006:0);
+  a009=(a009+a002);
+  a058=(a058?a009:0);
+  a011=(a011+a058);
+  a058=casadi_fabs(a011);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a129);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a106);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a068);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a052);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a074);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a109);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a102);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a127);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a116);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
+  a058=casadi_fabs(a083);
+  a058=(a058<a015);
+  a058=(a058==a000);
+  a007=(a007&&a058);
   a000=(a007?a000:0);
   if (res[0]!=0) res[0][0]=a000;
   a008=(a007?a008:0);
@@ -1798,8 +1806,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][30]=a063;
   a064=(a007?a064:0);
   if (res[0]!=0) res[0][31]=a064;
-  a006=(a007?a006:0);
-  if (res[0]!=0) res[0][32]=a006;
+  a011=(a007?a011:0);
+  if (res[0]!=0) res[0][32]=a011;
   a129=(a007?a129:0);
   if (res[0]!=0) res[0][33]=a129;
   a106=(a007?a106:0);
@@ -1831,13 +1839,13 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   2. zeta[3]: [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3]: the input the actuators applied over the period
- *   5. u_ref[3]: the reference's input (the virtual copy's): the centre of the buoyancy band; NaN where not known (no band)
+ *   5. u_ref[3]: the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
  *   6. robust_gains[13]: the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
  *   7. p[34]: vehicle parameters and actuator limits, in manifest order [constant: GLIDER_CONST(.., P, ..); baked as GLIDER_BAKED_P_<i>]
  *   8. dt[1]: control period (s) [constant: GLIDER_CONST(.., DT, ..); baked as GLIDER_BAKED_DT_<i>]
  * Outputs (res[i]):
  *   0. robust_state_next[43]: the robust law's memory after the period
- * Cost: 1702 CasADi instructions. No work arrays (pass iw = w = 0, mem = 0). Returns 0.
+ * Cost: 1710 CasADi instructions. No work arrays (pass iw = w = 0, mem = 0). Returns 0.
  */
 int glider_robust_update_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f0(arg, res, iw, w, mem);

@@ -383,9 +383,10 @@ typedef struct glider_reference {
     glider_real pose_ddot[GLIDER_N_POSE];  /**< (m/s^2, rad/s^2) */
     glider_real u[GLIDER_N_INPUT];         /**< the reference's own input, the virtual copy's
                                                 [m0 (kg), rp1 (m), delta (rad)]: the robust law
-                                                keeps m0 within m0_band of its m0 (the buoyancy
-                                                band); NaN where not known (no band). The other
-                                                laws do not read it. */
+                                                keeps m0 within m0_band of its m0 times 1 + the
+                                                trim ratio it learns (the buoyancy band); NaN
+                                                where not known (no band, the ratio held). The
+                                                other laws do not read it. */
 } glider_reference;
 
 /** One evaluation of the controller. */
