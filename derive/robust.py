@@ -132,9 +132,7 @@ def trim_ratio(state_ratio: ca.SX, started: ca.SX, rgains: ca.SX) -> ca.SX:
     holds. A non-finite memory value stays non-finite: the law's finite check meets it with the
     safe input."""
     g = named(rgains, ROBUST_GAINS)
-    low, high = TRIM_RATIO
-    clamped = ca.if_else(state_ratio < low, low, ca.if_else(state_ratio > high, high, state_ratio))
-    return ca.if_else(ca.logic_and(started > 0, g["tau_trim"] > 0), clamped, 0)
+    return ca.if_else(ca.logic_and(started > 0, g["tau_trim"] > 0), _clamped(state_ratio, *TRIM_RATIO), 0)
 
 
 def trim_step(ratio: ca.SX, u: ca.SX, u_ref: ca.SX, rgains: ca.SX, p_vec: ca.SX,
@@ -154,11 +152,7 @@ def trim_step(ratio: ca.SX, u: ca.SX, u_ref: ca.SX, rgains: ca.SX, p_vec: ca.SX,
                             ca.logic_and(ca.fabs(m0_ref) >= TRIM_GATE * upper[0],
                                          ca.fabs(m0_ref) < ca.inf))
     a = dt / (g["tau_trim"] + dt)
-    moved = ca.if_else(learning, ratio + a * (u[0] / m0_ref - 1 - ratio), ratio)
-    low, high = TRIM_RATIO
-    # clamped by comparisons, not fmin/fmax: a non-finite value stays non-finite (and restarts the
-    # memory) instead of becoming a limit
-    return ca.if_else(moved < low, low, ca.if_else(moved > high, high, moved))
+    return _clamped(ca.if_else(learning, ratio + a * (u[0] / m0_ref - 1 - ratio), ratio), *TRIM_RATIO)
 
 
 def _trim(parts: dict[str, ca.SX], u: ca.SX, u_ref: ca.SX, rgains: ca.SX, p_vec: ca.SX,
@@ -166,6 +160,13 @@ def _trim(parts: dict[str, ca.SX], u: ca.SX, u_ref: ca.SX, rgains: ca.SX, p_vec:
     """The trim ratio applied this period and the next one (both memory forms)."""
     ratio = trim_ratio(parts["m0_ratio"], parts["started"], rgains)
     return ratio, trim_step(ratio, u, u_ref, rgains, p_vec, dt)
+
+
+def _clamped(value: ca.SX, low, high) -> ca.SX:
+    """``value`` within ``[low, high]``, by comparisons rather than fmin/fmax: a non-finite value
+    stays non-finite (the finite checks then restart the memory or give the safe input) instead
+    of becoming a limit."""
+    return ca.if_else(value < low, low, ca.if_else(value > high, high, value))
 
 
 def _shed_top(g: dict[str, ca.SX]) -> ca.SX:
@@ -179,9 +180,8 @@ def governor_shed(state_shed: ca.SX, started: ca.SX, rgains: ca.SX) -> ca.SX:
     ``m0_shed = 0`` gives the vehicle's limits whatever the memory holds. A non-finite memory
     value stays non-finite here: the law's finite check meets it with the safe input."""
     g = named(rgains, ROBUST_GAINS)
-    top = _shed_top(g)
-    clamped = ca.if_else(state_shed < 0, 0, ca.if_else(state_shed > top, top, state_shed))
-    return ca.if_else(ca.logic_and(started > 0, g["m0_shed"] > 0), clamped, 0)
+    return ca.if_else(ca.logic_and(started > 0, g["m0_shed"] > 0),
+                      _clamped(state_shed, 0, _shed_top(g)), 0)
 
 
 def governor_step(shed: ca.SX, u: ca.SX, rgains: ca.SX, p_vec: ca.SX, dt: ca.SX) -> ca.SX:

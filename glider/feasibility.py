@@ -105,14 +105,17 @@ def condition_courses(scenario: Scenario, params: Params) -> dict[int, list[floa
 
     points = steady_conditions(scenario)
     out: dict[int, list[float] | None] = {i: [] for i in range(len(points))}
-    ref = None
+    flown: list = []                    # the copy, flown on first need (a constant turn needs none)
     ends = [s.start for s in scenario.segments[1:]] + [scenario.duration]
 
-    def course_at(t: float) -> float:
+    def add(u: np.ndarray, t: float) -> None:
+        """The copy's course at ``t`` for the condition ``u``, once per course."""
+        i = next(q for q, pt in enumerate(points) if np.allclose(pt, u, rtol=0, atol=1e-12))
+        if not flown:
+            flown.append(virtual_copy(scenario, params))
+        ref = flown[0]
         k = min(int(np.searchsorted(ref.t, t - 1e-9)), len(ref.t) - 1)
-        return float(math.atan2(ref.pose_dot[k, 1], ref.pose_dot[k, 0]))
-
-    def add(i: int, course: float) -> None:
+        course = float(math.atan2(ref.pose_dot[k, 1], ref.pose_dot[k, 0]))
         if out[i] is not None and not any(abs(math.remainder(course - c, 2 * math.pi)) < 1e-3
                                           for c in out[i]):
             out[i].append(course)
@@ -120,36 +123,23 @@ def condition_courses(scenario: Scenario, params: Params) -> dict[int, list[floa
     for segment, end in zip(scenario.segments, ends, strict=True):
         sines = [(j, v) for j, v in enumerate(segment.inputs) if isinstance(v, Sine)]
         if not sines:
-            i = _index(points, np.asarray(segment.inputs, float))
-            if abs(motion(params, points[i])[2]) > TOLERANCE["turn"]:
-                out[i] = None
-                continue
-            ref = ref if ref is not None else virtual_copy(scenario, params)
-            add(i, course_at(end))
+            u = np.asarray(segment.inputs, float)
+            if abs(motion(params, u)[2]) > TOLERANCE["turn"]:
+                out[next(q for q, pt in enumerate(points) if np.array_equal(pt, u))] = None
+            else:
+                add(u, end)
             continue
-        ref = ref if ref is not None else virtual_copy(scenario, params)
         for j, v in sines:
             # offset + amplitude sin(2 pi t / period + phase) is extreme at phase angle pi/2 + k pi
-            first = math.ceil(((2 * math.pi * segment.start / v.period + v.phase) - math.pi / 2) / math.pi)
-            k = first
-            while True:
-                t = (math.pi / 2 + k * math.pi - v.phase) * v.period / (2 * math.pi)
-                if t >= end:
-                    break
+            k = math.ceil(((2 * math.pi * segment.start / v.period + v.phase) - math.pi / 2) / math.pi)
+            while (t := (math.pi / 2 + k * math.pi - v.phase) * v.period / (2 * math.pi)) < end:
                 if t >= segment.start:
-                    u = np.array([w if not isinstance(w, Sine) else
-                                  (w.offset + w.amplitude * math.sin(2 * math.pi * t / w.period + w.phase))
-                                  for w in segment.inputs])
+                    u = segment.at_times(np.array([t]))[0]
                     u[j] = v.offset + (v.amplitude if k % 2 == 0 else -v.amplitude)
-                    found = [q for q, pt in enumerate(points) if np.allclose(pt, u, rtol=0, atol=1e-12)]
-                    if found:
-                        add(found[0], course_at(t))
+                    if any(np.allclose(pt, u, rtol=0, atol=1e-12) for pt in points):
+                        add(u, t)
                 k += 1
     return {i: (None if c is not None and not c else c) for i, c in out.items()}
-
-
-def _index(points: list[np.ndarray], u: np.ndarray) -> int:
-    return next(j for j, q in enumerate(points) if np.array_equal(q, u))
 
 
 def water_motions(target: np.ndarray, courses: list[float] | None,
