@@ -9,8 +9,8 @@
    variation per second, which the campaign's are compared with).
 3. **The pump alone**: the nominal plant in still water with full state, but the vehicle's
    actuators (the copy at half their rates, as in the campaign) and the scenario's start offset:
-   the exact law, the robust law, and the robust law without its band's learned trim, without
-   its buoyancy band, without depth first, and without both.
+   the exact law, the robust law, and the robust law without its band's lead, without its
+   learned trim, without its buoyancy band, without depth first, and without both.
 4. **Depth first over the campaign** (its first 1000 cases, all runs) and **the sawtooth's
    conditions one at a time** (40 cases: the pump alone, then with the current).
 
@@ -31,6 +31,7 @@ import numpy as np
 import glider
 from glider._io import write_text
 from glider.batch import case_metrics, load_sweep_spec, run_sweep
+from glider.control import RobustGains
 from glider.field import Actuators
 from glider.loops import LoopSpec
 
@@ -42,18 +43,18 @@ WITH_AND_WITHOUT_DEPTH_FIRST = ((f"robust (defaults: depth first at {DEPTH_FIRST
 NO_FILTER = {"tau_angle": 0.0, "tau_rate": 0.0, "tau_depth": 0.0, "tau_velocity": 0.0}
 VARIANTS = {
     "robust (the defaults: estimator, filter, smooth target neighbourhood, buoyancy governor, "
-    "depth first, buoyancy band with its learned trim)": {},
+    "depth first, buoyancy band with its learned trim and lead)": {},
     "without the disturbance estimator (w_d = 0)": {"w_d": 0.0},
     "without the measurement filter (its four time constants 0)": NO_FILTER,
     "without the filter's bias estimate (k_bias = 0)": {"k_bias": 0.0},
     "without the smooth target neighbourhood (smooth = 0: the paper's switch and rho_e cos psi_e)":
         {"smooth": 0.0},
     "without the buoyancy governor (m0_shed = 0)": {"m0_shed": 0.0},
+    "without the band's lead (m0_lead = 0: centred on the copy's present buoyancy)": {"m0_lead": 0.0},
     "without the band's learned trim (tau_trim = 0: centred on the copy's buoyancy)": {"tau_trim": 0.0},
     "without the buoyancy band (m0_band = 0)": {"m0_band": 0.0},
     f"without depth first (depth_scale = 0; the default is {DEPTH_FIRST} m)": {"depth_scale": 0.0},
-    "all off (= exact law)": {"w_d": 0.0, **NO_FILTER, "smooth": 0.0, "m0_shed": 0.0, "m0_band": 0.0,
-                              "depth_scale": 0.0},
+    "all off (= exact law)": dataclasses.asdict(RobustGains.off()),
 }
 
 
@@ -133,7 +134,8 @@ def nominal() -> list[dict]:
 
 def pump_alone() -> list[dict]:
     copy = Actuators.of(glider.load_params()).slower(0.5)
-    variants = (("bc-exact", None), ("bc-robust", None), ("bc-robust", {"tau_trim": 0.0}),
+    variants = (("bc-exact", None), ("bc-robust", None), ("bc-robust", {"m0_lead": 0.0}),
+                ("bc-robust", {"tau_trim": 0.0}),
                 ("bc-robust", {"m0_band": 0.0}),
                 ("bc-robust", {"depth_scale": 0.0}), ("bc-robust", {"depth_scale": 0.0, "m0_band": 0.0}))
     rows = []

@@ -38,7 +38,9 @@ delta), with six additions, each switchable at run time by its gain (``symbols.R
    centre is ``u_ref[0] (1 + r)``, where the memory ``r`` learns the plant's trim as a ratio to
    the reference's buoyancy (``tau_trim``; :func:`trim_step`): a plant that needs more buoyancy
    than the copy for the same motion (a heavier drag, a head current) gets it, and the band still
-   bounds the law's catching up.
+   bounds the law's catching up. The centre runs ``m0_lead`` seconds ahead along the
+   reference's buoyancy ramp (:func:`band_lead`, from the memory's last reference buoyancy), so
+   that a plant with a longer stroke to pump starts its reversal on time.
 
 The law is split in two generated functions because the estimator needs the input the actuators
 actually applied: :func:`robust_controller` (the command, from the memory) and
@@ -73,7 +75,7 @@ def _named_parts(s: dict[str, ca.SX]) -> dict[str, ca.SX]:
     return {"started": s["started"],
             "d_hat": ca.vertcat(s["d_hat1"], s["d_hat2"], s["d_hat3"]),
             "zeta_hat": ca.vertcat(s["zeta_hat1"], s["zeta_hat2"], s["zeta_hat3"]),
-            "m0_shed": s["m0_shed"], "m0_ratio": s["m0_ratio"],
+            "m0_shed": s["m0_shed"], "m0_ratio": s["m0_ratio"], "m0_ref_last": s["m0_ref_last"],
             "bias": ca.vertcat(*(s[n] for n in FILTER_BIAS))}
 
 
@@ -101,18 +103,41 @@ def governed_limits(p_vec: ca.SX, shed: ca.SX) -> tuple[ca.SX, ca.SX]:
 
 
 def banded_limits(lower: ca.SX, upper: ca.SX, u_ref: ca.SX, rgains: ca.SX,
-                  ratio: ca.SX | float = 0.0) -> tuple[ca.SX, ca.SX]:
+                  ratio: ca.SX | float = 0.0, lead: ca.SX | float = 0.0) -> tuple[ca.SX, ca.SX]:
     """The limits with m0's narrowed to ``c +- m0_band`` around the band's centre
-    ``c = u_ref[0] (1 + ratio)`` (the buoyancy band; ``ratio``: the learned trim,
-    :func:`trim_ratio`): while the band is on (``m0_band > 0``) and the reference's buoyancy
+    ``c = (u_ref[0] + lead) (1 + ratio)`` (the buoyancy band; ``ratio``: the learned trim,
+    :func:`trim_ratio`; ``lead``: how far the centre runs ahead along the reference's ramp,
+    :func:`band_lead`): while the band is on (``m0_band > 0``) and the reference's buoyancy
     ``u_ref[0]`` is finite. Where the band and the limits do not overlap, the limit nearer the
     band holds (the clip is then that limit); the other inputs' limits are unchanged."""
     g = named(rgains, ROBUST_GAINS)
     on = ca.logic_and(g["m0_band"] > 0, ca.fabs(u_ref[0]) < ca.inf)
-    centre = u_ref[0] * (1 + ratio)
+    centre = (u_ref[0] + lead) * (1 + ratio)
     low = ca.if_else(on, ca.fmin(ca.fmax(lower[0], centre - g["m0_band"]), upper[0]), lower[0])
     high = ca.if_else(on, ca.fmax(ca.fmin(upper[0], centre + g["m0_band"]), lower[0]), upper[0])
     return ca.vertcat(low, lower[1], lower[2]), ca.vertcat(high, upper[1], upper[2])
+
+
+def band_lead(m0_ref_last: ca.SX, started: ca.SX, u_ref: ca.SX, rgains: ca.SX, dt: ca.SX) -> ca.SX:
+    """How far ahead of the reference's buoyancy the band's centre runs: ``m0_lead`` seconds along
+    the reference's present ramp, ``m0_lead (u_ref[0] - m0_ref_last) / dt``, within
+    ``+-m0_band`` (a step in the reference's input moves the centre at most one band further);
+    0 before the law has run, while the lead is off (``m0_lead = 0``) and where the reference's
+    buoyancy is not known. Why: a plant that needs more buoyancy than the copy has a longer
+    stroke to pump through a reversal at the same pump rate, and the law, which sees only the
+    reference's present, starts it late; the centre run ahead starts it on time (docs/robust.md,
+    section 6)."""
+    g = named(rgains, ROBUST_GAINS)
+    on = ca.logic_and(ca.logic_and(started > 0, g["m0_lead"] > 0),
+                      ca.logic_and(ca.fabs(u_ref[0]) < ca.inf, ca.fabs(m0_ref_last) < ca.inf))
+    ahead = g["m0_lead"] * (u_ref[0] - m0_ref_last) / dt
+    return ca.if_else(on, ca.fmin(ca.fmax(ahead, -g["m0_band"]), g["m0_band"]), 0)
+
+
+def _ref_last_next(parts: dict[str, ca.SX], u_ref: ca.SX) -> ca.SX:
+    """The memory's reference buoyancy after the period: this period's, or the last one held
+    where it is not known (the memory stays finite)."""
+    return ca.if_else(ca.fabs(u_ref[0]) < ca.inf, u_ref[0], parts["m0_ref_last"])
 
 
 TRIM_RATIO = (-0.5, 1.0)
@@ -256,11 +281,11 @@ def robust_controller(x: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, u_ref: ca.SX
     state it used."""
     parts = _parts(state)
     seen = filtered_state(x, parts["x_pred"], parts["started"], rgains, dt)
-    return _command(seen, pd, dpd, ddpd, u_ref, gains, rgains, p_vec, parts)
+    return _command(seen, pd, dpd, ddpd, u_ref, gains, rgains, p_vec, parts, dt)
 
 
 def _command(seen: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, u_ref: ca.SX, gains: ca.SX,
-             rgains: ca.SX, p_vec: ca.SX, parts: dict[str, ca.SX]) -> dict[str, ca.SX]:
+             rgains: ca.SX, p_vec: ca.SX, parts: dict[str, ca.SX], dt: ca.SX) -> dict[str, ca.SX]:
     """The exact law at the seen state, solving ``zeta' = -k zeta - d_hat``."""
     k = named(gains, GAINS)
     g = named(rgains, ROBUST_GAINS)
@@ -283,8 +308,9 @@ def _command(seen: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, u_ref: ca.SX, gain
     u_raw, singular, no_root = exact_law(table, gamma, u_simple[2])
     shed = governor_shed(parts["m0_shed"], parts["started"], rgains)
     ratio = trim_ratio(parts["m0_ratio"], parts["started"], rgains)
-    lower, upper = banded_limits(*governed_limits(p_vec, shed), u_ref, rgains, ratio)
-    finite = all_finite(u_raw, table, zeta, errors, d_hat, seen, shed, ratio)
+    lead = band_lead(parts["m0_ref_last"], parts["started"], u_ref, rgains, dt)
+    lower, upper = banded_limits(*governed_limits(p_vec, shed), u_ref, rgains, ratio, lead)
+    finite = all_finite(u_raw, table, zeta, errors, d_hat, seen, shed, ratio, lead)
     u_sat = guarded(ca.fmin(ca.fmax(u_raw, lower), upper), finite, p_vec)
     flags = ca.vertcat(ca.fabs(u_sat - u_raw) > 0, singular, ca.fabs(ca.cos(seen[4])) < COS_FLAG,
                        no_root, near, ca.logic_not(finite))
@@ -311,7 +337,7 @@ def robust_update(state: ca.SX, x_seen: ca.SX, zeta: ca.SX, table: ca.SX, u: ca.
     finite = all_finite(zeta_hat_next, d_hat_next, predicted, shed, shed_next, ratio, ratio_next,
                         bias_next)
     return _restarted_unless(finite, ca.SX(1), d_hat_next, zeta_hat_next, predicted, shed_next,
-                             ratio_next, bias_next)
+                             ratio_next, _ref_last_next(parts, u_ref), bias_next)
 
 
 def _estimator_step(parts: dict[str, ca.SX], zeta: ca.SX, table: ca.SX, u: ca.SX, rgains: ca.SX,
@@ -369,7 +395,7 @@ def robust_controller_local(x: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, u_ref:
     parts = _local_parts(state)
     seen, _, _ = filtered_state_local(x, parts["offset"], parts["last"], parts["started"], rgains,
                                       dt)
-    return _command(seen, pd, dpd, ddpd, u_ref, gains, rgains, p_vec, parts)
+    return _command(seen, pd, dpd, ddpd, u_ref, gains, rgains, p_vec, parts, dt)
 
 
 def robust_update_local(state: ca.SX, x: ca.SX, zeta: ca.SX, table: ca.SX, u: ca.SX, u_ref: ca.SX,
@@ -391,4 +417,4 @@ def robust_update_local(state: ca.SX, x: ca.SX, zeta: ca.SX, table: ca.SX, u: ca
     finite = all_finite(zeta_hat_next, d_hat_next, offset_next, x, shed, shed_next, ratio,
                         ratio_next, bias_next)
     return _restarted_unless(finite, ca.SX(1), d_hat_next, zeta_hat_next, offset_next, x,
-                             shed_next, ratio_next, bias_next)
+                             shed_next, ratio_next, _ref_last_next(parts, u_ref), bias_next)

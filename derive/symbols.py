@@ -76,7 +76,7 @@ PID_GAINS = tuple(f"{c}_{k}" for c in PID_CHANNELS for k in ("kp", "ki", "kd"))
 """kp, ki (1/s), kd (s) per channel, in the units of input per error."""
 
 ROBUST_GAINS = ("w_d", "tau_angle", "tau_rate", "tau_depth", "tau_velocity", "k_bias", "smooth",
-                "depth_scale", "m0_shed", "m0_restore", "m0_floor", "m0_band", "tau_trim")
+                "depth_scale", "m0_shed", "m0_restore", "m0_floor", "m0_band", "tau_trim", "m0_lead")
 """The robust law's own settings (``docs/robust.md``): bandwidth of the disturbance estimator on the
 zeta-chain (1/s; 0: none), time constants of the measurement filter for the angles, the rates,
 depth and the linear velocities (s; 0: none), the gain of the filter's estimate of the model's
@@ -88,21 +88,23 @@ fraction of m0's limit per second; 0: none) at which m0's authority is shed whil
 is at a limit pushing the same way as m0, the rate at which it is restored otherwise, and the
 fraction of the limit it never goes below; the buoyancy band (kg; 0: none): how far m0 may
 leave the reference's own buoyancy (the virtual copy's input); and the time constant (s; 0: none)
-with which the band's centre learns the plant's trim, as a ratio to the reference's buoyancy."""
+with which the band's centre learns the plant's trim, as a ratio to the reference's buoyancy; and
+how far ahead (s; 0: none) the band's centre runs along the reference's buoyancy ramp."""
 FILTER_BIAS = tuple(f"{n}_bias" for n in STATE[2:])
 """The measurement filter's estimate of what the nominal model's one-period prediction misses, per
 filtered channel (z to w3; x and y are taken as measured), in the channel's units."""
 
 ROBUST_STATE = (("started", "d_hat1", "d_hat2", "d_hat3", "zeta_hat1", "zeta_hat2", "zeta_hat3")
-                + tuple(f"{n}_pred" for n in STATE) + ("m0_shed", "m0_ratio") + FILTER_BIAS)
+                + tuple(f"{n}_pred" for n in STATE) + ("m0_shed", "m0_ratio", "m0_ref_last") + FILTER_BIAS)
 """The robust law's memory: whether it has run (0/1), the disturbance estimate on each row of the
 zeta-chain (its units per s), the estimator's zeta, the model's prediction of the next state, the
 fraction of m0's limit the buoyancy governor has shed (0: the full limit), the band's learned trim
-ratio (its centre is ``u_ref[0] (1 + m0_ratio)``), and the measurement
+ratio (its centre is ``u_ref[0] (1 + m0_ratio)``, run ahead along the reference's ramp), the
+reference's buoyancy last period (the ramp's rate; NaN: not known), and the measurement
 filter's estimate of the model's error per period on each filtered channel (:data:`FILTER_BIAS`)."""
 
 ROBUST_LOCAL = (ROBUST_STATE[:7] + tuple(f"d{n}_pred" for n in STATE)
-                + tuple(f"{n}_last" for n in STATE) + ("m0_shed", "m0_ratio") + FILTER_BIAS)
+                + tuple(f"{n}_last" for n in STATE) + ("m0_shed", "m0_ratio", "m0_ref_last") + FILTER_BIAS)
 """The robust law's memory in the measurement-centred form (the embedded export): as
 :data:`ROBUST_STATE`, with the model's prediction carried as its offset from the state the law was
 given last period (``d<n>_pred = <n>_pred - <n>_last``, small) and that state (``<n>_last``, an

@@ -355,9 +355,9 @@ int glider_controller_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
  *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
  *   5. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   6. robust_gains[13] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) and its learned centre's time constant (s)
+ *   6. robust_gains[14] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) and its learned centre's time constant (s)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
- *   8. robust_state[31] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
+ *   8. robust_state[32] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
  *   9. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. u[3] (vector 'input'): saturated input [m0 (kg), rp1 (m), delta (rad)]
@@ -369,7 +369,7 @@ int glider_controller_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1579 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 174. Returns 0 on success.
+ * Cost: 1599 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 175. Returns 0 on success.
  */
 int glider_controller_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_controller_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -377,18 +377,18 @@ int glider_controller_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi
 /*
  * glider_robust_update: The robust law's memory after one period (estimator, governor and band-trim steps with the applied input).
  * Inputs (arg[i], dense, column-major):
- *   0. robust_state[31] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
+ *   0. robust_state[32] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
  *   1. x_seen[12] (vector 'state'): the filtered state the law used
  *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
  *   5. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
- *   6. robust_gains[13] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) and its learned centre's time constant (s)
+ *   6. robust_gains[14] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) and its learned centre's time constant (s)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   8. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. robust_state_next[31] (vector 'robust_state'): the robust law's memory after the period
- * Cost: 1567 CasADi instructions. Work: sz_arg 9, sz_res 1, sz_iw 0, sz_w 140. Returns 0 on success.
+ *   0. robust_state_next[32] (vector 'robust_state'): the robust law's memory after the period
+ * Cost: 1574 CasADi instructions. Work: sz_arg 9, sz_res 1, sz_iw 0, sz_w 140. Returns 0 on success.
  */
 int glider_robust_update(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -402,9 +402,9 @@ int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
  *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
  *   5. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   6. robust_gains[13] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) and its learned centre's time constant (s)
+ *   6. robust_gains[14] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) and its learned centre's time constant (s)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
- *   8. robust_state[43] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
+ *   8. robust_state[44] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
  *   9. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. u[3] (vector 'input'): saturated input [m0 (kg), rp1 (m), delta (rad)]
@@ -416,7 +416,7 @@ int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1582 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 174. Returns 0 on success.
+ * Cost: 1602 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 175. Returns 0 on success.
  */
 int glider_controller_robust_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_controller_robust_local_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -424,18 +424,18 @@ int glider_controller_robust_local_work(casadi_int* sz_arg, casadi_int* sz_res, 
 /*
  * glider_robust_update_local: The robust law's measurement-centred memory after one period (estimator step with the applied input; the prediction relative to x).
  * Inputs (arg[i], dense, column-major):
- *   0. robust_state[43] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
+ *   0. robust_state[44] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
  *   1. x[12] (vector 'state'): the state the law was given this period
  *   2. zeta[3] (vector 'zeta'): [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
  *   5. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
- *   6. robust_gains[13] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) and its learned centre's time constant (s)
+ *   6. robust_gains[14] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) and its learned centre's time constant (s)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   8. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. robust_state_next[43] (vector 'robust_local'): the robust law's memory after the period
- * Cost: 1710 CasADi instructions. Work: sz_arg 9, sz_res 1, sz_iw 0, sz_w 167. Returns 0 on success.
+ *   0. robust_state_next[44] (vector 'robust_local'): the robust law's memory after the period
+ * Cost: 1717 CasADi instructions. Work: sz_arg 9, sz_res 1, sz_iw 0, sz_w 167. Returns 0 on success.
  */
 int glider_robust_update_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_robust_update_local_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -761,7 +761,7 @@ int glider_step_bc_exact_observer_work(casadi_int* sz_arg, casadi_int* sz_res, c
 /*
  * glider_step_bc_robust_state: One closed-loop control period, bc_robust_state.
  * Inputs (arg[i], dense, column-major):
- *   0. s[55]: step state [x, x_copy, robust_state]
+ *   0. s[56]: step state [x, x_copy, robust_state]
  *   1. u_copy[3] (vector 'input'): the virtual copy's commanded input this period
  *   2. noise[9] (vector 'measurement'): measurement noise this period (observer feedback)
  *   3. p_plant[34] (vector 'params'): the plant's parameters (may differ from p: mismatch)
@@ -769,12 +769,12 @@ int glider_step_bc_exact_observer_work(casadi_int* sz_arg, casadi_int* sz_res, c
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[13] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[14] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. s_next[55]: step state after the period
+ *   0. s_next[56]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5085 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 337. Returns 0 on success.
+ * Cost: 5111 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 337. Returns 0 on success.
  */
 int glider_step_bc_robust_state(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -782,7 +782,7 @@ int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, cas
 /*
  * glider_step_bc_robust_observer: One closed-loop control period, bc_robust_observer.
  * Inputs (arg[i], dense, column-major):
- *   0. s[61]: step state [x, x_copy, robust_state, observer_state]
+ *   0. s[62]: step state [x, x_copy, robust_state, observer_state]
  *   1. u_copy[3] (vector 'input'): the virtual copy's commanded input this period
  *   2. noise[9] (vector 'measurement'): measurement noise this period (observer feedback)
  *   3. p_plant[34] (vector 'params'): the plant's parameters (may differ from p: mismatch)
@@ -790,12 +790,12 @@ int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, cas
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[13] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[14] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. s_next[61]: step state after the period
+ *   0. s_next[62]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5862 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 353. Returns 0 on success.
+ * Cost: 5888 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 353. Returns 0 on success.
  */
 int glider_step_bc_robust_observer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_observer_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -939,7 +939,7 @@ int glider_step_bc_exact_observer_field_work(casadi_int* sz_arg, casadi_int* sz_
 /*
  * glider_step_bc_robust_state_field: One closed-loop control period, bc_robust_state_field.
  * Inputs (arg[i], dense, column-major):
- *   0. s[62]: step state [x, actuator, x_copy, copy_actuator, robust_state, clock]
+ *   0. s[63]: step state [x, actuator, x_copy, copy_actuator, robust_state, clock]
  *   1. u_copy[3] (vector 'input'): the virtual copy's commanded input this period
  *   2. noise[9] (vector 'measurement'): measurement noise this period (observer feedback)
  *   3. p_plant[34] (vector 'params'): the plant's parameters (may differ from p: mismatch)
@@ -947,16 +947,16 @@ int glider_step_bc_exact_observer_field_work(casadi_int* sz_arg, casadi_int* sz_
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[13] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[14] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
  *   12. sensor_timing[12] (vector 'sensor_timing'): per channel: sample every N periods, latency (samples), quantum
  *   13. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. s_next[62]: step state after the period
+ *   0. s_next[63]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5883 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 419. Returns 0 on success.
+ * Cost: 5909 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 419. Returns 0 on success.
  */
 int glider_step_bc_robust_state_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -964,7 +964,7 @@ int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_re
 /*
  * glider_step_bc_robust_observer_field: One closed-loop control period, bc_robust_observer_field.
  * Inputs (arg[i], dense, column-major):
- *   0. s[113]: step state [x, actuator, x_copy, copy_actuator, robust_state, observer_state, sensor_buffer, clock]
+ *   0. s[114]: step state [x, actuator, x_copy, copy_actuator, robust_state, observer_state, sensor_buffer, clock]
  *   1. u_copy[3] (vector 'input'): the virtual copy's commanded input this period
  *   2. noise[9] (vector 'measurement'): measurement noise this period (observer feedback)
  *   3. p_plant[34] (vector 'params'): the plant's parameters (may differ from p: mismatch)
@@ -972,16 +972,16 @@ int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_re
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[13] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[14] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
  *   12. sensor_timing[12] (vector 'sensor_timing'): per channel: sample every N periods, latency (samples), quantum
  *   13. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. s_next[113]: step state after the period
+ *   0. s_next[114]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 7103 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 481. Returns 0 on success.
+ * Cost: 7129 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 481. Returns 0 on success.
  */
 int glider_step_bc_robust_observer_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_observer_field_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -1175,7 +1175,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
 /*
  * glider_step_mission_bc_robust: One period of a mission, mission_bc_robust.
  * Inputs (arg[i], dense, column-major):
- *   0. s[194]: step state [x, actuator, x_copy, copy_actuator, robust_state, observer_state, sensor_buffer, clock, nav_state, mission_state]
+ *   0. s[195]: step state [x, actuator, x_copy, copy_actuator, robust_state, observer_state, sensor_buffer, clock, nav_state, mission_state]
  *   1. u_copy[3] (vector 'input'): unused (guidance computes the copy's input)
  *   2. noise[11] (vector 'mission_noise'): measurement noise and the GPS fix's error (north, east; m) this period
  *   3. p_plant[34] (vector 'params'): the plant's parameters (may differ from p: mismatch)
@@ -1183,7 +1183,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[13] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[14] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
@@ -1193,9 +1193,9 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  *   15. energy[6] (vector 'energy'): the energy account's coefficients (pump, movable mass, tail, hotel, surface)
  *   16. dt[1]: control period (s)
  * Outputs (res[i]):
- *   0. s_next[194]: step state after the period
+ *   0. s_next[195]: step state after the period
  *   1. out[162]: record of the period (manifest: rollout)
- * Cost: 9571 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 601. Returns 0 on success.
+ * Cost: 9600 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 601. Returns 0 on success.
  */
 int glider_step_mission_bc_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);

@@ -250,6 +250,11 @@ class RobustGains(NamedVector):
         Time constant (s; 0: none) with which the band's centre learns the plant's trim: ``r``
         moves toward the applied m0 over the reference's, minus 1, while the reference's buoyancy
         is at least a quarter of m0's limit; ``r`` within [-0.5, 1].
+    m0_lead : float
+        How far ahead (s; 0: none) the band's centre runs along the reference's buoyancy ramp:
+        it is centred on ``u_ref[0] + m0_lead du_ref[0]/dt`` (the rate from the reference's
+        buoyancy last period; the lead within ``+-m0_band``), so that a reversal starts on time on
+        a plant with a longer stroke to pump.
     """
 
     w_d: float
@@ -265,6 +270,7 @@ class RobustGains(NamedVector):
     m0_floor: float
     m0_band: float
     tau_trim: float
+    m0_lead: float
 
     VECTOR = "robust_gains"
 

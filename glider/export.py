@@ -73,7 +73,8 @@ NAN_APPLIED_PERIOD = 90
 period ``NAN_APPLIED_PERIOD`` (refused: the same)."""
 STATUS_ENOSTEP, STATUS_EINVAL = -5, -1
 MEMORY_BLOCKS = (("started", 1), ("d_hat", 3), ("zeta_hat", 3), ("d_pred", 12), ("last", 12),
-                 ("m0_shed", 1), ("m0_ratio", 1), ("bias", 10))
+                 ("m0_shed", 1), ("m0_ratio", 1), ("m0_ref_last", 1),
+                 ("bias", 10))
 """The robust law's memory (vector ``robust_local``) as the golden test compares it."""
 EXACT_BLOCKS = {"flags", "started", "status", "applied"}
 """The golden test's blocks that must match exactly (the others: within the bound)."""

@@ -105,12 +105,14 @@ def random_mission_state(rng, x):
 def random_robust_state(rng, x):
     """The robust law's memory: started (mostly), a disturbance estimate, the estimator's zeta, a
     predicted state near ``x``, the buoyancy governor's shed fraction (zero or in (0, 0.7)), the band's
-    trim ratio (zero, or in (-0.6, 1.1): beyond its clamp at times) and the measurement filter's
-    small bias estimate per filtered channel."""
+    trim ratio (zero, or in (-0.6, 1.1): beyond its clamp at times), the reference's buoyancy last
+    period (within m0's range) and the measurement filter's small bias estimate per filtered
+    channel."""
     names = vector("robust_state")
     pred = x + np.r_[rng.uniform(-0.05, 0.05, 3), rng.uniform(-0.02, 0.02, 3), rng.uniform(-0.01, 0.01, 6)]
     values = {"started": float(rng.uniform() < 0.8), "m0_shed": rng.choice([0.0, rng.uniform(0.0, 0.7)]),
               "m0_ratio": rng.choice([0.0, rng.uniform(-0.6, 1.1)]),
+              "m0_ref_last": rng.uniform(-0.1, 0.1),
               **dict(zip(("d_hat1", "d_hat2", "d_hat3"), rng.uniform(-0.05, 0.05, 3), strict=True)),
               **dict(zip(("zeta_hat1", "zeta_hat2", "zeta_hat3"), rng.uniform(-0.1, 0.1, 3), strict=True)),
               **dict(zip((n for n in names if n.endswith("_pred")), pred, strict=True)),
@@ -127,7 +129,8 @@ def random_robust_gains(rng):
                   depth_scale=rng.choice([0.0, rng.uniform(0.02, 1.0)]), m0_shed=rng.uniform(0, 0.2),
                   m0_restore=rng.uniform(0, 0.05), m0_floor=rng.uniform(0, 1),
                   m0_band=rng.choice([0.0, rng.uniform(0.005, 0.1)]),
-                  tau_trim=rng.choice([0.0, rng.uniform(5.0, 200.0)]))
+                  tau_trim=rng.choice([0.0, rng.uniform(5.0, 200.0)]),
+                  m0_lead=rng.choice([0.0, rng.uniform(0.5, 10.0)]))
     return np.array([values[k] for k in vector("robust_gains")])
 
 

@@ -213,6 +213,7 @@ def test_the_golden_memory_blocks_cover_the_memory():
     assert names.index("x_last") == sum(size for block, size in MEMORY_BLOCKS[:4])
     assert names.index("m0_shed") == sum(size for block, size in MEMORY_BLOCKS[:5])
     assert names.index("m0_ratio") == sum(size for block, size in MEMORY_BLOCKS[:6])
+    assert names.index("m0_ref_last") == sum(size for block, size in MEMORY_BLOCKS[:7])
     bias = [n for n in names if n.endswith("_bias")]
     assert names[-len(bias):] == tuple(bias) == vector("robust_state")[-len(bias):]
     assert MEMORY_BLOCKS[-1] == ("bias", len(bias))

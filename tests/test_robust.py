@@ -332,9 +332,11 @@ def test_depth_first_ends_the_sawtooth_limit_cycle_with_the_vehicle_pump(params)
     assert runs[0.05]["z_e"] < 0.01 and runs[0.05]["rho_e"] < 0.05, runs[0.05]
 
 
-def _started_memory(x: np.ndarray, shed: float, started: float = 1.0, ratio: float = 0.0) -> np.ndarray:
+def _started_memory(x: np.ndarray, shed: float, started: float = 1.0, ratio: float = 0.0,
+                    ref_last: float = 0.0) -> np.ndarray:
     """The robust law's memory (package form) with the prediction at ``x``, the governor's
-    shed fraction ``shed`` and the band's trim ratio ``ratio``, the estimator at zero."""
+    shed fraction ``shed``, the band's trim ratio ``ratio`` and the reference's buoyancy last
+    period ``ref_last``, the estimator at zero."""
     names = vector("robust_state")
     memory = np.zeros(len(names))
     memory[names.index("started")] = started
@@ -342,6 +344,7 @@ def _started_memory(x: np.ndarray, shed: float, started: float = 1.0, ratio: flo
     memory[start:start + 12] = x
     memory[names.index("m0_shed")] = shed
     memory[names.index("m0_ratio")] = ratio
+    memory[names.index("m0_ref_last")] = ref_last
     return memory
 
 
@@ -379,9 +382,9 @@ def test_the_buoyancy_governor_leaves_the_wrong_branch(params):
     without the governor the robust law ends with m0 and the movable mass at their limits most of
     the time, the pitch too flat and depth lost by metres (4 m RMS after 150 s); with it (the
     packaged settings) m0 is shed until the mass regains the pitch, and depth holds to decimetres
-    (0.3 m), the planar error lower too. Both without the buoyancy band: with it (0.015 kg around
-    its learned trim), m0 never reaches the branch (at most 0.071 kg on this 0.05 kg spiral) and
-    depth holds without the governor as well (7e-6 m)."""
+    (0.3 m), the planar error lower too. Both without the buoyancy band: with it (0.02 kg around
+    its learned trim), m0 never reaches the branch (at most 0.076 kg on this 0.05 kg spiral) and
+    depth holds without the governor as well (5e-6 m)."""
     copy = Actuators.of(params).slower(0.5)
     plant = params.replace(m3=params.m3 * 1.08)
     runs = {shed: glider.simulate("spiral", "bc-robust", params=params, plant_params=plant,
@@ -443,10 +446,12 @@ def test_the_buoyancy_band_keeps_m0_near_the_reference_input(params):
 
     def command(u_ref0: float, shed: float = 0.0, **gains):
         g = dataclasses.replace(RobustGains.default(), **NO_FILTER, **gains)
+        steady = u_ref0 if math.isfinite(u_ref0) else 0.0       # a steady reference: no lead
         law = function("glider_controller_robust", p=params, gains=glider.BacksteppingGains.default(),
                        robust_gains=g)
         out = law.evaluate(x=x, pd=pd, dpd=np.zeros(4), ddpd=np.zeros(4), dt=0.02,
-                           robust_state=_started_memory(x, shed), u_ref=np.array([u_ref0, 0.005, 0.0]))
+                           robust_state=_started_memory(x, shed, ref_last=steady),
+                           u_ref=np.array([u_ref0, 0.005, 0.0]))
         return out["u"], dict(zip(flags, out["flags"], strict=True))
 
     free, _ = command(math.nan)
@@ -465,24 +470,26 @@ def test_the_buoyancy_band_halves_the_sawtooth_pump_loss(params):
     """The nominal plant in still water with full state, the vehicle's actuators and the copy at
     half their rates (the depth-first test's run, depth first off): without the band the law holds
     its buoyancy at the limit after the start, turns a whole pump stroke late at every reversal and stalls
-    (nose one way, buoyancy the other); with the packaged band (m0 within 0.015 kg of the copy's
-    times its learned trim) its buoyancy turns with the copy's, and the errors after 150 s fall to
-    less than half (measured: planar 14.6 -> 1.37 m, depth 2.04 -> 0.32 m); the band centred on the
-    copy's buoyancy alone (no learned trim) does so too (6.0 m, 0.61 m), and the trim lowers both
-    further."""
+    (nose one way, buoyancy the other); with the band (m0 within 0.02 kg of the copy's) its
+    buoyancy turns with the copy's, and the errors after 150 s fall to less than half (measured:
+    planar 14.6 -> 5.9 m, depth 2.04 -> 0.66 m centred on the copy's buoyancy); the learned trim
+    lowers both further (0.91 m, 0.47 m), and the centre run ahead along the copy's ramp (the
+    packaged band) further still (0.095 m, 1.7 cm)."""
     copy = Actuators.of(params).slower(0.5)
-    band, tau = RobustGains.default().m0_band, RobustGains.default().tau_trim
-    assert (band, tau) == (0.015, 50.0)
-    variants = {"off": {"m0_band": 0.0}, "centred": {"tau_trim": 0.0}, "packaged": {}}
+    g0 = RobustGains.default()
+    assert (g0.m0_band, g0.tau_trim, g0.m0_lead) == (0.02, 50.0, 3.5)
+    variants = {"off": {"m0_band": 0.0}, "centred": {"tau_trim": 0.0, "m0_lead": 0.0},
+                "learned": {"m0_lead": 0.0}, "packaged": {}}
     runs = {k: glider.simulate("sawtooth", "bc-robust", params=params, actuators="vehicle",
                                copy_actuators=copy,
                                robust_gains={**g, "depth_scale": 0.0}).metrics["rms_after"]
             for k, g in variants.items()}
-    for k in ("centred", "packaged"):
+    for k in ("centred", "learned", "packaged"):
         assert runs[k]["rho_e"] < 0.5 * runs["off"]["rho_e"], runs
         assert runs[k]["z_e"] < 0.5 * runs["off"]["z_e"], runs
-    assert runs["packaged"]["rho_e"] < runs["centred"]["rho_e"], runs
-    assert runs["packaged"]["z_e"] < runs["centred"]["z_e"], runs
+    for better, worse in (("learned", "centred"), ("packaged", "learned")):
+        assert runs[better]["rho_e"] < runs[worse]["rho_e"], runs
+        assert runs[better]["z_e"] < runs[worse]["z_e"], runs
 
 
 def test_the_band_centre_learns_the_plants_trim(params):
@@ -533,7 +540,7 @@ def test_the_band_is_centred_on_the_learned_trim(params):
         law = function("glider_controller_robust", p=params, gains=glider.BacksteppingGains.default(),
                        robust_gains=g)
         out = law.evaluate(x=x, pd=pd, dpd=np.zeros(4), ddpd=np.zeros(4), dt=0.02,
-                           robust_state=_started_memory(x, 0.0, started, ratio),
+                           robust_state=_started_memory(x, 0.0, started, ratio, ref_last=0.04),
                            u_ref=np.array([0.04, 0.005, 0.0]))
         return float(out["u"][0])
 
@@ -543,3 +550,49 @@ def test_the_band_is_centred_on_the_learned_trim(params):
     assert m0(-0.9) == pytest.approx(0.04 * 0.5 + 0.015, rel=1e-12)                # r at least -0.5
     assert m0(0.5, started=0.0) == pytest.approx(0.055, rel=1e-12)
     assert m0(0.5, tau_trim=0.0) == pytest.approx(0.055, rel=1e-12)
+
+
+def test_the_band_runs_ahead_along_the_reference_ramp(params):
+    """glider_controller_robust asked for full buoyancy while the reference's buoyancy ramps
+    (0.04 kg now, ``last`` a period before): the band's centre is ``(m0_ref + m0_lead (m0_ref -
+    last) / dt) (1 + r)``, the lead within +-m0_band; no lead on a steady reference, before the
+    memory has started, with ``m0_lead = 0``; glider_robust_update keeps the reference's buoyancy
+    for the next period, and holds the last one where it is not known (NaN)."""
+    x = glider.steady_state(params, [0.05, 0.005, 0.0]).x
+    pd = np.array([x[0] + 1.0, x[1], x[2] + 1.0, x[4]])
+    dt, band = 0.02, 0.015
+
+    def m0(last: float, ratio: float = 0.0, started: float = 1.0, ask: float = 1.0, **gains) -> float:
+        g = dataclasses.replace(RobustGains.default(), **NO_FILTER,
+                                **{"m0_band": band, "m0_lead": 3.5, **gains})
+        law = function("glider_controller_robust", p=params, gains=glider.BacksteppingGains.default(),
+                       robust_gains=g)
+        target = pd if ask > 0 else np.array([x[0] + 1.0, x[1], x[2] - 1.0, x[4]])
+        out = law.evaluate(x=x, pd=target, dpd=np.zeros(4), ddpd=np.zeros(4), dt=dt,
+                           robust_state=_started_memory(x, 0.0, started, ratio, ref_last=last),
+                           u_ref=np.array([0.04, 0.005, 0.0]))
+        return float(out["u"][0])
+
+    rate = 0.0025                                   # kg/s: the copy's pump at half the vehicle's
+    lead = 3.5 * rate
+    assert m0(0.04) == pytest.approx(0.04 + band, rel=1e-12)                       # steady: none
+    assert m0(0.04 - rate * dt) == pytest.approx(0.04 + lead + band, rel=1e-9)     # filling: ahead
+    assert m0(0.04 + rate * dt) == pytest.approx(0.04 - lead + band, rel=1e-9)     # emptying
+    assert m0(0.04 - rate * dt, ratio=0.5) == pytest.approx(1.5 * (0.04 + lead) + band, rel=1e-9)
+    assert m0(0.0) == pytest.approx(0.04 + 2 * band, rel=1e-12)                     # a step: one band
+    assert m0(0.08) == pytest.approx(0.04, rel=1e-12)
+    assert m0(0.0, started=0.0) == pytest.approx(0.04 + band, rel=1e-12)           # not started
+    assert m0(0.0, m0_lead=0.0) == pytest.approx(0.04 + band, rel=1e-12)           # off
+    assert m0(0.04 - rate * dt, ask=-1.0) == pytest.approx(0.04 + lead - band, rel=1e-9)  # the low edge
+
+    names = vector("robust_state")
+    update = function("glider_robust_update", robust_gains=RobustGains.default(), p=params)
+
+    def kept(m0_ref: float) -> float:
+        out = update.evaluate(robust_state=_started_memory(x, 0.0, ref_last=0.03), x_seen=x,
+                              zeta=np.zeros(3), F=np.zeros((3, 5)), u=np.array([0.05, 0.005, 0.0]),
+                              u_ref=np.array([m0_ref, 0.005, 0.0]), dt=dt)["robust_state_next"]
+        return float(out[names.index("m0_ref_last")])
+
+    assert kept(0.045) == 0.045 and kept(-0.02) == -0.02
+    assert kept(math.nan) == 0.03                                                   # held

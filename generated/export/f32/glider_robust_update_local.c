@@ -93,15 +93,15 @@ void glider_robust_update_local_casadi_version(int* major, int* minor, int* patc
 int glider_robust_update_local_casadi_int_size(void) { return (int) sizeof(casadi_int); }
 int glider_robust_update_local_casadi_real_size(void) { return (int) sizeof(casadi_real); }
 
-static const casadi_int casadi_s0[3] = {43, 1, 1};
+static const casadi_int casadi_s0[3] = {44, 1, 1};
 static const casadi_int casadi_s1[3] = {12, 1, 1};
 static const casadi_int casadi_s2[3] = {3, 1, 1};
 static const casadi_int casadi_s3[3] = {3, 5, 1};
-static const casadi_int casadi_s4[3] = {13, 1, 1};
+static const casadi_int casadi_s4[3] = {14, 1, 1};
 static const casadi_int casadi_s5[3] = {34, 1, 1};
 static const casadi_int casadi_s6[3] = {1, 1, 1};
 
-/* glider_robust_update_local:(robust_state[43],x[12],zeta[3],F[3x5],u[3],u_ref[3],robust_gains[13],p[34],dt)->(robust_state_next[43]) */
+/* glider_robust_update_local:(robust_state[44],x[12],zeta[3],F[3x5],u[3],u_ref[3],robust_gains[14],p[34],dt)->(robust_state_next[44]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)iw; (void)w; (void)mem;
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
@@ -1110,7 +1110,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a041=GLIDER_CONST(arg[6], ROBUST, 5);
   a083=(a001<a041);
   a083=(a002&&a083);
-  a129=arg[0]? arg[0][33] : 0;
+  a129=arg[0]? arg[0][34] : 0;
   a022=(a006/a022);
   a100=(a041*a022);
   a022=(a022*a126);
@@ -1226,7 +1226,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a106=(a106+a156);
   a106=(a013*a106);
   a017=(a017+a106);
-  a106=arg[0]? arg[0][34] : 0;
+  a106=arg[0]? arg[0][35] : 0;
   a005=(a006/a005);
   a156=(a041*a005);
   a039=(a005*a039);
@@ -1248,7 +1248,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a068=(a068+a140);
   a068=(a013*a068);
   a026=(a026+a068);
-  a068=arg[0]? arg[0][35] : 0;
+  a068=arg[0]? arg[0][36] : 0;
   a025=(a005*a025);
   a025=(a156*a025);
   a068=(a068+a025);
@@ -1270,7 +1270,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a052=(a052+a130);
   a052=(a013*a052);
   a004=(a004+a052);
-  a052=arg[0]? arg[0][36] : 0;
+  a052=arg[0]? arg[0][37] : 0;
   a005=(a005*a014);
   a156=(a156*a005);
   a052=(a052+a156);
@@ -1345,7 +1345,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a074=(a074+a132);
   a074=(a013*a074);
   a034=(a034+a074);
-  a074=arg[0]? arg[0][37] : 0;
+  a074=arg[0]? arg[0][38] : 0;
   a032=(a006/a032);
   a132=(a041*a032);
   a033=(a032*a033);
@@ -1376,7 +1376,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a109=(a109+a137);
   a109=(a013*a109);
   a047=(a047+a109);
-  a109=arg[0]? arg[0][38] : 0;
+  a109=arg[0]? arg[0][39] : 0;
   a046=(a032*a046);
   a046=(a132*a046);
   a109=(a109+a046);
@@ -1411,7 +1411,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a102=(a102+a166);
   a102=(a013*a102);
   a031=(a031+a102);
-  a102=arg[0]? arg[0][39] : 0;
+  a102=arg[0]? arg[0][40] : 0;
   a032=(a032*a049);
   a132=(a132*a032);
   a102=(a102+a132);
@@ -1463,7 +1463,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a127=(a127+a136);
   a127=(a013*a127);
   a057=(a057+a127);
-  a127=arg[0]? arg[0][40] : 0;
+  a127=arg[0]? arg[0][41] : 0;
   a058=(a006/a058);
   a041=(a041*a058);
   a104=(a058*a104);
@@ -1501,7 +1501,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a116=(a116+a132);
   a116=(a013*a116);
   a060=(a060+a116);
-  a116=arg[0]? arg[0][41] : 0;
+  a116=arg[0]? arg[0][42] : 0;
   a059=(a058*a059);
   a059=(a041*a059);
   a116=(a116+a059);
@@ -1537,7 +1537,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a118=(a118+a117);
   a013=(a013*a118);
   a065=(a065+a013);
-  a013=arg[0]? arg[0][42] : 0;
+  a013=arg[0]? arg[0][43] : 0;
   a058=(a058*a064);
   a041=(a041*a058);
   a013=(a013+a041);
@@ -1808,44 +1808,51 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][31]=a064;
   a011=(a007?a011:0);
   if (res[0]!=0) res[0][32]=a011;
+  a147=(a125?a147:0);
+  a125=(!a125);
+  a011=arg[0]? arg[0][33] : 0;
+  a125=(a125?a011:0);
+  a147=(a147+a125);
+  a147=(a007?a147:0);
+  if (res[0]!=0) res[0][33]=a147;
   a129=(a007?a129:0);
-  if (res[0]!=0) res[0][33]=a129;
+  if (res[0]!=0) res[0][34]=a129;
   a106=(a007?a106:0);
-  if (res[0]!=0) res[0][34]=a106;
+  if (res[0]!=0) res[0][35]=a106;
   a068=(a007?a068:0);
-  if (res[0]!=0) res[0][35]=a068;
+  if (res[0]!=0) res[0][36]=a068;
   a052=(a007?a052:0);
-  if (res[0]!=0) res[0][36]=a052;
+  if (res[0]!=0) res[0][37]=a052;
   a074=(a007?a074:0);
-  if (res[0]!=0) res[0][37]=a074;
+  if (res[0]!=0) res[0][38]=a074;
   a109=(a007?a109:0);
-  if (res[0]!=0) res[0][38]=a109;
+  if (res[0]!=0) res[0][39]=a109;
   a102=(a007?a102:0);
-  if (res[0]!=0) res[0][39]=a102;
+  if (res[0]!=0) res[0][40]=a102;
   a127=(a007?a127:0);
-  if (res[0]!=0) res[0][40]=a127;
+  if (res[0]!=0) res[0][41]=a127;
   a116=(a007?a116:0);
-  if (res[0]!=0) res[0][41]=a116;
+  if (res[0]!=0) res[0][42]=a116;
   a007=(a007?a083:0);
-  if (res[0]!=0) res[0][42]=a007;
+  if (res[0]!=0) res[0][43]=a007;
   return 0;
 }
 
 /*
  * glider_robust_update_local: The robust law's measurement-centred memory after one period (estimator step with the applied input; the prediction relative to x).
  * Inputs (arg[i], dense, column-major; SI units):
- *   0. robust_state[43]: the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
+ *   0. robust_state[44]: the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
  *   1. x[12]: the state the law was given this period
  *   2. zeta[3]: [zeta1 (m/s), zeta2 (rad/s), zeta3 (rad/s)]
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3]: the input the actuators applied over the period
  *   5. u_ref[3]: the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
- *   6. robust_gains[13]: the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) and its learned centre's time constant (s) [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
+ *   6. robust_gains[14]: the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) and its learned centre's time constant (s) [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
  *   7. p[34]: vehicle parameters and actuator limits, in manifest order [constant: GLIDER_CONST(.., P, ..); baked as GLIDER_BAKED_P_<i>]
  *   8. dt[1]: control period (s) [constant: GLIDER_CONST(.., DT, ..); baked as GLIDER_BAKED_DT_<i>]
  * Outputs (res[i]):
- *   0. robust_state_next[43]: the robust law's memory after the period
- * Cost: 1710 CasADi instructions. No work arrays (pass iw = w = 0, mem = 0). Returns 0.
+ *   0. robust_state_next[44]: the robust law's memory after the period
+ * Cost: 1717 CasADi instructions. No work arrays (pass iw = w = 0, mem = 0). Returns 0.
  */
 int glider_robust_update_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f0(arg, res, iw, w, mem);

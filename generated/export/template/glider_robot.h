@@ -181,8 +181,8 @@ enum {
     GLIDER_PID_GAINS_psi_e_ki = 7,
     GLIDER_PID_GAINS_psi_e_kd = 8
 };
-/* robust_gains[13]: w_d tau_angle tau_rate tau_depth tau_velocity k_bias smooth depth_scale m0_shed m0_restore m0_floor m0_band tau_trim */
-#define GLIDER_N_ROBUST_GAINS 13
+/* robust_gains[14]: w_d tau_angle tau_rate tau_depth tau_velocity k_bias smooth depth_scale m0_shed m0_restore m0_floor m0_band tau_trim m0_lead */
+#define GLIDER_N_ROBUST_GAINS 14
 enum {
     GLIDER_ROBUST_GAINS_w_d = 0,
     GLIDER_ROBUST_GAINS_tau_angle = 1,
@@ -196,7 +196,8 @@ enum {
     GLIDER_ROBUST_GAINS_m0_restore = 9,
     GLIDER_ROBUST_GAINS_m0_floor = 10,
     GLIDER_ROBUST_GAINS_m0_band = 11,
-    GLIDER_ROBUST_GAINS_tau_trim = 12
+    GLIDER_ROBUST_GAINS_tau_trim = 12,
+    GLIDER_ROBUST_GAINS_m0_lead = 13
 };
 /* pid_state[7]: int_z_e int_xi int_psi_e prev_z_e prev_xi prev_psi_e started */
 #define GLIDER_N_PID_STATE 7
@@ -226,8 +227,8 @@ enum {
     GLIDER_ANCHOR_y_anchor = 1,
     GLIDER_ANCHOR_z_anchor = 2
 };
-/* robust_local[43]: started d_hat1 d_hat2 d_hat3 zeta_hat1 zeta_hat2 zeta_hat3 dx_pred dy_pred dz_pred dphi_pred dtheta_pred dpsi_pred dv1_pred dv2_pred dv3_pred dw1_pred dw2_pred dw3_pred x_last y_last z_last phi_last theta_last psi_last v1_last v2_last v3_last w1_last w2_last w3_last m0_shed m0_ratio z_bias phi_bias theta_bias psi_bias v1_bias v2_bias v3_bias w1_bias w2_bias w3_bias */
-#define GLIDER_N_ROBUST_LOCAL 43
+/* robust_local[44]: started d_hat1 d_hat2 d_hat3 zeta_hat1 zeta_hat2 zeta_hat3 dx_pred dy_pred dz_pred dphi_pred dtheta_pred dpsi_pred dv1_pred dv2_pred dv3_pred dw1_pred dw2_pred dw3_pred x_last y_last z_last phi_last theta_last psi_last v1_last v2_last v3_last w1_last w2_last w3_last m0_shed m0_ratio m0_ref_last z_bias phi_bias theta_bias psi_bias v1_bias v2_bias v3_bias w1_bias w2_bias w3_bias */
+#define GLIDER_N_ROBUST_LOCAL 44
 enum {
     GLIDER_ROBUST_LOCAL_started = 0,
     GLIDER_ROBUST_LOCAL_d_hat1 = 1,
@@ -262,16 +263,17 @@ enum {
     GLIDER_ROBUST_LOCAL_w3_last = 30,
     GLIDER_ROBUST_LOCAL_m0_shed = 31,
     GLIDER_ROBUST_LOCAL_m0_ratio = 32,
-    GLIDER_ROBUST_LOCAL_z_bias = 33,
-    GLIDER_ROBUST_LOCAL_phi_bias = 34,
-    GLIDER_ROBUST_LOCAL_theta_bias = 35,
-    GLIDER_ROBUST_LOCAL_psi_bias = 36,
-    GLIDER_ROBUST_LOCAL_v1_bias = 37,
-    GLIDER_ROBUST_LOCAL_v2_bias = 38,
-    GLIDER_ROBUST_LOCAL_v3_bias = 39,
-    GLIDER_ROBUST_LOCAL_w1_bias = 40,
-    GLIDER_ROBUST_LOCAL_w2_bias = 41,
-    GLIDER_ROBUST_LOCAL_w3_bias = 42
+    GLIDER_ROBUST_LOCAL_m0_ref_last = 33,
+    GLIDER_ROBUST_LOCAL_z_bias = 34,
+    GLIDER_ROBUST_LOCAL_phi_bias = 35,
+    GLIDER_ROBUST_LOCAL_theta_bias = 36,
+    GLIDER_ROBUST_LOCAL_psi_bias = 37,
+    GLIDER_ROBUST_LOCAL_v1_bias = 38,
+    GLIDER_ROBUST_LOCAL_v2_bias = 39,
+    GLIDER_ROBUST_LOCAL_v3_bias = 40,
+    GLIDER_ROBUST_LOCAL_w1_bias = 41,
+    GLIDER_ROBUST_LOCAL_w2_bias = 42,
+    GLIDER_ROBUST_LOCAL_w3_bias = 43
 };
 /* errors[5]: rho_e psi_e z_e theta_e xi */
 #define GLIDER_N_ERRORS 5
