@@ -369,7 +369,10 @@ typedef struct glider_config {
                                                     buoyancy governor's rates; 0: none),
                                                     m0_floor (at most 1; k_bias too),
                                                     m0_band (kg, the buoyancy band around
-                                                    ref->u's m0; 0: none) */
+                                                    ref->u's m0; 0: none), tau_trim (s, its
+                                                    learned centre), m0_lead (s, how far
+                                                    ahead the centre runs along ref->u's m0
+                                                    ramp; 0: none) */
 #endif
     glider_real dt;                          /**< control period (s): the observer's RK4 step, the
                                                   PID's sample time, the robust law's period */
@@ -386,7 +389,8 @@ typedef struct glider_reference {
     glider_real u[GLIDER_N_INPUT];         /**< the reference's own input, the virtual copy's
                                                 [m0 (kg), rp1 (m), delta (rad)]: the robust law
                                                 keeps m0 within m0_band of its m0 times 1 + the
-                                                trim ratio it learns (the buoyancy band); NaN
+                                                trim ratio it learns (the buoyancy band),
+                                                run m0_lead s ahead along its ramp; NaN
                                                 where not known (no band, the ratio held). The
                                                 other laws do not read it. */
 } glider_reference;
