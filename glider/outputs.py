@@ -23,6 +23,7 @@ import time
 from pathlib import Path, PurePosixPath
 
 from ._checks import safe_name
+from ._data import packaged_path
 from ._io import sha256, write_text
 from ._manifest import manifest
 from ._version import __version__
@@ -47,7 +48,9 @@ class OutputDir:
     command : list of str
         The command line (recorded in the manifest).
     inputs : dict of str to path, optional
-        Input files whose SHA-256 the manifest records (vehicle, scenario, sweep files).
+        Input files whose SHA-256 the manifest records (vehicle, scenario, sweep files). The
+        packaged gains (``glider/data/controllers.toml``, the defaults of every law, the robust
+        law's settings and the PIDs') are always recorded too, as ``controllers``.
     admit : callable, optional
         Called with the folder once it is locked and before anything in it is removed; raising
         refuses the run and leaves the folder as it was (a campaign store checks what it holds).
@@ -58,7 +61,8 @@ class OutputDir:
         self.path = Path(path)
         self.admit = admit
         self.command = list(command)
-        self.inputs = {k: Path(v) for k, v in (inputs or {}).items() if v is not None}
+        self.inputs = {"controllers": packaged_path("controllers.toml"),
+                       **{k: Path(v) for k, v in (inputs or {}).items() if v is not None}}
         self.files: list[str] = []
         self.extra: dict = {}
         """More entries for the manifest (e.g. a campaign store's digest), set while running."""

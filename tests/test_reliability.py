@@ -178,6 +178,8 @@ def test_1_output_dir_records_inputs_and_hashes(tmp_path):
     data = verify(tmp_path / "o")
     assert data["files"] == {"a/b.txt": glider._io.sha256(tmp_path / "o" / "a" / "b.txt")}
     assert data["inputs"]["vehicle"]["sha256"] == glider._io.sha256(DEFAULT_VEHICLE)
+    gains = glider._data.packaged_path("controllers.toml")     # the packaged gains, always
+    assert data["inputs"]["controllers"] == {"path": str(gains), "sha256": glider._io.sha256(gains)}
     (tmp_path / "o" / "a" / "b.txt").write_text("changed")
     with pytest.raises(glider.GliderError, match="differs from"):
         verify(tmp_path / "o")
