@@ -252,9 +252,9 @@ class RobustGains(NamedVector):
         is at least a quarter of m0's limit; ``r`` within [-0.5, 1].
     m0_lead : float
         How far ahead (s; 0: none) the band's centre runs along the reference's buoyancy ramp:
-        it is centred on ``u_ref[0] + m0_lead du_ref[0]/dt`` (the rate from the reference's
-        buoyancy last period; the lead within ``+-m0_band``), so that a reversal starts on time on
-        a plant with a longer stroke to pump.
+        it is centred on ``(u_ref[0] + m0_lead du_ref[0]/dt) (1 + r)`` (the rate from the
+        reference's buoyancy last period; the lead within ``+-m0_band``), so that a reversal
+        starts on time on a plant with a longer stroke to pump.
     """
 
     w_d: float

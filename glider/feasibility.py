@@ -108,9 +108,12 @@ def condition_courses(scenario: Scenario, params: Params) -> dict[int, list[floa
     flown: list = []                    # the copy, flown on first need (a constant turn needs none)
     ends = [s.start for s in scenario.segments[1:]] + [scenario.duration]
 
-    def add(u: np.ndarray, t: float) -> None:
-        """The copy's course at ``t`` for the condition ``u``, once per course."""
-        i = next(q for q, pt in enumerate(points) if np.allclose(pt, u, rtol=0, atol=1e-12))
+    def index(u: np.ndarray) -> int | None:
+        """The condition ``u`` is, or None."""
+        return next((q for q, pt in enumerate(points) if np.allclose(pt, u, rtol=0, atol=1e-12)), None)
+
+    def add(i: int, t: float) -> None:
+        """The copy's course at ``t`` for the condition ``i``, once per course."""
         if not flown:
             flown.append(virtual_copy(scenario, params))
         ref = flown[0]
@@ -125,9 +128,9 @@ def condition_courses(scenario: Scenario, params: Params) -> dict[int, list[floa
         if not sines:
             u = np.asarray(segment.inputs, float)
             if abs(motion(params, u)[2]) > TOLERANCE["turn"]:
-                out[next(q for q, pt in enumerate(points) if np.array_equal(pt, u))] = None
+                out[index(u)] = None
             else:
-                add(u, end)
+                add(index(u), end)
             continue
         for j, v in sines:
             # offset + amplitude sin(2 pi t / period + phase) is extreme at phase angle pi/2 + k pi
@@ -136,8 +139,8 @@ def condition_courses(scenario: Scenario, params: Params) -> dict[int, list[floa
                 if t >= segment.start:
                     u = segment.at_times(np.array([t]))[0]
                     u[j] = v.offset + (v.amplitude if k % 2 == 0 else -v.amplitude)
-                    if any(np.allclose(pt, u, rtol=0, atol=1e-12) for pt in points):
-                        add(u, t)
+                    if (i := index(u)) is not None:
+                        add(i, t)
                 k += 1
     return {i: (None if c is not None and not c else c) for i, c in out.items()}
 
@@ -266,17 +269,15 @@ def feasible(plant: Params, params: Params, scenario: Scenario,
         (a current as fast as the copy).
     """
     points = steady_conditions(scenario)
-    if np.any(np.asarray(current, float)) and courses is None:
+    moving = bool(np.any(np.asarray(current, float)))
+    if moving and courses is None:
         courses = condition_courses(scenario, params)
     trims = []
     for i, u in enumerate(points):
-        if np.any(np.asarray(current, float)):
-            try:
-                targets = water_motions(motion(params, u), courses[i], current)
-            except GliderError:          # a current as fast as the copy: no trim holds it
-                return False, trims
-        else:
-            targets = [None]
+        try:                             # in still water: the copy's own motion
+            targets = water_motions(motion(params, u), courses[i] if moving else None, current)
+        except GliderError:              # a current as fast as the copy: no trim holds it
+            return False, trims
         trims += [closest_trim(plant, params, u, target) for target in targets]
     return all(t.feasible for t in trims), trims
 

@@ -174,7 +174,7 @@ class Mission:
         ``tau_rate``, ``tau_depth``, ``tau_velocity`` and ``k_bias``, ``smooth``,
         ``depth_scale``, the buoyancy governor's ``m0_shed``, ``m0_restore``, ``m0_floor``,
         the buoyancy band's ``m0_band``, centred on guidance's buoyancy times its learned trim
-        (``tau_trim``); default: the packaged ones).
+        (``tau_trim``) and run ahead along its ramp (``m0_lead``); default: the packaged ones).
     guidance : dict
         The copy's dive setting and heading loop (``m0``, ``rp1``, ``heading_gain``,
         ``rate_gain``, ``delta_max``, ``inflexion_lead``).
