@@ -18,6 +18,7 @@ The equations (guidance, the surface, the navigation filter, the energy account)
 from __future__ import annotations
 
 import math
+import re
 import time
 from dataclasses import dataclass, field, replace
 from datetime import UTC, datetime
@@ -50,7 +51,7 @@ WGS84_A, WGS84_F = 6378137.0, 1 / 298.257223563
 """The WGS84 ellipsoid: semi-major axis (m) and flattening."""
 TOP_LEVEL = {"name", "description", "vehicle", "platform", "start_time", "frame", "start",
              "waypoints", "capture_radius", "yo", "surfacing", "limits", "current", "run",
-             "guidance", "navigation"}
+             "guidance", "navigation", "metadata"}
 SECTION_KEYS = {
     "frame": {"lat", "lon"},
     "yo": {"min_depth", "max_depth"},
@@ -64,6 +65,20 @@ SECTION_KEYS = {
                    "prior_current", "prior_current_sigma"},
 }
 """The keys each table of a mission file may hold."""
+NETCDF_COMPUTED = frozenset({
+    "Conventions", "Metadata_Conventions", "format_version", "featureType", "cdm_data_type", "id",
+    "source", "platform_type", "processing_level", "standard_name_vocabulary", "date_created",
+    "date_issued", "date_modified", "history", "time_coverage_start", "time_coverage_end",
+    "time_coverage_duration", "time_coverage_resolution", "geospatial_lat_min", "geospatial_lat_max",
+    "geospatial_lon_min", "geospatial_lon_max", "geospatial_vertical_min", "geospatial_vertical_max",
+    "geospatial_vertical_positive", "geospatial_vertical_units", "mission", "mission_file", "vehicle",
+    "mission_status", "local_frame", "current", "navigation_prior", "energy_total_J", "energy_pump_J",
+    "energy_mass_J", "energy_tail_J", "energy_hotel_J"})
+"""Global attributes of the mission's NetCDF file that it writes from the run: a mission file's
+``[metadata]`` may not set them (it may set any other, and override :data:`NETCDF_DESCRIPTIVE`)."""
+NETCDF_DESCRIPTIVE = frozenset({"title", "summary", "institution", "naming_authority", "keywords",
+                                "keywords_vocabulary", "references", "comment"})
+"""The NetCDF file's descriptive global attributes: defaults a ``[metadata]`` table may replace."""
 
 
 def local_from_geodetic(lat: float, lon: float, origin: tuple[float, float]) -> tuple[float, float]:
@@ -194,6 +209,9 @@ class Mission:
         The deployment's UTC time, ISO 8601 (the outputs' time axis).
     source : str
         The file.
+    metadata : dict of str to str
+        Global attributes for the NetCDF file (``[metadata]``: a team's ``creator_name``,
+        ``project``, ``license``, ``wmo_id``...; not those of :data:`NETCDF_COMPUTED`).
     """
 
     name: str
@@ -230,6 +248,7 @@ class Mission:
     platform: str = "glider"
     start_time: str = "2025-06-02T08:00:00Z"
     source: str = "<memory>"
+    metadata: dict = field(default_factory=dict)
 
     @property
     def epoch(self) -> float:
@@ -502,6 +521,16 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
             navigation[key] = r.number(table, key, f"navigation.{key}",
                                        non_negative=key == "shear_sigma",
                                        positive=key != "shear_sigma")
+    metadata = r.table(data, "metadata")
+    for key, value in metadata.items():
+        if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", key):
+            r.fail(f"metadata.{key}", "is not a NetCDF attribute name (a letter, then letters, digits "
+                   "or underscores)")
+        if key in NETCDF_COMPUTED:
+            r.fail(f"metadata.{key}", "is written from the run and cannot be set")
+        if not isinstance(value, str) or not value.strip():
+            r.fail(f"metadata.{key}", f"must be a non-empty string (global attributes are strings), "
+                   f"got {value!r}")
     return Mission(
         name=data["name"], description=data.get("description", ""), waypoints=waypoints,
         start=start, origin=origin, capture_radius=capture, min_depth=min_depth,
@@ -513,7 +542,7 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
         record_period=record_period, observer_init_error=init_error, robust=robust,
         guidance=guidance, prior_current=prior_current,
         navigation=navigation, vehicle=data.get("vehicle", ""), platform=platform,
-        start_time=start_time, source=str(path))
+        start_time=start_time, source=str(path), metadata=dict(metadata))
 
 
 def packaged_missions() -> list[str]:

@@ -8,8 +8,18 @@ variable per measurement with IOOS's flag values and meanings), and the OceanGli
 where IOOS has no variable (``phase``, numbered by OG1's phase vocabulary; the GPS fixes on their own
 dimension, OG1's LATITUDE_GPS, LONGITUDE_GPS, TIME_GPS). It is one file per mission (OG1's
 granularity), so the per-segment variables (IOOS: one profile's scalars) are on a ``segment``
-dimension. Positions are the glider's own estimate (dead-reckoned underwater, flagged by
-``dead_reckoning``); the simulation's truth is there too, as ``*_true`` variables.
+dimension, and IOOS's per-profile ``profile_time``, ``profile_lat``, ``profile_lon`` (the record
+nearest each profile's mid-point) on a ``profile`` dimension. Positions are the glider's own
+estimate (dead-reckoned underwater, flagged by ``dead_reckoning``); the simulation's truth is there
+too, as ``*_true`` variables.
+
+Checked with the IOOS compliance-checker (6.1.0; README, "Missions"): CF-1.8, no issue; ACDD-1.3,
+every variable with its ``coverage_content_type``, the recommended global attributes that only a
+team can give (creator, publisher, licence) taken from the mission file's ``[metadata]``; the
+glider DAC's own checker asks besides for what a simulation does not have (a CTD, an accepted
+``platform_type``, ``observation_type = "measured"``). As IOOS's format prescribes, the flags'
+standard names use the ``status_flag`` modifier (which CF has since deprecated), ``time`` has no
+fill value and ``trajectory`` is a character array on ``traj_strlen``.
 """
 
 from __future__ import annotations
@@ -37,6 +47,12 @@ DAC_COMMENT = ("The depth-averaged current is an estimate of the net current mea
                "consist of 1 or more dives: (position at the surfacing - position at the dive - "
                "through-water displacement) / time underwater, the two positions from the "
                "least-squares line through the fixes of each surface wait.")
+STANDARD_NAME_VOCABULARY = "CF Standard Name Table v93"
+"""The table the file's standard names were checked against (compliance-checker 6.1's)."""
+KEYWORDS = ("AUVS > Autonomous Underwater Vehicles, Oceans > Ocean Circulation > Ocean Currents, "
+            "Oceans > Ocean Pressure > Water Pressure")
+REFERENCES = ("Coleman and Tan, Backstepping Control of Gliding Robotic Fish for Trajectory Tracking "
+              "in 3D Space (the tracking law)")
 DAC_MAX_EXPECTED_ERROR = 0.005
 """m/s; a segment whose DAC's expected error from the GPS noise alone exceeds this is flagged 3
 (bad data that are potentially correctable: a longer segment or more fixes would do)."""
@@ -100,10 +116,15 @@ def mission_dataset(result: MissionResult):
     surface = phase == 3
     depth = result["x_hat.z"]
     rho, g = result.params.rho, result.params.g
-    pressure = rho * g * depth / 1e4                      # dbar
+    pressure_scale = rho * g / 1e4                        # dbar per m
+    pressure = pressure_scale * depth
     profile = result["mission.profile"].astype(np.int32)
     profile = np.where(surface | (profile < 1), -999, profile).astype(np.int32)
     trajectory = f"{m.platform}_{datetime.fromtimestamp(epoch, tz=UTC):%Y%m%dT%H%M}"
+    sensors = result.setup.sensors
+    depth_quantum = float(sensors.timing.quantum.get("depth") or 0.0)
+    depth_sensor = {"accuracy": float(sensors.depth_noise), "precision": float(sensors.depth_noise),
+                    "resolution": depth_quantum, "instrument": "instrument_depth"}
 
     data = {
         "time": ("time", time_s, {
@@ -130,17 +151,19 @@ def mission_dataset(result: MissionResult):
             "comment": "The depth the glider knows (the depth sensor through the law's filter)",
             "observation_type": "calculated", "platform": "platform",
             "reference_datum": "sea-surface", "standard_name": "depth", "units": "m",
-            "valid_max": 2000.0, "valid_min": 0.0}),
+            "valid_max": 2000.0, "valid_min": 0.0, **depth_sensor}),
         "pressure": ("time", pressure, {
             "ancillary_variables": "pressure_qc", "long_name": "Pressure", "positive": "down",
             "comment": f"rho g depth with rho = {rho:g} kg/m^3 (the vehicle file's water)",
             "observation_type": "calculated", "platform": "platform",
             "reference_datum": "sea-surface", "standard_name": "sea_water_pressure",
-            "units": "dbar", "valid_max": 2000.0, "valid_min": 0.0}),
+            "units": "dbar", "valid_max": 2000.0, "valid_min": 0.0,
+            **{k: v * pressure_scale if k != "instrument" else v for k, v in depth_sensor.items()}}),
         "profile_id": ("time", profile, {
             "comment": "Sequential profile number within the trajectory: each descent and each "
                        "ascent is one profile (fill value at the surface)",
-            "long_name": "Profile ID", "valid_max": np.int32(2147483647), "valid_min": np.int32(1)}),
+            "long_name": "Profile ID", "units": "1", "valid_max": np.int32(2147483647),
+            "valid_min": np.int32(1)}),
         "phase": ("time", phase, {
             "long_name": "behaviour of the glider at sea",
             "comment": "OceanGliders OG1 phase vocabulary",
@@ -248,9 +271,11 @@ def mission_dataset(result: MissionResult):
     for key, standard in (("time_uv", "time"), ("lat_uv", "latitude"), ("lon_uv", "longitude")):
         data[f"{key}_qc"] = ("segment", np.full(n_seg, GOOD, dtype=np.int8), _qc(key, standard))
     data["u_true"] = ("segment", column("true_east"), {
+        "standard_name": "eastward_sea_water_velocity",
         "long_name": "True time-mean eastward water velocity at the glider over the segment "
                      "(simulation truth)", "units": "m s-1", "observation_type": "simulated"})
     data["v_true"] = ("segment", column("true_north"), {
+        "standard_name": "northward_sea_water_velocity",
         "long_name": "True time-mean northward water velocity at the glider over the segment "
                      "(simulation truth)", "units": "m s-1", "observation_type": "simulated"})
     data["segment_dive_time"] = ("segment", epoch + column("dive"), {
@@ -301,19 +326,65 @@ def mission_dataset(result: MissionResult):
         "units": TIME_UNITS, "calendar": "gregorian", "standard_name": "time"})
     data["waypoint_distance_true"] = ("waypoint", np.array([w["true_distance"] for w in wps]), {
         "long_name": "True distance to the waypoint when its capture was confirmed", "units": "m"})
+    ids = np.unique(profile[profile >= 1])
+    mid = np.empty(ids.size, dtype=int)
+    for i, p in enumerate(ids):
+        where = np.flatnonzero(profile == p)
+        middle = 0.5 * (time_s[where[0]] + time_s[where[-1]])
+        mid[i] = where[np.argmin(np.abs(time_s[where] - middle))]
+    data["profile"] = ("profile", ids.astype(np.int32), {
+        "long_name": "Profile ID (as profile_id)", "comment": "One entry per descent or ascent"})
+    data["profile_time"] = ("profile", time_s[mid], {
+        "ancillary_variables": "profile_time_qc", "calendar": "gregorian",
+        "comment": "Timestamp of the record nearest the mid-point of the profile",
+        "long_name": "Profile Center Time", "observation_type": "calculated", "platform": "platform",
+        "standard_name": "time", "units": TIME_UNITS})
+    data["profile_lat"] = ("profile", lat[mid], {
+        "ancillary_variables": "profile_lat_qc", "comment": "The navigation estimate at profile_time",
+        "long_name": "Profile Center Latitude", "observation_type": "calculated", "platform": "platform",
+        "standard_name": "latitude", "units": "degrees_north", "valid_max": 90.0, "valid_min": -90.0})
+    data["profile_lon"] = ("profile", lon[mid], {
+        "ancillary_variables": "profile_lon_qc", "comment": "The navigation estimate at profile_time",
+        "long_name": "Profile Center Longitude", "observation_type": "calculated", "platform": "platform",
+        "standard_name": "longitude", "units": "degrees_east", "valid_max": 180.0, "valid_min": -180.0})
+    for key, standard, flags in (("profile_time", "time", np.full(ids.size, GOOD, dtype=np.int8)),
+                                 ("profile_lat", "latitude", data["lat_qc"][1][mid]),
+                                 ("profile_lon", "longitude", data["lon_qc"][1][mid])):
+        data[f"{key}_qc"] = ("profile", flags, _qc(key, standard))
     data["trajectory"] = ((), trajectory, {
         "cf_role": "trajectory_id", "long_name": "Trajectory/Deployment Name",
         "comment": "A trajectory is a single deployment of a glider: <platform>_<deployment time>"})
     data["platform"] = ((), np.int32(0), {
         "comment": f"{result.params.name}: {m.description or m.name}", "id": m.platform,
-        "long_name": m.platform, "type": "platform", "wmo_id": " "})
+        "long_name": m.platform, "type": "platform", "wmo_id": m.metadata.get("wmo_id", " "),
+        "instrument": "instrument_depth"})
+    timing = sensors.timing
+    rate = timing.rate.get("depth")
+    sampled = "every control period" if rate is None else f"at {rate:g} Hz"
+    data["instrument_depth"] = ((), np.int32(0), {
+        "long_name": "Depth sensor (simulated)", "type": "instrument", "platform": "platform",
+        "make_model": "simulated", "serial_number": " ", "calibration_date": " ",
+        "factory_calibrated": " ", "calibration_report": " ",
+        "comment": (f"Gaussian noise of standard deviation {sensors.depth_noise:g} m (accuracy and "
+                    f"precision of depth), quantum {depth_quantum:g} m (resolution; 0: none), "
+                    f"sampled {sampled}, "
+                    f"{int(timing.latency.get('depth') or 0)} samples late; the depth variable is "
+                    "this sensor through the tracking law's filter")})
 
+    for name, (_, _, attrs) in data.items():
+        attrs["coverage_content_type"] = _coverage(name)
     ds = xr.Dataset({k: xr.Variable(*v) for k, v in data.items()})
     e = result.energy
     lat_all, lon_all = np.r_[lat_true, lat], np.r_[lon_true, lon]
+    depth_all = np.r_[result["x.z"], depth]
+    created = datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
     ds.attrs = {
         "Conventions": "CF-1.8, ACDD-1.3",
+        "Metadata_Conventions": "Unidata Dataset Discovery v1.0",
         "format_version": "IOOS_Glider_NetCDF_v2.0.nc",
+        "standard_name_vocabulary": STANDARD_NAME_VOCABULARY,
+        "keywords": KEYWORDS, "keywords_vocabulary": "GCMD Science Keywords",
+        "references": REFERENCES,
         "featureType": "trajectory", "cdm_data_type": "Trajectory",
         "title": f"Simulated glider mission {m.name}",
         "summary": (f"{m.description or m.name}. Simulated by the glider toolchain "
@@ -324,14 +395,16 @@ def mission_dataset(result: MissionResult):
         "source": "Simulated glider mission (numerical model, not observations)",
         "platform_type": "Gliding robotic fish (simulated stand-in)",
         "processing_level": "simulated", "institution": "glider toolchain",
-        "date_created": datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
+        "date_created": created, "date_issued": created, "date_modified": created,
         "history": f"glider {__version__}: glider mission {m.source}",
         "time_coverage_start": _iso(time_s[0]), "time_coverage_end": _iso(epoch + result.duration),
+        "time_coverage_duration": f"PT{round(result.duration - result.t[0]):d}S",
+        "time_coverage_resolution": f"PT{m.record_period:g}S",
         "geospatial_lat_min": float(np.nanmin(lat_all)), "geospatial_lat_max": float(np.nanmax(lat_all)),
         "geospatial_lon_min": float(np.nanmin(lon_all)), "geospatial_lon_max": float(np.nanmax(lon_all)),
-        "geospatial_vertical_min": float(np.nanmin(result["x.z"])),
-        "geospatial_vertical_max": float(np.nanmax(result["x.z"])),
-        "geospatial_vertical_positive": "down",
+        "geospatial_vertical_min": float(np.nanmin(depth_all)),
+        "geospatial_vertical_max": float(np.nanmax(depth_all)),
+        "geospatial_vertical_positive": "down", "geospatial_vertical_units": "m",
         "mission": m.name, "mission_file": m.source, "vehicle": result.params.source,
         "mission_status": result.status,
         "local_frame": (f"x north, y east (m) from lat {origin[0]:g}, lon {origin[1]:g} (WGS84 "
@@ -345,7 +418,33 @@ def mission_dataset(result: MissionResult):
         "comment": ("At the surface the simulated flight is paused and the glider drifts with the "
                     "water while it takes GPS fixes (docs/model.md, section 10)."),
     }
+    ds.attrs.update(m.metadata)
     return ds
+
+
+QUALITY = {"dead_reckoning"}
+COORDINATES = {"time", "lat", "lon", "depth", "profile", "profile_time", "profile_lat", "profile_lon",
+               "time_uv", "lat_uv", "lon_uv"}
+MEASURED = {"pressure", "heading", "pitch", "roll", "u", "v", "time_gps", "lat_gps", "lon_gps"}
+TRUTH = {"lat_true", "lon_true", "depth_true", "current_east_true", "current_north_true", "u_true",
+         "v_true", "segment_distance", "position_error_before_fix", "position_error_percent",
+         "waypoint_distance_true"}
+
+
+def _coverage(name: str) -> str:
+    """ACDD's ``coverage_content_type`` of a variable: flags are quality information, the
+    simulation's truth a model result, the rest what a glider's own file would call it."""
+    if name.endswith("_qc") or name in QUALITY:
+        return "qualityInformation"
+    if name in COORDINATES:
+        return "coordinate"
+    if name in MEASURED:
+        return "physicalMeasurement"
+    if name in TRUTH:
+        return "modelResult"
+    if name == "trajectory":
+        return "referenceInformation"
+    return "auxiliaryInformation"
 
 
 def _prior_text(m) -> str:
@@ -372,13 +471,16 @@ def write_netcdf(result: MissionResult, path: Path | str) -> Path:
     """
     ds = mission_dataset(result)
     engine = _engine()
-    encoding = {}
+    encoding = {"time": {"_FillValue": None}, "profile": {"_FillValue": None},
+                "trajectory": {"dtype": "S1", "char_dim_name": "traj_strlen"}}
     for name, var in ds.variables.items():
-        if var.dtype.kind == "f" and name not in ("time", "time_uv", "time_gps"):
+        if name in encoding:
+            continue
+        if var.dtype.kind == "f" and name not in ("time_uv", "time_gps", "profile_time"):
             encoding[name] = {"_FillValue": FILL}
         elif var.dtype == np.int8:
             encoding[name] = {"_FillValue": np.int8(-127)}
-        elif name == "profile_id":
+        elif name in ("profile_id", "platform", "instrument_depth"):
             encoding[name] = {"_FillValue": np.int32(-999)}
     path = Path(path)
     with atomic_path(path) as tmp:

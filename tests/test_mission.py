@@ -565,6 +565,13 @@ BAD_FILES = [
      ("surfacing", "check_dive", 10.0)),
     ("", "[surfacing.check_dive] must be a number", ("surfacing", "check_dive", True)),
     ("", "[surfacing.check_dive] must be a number", ("surfacing", "check_dive", "900")),
+    ("", "[metadata.history] is written from the run and cannot be set",
+     ("metadata", "history", "edited by hand")),
+    ("", "[metadata.geospatial_lat_min] is written from the run", ("metadata", "geospatial_lat_min", "0")),
+    ("", "[metadata.license] must be a non-empty string (global attributes are strings), got 1",
+     ("metadata", "license", 1)),
+    ("", "[metadata.project] must be a non-empty string", ("metadata", "project", " ")),
+    ("", "[metadata] must be a table", ("metadata", "A Pilot")),
 ]
 
 
@@ -706,7 +713,54 @@ def test_the_netcdf_file(tmp_path, flown):
     start = np.datetime64("2025-06-02T08:00:00")
     assert ds["time"].values[0] == start
     assert set(np.unique(ds["lat_qc"].values)) <= {1.0, 2.0}
+    # IOOS's per-profile variables: the record nearest each profile's mid-point
+    ids = np.unique(ds["profile_id"].values[ds["profile_id"].values >= 1])
+    np.testing.assert_array_equal(ds["profile"].values, ids)
+    assert ids.size >= 4 and np.all(np.diff(ds["profile_time"].values) > np.timedelta64(0))
+    for k in (0, ids.size - 1):
+        inside = ds["time"].values[ds["profile_id"].values == ids[k]]
+        middle = inside[0] + (inside[-1] - inside[0]) / 2
+        assert abs(ds["profile_time"].values[k] - middle) <= np.timedelta64(1, "s")
+        at = np.flatnonzero(ds["time"].values == ds["profile_time"].values[k])[0]
+        assert ds["profile_lat"].values[k] == ds["lat"].values[at]
+    # every variable says what it is (ACDD), the truth is a model result and flags are quality
+    for name, var in ds.variables.items():
+        assert "coverage_content_type" in var.attrs, name
+    assert ds["lat_true"].attrs["coverage_content_type"] == "modelResult"
+    assert ds["lat_qc"].attrs["coverage_content_type"] == "qualityInformation"
+    # the depth sensor the file describes is the run's
+    assert ds["depth"].attrs["accuracy"] == flown.setup.sensors.depth_noise
+    assert ds["depth"].attrs["instrument"] == "instrument_depth" and "instrument_depth" in ds.variables
+    depth_all = np.r_[ds["depth"].values, ds["depth_true"].values]
+    assert ds.attrs["geospatial_vertical_min"] == np.nanmin(depth_all)
+    assert ds.attrs["geospatial_vertical_max"] == np.nanmax(depth_all)
+    assert ds.attrs["time_coverage_duration"] == f"PT{round(flown.duration):d}S"
+    # the global attributes the writer computes are exactly those a mission file may not set
+    from glider.mission import NETCDF_COMPUTED, NETCDF_DESCRIPTIVE
+    assert set(ds.attrs) == NETCDF_COMPUTED | NETCDF_DESCRIPTIVE
     ds.close()
+    # as IOOS's format (and CF for a dimension variable) asks: no fill value on time, the
+    # trajectory a character array on traj_strlen
+    netCDF4 = pytest.importorskip("netCDF4")
+    with netCDF4.Dataset(path) as raw:
+        assert "_FillValue" not in raw["time"].ncattrs()
+        assert raw["trajectory"].dimensions == ("traj_strlen",)
+
+
+def test_the_netcdf_file_takes_the_teams_metadata(tmp_path):
+    """A mission file's [metadata] lands in the file's global attributes (the platform's WMO id
+    too), and replaces a descriptive default."""
+    xr = pytest.importorskip("xarray")
+    from glider.netcdf import write_netcdf
+
+    mission = short(run={"seed": 3},
+                    metadata={"creator_name": "A Pilot", "license": "CC-BY-4.0", "wmo_id": "4801518",
+                              "title": "Trial dive"})
+    path = write_netcdf(run_mission(mission), tmp_path / "mission.nc")
+    with xr.open_dataset(path) as ds:
+        assert ds.attrs["creator_name"] == "A Pilot" and ds.attrs["license"] == "CC-BY-4.0"
+        assert ds.attrs["title"] == "Trial dive" and ds["platform"].attrs["wmo_id"] == "4801518"
+        assert ds.attrs["history"].startswith("glider ")
 
 
 def test_netcdf_without_xarray_is_a_one_line_error(tmp_path, monkeypatch, flown, capsys):
