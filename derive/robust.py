@@ -41,6 +41,10 @@ delta), with six additions, each switchable at run time by its gain (``symbols.R
    bounds the law's catching up. The centre runs ``m0_lead`` seconds ahead along the
    reference's buoyancy ramp (:func:`band_lead`, from the memory's last reference buoyancy), so
    that a plant with a longer stroke to pump starts its reversal on time.
+7. **Saturation-aware priority** (``resolve``): m0 and rp1 solve rows 1 and 3 of the zeta-chain
+   jointly, which assumes both are had. When m0 is clipped (its limits, the governor, the band),
+   rp1 is re-solved from row 3 (the hybrid error) with the clipped m0; when rp1 is then clipped
+   and m0 was not, m0 is re-solved from row 1 (depth) with the clipped rp1 (:func:`resolved`).
 
 The law is split in two generated functions because the estimator needs the input the actuators
 actually applied: :func:`robust_controller` (the command, from the memory) and
@@ -61,6 +65,7 @@ from .tracking import (
     guarded,
     limits,
     lyapunov,
+    safe_divide,
     simplified_law,
     tracking,
     zeta_rates,
@@ -284,6 +289,34 @@ def robust_controller(x: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, u_ref: ca.SX
     return _command(seen, pd, dpd, ddpd, u_ref, gains, rgains, p_vec, parts, dt)
 
 
+def resolved(u_raw: ca.SX, lower: ca.SX, upper: ca.SX, table: ca.SX, gamma: ca.SX,
+             on: ca.SX) -> ca.SX:
+    """The input before its final clip, with saturation-aware priority when ``on`` (> 0).
+
+    Row i of the zeta-chain is ``F[i, 0] m0 + F[i, 1] rp1 + F[i, 2] delta + F[i, 3] delta^2 =
+    gamma[i]``; the joint solution of rows 1 and 3 in (m0, rp1) holds only if both inputs are had.
+    If m0's clip binds, rp1 solves row 3 (the hybrid error) with the clipped m0; if rp1's clip then
+    binds while m0's did not, m0 solves row 1 (depth) with the clipped rp1. delta (row 2) is kept,
+    and a floored denominator (``F[2, 1]``, ``F[0, 0]``) keeps the joint solution. Where no clip
+    binds, or ``on`` is 0, this is ``u_raw``.
+    """
+    def clip(i, value):
+        return ca.fmin(ca.fmax(value, lower[i]), upper[i])
+
+    f = table
+    m0, delta = clip(0, u_raw[0]), clip(2, u_raw[2])
+    m0_clipped = ca.logic_and(on > 0, ca.fabs(m0 - u_raw[0]) > 0)
+    rp1_row3, floored3 = safe_divide(gamma[2] - f[2, 0] * m0 - f[2, 2] * delta - f[2, 3] * delta**2,
+                                     f[2, 1])
+    rp1 = ca.if_else(ca.logic_and(m0_clipped, ca.logic_not(floored3)), rp1_row3, u_raw[1])
+    rp1_clipped = ca.logic_and(on > 0, ca.fabs(clip(1, rp1) - rp1) > 0)
+    m0_row1, floored1 = safe_divide(gamma[0] - f[0, 1] * clip(1, rp1) - f[0, 2] * delta
+                                    - f[0, 3] * delta**2, f[0, 0])
+    m0_new = ca.if_else(ca.logic_and(ca.logic_and(rp1_clipped, ca.logic_not(m0_clipped)),
+                                     ca.logic_not(floored1)), m0_row1, u_raw[0])
+    return ca.vertcat(m0_new, rp1, u_raw[2])
+
+
 def _command(seen: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, u_ref: ca.SX, gains: ca.SX,
              rgains: ca.SX, p_vec: ca.SX, parts: dict[str, ca.SX], dt: ca.SX) -> dict[str, ca.SX]:
     """The exact law at the seen state, solving ``zeta' = -k zeta - d_hat``."""
@@ -311,8 +344,9 @@ def _command(seen: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, u_ref: ca.SX, gain
     lead = band_lead(parts["m0_ref_last"], parts["started"], u_ref, rgains, dt)
     lower, upper = banded_limits(*governed_limits(p_vec, shed), u_ref, rgains, ratio, lead)
     finite = all_finite(u_raw, table, zeta, errors, d_hat, seen, shed, ratio, lead)
-    u_sat = guarded(ca.fmin(ca.fmax(u_raw, lower), upper), finite, p_vec)
-    flags = ca.vertcat(ca.fabs(u_sat - u_raw) > 0, singular, ca.fabs(ca.cos(seen[4])) < COS_FLAG,
+    u_two = resolved(u_raw, lower, upper, table, gamma, g["resolve"])
+    u_sat = guarded(ca.fmin(ca.fmax(u_two, lower), upper), finite, p_vec)
+    flags = ca.vertcat(ca.fabs(u_sat - u_two) > 0, singular, ca.fabs(ca.cos(seen[4])) < COS_FLAG,
                        no_root, near, ca.logic_not(finite))
     return {"u": u_sat, "u_raw": u_raw, "errors": errors, "rates": err_rates, "zeta": zeta,
             "lyapunov": lyapunov(errors, zeta), "F": table, "flags": flags, "x_seen": seen}

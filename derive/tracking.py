@@ -207,7 +207,7 @@ def zeta_rates(x: ca.SX, u: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, gains: ca
     return ZetaRates(exact, simplified, tables[0], tables[1], input_structure_derivatives(exact, u))
 
 
-def _safe_divide(num: ca.SX, den: ca.SX) -> tuple[ca.SX, ca.SX]:
+def safe_divide(num: ca.SX, den: ca.SX) -> tuple[ca.SX, ca.SX]:
     """``num / den`` with ``|den|`` floored at DENOMINATOR_FLOOR, and whether it was floored."""
     return num / signed_floor(den, DENOMINATOR_FLOOR), ca.fabs(den) < DENOMINATOR_FLOOR
 
@@ -218,9 +218,9 @@ def simplified_law(table: ca.SX, gamma: ca.SX) -> tuple[ca.SX, ca.SX]:
     Returns the unsaturated input and whether a denominator (f23, f11, f32) was floored.
     """
     f = table
-    u3, s23 = _safe_divide(gamma[1], f[1, 2])
-    u1, s11 = _safe_divide(gamma[0] - f[0, 2] * u3 - f[0, 3] * u3**2, f[0, 0])
-    u2, s32 = _safe_divide(gamma[2] - f[2, 0] * u1 - f[2, 2] * u3 - f[2, 3] * u3**2, f[2, 1])
+    u3, s23 = safe_divide(gamma[1], f[1, 2])
+    u1, s11 = safe_divide(gamma[0] - f[0, 2] * u3 - f[0, 3] * u3**2, f[0, 0])
+    u2, s32 = safe_divide(gamma[2] - f[2, 0] * u1 - f[2, 2] * u3 - f[2, 3] * u3**2, f[2, 1])
     return ca.vertcat(u1, u2, u3), s23 + s11 + s32 > 0
 
 
@@ -249,12 +249,12 @@ def exact_law(table: ca.SX, gamma: ca.SX, u3_guess: ca.SX) -> tuple[ca.SX, ca.SX
     disc = qb**2 - 4 * qa * qc
     no_root = disc < 0
     q = -0.5 * (qb + ca.if_else(qb < 0, -1, 1) * ca.sqrt(ca.fmax(disc, 0)))
-    root_far, _ = _safe_divide(q, qa)
-    root_near, s_q = _safe_divide(qc, q)
+    root_far, _ = safe_divide(q, qa)
+    root_near, s_q = safe_divide(qc, q)
     pick = ca.if_else(ca.fabs(root_far - u3_guess) < ca.fabs(root_near - u3_guess),
                       root_far, root_near)
-    vertex, _ = _safe_divide(-qb, 2 * qa)
-    linear, s_b = _safe_divide(-qc, qb)
+    vertex, _ = safe_divide(-qb, 2 * qa)
+    linear, s_b = safe_divide(-qc, qb)
     tiny_a = ca.fabs(qa) < DENOMINATOR_FLOOR
     u3 = ca.if_else(tiny_a, linear, ca.if_else(no_root, vertex, pick))
     u1 = c0[0] + c1[0] * u3 + c2[0] * u3**2

@@ -255,6 +255,12 @@ class RobustGains(NamedVector):
         it is centred on ``(u_ref[0] + m0_lead du_ref[0]/dt) (1 + r)`` (the rate from the
         reference's buoyancy last period; the lead within ``+-m0_band``), so that a reversal
         starts on time on a plant with a longer stroke to pump.
+    resolve : float
+        1: saturation-aware priority. When m0 is clipped (its limits, the governor, the band),
+        rp1 is re-solved from the hybrid error's row of the zeta-chain with the clipped m0; when
+        rp1 is then clipped and m0 was not, m0 is re-solved from the depth row with the clipped
+        rp1 (the joint solution of the two rows assumes both inputs are had). 0: each input of
+        the joint solution clipped alone, as the exact law.
     """
 
     w_d: float
@@ -271,6 +277,7 @@ class RobustGains(NamedVector):
     m0_band: float
     tau_trim: float
     m0_lead: float
+    resolve: float
 
     VECTOR = "robust_gains"
 
@@ -287,7 +294,7 @@ class RobustGains(NamedVector):
 
     def validate(self) -> RobustGains:
         """Raise :class:`GainError` unless every setting is finite and non-negative, ``smooth``
-        0 or 1, ``m0_floor`` and ``k_bias`` at most 1."""
+        and ``resolve`` 0 or 1, ``m0_floor`` and ``k_bias`` at most 1."""
         for f in fields(self):
             value = getattr(self, f.name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
@@ -296,6 +303,8 @@ class RobustGains(NamedVector):
                 raise GainError(f"robust gain {f.name} must be non-negative, got {value!r}")
         if self.smooth not in (0.0, 1.0):
             raise GainError(f"robust gain smooth must be 0 or 1, got {self.smooth!r}")
+        if self.resolve not in (0.0, 1.0):
+            raise GainError(f"robust gain resolve must be 0 or 1, got {self.resolve!r}")
         if self.m0_floor > 1:
             raise GainError(f"robust gain m0_floor must be at most 1, got {self.m0_floor!r}")
         if self.k_bias > 1:

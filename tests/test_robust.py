@@ -437,8 +437,9 @@ def test_the_buoyancy_band_keeps_m0_near_the_reference_input(params):
     """glider_controller_robust asked for full buoyancy (target far below): with the band on, m0
     stays within m0_band of the reference's m0 and is flagged saturated; the governor's limits
     still bound it (the nearer limit holds where band and limits do not overlap); without a
-    reference input (NaN) or with m0_band = 0 the limit is the vehicle's; rp1 and delta are not
-    touched."""
+    reference input (NaN) or with m0_band = 0 the limit is the vehicle's; delta is not touched,
+    nor rp1 without the saturation-aware priority (with it, rp1 is re-solved for the clipped m0:
+    the test of that priority)."""
     x = glider.steady_state(params, [0.05, 0.005, 0.0]).x
     pd = np.array([x[0] + 1.0, x[1], x[2] + 1.0, x[4]])
     flags = vector("flags")
@@ -458,7 +459,9 @@ def test_the_buoyancy_band_keeps_m0_near_the_reference_input(params):
     assert free[0] == upper
     u, f = command(0.02, m0_band=0.03)
     assert u[0] == pytest.approx(0.05, rel=1e-12) and f["saturated_m0"]
-    assert np.array_equal(u[1:], free[1:])
+    assert u[2] == free[2] and u[1] != free[1]
+    alone, _ = command(0.02, m0_band=0.03, resolve=0.0)
+    assert alone[0] == u[0] and np.array_equal(alone[1:], command(math.nan, resolve=0.0)[0][1:])
     assert command(-0.09, m0_band=0.03)[0][0] == pytest.approx(-0.06, rel=1e-12)
     assert command(0.02, m0_band=0.0)[0][0] == upper                  # band off
     assert command(0.2, m0_band=0.05)[0][0] == upper                  # band above the limits
@@ -596,3 +599,55 @@ def test_the_band_runs_ahead_along_the_reference_ramp(params):
 
     assert kept(0.045) == 0.045 and kept(-0.02) == -0.02
     assert kept(math.nan) == 0.03                                                   # held
+
+
+def test_saturation_aware_priority_re_solves_the_other_input(params):
+    """glider_controller_robust with ``resolve = 1``: where the band clips m0, rp1 solves the
+    hybrid error's row of the zeta-chain with the clipped m0 (the joint solution, clipped alone as
+    with ``resolve = 0``, does not); where rp1 and delta are clipped and m0 is free, m0 solves the
+    depth row with the clipped rp1 and delta (this model's depth row has no rp1 term, so it is the
+    clipped delta that moves it); where nothing clips, both settings agree bitwise. The saturation
+    flags name the inputs that were clipped."""
+    from glider.params import Limits
+
+    x = glider.steady_state(params, [0.05, 0.005, 0.4]).x            # a steady spiral
+    k = glider.BacksteppingGains.default()
+    k_second = np.array([k.k1, k.k2, k.k3])
+    lower, upper = params.limits.lower, params.limits.upper
+
+    def step(target, resolve: float, vehicle=params, **gains):
+        g = dataclasses.replace(RobustGains.default(), **NO_FILTER, resolve=resolve, **gains)
+        law = function("glider_controller_robust", p=vehicle, gains=k, robust_gains=g)
+        return law.evaluate(x=x, pd=target, dpd=np.zeros(4), ddpd=np.zeros(4), dt=0.02,
+                            robust_state=_started_memory(x, 0.0, ref_last=0.04),
+                            u_ref=np.array([0.04, 0.005, 0.0]))
+
+    def residual(out, row: int) -> float:
+        f, u = out["F"], out["u"]
+        gamma = -f[row, 4] - k_second[row] * out["zeta"][row]
+        return float(f[row, :4] @ np.r_[u[0], u[1], u[2], u[2] ** 2] - gamma) / abs(gamma)
+
+    # asked to sink deeper: the joint solution wants more buoyancy than the band allows
+    deeper = np.array([x[0] + 1.0, x[1], x[2] + 0.5, x[4]])
+    on, off = step(deeper, 1.0), step(deeper, 0.0)
+    edge = on["u"][0]
+    assert on["u_raw"][0] > edge and off["u"][0] == edge and on["flags"][0] == off["flags"][0] == 1
+    assert off["u"][1] == off["u_raw"][1] and on["u"][1] != on["u_raw"][1]
+    assert lower[1] < on["u"][1] < upper[1] and on["flags"][1] == 0
+    assert abs(residual(on, 2)) < 1e-9 and abs(residual(off, 2)) > 1e-4
+
+    # a tail limited to +-0.3 rad, asked to turn hard and pitch down: rp1 and delta clipped
+    tight = dataclasses.replace(params, limits=Limits(params.limits.names,
+                                                      (*params.limits.bounds[:2], (-0.3, 0.3))))
+    turn = np.array([x[0] + 0.5, x[1] - 3.0, x[2] + 0.1, x[4] - 1.0])
+    on, off = step(turn, 1.0, tight, m0_band=0.0), step(turn, 0.0, tight, m0_band=0.0)
+    assert on["u"][1] == pytest.approx(upper[1]) and on["u"][2] == pytest.approx(0.3)
+    assert list(on["flags"][:3]) == [0, 1, 1] and on["F"][0, 1] == 0
+    assert lower[0] < on["u"][0] < upper[0] and off["u"][0] == off["u_raw"][0] != on["u"][0]
+    assert abs(residual(on, 0)) < 1e-9 and abs(residual(off, 0)) > 1e-2
+
+    # nothing clipped: the same command
+    near = np.array([x[0] + 0.5, x[1] + 3.0, x[2] + 0.15, x[4] + 1.0])
+    on, off = step(near, 1.0, m0_band=0.0), step(near, 0.0, m0_band=0.0)
+    assert not on["flags"][:3].any()
+    np.testing.assert_array_equal(on["u"], off["u"])

@@ -181,8 +181,8 @@ enum {
     GLIDER_PID_GAINS_psi_e_ki = 7,
     GLIDER_PID_GAINS_psi_e_kd = 8
 };
-/* robust_gains[14]: w_d tau_angle tau_rate tau_depth tau_velocity k_bias smooth depth_scale m0_shed m0_restore m0_floor m0_band tau_trim m0_lead */
-#define GLIDER_N_ROBUST_GAINS 14
+/* robust_gains[15]: w_d tau_angle tau_rate tau_depth tau_velocity k_bias smooth depth_scale m0_shed m0_restore m0_floor m0_band tau_trim m0_lead resolve */
+#define GLIDER_N_ROBUST_GAINS 15
 enum {
     GLIDER_ROBUST_GAINS_w_d = 0,
     GLIDER_ROBUST_GAINS_tau_angle = 1,
@@ -197,7 +197,8 @@ enum {
     GLIDER_ROBUST_GAINS_m0_floor = 10,
     GLIDER_ROBUST_GAINS_m0_band = 11,
     GLIDER_ROBUST_GAINS_tau_trim = 12,
-    GLIDER_ROBUST_GAINS_m0_lead = 13
+    GLIDER_ROBUST_GAINS_m0_lead = 13,
+    GLIDER_ROBUST_GAINS_resolve = 14
 };
 /* pid_state[7]: int_z_e int_xi int_psi_e prev_z_e prev_xi prev_psi_e started */
 #define GLIDER_N_PID_STATE 7
@@ -329,7 +330,8 @@ enum {
     GLIDER_EINVAL = -1,      /**< a NULL pointer, an unknown controller, a non-finite start or
                                   applied input */
     GLIDER_ECONFIG = -2,     /**< a config with a non-finite entry or dt <= 0 (robust: a negative
-                                  setting, smooth not 0 or 1, m0_floor or k_bias above 1) */
+                                  setting, smooth or resolve not 0 or 1, m0_floor or k_bias
+                                  above 1) */
     GLIDER_EBAKED = -3,      /**< a baked build (GLIDER_BAKED=1) given a config other than
                                   glider_vehicle (its values are compiled in) */
     GLIDER_EGENERATED = -4,  /**< a generated function reported an error (never expected) */
@@ -372,7 +374,9 @@ typedef struct glider_config {
                                                     ref->u's m0; 0: none), tau_trim (s, its
                                                     learned centre), m0_lead (s, how far
                                                     ahead the centre runs along ref->u's m0
-                                                    ramp; 0: none) */
+                                                    ramp; 0: none), resolve (1: one input
+                                                    re-solved from its own row when the
+                                                    other is clipped; 0 or 1) */
 #endif
     glider_real dt;                          /**< control period (s): the observer's RK4 step, the
                                                   PID's sample time, the robust law's period */
@@ -531,7 +535,8 @@ int glider_pid_law(const glider_config *config, glider_real pid_state[GLIDER_N_P
                    const glider_real x[GLIDER_N_STATE], const glider_reference *ref,
                    glider_output *out);
 
-/** 1 if every entry of config is finite and dt > 0 (robust: its settings >= 0, smooth 0 or 1,
+/** 1 if every entry of config is finite and dt > 0 (robust: its settings >= 0, smooth and
+ * resolve 0 or 1,
  * m0_floor <= 1, k_bias <= 1),
  *  else 0. */
 int glider_config_ok(const glider_config *config);
