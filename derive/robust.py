@@ -1,7 +1,7 @@
 """The robust backstepping law (``law="robust"``; ``docs/robust.md``).
 
 The exact law of :mod:`derive.tracking` (every term of the zeta-chain kept, row 2 a quadratic in
-delta), with six additions, each switchable at run time by its gain (``symbols.ROBUST_GAINS``):
+delta), with seven additions, each switchable at run time by its gain (``symbols.ROBUST_GAINS``):
 
 1. **A disturbance estimator on the zeta-chain.** On the real plant
    ``zeta' = F5 + G u + d``, where ``d`` lumps model error, the current and anything else the
