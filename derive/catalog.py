@@ -146,7 +146,8 @@ for _law, (_name, _doc) in PAPER_LAWS.items():
 RGAINS = Arg("robust_gains", kind="robust_gains",
              doc="the robust law's settings: estimator bandwidth (1/s), filter time constants (s) "
                  "and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), "
-                 "buoyancy band (kg) and its learned centre's time constant (s)")
+                 "buoyancy band (kg), its learned centre's time constant (s) and lead (s), "
+                 "saturation-aware priority (0/1)")
 RSTATE = Arg("robust_state", kind="robust_state",
              doc="the robust law's memory: started, disturbance estimate, estimator zeta, filtered "
                  "state, the governor's shed fraction, the band's trim ratio, the filter's bias "

@@ -309,8 +309,9 @@ def resolved(u_raw: ca.SX, lower: ca.SX, upper: ca.SX, table: ca.SX, gamma: ca.S
     rp1_row3, floored3 = safe_divide(gamma[2] - f[2, 0] * m0 - f[2, 2] * delta - f[2, 3] * delta**2,
                                      f[2, 1])
     rp1 = ca.if_else(ca.logic_and(m0_clipped, ca.logic_not(floored3)), rp1_row3, u_raw[1])
-    rp1_clipped = ca.logic_and(on > 0, ca.fabs(clip(1, rp1) - rp1) > 0)
-    m0_row1, floored1 = safe_divide(gamma[0] - f[0, 1] * clip(1, rp1) - f[0, 2] * delta
+    rp1_had = clip(1, rp1)
+    rp1_clipped = ca.logic_and(on > 0, ca.fabs(rp1_had - rp1) > 0)
+    m0_row1, floored1 = safe_divide(gamma[0] - f[0, 1] * rp1_had - f[0, 2] * delta
                                     - f[0, 3] * delta**2, f[0, 0])
     m0_new = ca.if_else(ca.logic_and(ca.logic_and(rp1_clipped, ca.logic_not(m0_clipped)),
                                      ca.logic_not(floored1)), m0_row1, u_raw[0])

@@ -5608,7 +5608,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
  *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
  *   5. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   6. robust_gains[15] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) and its learned centre's time constant (s)
+ *   6. robust_gains[15] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   8. robust_state[32] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
  *   9. dt[1]: control period (s)
@@ -7329,7 +7329,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
  *   5. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
- *   6. robust_gains[15] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) and its learned centre's time constant (s)
+ *   6. robust_gains[15] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   8. dt[1]: control period (s)
  * Outputs (res[i]):
@@ -9113,7 +9113,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
  *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
  *   5. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   6. robust_gains[15] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) and its learned centre's time constant (s)
+ *   6. robust_gains[15] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   8. robust_state[44] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
  *   9. dt[1]: control period (s)
@@ -10979,7 +10979,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
  *   5. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
- *   6. robust_gains[15] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg) and its learned centre's time constant (s)
+ *   6. robust_gains[15] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   8. dt[1]: control period (s)
  * Outputs (res[i]):

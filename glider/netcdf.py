@@ -158,7 +158,8 @@ def mission_dataset(result: MissionResult):
             "observation_type": "calculated", "platform": "platform",
             "reference_datum": "sea-surface", "standard_name": "sea_water_pressure",
             "units": "dbar", "valid_max": 2000.0, "valid_min": 0.0,
-            **{k: v * pressure_scale if k != "instrument" else v for k, v in depth_sensor.items()}}),
+            **depth_sensor, **{k: depth_sensor[k] * pressure_scale
+                               for k in ("accuracy", "precision", "resolution")}}),
         "profile_id": ("time", profile, {
             "comment": "Sequential profile number within the trajectory: each descent and each "
                        "ascent is one profile (fill value at the surface)",
