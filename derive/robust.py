@@ -44,7 +44,9 @@ delta), with seven additions, each switchable at run time by its gain (``symbols
 7. **Saturation-aware priority** (``resolve``): m0 and rp1 solve rows 1 and 3 of the zeta-chain
    jointly, which assumes both are had. When m0 is clipped (its limits, the governor, the band),
    rp1 is re-solved from row 3 (the hybrid error) with the clipped m0; when rp1 is then clipped
-   and m0 was not, m0 is re-solved from row 1 (depth) with the clipped rp1 (:func:`resolved`).
+   and m0 was not, m0 is re-solved from row 1 (depth) with the clipped rp1; at ``resolve = 2``
+   (the default) the tail then solves row 2 (the turn) with the m0 and rp1 the actuators will
+   have (:func:`resolved`).
 
 The law is split in two generated functions because the estimator needs the input the actuators
 actually applied: :func:`robust_controller` (the command, from the memory) and
@@ -65,6 +67,7 @@ from .tracking import (
     guarded,
     limits,
     lyapunov,
+    nearest_root,
     safe_divide,
     simplified_law,
     tracking,
@@ -296,9 +299,11 @@ def resolved(u_raw: ca.SX, lower: ca.SX, upper: ca.SX, table: ca.SX, gamma: ca.S
     Row i of the zeta-chain is ``F[i, 0] m0 + F[i, 1] rp1 + F[i, 2] delta + F[i, 3] delta^2 =
     gamma[i]``; the joint solution of rows 1 and 3 in (m0, rp1) holds only if both inputs are had.
     If m0's clip binds, rp1 solves row 3 (the hybrid error) with the clipped m0; if rp1's clip then
-    binds while m0's did not, m0 solves row 1 (depth) with the clipped rp1. delta (row 2) is kept,
-    and a floored denominator (``F[2, 1]``, ``F[0, 0]``) keeps the joint solution. Where no clip
-    binds, or ``on`` is 0, this is ``u_raw``.
+    binds while m0's did not, m0 solves row 1 (depth) with the clipped rp1. With ``on`` 2 and
+    either clip binding, delta then solves row 2 (the turn, a quadratic in delta) with the clipped
+    m0 and rp1: the root nearest the joint solution's delta. A floored denominator (``F[2, 1]``,
+    ``F[0, 0]``, row 2's) or no real root keeps the joint solution's value. Where no clip binds,
+    or ``on`` is 0, this is ``u_raw``; at ``on`` 1 delta is the joint solution's.
     """
     def clip(i, value):
         return ca.fmin(ca.fmax(value, lower[i]), upper[i])
@@ -315,7 +320,14 @@ def resolved(u_raw: ca.SX, lower: ca.SX, upper: ca.SX, table: ca.SX, gamma: ca.S
                                     - f[0, 3] * delta**2, f[0, 0])
     m0_new = ca.if_else(ca.logic_and(ca.logic_and(rp1_clipped, ca.logic_not(m0_clipped)),
                                      ca.logic_not(floored1)), m0_row1, u_raw[0])
-    return ca.vertcat(m0_new, rp1, u_raw[2])
+    # the tail: row 2 (the turn) with the m0 and rp1 the actuators will have
+    m0_had = clip(0, m0_new)
+    tail, floored2, no_root = nearest_root(f[1, 3], f[1, 2],
+                                           f[1, 0] * m0_had + f[1, 1] * rp1_had - gamma[1], u_raw[2])
+    tail_on = ca.logic_and(ca.logic_and(on > 1, ca.logic_or(m0_clipped, rp1_clipped)),
+                           ca.logic_not(ca.logic_or(floored2, no_root)))
+    delta_new = ca.if_else(tail_on, tail, u_raw[2])
+    return ca.vertcat(m0_new, rp1, delta_new)
 
 
 def _command(seen: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, u_ref: ca.SX, gains: ca.SX,

@@ -246,21 +246,28 @@ def exact_law(table: ca.SX, gamma: ca.SX, u3_guess: ca.SX) -> tuple[ca.SX, ca.SX
     qa = f[1, 0] * c2[0] + f[1, 1] * c2[1] + f[1, 3]
     qb = f[1, 0] * c1[0] + f[1, 1] * c1[1] + f[1, 2]
     qc = f[1, 0] * c0[0] + f[1, 1] * c0[1] - gamma[1]
+    u3, floored, no_root = nearest_root(qa, qb, qc, u3_guess)
+    u1 = c0[0] + c1[0] * u3 + c2[0] * u3**2
+    u2 = c0[1] + c1[1] * u3 + c2[1] * u3**2
+    return ca.vertcat(u1, u2, u3), singular + floored > 0, no_root
+
+
+def nearest_root(qa: ca.SX, qb: ca.SX, qc: ca.SX, guess: ca.SX) -> tuple[ca.SX, ca.SX, ca.SX]:
+    """The root of ``qa u^2 + qb u + qc = 0`` nearest ``guess`` (the cancellation-free pair of
+    roots); the linear root if ``|qa|`` is below DENOMINATOR_FLOOR; the vertex (the least-squares
+    choice) without a real root. Returns the root, whether a denominator was floored and whether
+    there was no real root (with ``qa`` not negligible)."""
     disc = qb**2 - 4 * qa * qc
     no_root = disc < 0
     q = -0.5 * (qb + ca.if_else(qb < 0, -1, 1) * ca.sqrt(ca.fmax(disc, 0)))
     root_far, _ = safe_divide(q, qa)
     root_near, s_q = safe_divide(qc, q)
-    pick = ca.if_else(ca.fabs(root_far - u3_guess) < ca.fabs(root_near - u3_guess),
-                      root_far, root_near)
+    pick = ca.if_else(ca.fabs(root_far - guess) < ca.fabs(root_near - guess), root_far, root_near)
     vertex, _ = safe_divide(-qb, 2 * qa)
     linear, s_b = safe_divide(-qc, qb)
     tiny_a = ca.fabs(qa) < DENOMINATOR_FLOOR
-    u3 = ca.if_else(tiny_a, linear, ca.if_else(no_root, vertex, pick))
-    u1 = c0[0] + c1[0] * u3 + c2[0] * u3**2
-    u2 = c0[1] + c1[1] * u3 + c2[1] * u3**2
-    flagged = singular + ca.if_else(tiny_a, s_b, s_q) > 0
-    return ca.vertcat(u1, u2, u3), flagged, ca.logic_and(no_root, ca.logic_not(tiny_a))
+    root = ca.if_else(tiny_a, linear, ca.if_else(no_root, vertex, pick))
+    return root, ca.if_else(tiny_a, s_b, s_q), ca.logic_and(no_root, ca.logic_not(tiny_a))
 
 
 def lyapunov(errors: ca.SX, zeta: ca.SX) -> ca.SX:

@@ -369,7 +369,7 @@ int glider_controller_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1658 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 176. Returns 0 on success.
+ * Cost: 1756 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 177. Returns 0 on success.
  */
 int glider_controller_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_controller_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -416,7 +416,7 @@ int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1661 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 176. Returns 0 on success.
+ * Cost: 1759 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 177. Returns 0 on success.
  */
 int glider_controller_robust_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_controller_robust_local_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -774,7 +774,7 @@ int glider_step_bc_exact_observer_work(casadi_int* sz_arg, casadi_int* sz_res, c
  * Outputs (res[i]):
  *   0. s_next[56]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5170 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 338. Returns 0 on success.
+ * Cost: 5269 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 339. Returns 0 on success.
  */
 int glider_step_bc_robust_state(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -795,7 +795,7 @@ int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, cas
  * Outputs (res[i]):
  *   0. s_next[62]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5947 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 354. Returns 0 on success.
+ * Cost: 6046 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 355. Returns 0 on success.
  */
 int glider_step_bc_robust_observer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_observer_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -956,7 +956,7 @@ int glider_step_bc_exact_observer_field_work(casadi_int* sz_arg, casadi_int* sz_
  * Outputs (res[i]):
  *   0. s_next[63]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5968 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 420. Returns 0 on success.
+ * Cost: 6067 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 421. Returns 0 on success.
  */
 int glider_step_bc_robust_state_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -981,7 +981,7 @@ int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_re
  * Outputs (res[i]):
  *   0. s_next[114]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 7188 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 482. Returns 0 on success.
+ * Cost: 7287 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 483. Returns 0 on success.
  */
 int glider_step_bc_robust_observer_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_observer_field_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -1195,7 +1195,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  * Outputs (res[i]):
  *   0. s_next[195]: step state after the period
  *   1. out[162]: record of the period (manifest: rollout)
- * Cost: 9659 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 602. Returns 0 on success.
+ * Cost: 9758 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 603. Returns 0 on success.
  */
 int glider_step_mission_bc_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);

@@ -256,11 +256,13 @@ class RobustGains(NamedVector):
         reference's buoyancy last period; the lead within ``+-m0_band``), so that a reversal
         starts on time on a plant with a longer stroke to pump.
     resolve : float
-        1: saturation-aware priority. When m0 is clipped (its limits, the governor, the band),
-        rp1 is re-solved from the hybrid error's row of the zeta-chain with the clipped m0; when
-        rp1 is then clipped and m0 was not, m0 is re-solved from the depth row with the clipped
-        rp1 (the joint solution of the two rows assumes both inputs are had). 0: each input of
-        the joint solution clipped alone, as the exact law.
+        2 (the default): saturation-aware priority with the tail. When m0 is clipped (its
+        limits, the governor, the band), rp1 is re-solved from the hybrid error's row of the
+        zeta-chain with the clipped m0; when rp1 is then clipped and m0 was not, m0 is re-solved
+        from the depth row with the clipped rp1 (the joint solution of the two rows assumes both
+        inputs are had); and when either was clipped, delta is re-solved from the turn row with
+        the clipped m0 and rp1. 1: the same without the tail's re-solve. 0: each input of the
+        joint solution clipped alone, as the exact law.
     """
 
     w_d: float
@@ -294,7 +296,7 @@ class RobustGains(NamedVector):
 
     def validate(self) -> RobustGains:
         """Raise :class:`GainError` unless every setting is finite and non-negative, ``smooth``
-        and ``resolve`` 0 or 1, ``m0_floor`` and ``k_bias`` at most 1."""
+        0 or 1, ``resolve`` 0, 1 or 2, ``m0_floor`` and ``k_bias`` at most 1."""
         for f in fields(self):
             value = getattr(self, f.name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
@@ -303,8 +305,8 @@ class RobustGains(NamedVector):
                 raise GainError(f"robust gain {f.name} must be non-negative, got {value!r}")
         if self.smooth not in (0.0, 1.0):
             raise GainError(f"robust gain smooth must be 0 or 1, got {self.smooth!r}")
-        if self.resolve not in (0.0, 1.0):
-            raise GainError(f"robust gain resolve must be 0 or 1, got {self.resolve!r}")
+        if self.resolve not in (0.0, 1.0, 2.0):
+            raise GainError(f"robust gain resolve must be 0, 1 or 2, got {self.resolve!r}")
         if self.m0_floor > 1:
             raise GainError(f"robust gain m0_floor must be at most 1, got {self.m0_floor!r}")
         if self.k_bias > 1:

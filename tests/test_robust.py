@@ -459,7 +459,7 @@ def test_the_buoyancy_band_keeps_m0_near_the_reference_input(params):
     assert free[0] == upper
     u, f = command(0.02, m0_band=0.03)
     assert u[0] == pytest.approx(0.05, rel=1e-12) and f["saturated_m0"]
-    assert u[2] == free[2] and u[1] != free[1]
+    assert u[2] == free[2] and u[1] != free[1]           # a straight glide: the turn row wants 0
     alone, _ = command(0.02, m0_band=0.03, resolve=0.0)
     assert alone[0] == u[0] and np.array_equal(alone[1:], command(math.nan, resolve=0.0)[0][1:])
     assert command(-0.09, m0_band=0.03)[0][0] == pytest.approx(-0.06, rel=1e-12)
@@ -606,8 +606,9 @@ def test_saturation_aware_priority_re_solves_the_other_input(params):
     hybrid error's row of the zeta-chain with the clipped m0 (the joint solution, clipped alone as
     with ``resolve = 0``, does not); where rp1 and delta are clipped and m0 is free, m0 solves the
     depth row with the clipped rp1 and delta (this model's depth row has no rp1 term, so it is the
-    clipped delta that moves it); where nothing clips, both settings agree bitwise. The saturation
-    flags name the inputs that were clipped."""
+    clipped delta that moves it). With ``resolve = 2`` delta then solves the turn row with the
+    clipped m0 and rp1 (with 1 it does not); where nothing clips, the three settings agree bitwise.
+    The saturation flags name the inputs that were clipped."""
     from glider.params import Limits
 
     x = glider.steady_state(params, [0.05, 0.005, 0.4]).x            # a steady spiral
@@ -615,11 +616,11 @@ def test_saturation_aware_priority_re_solves_the_other_input(params):
     k_second = np.array([k.k1, k.k2, k.k3])
     lower, upper = params.limits.lower, params.limits.upper
 
-    def step(target, resolve: float, vehicle=params, **gains):
+    def step(target, resolve: float, vehicle=params, state=x, **gains):
         g = dataclasses.replace(RobustGains.default(), **NO_FILTER, resolve=resolve, **gains)
         law = function("glider_controller_robust", p=vehicle, gains=k, robust_gains=g)
-        return law.evaluate(x=x, pd=target, dpd=np.zeros(4), ddpd=np.zeros(4), dt=0.02,
-                            robust_state=_started_memory(x, 0.0, ref_last=0.04),
+        return law.evaluate(x=state, pd=target, dpd=np.zeros(4), ddpd=np.zeros(4), dt=0.02,
+                            robust_state=_started_memory(state, 0.0, ref_last=0.04),
                             u_ref=np.array([0.04, 0.005, 0.0]))
 
     def residual(out, row: int) -> float:
@@ -636,6 +637,16 @@ def test_saturation_aware_priority_re_solves_the_other_input(params):
     assert lower[1] < on["u"][1] < upper[1] and on["flags"][1] == 0
     assert abs(residual(on, 2)) < 1e-9 and abs(residual(off, 2)) > 1e-4
 
+    # the same from beside the track and turned away from it, where the turn row has an m0 term
+    # (the line of sight turns with the speed m0 gives): the tail re-solved at 2 holds that row
+    # exactly with the clipped m0, at 1 it does not
+    aside = x + np.r_[0.0, 0.5, 0.0, 0.0, 0.0, 0.2, np.zeros(6)]
+    one, two = step(deeper, 1.0, state=aside), step(deeper, 2.0, state=aside)
+    assert one["flags"][0] == two["flags"][0] == 1 and abs(two["F"][1, 0]) > 1e-3
+    assert two["u"][0] == one["u"][0] and lower[2] < two["u"][2] < upper[2] and not two["flags"][2]
+    assert abs(residual(two, 1)) < 1e-9 and abs(residual(one, 1)) > 1e-4
+    assert abs(residual(one, 2)) < 1e-9
+
     # a tail limited to +-0.3 rad, asked to turn hard and pitch down: rp1 and delta clipped
     tight = dataclasses.replace(params, limits=Limits(params.limits.names,
                                                       (*params.limits.bounds[:2], (-0.3, 0.3))))
@@ -651,3 +662,4 @@ def test_saturation_aware_priority_re_solves_the_other_input(params):
     on, off = step(near, 1.0, m0_band=0.0), step(near, 0.0, m0_band=0.0)
     assert not on["flags"][:3].any()
     np.testing.assert_array_equal(on["u"], off["u"])
+    np.testing.assert_array_equal(step(near, 2.0, m0_band=0.0)["u"], off["u"])

@@ -86,7 +86,8 @@ int glider_config_ok(const glider_config *c)
         if (c->robust_gains[GLIDER_ROBUST_GAINS_smooth] != 0
             && c->robust_gains[GLIDER_ROBUST_GAINS_smooth] != 1) return 0;
         if (c->robust_gains[GLIDER_ROBUST_GAINS_resolve] != 0
-            && c->robust_gains[GLIDER_ROBUST_GAINS_resolve] != 1) return 0;
+            && c->robust_gains[GLIDER_ROBUST_GAINS_resolve] != 1
+            && c->robust_gains[GLIDER_ROBUST_GAINS_resolve] != 2) return 0;
         if (c->robust_gains[GLIDER_ROBUST_GAINS_m0_floor] > 1) return 0;
         if (c->robust_gains[GLIDER_ROBUST_GAINS_k_bias] > 1) return 0;
     }

@@ -330,8 +330,8 @@ enum {
     GLIDER_EINVAL = -1,      /**< a NULL pointer, an unknown controller, a non-finite start or
                                   applied input */
     GLIDER_ECONFIG = -2,     /**< a config with a non-finite entry or dt <= 0 (robust: a negative
-                                  setting, smooth or resolve not 0 or 1, m0_floor or k_bias
-                                  above 1) */
+                                  setting, smooth not 0 or 1, resolve not 0, 1 or 2, m0_floor
+                                  or k_bias above 1) */
     GLIDER_EBAKED = -3,      /**< a baked build (GLIDER_BAKED=1) given a config other than
                                   glider_vehicle (its values are compiled in) */
     GLIDER_EGENERATED = -4,  /**< a generated function reported an error (never expected) */
@@ -376,7 +376,8 @@ typedef struct glider_config {
                                                     ahead the centre runs along ref->u's m0
                                                     ramp; 0: none), resolve (1: one input
                                                     re-solved from its own row when the
-                                                    other is clipped; 0 or 1) */
+                                                    other is clipped; 2: and delta from
+                                                    its row with both; 0, 1 or 2) */
 #endif
     glider_real dt;                          /**< control period (s): the observer's RK4 step, the
                                                   PID's sample time, the robust law's period */
@@ -536,7 +537,7 @@ int glider_pid_law(const glider_config *config, glider_real pid_state[GLIDER_N_P
                    glider_output *out);
 
 /** 1 if every entry of config is finite and dt > 0 (robust: its settings >= 0, smooth and
- * resolve 0 or 1,
+ * resolve 0, 1 or 2,
  * m0_floor <= 1, k_bias <= 1),
  *  else 0. */
 int glider_config_ok(const glider_config *config);
