@@ -43,7 +43,7 @@ WITH_AND_WITHOUT_DEPTH_FIRST = ((f"robust (defaults: depth first at {DEPTH_FIRST
 NO_FILTER = {"tau_angle": 0.0, "tau_rate": 0.0, "tau_depth": 0.0, "tau_velocity": 0.0}
 VARIANTS = {
     "robust (the defaults: estimator, filter, smooth target neighbourhood, buoyancy governor, "
-    "depth first, buoyancy band with its learned trim and lead, saturation-aware priority with the tail)": {},
+    "depth first, buoyancy band with its learned trim and lead, saturation-aware priority)": {},
     "without the disturbance estimator (w_d = 0)": {"w_d": 0.0},
     "without the measurement filter (its four time constants 0)": NO_FILTER,
     "without the filter's bias estimate (k_bias = 0)": {"k_bias": 0.0},
@@ -54,8 +54,8 @@ VARIANTS = {
     "without the band's learned trim (tau_trim = 0: centred on the copy's buoyancy)": {"tau_trim": 0.0},
     "without the buoyancy band (m0_band = 0)": {"m0_band": 0.0},
     f"without depth first (depth_scale = 0; the default is {DEPTH_FIRST} m)": {"depth_scale": 0.0},
-    "without the tail's re-solve (resolve = 1: m0 and rp1 re-solved, delta the joint solution's)":
-        {"resolve": 1.0},
+    "with the tail's re-solve too (resolve = 2: delta from the turn row with the clipped m0 and rp1)":
+        {"resolve": 2.0},
     "without saturation-aware priority (resolve = 0: each input of the joint solution clipped alone)":
         {"resolve": 0.0},
     "all off (= exact law)": dataclasses.asdict(RobustGains.off()),

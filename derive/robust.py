@@ -45,7 +45,7 @@ delta), with seven additions, each switchable at run time by its gain (``symbols
    jointly, which assumes both are had. When m0 is clipped (its limits, the governor, the band),
    rp1 is re-solved from row 3 (the hybrid error) with the clipped m0; when rp1 is then clipped
    and m0 was not, m0 is re-solved from row 1 (depth) with the clipped rp1; at ``resolve = 2``
-   (the default) the tail then solves row 2 (the turn) with the m0 and rp1 the actuators will
+   (an option) the tail then solves row 2 (the turn) with the m0 and rp1 the actuators will
    have (:func:`resolved`).
 
 The law is split in two generated functions because the estimator needs the input the actuators

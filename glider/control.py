@@ -256,12 +256,13 @@ class RobustGains(NamedVector):
         reference's buoyancy last period; the lead within ``+-m0_band``), so that a reversal
         starts on time on a plant with a longer stroke to pump.
     resolve : float
-        2 (the default): saturation-aware priority with the tail. When m0 is clipped (its
-        limits, the governor, the band), rp1 is re-solved from the hybrid error's row of the
-        zeta-chain with the clipped m0; when rp1 is then clipped and m0 was not, m0 is re-solved
-        from the depth row with the clipped rp1 (the joint solution of the two rows assumes both
-        inputs are had); and when either was clipped, delta is re-solved from the turn row with
-        the clipped m0 and rp1. 1: the same without the tail's re-solve. 0: each input of the
+        1 (the default): saturation-aware priority. When m0 is clipped (its limits, the
+        governor, the band), rp1 is re-solved from the hybrid error's row of the zeta-chain with
+        the clipped m0; when rp1 is then clipped and m0 was not, m0 is re-solved from the depth
+        row with the clipped rp1 (the joint solution of the two rows assumes both inputs are
+        had). 2: the same, and then, when either was clipped, delta re-solved from the turn row
+        with the clipped m0 and rp1 (an option: over three seeds of the campaign it bought
+        nothing beyond the sampling noise; docs/robust.md, section 7). 0: each input of the
         joint solution clipped alone, as the exact law.
     """
 
