@@ -261,9 +261,9 @@ class RobustGains(NamedVector):
         the clipped m0; when rp1 is then clipped and m0 was not, m0 is re-solved from the depth
         row with the clipped rp1 (the joint solution of the two rows assumes both inputs are
         had). 2: the same, and then, when either was clipped, delta re-solved from the turn row
-        with the clipped m0 and rp1 (an option: over three seeds of the campaign it bought
-        nothing beyond the sampling noise; docs/robust.md, section 7). 0: each input of the
-        joint solution clipped alone, as the exact law.
+        with the clipped m0 and rp1 (an option: over three seeds of the campaign it moved only
+        the spiral's depth p90 beyond the sampling noise, by -1.7 cm; docs/robust.md, section
+        7). 0: each input of the joint solution clipped alone, as the exact law.
     """
 
     w_d: float

@@ -459,7 +459,7 @@ def test_the_buoyancy_band_keeps_m0_near_the_reference_input(params):
     assert free[0] == upper
     u, f = command(0.02, m0_band=0.03)
     assert u[0] == pytest.approx(0.05, rel=1e-12) and f["saturated_m0"]
-    assert u[2] == free[2] and u[1] != free[1]           # a straight glide: the turn row wants 0
+    assert u[2] == free[2] and u[1] != free[1]                 # resolve 1: the tail is the joint one
     alone, _ = command(0.02, m0_band=0.03, resolve=0.0)
     assert alone[0] == u[0] and np.array_equal(alone[1:], command(math.nan, resolve=0.0)[0][1:])
     assert command(-0.09, m0_band=0.03)[0][0] == pytest.approx(-0.06, rel=1e-12)
@@ -646,6 +646,12 @@ def test_saturation_aware_priority_re_solves_the_other_input(params):
     assert two["u"][0] == one["u"][0] and lower[2] < two["u"][2] < upper[2] and not two["flags"][2]
     assert abs(residual(two, 1)) < 1e-9 and abs(residual(one, 1)) > 1e-4
     assert abs(residual(one, 2)) < 1e-9
+    # the one coupling left: rp1 solved row 3 with the joint tail, which the re-solve then moved
+    assert two["u"][1] == one["u"][1]
+    d1, d2, f3 = one["u"][2], two["u"][2], two["F"][2]
+    gamma3 = -f3[4] - k_second[2] * two["zeta"][2]
+    moved = (f3[2] * (d2 - d1) + f3[3] * (d2**2 - d1**2)) / abs(gamma3)
+    assert abs(moved) > 1e-6 and residual(two, 2) == pytest.approx(moved, rel=1e-6, abs=1e-12)
 
     # a tail limited to +-0.3 rad, asked to turn hard and pitch down: rp1 and delta clipped
     tight = dataclasses.replace(params, limits=Limits(params.limits.names,
