@@ -646,7 +646,8 @@ def test_saturation_aware_priority_re_solves_the_other_input(params):
     assert two["u"][0] == one["u"][0] and lower[2] < two["u"][2] < upper[2] and not two["flags"][2]
     assert abs(residual(two, 1)) < 1e-9 and abs(residual(one, 1)) > 1e-4
     assert abs(residual(one, 2)) < 1e-9
-    # the one coupling left: rp1 solved row 3 with the joint tail, which the re-solve then moved
+    # the coupling left with m0 clipped (docs/robust.md, section 7): rp1 solved row 3 with the
+    # joint tail, which the re-solve then moved
     assert two["u"][1] == one["u"][1]
     d1, d2, f3 = one["u"][2], two["u"][2], two["F"][2]
     gamma3 = -f3[4] - k_second[2] * two["zeta"][2]
