@@ -17,6 +17,7 @@ import signal
 import sys
 from collections import namedtuple
 from collections.abc import Sequence
+from pathlib import Path
 
 from ._data import packaged_path
 from ._io import write_text
@@ -616,10 +617,16 @@ def _interrupted(exc: BaseException) -> bool:
 
 
 def _say_interrupted(args) -> int:
+    """One line: where the output folder is marked incomplete, or that nothing was written to it
+    (an interrupt before the run opened its folder, e.g. while the package was loading)."""
     out = getattr(args, "out", None)
-    where = f"; {out} is incomplete (see {JOURNAL} there)" if out else ""
-    if args.command_name == "sweep":
-        where += "; rerun with --resume to compute only what is missing"
+    where = ""
+    if out and (Path(out) / JOURNAL).is_file():
+        where = f"; {out} is incomplete (see {JOURNAL} there)"
+        if args.command_name == "sweep":
+            where += "; rerun with --resume to compute only what is missing"
+    elif out:
+        where = f" before anything was written to {out}"
     print(f"glider: interrupted{where}", file=sys.stderr)
     return EXIT_INTERRUPTED
 

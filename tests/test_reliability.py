@@ -84,11 +84,33 @@ def test_1_interrupted_run_leaves_no_partial_file_and_says_so(tmp_path, delay):
     if proc.returncode == 0:
         pytest.skip("the run finished before the signal")
     assert proc.returncode == 130, stderr
+    if not (out / JOURNAL).is_file():     # a loaded machine: the signal came before the folder opened
+        assert stderr.strip().splitlines() == [f"glider: interrupted before anything was written to {out}"]
+        assert not out.exists() or not _complete_files(out)
+        return
     assert stderr.strip().splitlines() == [f"glider: interrupted; {out} is incomplete (see {JOURNAL} there)"]
     _complete_files(out)
-    assert (out / JOURNAL).is_file() and not (out / RUN_MANIFEST).exists()
+    assert not (out / RUN_MANIFEST).exists()
     with pytest.raises(glider.GliderError, match="no finished glider run"):
         verify(out)
+
+
+def test_1_the_interrupt_line_says_whether_the_folder_was_opened(tmp_path, capsys):
+    """The one line after an interrupt names the journal only where it exists; before the run
+    opened its folder it says that nothing was written (and a sweep's --resume hint needs one)."""
+    from types import SimpleNamespace
+
+    from glider.cli import EXIT_INTERRUPTED, _say_interrupted
+
+    out = tmp_path / "out"
+    for name in ("run", "sweep"):
+        assert _say_interrupted(SimpleNamespace(out=str(out), command_name=name)) == EXIT_INTERRUPTED
+        assert capsys.readouterr().err == f"glider: interrupted before anything was written to {out}\n"
+    out.mkdir()
+    (out / JOURNAL).write_text("{}")
+    _say_interrupted(SimpleNamespace(out=str(out), command_name="sweep"))
+    assert capsys.readouterr().err == (f"glider: interrupted; {out} is incomplete (see {JOURNAL} there); "
+                                       "rerun with --resume to compute only what is missing\n")
 
 
 def test_1_an_interrupt_during_a_write_comes_after_it(tmp_path):
