@@ -162,7 +162,11 @@ def test_1_rerun_never_leaves_an_earlier_runs_files_looking_current(tmp_path):
     assert "metrics.md" in first["files"] and "runs/spiral_bc-exact.npz" in first["files"]
     heavy = _vehicle(tmp_path, "value = 5.2,", "value = 5.6,")
     proc = _glider("run", "--params", str(heavy), "--out", str(out), "--no-progress")
-    time.sleep(2.0)
+    for _ in range(1200):       # interrupt once the rerun has opened the folder (a loaded machine
+        if (out / JOURNAL).exists() or proc.poll() is not None:   # takes more than a fixed 2 s)
+            break
+        time.sleep(0.05)
+    time.sleep(0.5)
     proc.send_signal(signal.SIGINT)
     proc.communicate(timeout=120)
     assert proc.returncode == 130
