@@ -56,6 +56,14 @@ def _vehicle(tmp_path, old: str, new: str) -> Path:
     return path
 
 
+def _wait_for_journal(out: Path, proc: subprocess.Popen, timeout: float) -> None:
+    """Poll until the run ``proc`` has opened ``out`` (its journal exists) or has ended; a loaded
+    machine takes longer than any fixed delay to get there."""
+    deadline = time.monotonic() + timeout
+    while not (out / JOURNAL).exists() and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+
+
 def _complete_files(folder: Path) -> list[Path]:
     """Every final-named file in the folder, checked to be whole (npz loads, PNG ends in IEND)."""
     files = [p for p in folder.rglob("*") if p.is_file() and not p.name.startswith(".")]
@@ -162,10 +170,7 @@ def test_1_rerun_never_leaves_an_earlier_runs_files_looking_current(tmp_path):
     assert "metrics.md" in first["files"] and "runs/spiral_bc-exact.npz" in first["files"]
     heavy = _vehicle(tmp_path, "value = 5.2,", "value = 5.6,")
     proc = _glider("run", "--params", str(heavy), "--out", str(out), "--no-progress")
-    for _ in range(1200):       # interrupt once the rerun has opened the folder (a loaded machine
-        if (out / JOURNAL).exists() or proc.poll() is not None:   # takes more than a fixed 2 s)
-            break
-        time.sleep(0.05)
+    _wait_for_journal(out, proc, timeout=60.0)     # interrupt once the rerun has opened the folder
     time.sleep(0.5)
     proc.send_signal(signal.SIGINT)
     proc.communicate(timeout=120)
@@ -183,10 +188,7 @@ def test_1_concurrent_runs_into_one_folder_are_refused(tmp_path):
     line); the first finishes with a verified manifest."""
     out = tmp_path / "out"
     first = _glider("run", "--scenario", "spiral", "--out", str(out), "--no-progress")
-    for _ in range(100):
-        if (out / JOURNAL).exists():
-            break
-        time.sleep(0.05)
+    _wait_for_journal(out, first, timeout=5.0)
     started = time.perf_counter()
     second = _glider("run", "--scenario", "spiral", "--out", str(out), "--no-progress")
     _, err = second.communicate(timeout=60)
