@@ -185,6 +185,8 @@ class CampaignStore:
                 if batch_size is not None and batch_size != record["batch_size"]:
                     raise StoreError(f"{folder} is stored in batches of {record['batch_size']} cases, "
                                      f"asked {batch_size}: resume without --batch-size")
+                for debris in path.rglob("*.partial"):  # zarr's chunk writes a kill interrupted
+                    debris.unlink(missing_ok=True)
                 store = cls(folder, Plan(spec, params, record["batch_size"], trajectory_every), meta)
                 store._open()
                 return store

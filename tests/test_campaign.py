@@ -230,7 +230,9 @@ def test_the_schema_follows_case_metrics(monkeypatch, tmp_path, params, capsys):
 
 
 def _stored_batches(folder: Path) -> int:
-    return len(list((folder / STORE_NAME / "batch_done" / "c").glob("[0-9]*")))
+    """The batches whose done flag is written: its chunk file, ``c/<batch>``; not the temporary file
+    (``c/<batch>.<hex>.partial``) that zarr writes it through, which a kill can leave behind."""
+    return sum(1 for f in (folder / STORE_NAME / "batch_done" / "c").glob("[0-9]*") if f.name.isdigit())
 
 
 def test_resume_after_the_campaign_process_is_killed(tmp_path, params, capsys):
@@ -267,6 +269,7 @@ def test_resume_after_the_campaign_process_is_killed(tmp_path, params, capsys):
                      "--no-progress"]) == 0
     out = capsys.readouterr().out
     assert f"{(40 - stored) * 4 * 2} of {160 * 2} rollouts computed" in out
+    assert not list((folder / STORE_NAME).rglob("*.partial"))
     assert not (folder / JOURNAL).exists() and (folder / RUN_MANIFEST).is_file()
     uninterrupted = tmp_path / "uninterrupted"
     assert cli_main(["sweep", "--spec", str(spec_file), "--out", str(uninterrupted), "--batch-size", "7",
@@ -295,10 +298,15 @@ def test_an_interrupted_campaign_is_unfinished_and_resumes(tmp_path, params):
     assert stored.sum() == 6 and set(np.flatnonzero(stored) // 3) == {r.start // 3 for r in count}
     assert np.isnan(partial["final_rho_e"].values[~stored]).all()
     assert np.isfinite(partial["final_rho_e"].values[stored]).all()
+    # What a kill during zarr's write of a chunk leaves: the temporary file it writes through, named
+    # like the chunk ("c/<batch>.<hex>.partial"); resuming removes it, the chunk is written again.
+    leftover = folder / STORE_NAME / "batch_done" / "c" / "4.0123abcd.partial"
+    leftover.write_bytes(b"\x01")
     computed = []
     run_campaign(spec, folder, params=params, resume=True, progress=False,
                  on_batch=lambda r: computed.append(r.start))
     assert len(computed) == 3 and set(computed).isdisjoint(r.start for r in count)
+    assert not list((folder / STORE_NAME).rglob("*.partial"))
     complete = run_sweep(spec, params=params, progress=False, batch_size=3)
     np.testing.assert_array_equal(open_store(folder)["final_rho_e"].values[:, 0],
                                   complete.final_planar_error[LOOPS[0]])
