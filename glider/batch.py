@@ -63,6 +63,8 @@ SPEC_FIELDS = {"scenario", "runs", "seed", "duration", "controllers", "feedback"
                "copy_rate_fraction", "current", "start_offset_std", "params_rel_std", "params_follow",
                "robust_gains"}
 DEFAULT_LOOPS = ("bc-simplified", "bc-exact", "pid-paper")
+MAX_RUNS = 100_000_000
+"""The most runs one sweep spec may ask (10^8 cases; a campaign's batches are listed in memory)."""
 
 
 @dataclass(frozen=True)
@@ -137,9 +139,19 @@ def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
     for key in ("scenario", "runs"):
         if key not in data:
             fail(key, "missing")
+    scenario = data["scenario"]
+    if not isinstance(scenario, str) or not scenario:
+        fail("scenario", f"must be a packaged scenario's name or a scenario file, got {scenario!r}")
+    try:
+        load_scenario(scenario)
+    except (DataFileError, ArgumentError) as exc:
+        fail("scenario", str(exc))
     runs = data["runs"]
     if isinstance(runs, bool) or not isinstance(runs, int) or runs < 1:
         fail("runs", f"must be a positive integer, got {runs!r}")
+    if runs > MAX_RUNS:
+        fail("runs", f"must be at most {MAX_RUNS:,} (split a larger campaign into specs with "
+             f"different seeds), got {runs:,}")
     seed = data.get("seed", 0)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         fail("seed", f"must be a non-negative integer, got {seed!r}")
@@ -159,6 +171,8 @@ def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
                 loop = loop.with_feedback(feedback)
         except ValueError as exc:
             fail("feedback" if "feedback" in str(exc) else "controllers", str(exc))
+        if loop in loops:
+            fail("controllers", f"{name!r} is the loop {loop.label!r} a second time")
         loops.append(loop)
     tables = {}
     every_parameter = {n for c in manifest()["configurations"] for n in Params.physical_names(c)}
@@ -185,8 +199,8 @@ def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
         if "random_speed" in table:
             speed = table["random_speed"]
             if (set(table) != {"random_speed"} or not isinstance(speed, list) or len(speed) != 2
-                    or not all(isinstance(v, (int, float)) and math.isfinite(v) and v >= 0
-                               for v in speed) or speed[0] > speed[1]):
+                    or not all(isinstance(v, (int, float)) and not isinstance(v, bool)
+                               and math.isfinite(v) and v >= 0 for v in speed) or speed[0] > speed[1]):
                 fail("current.random_speed", "must be [min, max] m/s, 0 <= min <= max, alone")
             speed = (float(speed[0]), float(speed[1]))
         else:
@@ -632,15 +646,20 @@ def trajectory_step(every: float, dt: float, name: str = "trajectory_every") -> 
     """
     if isinstance(every, bool) or not isinstance(every, (int, float)) or not math.isfinite(every):
         raise ArgumentError(f"{name} must be a number of seconds, got {every!r}")
-    steps = int(round(every / dt))
+    ratio = every / dt
+    if not math.isfinite(ratio):
+        raise ArgumentError(f"{name} must be a positive multiple of the control period "
+                            f"({dt:g} s), got {every!r}")
+    steps = int(round(ratio))
     if steps < 1 or not math.isclose(steps * dt, every, rel_tol=1e-9, abs_tol=1e-12):
         raise ArgumentError(f"{name} must be a positive multiple of the control period "
                             f"({dt:g} s), got {every!r}")
     return steps
 
 
-def check_vehicle(spec: SweepSpec, params: Params) -> None:
-    """Raise :class:`ArgumentError` if the sweep perturbs a parameter the vehicle lacks.
+def check_vehicle(spec: SweepSpec, params: Params, where: str | None = None) -> None:
+    """Raise :class:`ArgumentError` if the sweep perturbs a parameter the vehicle lacks
+    (:class:`SweepSpecError` naming the file, given ``where``).
 
     Parameters
     ----------
@@ -648,11 +667,15 @@ def check_vehicle(spec: SweepSpec, params: Params) -> None:
         The sweep.
     params : Params
         The nominal vehicle.
+    where : str, optional
+        The sweep file.
     """
     unknown = sorted(set(spec.params_rel_std) - set(params.names()))
     if unknown:
-        raise ArgumentError(f"params_rel_std.{unknown[0]}: vehicle {params.name} has no such "
-                            "parameter")
+        problem = f"vehicle {params.name} has no such parameter"
+        if where is not None:
+            raise SweepSpecError(where, f"params_rel_std.{unknown[0]}", problem)
+        raise ArgumentError(f"params_rel_std.{unknown[0]}: {problem}")
 
 
 @dataclass

@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import signal
 import sys
 from collections import namedtuple
@@ -40,6 +41,8 @@ STEADY_CASES = (
     (0.05, 0.005, 0.0), (0.05, 0.005, 0.5), (-0.05, -0.005, 0.0),
     (0.1, 0.007, 0.0), (0.03, 0.003, -0.3), (0.1, 0.007, 1.0),
 )
+STEADY_INPUTS = ("m0", "rp1", "delta")
+"""The inputs of :data:`STEADY_CASES` (the paper configuration's)."""
 INPUT_UNITS = {"m0": ("kg", "{:+.3f}", 1.0), "rp1": ("mm", "{:+.1f}", 1e3),
                "delta": ("rad", "{:+.2f}", 1.0), "gamma": ("rad", "{:+.3f}", 1.0)}
 """Column unit, format and scale of each input in the steady-state table."""
@@ -113,9 +116,16 @@ def _cmd_run(args: argparse.Namespace) -> int:
     from .scenario import load_scenario, packaged_scenarios
 
     params = load_params(args.params)
+    if params.configuration != "paper":
+        raise ArgumentError(f"--params {params.name}: glider run reproduces the paper on its "
+                            f"inputs ({', '.join(STEADY_INPUTS)}); vehicle {params.name} has "
+                            f"({', '.join(params.input_names)}): use `glider vehicles {params.name}` "
+                            "or `glider simulate`")
     scenarios = args.scenario or packaged_scenarios(params)
     for name in scenarios:
         load_scenario(name)
+    _once("--scenario", args.scenario or [])
+    _once("--loops", args.loops or [])
     loops = ([LoopSpec.from_label(label) for label in args.loops] if args.loops
              else default_loops(params))
     with OutputDir(args.out, args.command, {"vehicle": params.source}) as out:
@@ -144,6 +154,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 
     params = load_params(args.params)
     scenario = load_scenario(args.scenario)
+    _check_controllers(args)
     inputs = {"vehicle": params.source, "scenario": scenario.source}
     current = _current(args)
     if current is not None:
@@ -151,9 +162,9 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     with OutputDir(args.out, args.command, inputs) as out:
         results = []
         for controller in args.controller:
-            result = simulate(scenario, controller, law=args.law, params=params,
+            result = simulate(scenario, controller, law=args.law or "simplified", params=params,
                               pid_gains=args.pid_gains, dt=args.dt, substeps=args.substeps,
-                              duration=args.duration, feedback=args.feedback,
+                              duration=args.duration, feedback=args.feedback or "state",
                               record_every=args.record_every, current=current,
                               actuators=args.actuators,
                               engine="python" if args.substeps > 1 else None,
@@ -167,6 +178,45 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     print(markdown_table(rows))
     print(f"wrote {figure} and run data in {out.path}/runs/")
     return _diverged(results, args.allow_diverged)
+
+
+def _once(option: str, values: Sequence[str]) -> None:
+    """:class:`ArgumentError` if ``option`` lists a value twice (its outputs would overwrite)."""
+    seen = set()
+    for value in values:
+        if value in seen:
+            raise ArgumentError(f"{option}: {value!r} is given twice")
+        seen.add(value)
+
+
+def _check_controllers(args: argparse.Namespace) -> None:
+    """``simulate --controller``: each loop once, and ``--law`` / ``--feedback`` only where a
+    label does not name its own (``bc-exact+obs`` with ``--feedback state`` is a contradiction)."""
+    from .loops import LoopSpec
+
+    seen = {}
+    for name in args.controller:
+        if name in ("bc", "pid"):
+            loop = LoopSpec(name, (args.law or "simplified") if name == "bc" else None,
+                            args.feedback or "state", args.pid_gains if name == "pid" else None)
+        else:
+            try:
+                loop = LoopSpec.from_label(name)
+            except ValueError as exc:
+                raise ArgumentError(f"--controller: {exc}") from None
+            if args.feedback is not None and loop.feedback != args.feedback:
+                raise ArgumentError(f"--feedback {args.feedback} contradicts --controller {name}, "
+                                    f"which names its feedback ({loop.feedback}): give the label "
+                                    f"{loop.with_feedback(args.feedback).label}")
+            if args.law is not None and loop.law is not None and loop.law != args.law:
+                raise ArgumentError(f"--law {args.law} contradicts --controller {name}")
+        if loop.label in seen:
+            raise ArgumentError(f"--controller: {name!r} is the loop {loop.label!r} of "
+                                f"{seen[loop.label][0]!r} again")
+        seen[loop.label] = (name, loop)
+    if args.law is not None and all(loop.law is None for _, loop in seen.values()):
+        raise ArgumentError(f"--law {args.law} is for the backstepping law; --controller "
+                            f"{' '.join(args.controller)} has none")
 
 
 def _current(args: argparse.Namespace):
@@ -202,6 +252,7 @@ def _cmd_mission(args: argparse.Namespace) -> int:
     if args.compare:
         from .mission import rules_table, with_rules
 
+        _once("--compare", args.compare)
         variants = {spec: with_rules(mission, spec) for spec in args.compare}
         with OutputDir(args.out, args.command, inputs) as out:
             results = {spec: run_mission(prepare_mission(m, params, current=current),
@@ -211,6 +262,11 @@ def _cmd_mission(args: argparse.Namespace) -> int:
             write_text(out.target("surfacing.md"), f"# Surfacing rules: {mission.name}\n\n{table}\n")
         print(table)
         print(f"wrote {out.path}/surfacing.md")
+        failed = [f"{spec} ({r.status})" for spec, r in results.items() if r.status != "complete"]
+        if failed:
+            print(f"glider: error: mission {mission.name} did not complete with "
+                  f"{', '.join(failed)}", file=sys.stderr)
+            return EXIT_FAILURE
         return 0
     setup = prepare_mission(mission, params, current=current)
     with OutputDir(args.out, args.command, inputs) as out:
@@ -246,7 +302,9 @@ def _cmd_vehicles(args: argparse.Namespace) -> int:
     from .scenario import packaged_scenarios
     from .validation import compact_table, notes, validate
 
-    vehicles = [load_params(name) for name in (args.names or packaged_vehicles())]
+    names = list(args.names or ([] if args.params else packaged_vehicles()))
+    vehicles = ([load_params(args.params)] if args.params else []) + [load_params(n) for n in names]
+    _once("VEHICLE", [v.name for v in vehicles])
     published = [v for v in vehicles if v.published]
     with OutputDir(args.out, args.command, {v.name: v.source for v in vehicles}) as out:
         checks = [c for v in published for c in validate(v)]
@@ -285,6 +343,14 @@ def load_scenario_vehicle(name: str) -> str:
 def _cmd_tune(args: argparse.Namespace) -> int:
     from .tune import tune_pid, write_gains
 
+    target = Path(args.write)              # checked before the optimisation, not after it
+    if not target.name or target.is_dir():
+        raise ArgumentError(f"--write {target} is a folder: give a TOML file")
+    above = next(p for p in (target, *target.parents) if p.exists() or p == Path(p.anchor or "."))
+    if above != target and not above.is_dir():
+        raise ArgumentError(f"--write {target} cannot be written: {above} is not a folder")
+    if not os.access(above if above != target else target.parent, os.W_OK):
+        raise ArgumentError(f"--write {target} cannot be written: no permission")
     gains, report = tune_pid(args.scenario, params=load_params(args.params),
                              max_evaluations=args.evaluations, progress=not args.no_progress)
     path = write_gains(gains, report, args.write)
@@ -296,7 +362,7 @@ def _cmd_tune(args: argparse.Namespace) -> int:
 def _cmd_sweep(args: argparse.Namespace) -> int:
     import time
 
-    from .batch import SweepResult, load_sweep_spec, trajectory_step
+    from .batch import SweepResult, check_vehicle, load_sweep_spec, trajectory_step
     from .campaign import close, connect, engine_name, run_campaign
     from .prepare import DEFAULT_DT
     from .report import write_report
@@ -304,6 +370,7 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
 
     spec = load_sweep_spec(args.spec)
     params = load_params(args.params)
+    check_vehicle(spec, params, args.spec)
     if args.trajectories is not None:
         trajectory_step(args.trajectories, DEFAULT_DT, "--trajectories")
     computed, summary = [], {}
@@ -376,6 +443,10 @@ def _cmd_report(args: argparse.Namespace) -> int:
     folder = Path(args.store)
     folder = folder.parent if folder.name.endswith(".zarr") else folder
     target = Path(args.out) if args.out else folder / "report"
+    store = (folder / STORE_NAME).resolve()
+    if target.resolve() == store or store in target.resolve().parents:
+        raise ArgumentError(f"--out {target} is inside the campaign store {folder / STORE_NAME}: "
+                            "give a folder outside it")
     with OutputDir(target, args.command, {}) as out:
         out.extra["campaign"] = {"store": str(folder / STORE_NAME),
                                  "digest": data.attrs["glider_campaign"].get("digest")}
@@ -390,14 +461,23 @@ def _cmd_report(args: argparse.Namespace) -> int:
     return 0
 
 
-def _positive_int(text: str) -> int:
+def _integer(text: str, least: int = 1) -> int:
+    kind = "positive" if least == 1 else "non-negative"
     try:
         value = int(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a positive integer, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be a positive integer, got {value}")
+        raise argparse.ArgumentTypeError(f"must be a {kind} integer, got {text!r}") from None
+    if value < least:
+        raise argparse.ArgumentTypeError(f"must be a {kind} integer, got {value}")
     return value
+
+
+def _positive_int(text: str) -> int:
+    return _integer(text, 1)
+
+
+def _seed(text: str) -> int:
+    return _integer(text, 0)
 
 
 def _positive_number(text: str) -> float:
@@ -477,7 +557,8 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--scenario", required=True, help="packaged name or TOML file")
     sim.add_argument("--controller", nargs="+", default=["bc", "pid"],
                      help="bc, pid, or loop labels such as bc-exact+obs (glider.loops)")
-    sim.add_argument("--law", choices=("simplified", "exact"), default="simplified")
+    sim.add_argument("--law", choices=("simplified", "exact"), default=None,
+                     help="the law of 'bc' (default: simplified)")
     sim.add_argument("--pid-gains", default="paper", help="packaged PID gains: paper or retuned")
     sim.add_argument("--dt", type=_number, default=0.02, help="control period (s)")
     sim.add_argument("--substeps", type=_positive_int, default=1, help="RK4 steps per period")
@@ -485,8 +566,8 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--record-every", type=_positive_int, default=1,
                      help="keep one record every N periods (long runs)")
     sim.add_argument("--feedback", choices=("state", "observer", "dead-reckoning"),
-                     default="state", help="full state, the velocity observer with sensor noise, "
-                     "or the observer with x, y dead-reckoned")
+                     default=None, help="full state (default), the velocity observer with sensor "
+                     "noise, or the observer with x, y dead-reckoned")
     sim.add_argument("--current", type=_vector3, default=None, metavar="N,E,D",
                      help="uniform current (m/s, north,east,down), replacing the scenario's")
     sim.add_argument("--current-profile", default=None, metavar="CSV",
@@ -503,7 +584,7 @@ def build_parser() -> argparse.ArgumentParser:
     mission.add_argument("file", metavar="FILE",
                          help="mission TOML file or packaged name (lake-survey, lake-survey-shear)")
     mission.add_argument("--out", default="out/mission", help="output folder (default: out/mission)")
-    mission.add_argument("--seed", type=_positive_int, default=None,
+    mission.add_argument("--seed", type=_seed, default=None,
                          help="seed of the sensor and GPS noise (default: the mission's)")
     mission.add_argument("--current", type=_vector3, default=None, metavar="N,E,D",
                          help="uniform current (m/s), replacing the mission's")
@@ -572,7 +653,8 @@ def build_parser() -> argparse.ArgumentParser:
                               help="the real vehicles: published steady states against the model, "
                                    "and the laws on their own scenarios")
     vehicles.add_argument("names", nargs="*", default=None, metavar="VEHICLE",
-                          help="vehicles (default: every packaged one)")
+                          help="vehicles (default: every packaged one, or only the --params "
+                               "file's)")
     vehicles.add_argument("--out", default="out/vehicles", help="output folder")
     vehicles.add_argument("--allow-diverged", action="store_true",
                           help="exit 0 even if a run diverged")

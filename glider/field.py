@@ -163,15 +163,31 @@ def read_profile_csv(path: str | Path) -> tuple[tuple[float, float, float], ...]
             rows = list(csv.DictReader(handle))
     except OSError as exc:
         raise DataFileError(path, "file", f"cannot be read: {exc.strerror or exc}") from None
+    except UnicodeDecodeError as exc:
+        raise DataFileError(path, "file", f"is not UTF-8 text (byte {exc.start})") from None
+    except csv.Error as exc:
+        raise DataFileError(path, "file", f"is not CSV: {exc}") from None
     if not rows:
         raise DataFileError(path, "file", "has no rows under a header naming depth, east, north")
     out = []
     for i, row in enumerate(rows):
         try:
-            out.append(tuple(float(row[k]) for k in ("depth", "east", "north")))
+            values = tuple(float(row[k]) for k in ("depth", "east", "north"))
         except (KeyError, TypeError, ValueError):
             raise DataFileError(path, f"row {i + 2}", "needs numbers in columns depth, east, "
                                 "north") from None
+        if not all(math.isfinite(v) for v in values):
+            raise DataFileError(path, f"row {i + 2}", f"must be finite, got {values}")
+        if values[0] < 0:
+            raise DataFileError(path, f"row {i + 2}", f"depth must be at least 0 m (positive "
+                                f"down), got {values[0]:g}")
+        if out and values[0] <= out[-1][0]:
+            raise DataFileError(path, f"row {i + 2}", f"depths must increase, got {values[0]:g} m "
+                                f"after {out[-1][0]:g} m")
+        out.append(values)
+    if len(out) > PROFILE_KNOTS:
+        raise DataFileError(path, "file", f"has {len(out)} rows; at most {PROFILE_KNOTS} (resample "
+                            "it)")
     return tuple(out)
 
 

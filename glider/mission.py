@@ -37,6 +37,7 @@ from .errors import ArgumentError, DataFileError, MissionError
 from .field import Current, resolve_actuators
 from .observer import ObserverGains, SensorModel
 from .params import Params, load_params
+from .prepare import MEMORY_LIMIT_ENV, memory_limit
 from .reference import copy_start
 
 MAX_WAYPOINTS = 16
@@ -376,6 +377,17 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
     for key in ("description", "vehicle", "platform", "start_time"):
         if key in data and not isinstance(data[key], str):
             r.fail(key, "must be a string")
+    if data.get("vehicle"):
+        try:
+            vehicle = load_params(data["vehicle"])
+        except (DataFileError, ArgumentError) as exc:
+            r.fail("vehicle", str(exc))
+        if vehicle.configuration != "paper":
+            r.fail("vehicle", f"missions fly the paper configuration's loops; vehicle {vehicle.name} "
+                   f"is {vehicle.configuration}")
+        if vehicle.energy is None:
+            r.fail("vehicle", f"vehicle {vehicle.name} has no [energy] table, which a mission's "
+                   "energy account needs")
     start_time = data.get("start_time", Mission.start_time)
     try:
         _parse_time(start_time)
@@ -680,6 +692,12 @@ def prepare_mission(mission: Mission | str | Path, params: Params | None = None,
     allowance = m.deploy_wait + m.gps_wait + 900.0
     steps = int(math.ceil((m.max_time + allowance) / dt))
     sigma = np.concatenate([sensors.sigma, [m.gps_noise, m.gps_noise]])
+    need, limit = 8 * (-(-steps // every) * meta["n_out"] + steps // 100 * sigma.size), memory_limit()
+    if need > limit:                   # the records, and a chunk of noise (run_mission's 100)
+        raise MissionError(m.source, "limits.max_time",
+                           f"a {m.max_time:g} s mission at run.dt = {dt:g} s needs "
+                           f"{need / 2**30:.1f} GiB, more than the {limit / 2**30:.1f} GiB allowed: "
+                           f"shorten it, raise run.record_period, or raise {MEMORY_LIMIT_ENV}")
     initial = _initial_state(m, p, meta, sensors, sigma)
     return MissionSetup(m, p, variant, steps, every, arguments, initial, sigma, sensors)
 

@@ -19,6 +19,7 @@ import fcntl
 import json
 import os
 import platform
+import re
 import time
 from pathlib import Path, PurePosixPath
 
@@ -32,6 +33,8 @@ from .errors import ArgumentError, GliderError, OutputBusyError
 RUN_MANIFEST = "glider-run.json"
 JOURNAL = "glider-run.incomplete"
 LOCK = ".glider-run.lock"
+TEMPORARY = re.compile(r"\..+\.[0-9a-f]{12}\.partial")
+"""The name of a temporary file of :func:`glider._io.atomic_path` (``.<name>.<hex>.partial``)."""
 
 
 class OutputDir:
@@ -58,6 +61,8 @@ class OutputDir:
 
     def __init__(self, path: str | Path, command: list[str], inputs: dict | None = None,
                  admit=None) -> None:
+        if not str(path).strip():
+            raise ArgumentError(f"--out must name a folder, got {str(path)!r}")
         self.path = Path(path)
         self.admit = admit
         self.command = list(command)
@@ -131,12 +136,20 @@ class OutputDir:
             return []
 
     def _clear_previous(self) -> None:
-        """Remove the files an earlier run recorded (finished or not), then its records."""
+        """Remove the files an earlier run recorded (finished or not), the temporaries a killed
+        one left beside them (``.<name>.<hex>.partial``, :func:`glider._io.atomic_path`), then its
+        records."""
+        folders = {self.path}
         for name in self._listed(RUN_MANIFEST) + self._listed(JOURNAL):
             if isinstance(name, str):
                 parts = PurePosixPath(name).parts
                 if parts and not PurePosixPath(name).is_absolute() and ".." not in parts:
                     self.path.joinpath(*parts).unlink(missing_ok=True)
+                    folders.add(self.path.joinpath(*parts).parent)
+        for folder in folders:
+            for debris in folder.glob(".*.partial"):
+                if TEMPORARY.fullmatch(debris.name) and debris.is_file():
+                    debris.unlink(missing_ok=True)
         (self.path / RUN_MANIFEST).unlink(missing_ok=True)
 
     def _finish(self) -> None:

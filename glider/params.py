@@ -34,7 +34,7 @@ DEFAULT_VEHICLE = "default"
 """The packaged stand-in gliding robotic fish."""
 
 POSITIVE = {
-    "paper": ("rho", "g", "S", "m1", "m2", "m3", "J1", "J2", "J3", "mbar"),
+    "paper": ("rho", "g", "S", "m1", "m2", "m3", "J1", "J2", "J3", "mbar", "m_rb"),
     "bodies": ("rho", "g", "volume", "m_h", "mbar"),
 }
 """Parameters that must be strictly positive (densities, areas, masses, inertias)."""

@@ -19,14 +19,14 @@ from ._checks import as_vector
 from ._manifest import configuration, layout_sizes, loop_variant, vector
 from ._native import function
 from .control import BacksteppingGains, Controller, RobustGains, resolve_gains, resolve_robust_gains
-from .errors import ArgumentError, ArgumentTypeError
+from .errors import ArgumentError, ArgumentTypeError, ScenarioError
 from .field import Actuators, Current, SensorTiming, resolve_actuators, resolve_current
 from .loops import LoopSpec, feedback_suffix, variant_on
 from .observer import ObserverGains, SensorModel
 from .params import Params, load_params
 from .pid import PIDGains
 from .reference import copy_start
-from .scenario import Scenario, load_scenario
+from .scenario import Scenario, Sine, load_scenario
 
 DEFAULT_DT = 0.02
 """s; the paper's 50 Hz control rate."""
@@ -36,6 +36,12 @@ MEMORY_LIMIT_ENV = "GLIDER_MEMORY_LIMIT_GB"
 DEFAULT_MEMORY_LIMIT_GB = 4.0
 """A run that would need more memory than this (GiB; the environment variable overrides it) is
 refused before anything is allocated."""
+MAX_PERIODS = 1e12
+"""More control periods than any run may have (checked before the memory a run needs, whose
+count of periods must be an integer)."""
+MAX_SUBSTEPS = 10_000
+"""More integration steps per control period than any run may take (a 50 Hz period cut into
+2 microsecond steps)."""
 
 
 def check_every(every: object) -> int:
@@ -333,6 +339,25 @@ def _scenario(scenario: str | Scenario, duration: float | None) -> Scenario:
     return scen
 
 
+def _check_schedule(scen: Scenario, params: Params) -> None:
+    """:class:`ScenarioError` naming the file and segment if the copy's schedule leaves the
+    vehicle's input limits (a sine by its extremes)."""
+    lower, upper = params.limits.lower, params.limits.upper
+    for i, segment in enumerate(scen.segments):
+        for name, value, lo, hi in zip(scen.input_names, segment.inputs, lower, upper, strict=True):
+            if isinstance(value, Sine):
+                extremes = (value.offset - abs(value.amplitude), value.offset + abs(value.amplitude))
+            else:
+                extremes = (float(value), float(value))
+            slack = 1e-9 * (hi - lo)
+            if extremes[0] < lo - slack or extremes[1] > hi + slack:
+                shown = f"{extremes[0]:g}" if extremes[0] == extremes[1] else \
+                    f"{extremes[0]:g} to {extremes[1]:g}"
+                raise ScenarioError(scen.source, f"segments[{i}].{name}",
+                                    f"{shown} is outside vehicle {params.name}'s limits "
+                                    f"[{lo:g}, {hi:g}]")
+
+
 def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions = RunOptions(),
             controller: Controller | None = None, feedback: str | None = None,
             reuse: RunSetup | None = None) -> RunSetup:
@@ -360,6 +385,8 @@ def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions
     dt = positive_seconds(o.dt, "dt")
     if isinstance(o.substeps, bool) or not isinstance(o.substeps, (int, np.integer)) or o.substeps < 1:
         raise ArgumentError(f"substeps must be a positive integer, got {o.substeps!r}")
+    if o.substeps > MAX_SUBSTEPS:
+        raise ArgumentError(f"substeps must be at most {MAX_SUBSTEPS}, got {o.substeps!r}")
     _optional(o.params, Params, "params", "glider.Params")
     _optional(o.plant_params, Params, "plant_params", "glider.Params")
     _optional(o.pid_gains, PIDGains, "pid_gains", "PIDGains or a packaged name")
@@ -399,6 +426,7 @@ def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions
         raise ArgumentError(f"scenario {scen.name} schedules the inputs "
                             f"({', '.join(scen.input_names)}); vehicle {params.name} has "
                             f"({', '.join(params.input_names)})")
+    _check_schedule(scen, params)
     if o.plant_params is not None and o.plant_params.configuration != params.configuration:
         raise ArgumentError(f"plant_params is a {o.plant_params.configuration} vehicle, params a "
                             f"{params.configuration} one")
@@ -415,7 +443,12 @@ def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions
     if scen.duration < dt:
         raise ArgumentError(f"duration ({scen.duration:g} s) must be at least one control period "
                             f"(dt = {dt:g} s)")
-    n = int(round(scen.duration / dt)) + 1
+    periods = scen.duration / dt
+    if not periods < MAX_PERIODS:    # also inf: 1e308 s, or a dt of 5e-324 s
+        raise ArgumentError(f"a {scen.duration:g} s run at dt = {dt:g} s is {periods:.3g} control "
+                            f"periods, more than the {MAX_PERIODS:.0e} a run may have: shorten it or "
+                            "raise dt")
+    n = int(round(periods)) + 1
     need, limit = run_memory(n, every, params.configuration), memory_limit()
     if need > limit:
         raise ArgumentError(

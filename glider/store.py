@@ -164,6 +164,8 @@ class CampaignStore:
         folder = Path(folder)
         path = folder / STORE_NAME
         meta = describe(spec, params, trajectory_every)
+        if batch_size is not None:
+            batch_size = min(batch_size, spec.runs)   # a batch never holds more than the runs
         for debris in folder.glob(f".{STORE_NAME}.*.partial"):  # a creation that was interrupted
             shutil.rmtree(debris, ignore_errors=True)
         if path.exists():
@@ -365,15 +367,66 @@ def open_store(path: str | Path, partial: bool = False):
     import xarray as xr
 
     store = _store_path(path)
+    if not Path(path).exists():
+        raise StoreError(f"{path} does not exist")
     if not (store / "zarr.json").is_file():
         raise StoreError(f"{path} holds no campaign store ({STORE_NAME})")
     record = read_record(store)
-    done = _done_flags(store)
+    missing = [key for key in RECORD_KEYS if key not in record]
+    if missing:
+        raise StoreError(f"{store} is damaged: its record lacks {', '.join(missing)} (rerun the sweep "
+                         "with --overwrite)")
+    for meta in sorted(store.glob("*/zarr.json")):   # before zarr reads them (its failures are noisy)
+        try:
+            json.loads(meta.read_bytes())
+        except (OSError, ValueError) as exc:
+            raise StoreError(f"{store} is damaged: {meta.relative_to(store)} cannot be read "
+                             f"({type(exc).__name__}: {exc}); rerun the sweep with --overwrite") from None
+    try:
+        done = _done_flags(store)
+    except Exception as exc:                 # zarr's errors for a missing or garbled array
+        raise StoreError(f"{store} is damaged: batch_done cannot be read ({type(exc).__name__}: "
+                         f"{exc}); rerun the sweep with --overwrite") from None
     if not (record.get("complete") and done.all()) and not partial:
         raise StoreError(f"{path} holds an unfinished campaign ({int(done.sum())} of {done.size} "
                          "batches stored): finish it with `glider sweep --resume`, or read it "
                          "partially (glider report --partial, open_store(..., partial=True))")
-    return xr.open_dataset(store, engine="zarr", consolidated=False, chunks=None)
+    try:
+        data = xr.open_dataset(store, engine="zarr", consolidated=False, chunks=None)
+        for name in ["inputs", *record["metrics"]]:   # small; the trajectory stays lazy
+            if name in data:
+                data[name].load()
+    except Exception as exc:
+        raise StoreError(f"{store} is damaged: {type(exc).__name__}: {exc} (rerun the sweep with "
+                         "--overwrite)") from None
+    _check_complete_cases(data, store, record)
+    return data
+
+
+RECORD_KEYS = ("format", "spec", "vehicle", "runs", "loops", "batch_size", "batches", "metrics")
+"""What every store's record holds (:func:`open_store` checks)."""
+
+
+def _check_complete_cases(data, store: Path, record: dict) -> None:
+    """:class:`StoreError` if a case its batch marks done reads as missing: its inputs, its
+    ``diverged`` flag or, where it did not diverge, its final planar error NaN (a chunk file
+    that was lost reads as NaN)."""
+    done = np.repeat(np.asarray(data["batch_done"].values) != 0, record["batch_size"])[:record["runs"]]
+    checks = []
+    if "inputs" in data:
+        checks.append(("inputs", np.isnan(np.asarray(data["inputs"].values)).any(axis=1)))
+    if "diverged" in data:
+        diverged = np.asarray(data["diverged"].values)
+        checks.append(("diverged", np.isnan(diverged).any(axis=1)))
+        if "final_rho_e" in data:
+            checks.append(("final_rho_e", (np.isnan(np.asarray(data["final_rho_e"].values))
+                                           & (diverged == 0)).any(axis=1)))
+    for name, lost in checks:
+        bad = np.flatnonzero(done & lost)
+        if bad.size:
+            raise StoreError(f"{store} is damaged: {name} of case {int(bad[0])} is missing although "
+                             f"its batch is marked done ({bad.size} such cases; rerun the sweep with "
+                             "--overwrite)")
 
 
 def done_cases(data) -> np.ndarray:

@@ -48,12 +48,16 @@ def _glider(*args, **kwargs) -> subprocess.Popen:
                             preexec_fn=_default_sigint, **kwargs)
 
 
-def _vehicle(tmp_path, old: str, new: str) -> Path:
-    path = tmp_path / "vehicle.toml"
-    text = DEFAULT_VEHICLE.read_text()
+def _edited(source: Path, path: Path, old: str, new: str, count: int = -1) -> Path:
+    """``source`` copied to ``path`` with ``old`` (which must be there) replaced by ``new``."""
+    text = source.read_text()
     assert old in text
-    path.write_text(text.replace(old, new))
+    path.write_text(text.replace(old, new, count))
     return path
+
+
+def _vehicle(tmp_path, old: str, new: str) -> Path:
+    return _edited(DEFAULT_VEHICLE, tmp_path / "vehicle.toml", old, new)
 
 
 def _wait_for_journal(out: Path, proc: subprocess.Popen, timeout: float) -> None:
@@ -539,3 +543,185 @@ def test_8_a_vehicle_file_that_is_not_utf8_is_a_data_file_error(tmp_path):
     with pytest.raises(glider.ParameterError, match=r"v.toml: \[toml\] is not UTF-8"):
         glider.load_params(bad)
     assert dataclasses.is_dataclass(glider.load_params())
+
+
+# 9. The second review of the command line: bad input that reached an internal error, exited 0
+# or did not name its file ------------------------------------------------------------------
+
+def _lake(tmp_path, old: str, new: str) -> Path:
+    return _edited(ROOT / "glider" / "data" / "missions" / "lake-survey.toml",
+                   tmp_path / "mission.toml", old, new, 1)
+
+
+def _spiral(tmp_path, old: str, new: str) -> Path:
+    return _edited(ROOT / "glider" / "data" / "scenarios" / "spiral.toml",
+                   tmp_path / "scenario.toml", old, new, 1)
+
+
+@pytest.mark.parametrize("argv, files, match", [
+    (["simulate", "--scenario", "spiral", "--duration", "1e308", "--out", "{tmp}/o"], {},
+     "inf control periods, more than the 1e+12"),
+    (["simulate", "--scenario", "spiral", "--dt", "5e-324", "--out", "{tmp}/o"], {},
+     "control periods, more than the 1e+12"),
+    (["simulate", "--scenario", "spiral", "--substeps", "100000", "--out", "{tmp}/o"], {},
+     "substeps must be at most 10000"),
+    (["simulate", "--scenario", "spiral", "--controller", "bc", "bc", "--out", "{tmp}/o"], {},
+     "'bc' is the loop 'bc-simplified' of 'bc' again"),
+    (["simulate", "--scenario", "spiral", "--controller", "bc-exact+obs", "--feedback", "state",
+      "--out", "{tmp}/o"], {}, "contradicts --controller bc-exact+obs"),
+    (["simulate", "--scenario", "spiral", "--controller", "bc-exact", "--law", "simplified",
+      "--out", "{tmp}/o"], {}, "--law simplified contradicts --controller bc-exact"),
+    (["simulate", "--scenario", "spiral", "--controller", "pid", "--law", "exact", "--out", "{tmp}/o"], {},
+     "--law exact is for the backstepping law; --controller pid has none"),
+    (["simulate", "--scenario", "spiral", "--out", ""], {}, "--out must name a folder"),
+    (["simulate", "--scenario", "{tmp}/scenario.toml", "--out", "{tmp}/o"],
+     {"scenario": ("m0 = 0.05", "m0 = 5")},
+     "scenario.toml: [segments[0].m0] 5 is outside vehicle default's limits"),
+    (["simulate", "--scenario", "spiral", "--current-profile", "{tmp}/p.csv", "--out", "{tmp}/o"],
+     {"p.csv": b"\xff\xfe"}, "p.csv: [file] is not UTF-8 text"),
+    (["simulate", "--scenario", "spiral", "--current-profile", "{tmp}/p.csv", "--out", "{tmp}/o"],
+     {"p.csv": b"depth,east,north\n5,0.1,0\n-1,0,0\n"}, "p.csv: [row 3] depth must be at least 0 m"),
+    (["simulate", "--scenario", "spiral", "--current-profile", "{tmp}/p.csv", "--out", "{tmp}/o"],
+     {"p.csv": b"depth,east,north\n5,0.1,0\n2,0,0\n"}, "p.csv: [row 3] depths must increase"),
+    (["run", "--params", "rogue", "--out", "{tmp}/o"], {}, "use `glider vehicles rogue`"),
+    (["run", "--scenario", "spiral", "spiral", "--out", "{tmp}/o"], {},
+     "--scenario: 'spiral' is given twice"),
+    (["sweep", "--spec", "{tmp}/s.toml", "--out", "{tmp}/o"], {"s.toml": b'scenario = 5\nruns = 2\n'},
+     "s.toml: [scenario] must be a packaged scenario's name"),
+    (["sweep", "--spec", "{tmp}/s.toml", "--out", "{tmp}/o"], {"s.toml": b'scenario = "spirl"\nruns = 2\n'},
+     "s.toml: [scenario] spirl: [name] no such scenario"),
+    (["sweep", "--spec", "{tmp}/s.toml", "--out", "{tmp}/o"],
+     {"s.toml": b'scenario = "spiral"\nruns = 2\n[params_rel_std]\nvolume = 0.1\n'},
+     "s.toml: [params_rel_std.volume] vehicle default has no such parameter"),
+    (["sweep", "--spec", "{tmp}/s.toml", "--out", "{tmp}/o"],
+     {"s.toml": b'scenario = "spiral"\nruns = 1000000000000\n'}, "s.toml: [runs] must be at most"),
+    (["sweep", "--spec", "{tmp}/s.toml", "--out", "{tmp}/o"],
+     {"s.toml": b'scenario = "spiral"\nruns = 2\ncontrollers = ["bc-exact", "bc-exact"]\n'},
+     "s.toml: [controllers] 'bc-exact' is the loop 'bc-exact' a second time"),
+    (["sweep", "--spec", "{tmp}/s.toml", "--out", "{tmp}/o"],
+     {"s.toml": b'scenario = "spiral"\nruns = 2\n[current]\nrandom_speed = [false, true]\n'},
+     "s.toml: [current.random_speed] must be [min, max]"),
+    (["sweep", "--spec", "docs/sweep_spiral.toml", "--trajectories", "1e308", "--out", "{tmp}/o"], {},
+     "--trajectories must be a positive multiple"),
+    (["mission", "{tmp}/mission.toml", "--out", "{tmp}/o"], {"mission": ("vehicle = \"default\"",
+                                                                      "vehicle = \"defualt\"")},
+     "mission.toml: [vehicle] defualt: [name] no such vehicle"),
+    (["mission", "{tmp}/mission.toml", "--out", "{tmp}/o"], {"mission": ("vehicle = \"default\"",
+                                                                      "vehicle = \"rogue\"")},
+     "mission.toml: [vehicle] missions fly the paper configuration's loops"),
+    (["mission", "{tmp}/mission.toml", "--out", "{tmp}/o"], {"mission": ("max_time = ", "max_time = 1e12 #")},
+     "mission.toml: [limits.max_time] a 1e+12 s mission at run.dt = 0.05 s needs"),
+    (["mission", "lake-survey", "--compare", "at_waypoints", "at_waypoints", "--out", "{tmp}/o"], {},
+     "--compare: 'at_waypoints' is given twice"),
+    (["vehicles", "--params", "{tmp}/bad.toml", "--out", "{tmp}/o"], {"bad.toml": b"x = [\n"},
+     "bad.toml: [toml] not valid TOML"),
+    (["vehicles", "rogue", "rogue", "--out", "{tmp}/o"], {}, "VEHICLE: 'rogue' is given twice"),
+    (["tune-pid", "--write", "{tmp}", "--evaluations", "1"], {}, "is a folder: give a TOML file"),
+    (["tune-pid", "--write", "{tmp}/a_file/g.toml", "--evaluations", "1"], {"a_file": b""},
+     "a_file is not a folder"),
+    (["steady", "0.05", "0.005", "0", "--params", "{tmp}/vehicle.toml"],
+     {"vehicle": ("m_rb   = { value = 4.5,", "m_rb   = { value = -4.5,")},
+     "vehicle.toml: [parameters.m_rb] must be positive, got -4.5"),
+    (["report", "{tmp}/absent"], {}, "absent does not exist"),
+])
+def test_9_bad_input_is_one_line_naming_it_and_exit_2(tmp_path, capsys, argv, files, match):
+    for name, content in files.items():
+        if name == "scenario":
+            _spiral(tmp_path, *content)
+        elif name == "mission":
+            _lake(tmp_path, *content)
+        elif name == "vehicle":
+            _vehicle(tmp_path, *content)
+        else:
+            (tmp_path / name).write_bytes(content)
+    argv = [a.replace("{tmp}", str(tmp_path)) for a in argv]
+    started = time.perf_counter()
+    try:
+        code = cli_main(argv)
+    except SystemExit as exc:
+        code = exc.code
+    err = capsys.readouterr().err
+    assert code == 2, err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("glider: error: ") and match in lines[0], err
+    assert time.perf_counter() - started < 30      # refused before any long work
+
+
+def _small_store(tmp_path) -> Path:
+    spec = tmp_path / "s.toml"
+    spec.write_text('scenario = "spiral"\nruns = 4\nseed = 3\nduration = 20.0\n'
+                    'controllers = ["bc-exact"]\n[start_offset_std]\nx = 0.5\n')
+    out = tmp_path / "c"
+    assert cli_main(["sweep", "--spec", str(spec), "--out", str(out), "--no-progress",
+                     "--batch-size", "1000000000"]) == 0   # clipped to the runs
+    return out
+
+
+def _damage(store: Path, how: str) -> None:
+    zarr_dir = store / "campaign.zarr"
+    if how == "truncated chunk":
+        chunk = sorted((zarr_dir / "final_rho_e" / "c").rglob("*"))
+        next(p for p in chunk if p.is_file()).write_bytes(b"\x00\x01")
+    elif how == "lost chunk":
+        next(p for p in sorted((zarr_dir / "final_rho_e" / "c").rglob("*")) if p.is_file()).unlink()
+    elif how == "lost array":
+        import shutil
+
+        shutil.rmtree(zarr_dir / "batch_done")
+    elif how == "garbled metadata":
+        (zarr_dir / "tv_m0" / "zarr.json").write_text("{garbage")
+    elif how == "record without spec":
+        meta = json.loads((zarr_dir / "zarr.json").read_text())
+        del meta["attributes"]["glider_campaign"]["spec"]
+        (zarr_dir / "zarr.json").write_text(json.dumps(meta))
+
+
+@pytest.mark.parametrize("how, match", [
+    ("truncated chunk", "is damaged: RuntimeError"),
+    ("lost chunk", "final_rho_e of case 0 is missing although its batch is marked done"),
+    ("lost array", "is damaged: batch_done cannot be read"),
+    ("garbled metadata", "is damaged: tv_m0/zarr.json cannot be read"),
+    ("record without spec", "is damaged: its record lacks spec"),
+])
+def test_9_a_damaged_store_is_reported_in_one_line(tmp_path, capsys, how, match):
+    store = _small_store(tmp_path)
+    record = json.loads((store / "campaign.zarr" / "zarr.json").read_text())
+    assert record["attributes"]["glider_campaign"]["batch_size"] == 4
+    capsys.readouterr()
+    _damage(store, how)
+    code = cli_main(["report", str(store), "--out", str(tmp_path / "r")])
+    err = capsys.readouterr().err
+    lines = err.strip().splitlines()
+    assert code == 2 and len(lines) == 1 and match in lines[0], err
+
+
+def test_9_report_refuses_to_write_into_the_store(tmp_path, capsys):
+    store = _small_store(tmp_path)
+    capsys.readouterr()
+    for target in (store / "campaign.zarr", store / "campaign.zarr" / "x"):
+        assert cli_main(["report", str(store), "--out", str(target)]) == 2
+        assert "is inside the campaign store" in capsys.readouterr().err
+    assert not (store / "campaign.zarr" / "sweep.md").exists()
+
+
+def test_9_a_comparison_with_an_aborted_mission_exits_1(tmp_path, capsys):
+    mission = _lake(tmp_path, "max_time = ", "max_time = 900.0 #")
+    code = cli_main(["mission", str(mission), "--compare", "at_waypoints", "--out",
+                     str(tmp_path / "o"), "--no-progress"])
+    err = capsys.readouterr().err
+    assert code == 1 and "did not complete with at_waypoints" in err, err
+
+
+def test_9_a_rerun_removes_the_temporaries_a_killed_run_left(tmp_path):
+    out = tmp_path / "o"
+    with OutputDir(out, ["test"]) as first:
+        glider._io.write_text(first.target("a.txt"), "a")
+        glider._io.write_text(first.target("runs/b.txt"), "b")
+    left = [out / ".a.txt.0123456789ab.partial", out / "runs" / ".b.txt.abcdef012345.partial"]
+    kept = out / ".notes.partial"                     # not a temporary of ours: left alone
+    for path in [*left, kept]:
+        path.write_text("half")
+    with OutputDir(out, ["test"]) as second:
+        glider._io.write_text(second.target("a.txt"), "a")
+    assert not any(p.exists() for p in left) and kept.exists()
+    assert list(verify(out)["files"]) == ["a.txt"]
