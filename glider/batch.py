@@ -171,6 +171,9 @@ def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
                 loop = loop.with_feedback(feedback)
         except ValueError as exc:
             fail("feedback" if "feedback" in str(exc) else "controllers", str(exc))
+        if feedback is not None and loop.feedback != feedback:
+            fail("feedback", f"{feedback!r} contradicts the loop {name!r} of controllers, which "
+                 f"names its own ({loop.feedback})")
         if loop in loops:
             fail("controllers", f"{name!r} is the loop {loop.label!r} a second time")
         loops.append(loop)

@@ -601,6 +601,10 @@ def _spiral(tmp_path, old: str, new: str) -> Path:
     (["sweep", "--spec", "{tmp}/s.toml", "--out", "{tmp}/o"],
      {"s.toml": b'scenario = "spiral"\nruns = 2\n[current]\nrandom_speed = [false, true]\n'},
      "s.toml: [current.random_speed] must be [min, max]"),
+    (["sweep", "--spec", "{tmp}/s.toml", "--out", "{tmp}/o"],
+     {"s.toml": b'scenario = "spiral"\nruns = 2\nfeedback = "dead-reckoning"\n'
+                b'controllers = ["bc-exact+obs"]\n'},
+     "s.toml: [feedback] 'dead-reckoning' contradicts the loop 'bc-exact+obs'"),
     (["sweep", "--spec", "docs/sweep_spiral.toml", "--trajectories", "1e308", "--out", "{tmp}/o"], {},
      "--trajectories must be a positive multiple"),
     (["mission", "{tmp}/mission.toml", "--out", "{tmp}/o"], {"mission": ("vehicle = \"default\"",
