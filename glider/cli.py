@@ -262,12 +262,7 @@ def _cmd_mission(args: argparse.Namespace) -> int:
             write_text(out.target("surfacing.md"), f"# Surfacing rules: {mission.name}\n\n{table}\n")
         print(table)
         print(f"wrote {out.path}/surfacing.md")
-        failed = [f"{spec} ({r.status})" for spec, r in results.items() if r.status != "complete"]
-        if failed:
-            print(f"glider: error: mission {mission.name} did not complete with "
-                  f"{', '.join(failed)}", file=sys.stderr)
-            return EXIT_FAILURE
-        return 0
+        return 0                     # a rule that does not complete is a result: its row says so
     setup = prepare_mission(mission, params, current=current)
     with OutputDir(args.out, args.command, inputs) as out:
         result = run_mission(setup, progress=not args.no_progress)

@@ -708,14 +708,6 @@ def test_9_report_refuses_to_write_into_the_store(tmp_path, capsys):
     assert not (store / "campaign.zarr" / "sweep.md").exists()
 
 
-def test_9_a_comparison_with_an_aborted_mission_exits_1(tmp_path, capsys):
-    mission = _lake(tmp_path, "max_time = ", "max_time = 900.0 #")
-    code = cli_main(["mission", str(mission), "--compare", "at_waypoints", "--out",
-                     str(tmp_path / "o"), "--no-progress"])
-    err = capsys.readouterr().err
-    assert code == 1 and "did not complete with at_waypoints" in err, err
-
-
 def test_9_a_rerun_removes_the_temporaries_a_killed_run_left(tmp_path):
     out = tmp_path / "o"
     with OutputDir(out, ["test"]) as first:
