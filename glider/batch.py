@@ -63,6 +63,8 @@ SPEC_FIELDS = {"scenario", "runs", "seed", "duration", "controllers", "feedback"
                "copy_rate_fraction", "current", "start_offset_std", "params_rel_std", "params_follow",
                "robust_gains"}
 DEFAULT_LOOPS = ("bc-simplified", "bc-exact", "pid-paper")
+MAX_REL_STD = 3.0
+"""The widest ``params_rel_std`` (factors ``exp(N(0, s))``: at 3, a factor of 20 one run in 6)."""
 MAX_RUNS = 100_000_000
 """The most runs one sweep spec may ask (10^8 cases; a campaign's batches are listed in memory)."""
 
@@ -190,6 +192,9 @@ def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
             if isinstance(value, bool) or not isinstance(value, (int, float)) \
                     or not math.isfinite(value) or value < 0:
                 fail(f"{key}.{name}", f"must be non-negative and finite, got {value!r}")
+            if key == "params_rel_std" and value > MAX_REL_STD:
+                fail(f"{key}.{name}", f"must be at most {MAX_REL_STD:g} (the log of the factor's "
+                     f"standard deviation), got {value!r}")
         tables[key] = {k: float(v) for k, v in table.items()}
     actuators = data.get("actuators", "ideal")
     if actuators not in ("ideal", "vehicle"):
@@ -227,7 +232,7 @@ def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
             fail(f"params_follow.{name}", "unknown parameter")
         if name in tables["params_rel_std"]:
             fail(f"params_follow.{name}", "is drawn in params_rel_std already")
-        if other not in tables["params_rel_std"]:
+        if not isinstance(other, str) or other not in tables["params_rel_std"]:
             fail(f"params_follow.{name}", f"must name a parameter of params_rel_std, got {other!r}")
     robust = data.get("robust_gains", {})
     if not isinstance(robust, dict):

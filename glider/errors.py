@@ -81,6 +81,11 @@ class SteadyStateError(GliderError, RuntimeError):
     """No physical steady glide or spiral was found for the given input."""
 
 
+class StandStillError(GliderError, ValueError):
+    """A current as fast as the reference: the plant would have to stand still in the water
+    (:func:`glider.feasibility.water_motions`)."""
+
+
 class MissingLibraryError(GliderError, ImportError):
     """The compiled library is not built (the package was not installed with its build step)."""
 

@@ -810,15 +810,25 @@ class HostLibrary:
             self._lib.glider_law.argtypes = [ptr, vec, ptr, ptr]
         self.vehicle = Config.in_dll(self._lib, "glider_vehicle")
 
-    def _vec(self, values) -> tuple[np.ndarray, object]:
-        data = np.ascontiguousarray(values, dtype=self.dtype)
+    def _vec(self, values, kind: str | int, name: str) -> tuple[np.ndarray, object]:
+        """``values`` as a contiguous vector of the library's type and its pointer, checked
+        against the length the C side reads (:class:`ArgumentError` naming ``name``)."""
+        n = kind if isinstance(kind, int) else len(vector(kind))
+        try:
+            data = np.ascontiguousarray(values, dtype=self.dtype)
+        except (TypeError, ValueError):
+            raise ArgumentError(f"{name} must be {n} real numbers, got {values!r}") from None
+        if data.shape != (n,):
+            raise ArgumentError(f"{name} must have shape ({n},), got {data.shape}")
         return data, data.ctypes.data_as(ctypes.POINTER(self._real))
 
     def _reference(self, pose, pose_dot, pose_ddot, u_ref=None):
         ref = self.Reference()
         u_ref = np.full(3, math.nan) if u_ref is None else u_ref
         ref.pose[:], ref.pose_dot[:], ref.pose_ddot[:], ref.u[:] = (
-            np.asarray(a, dtype=self.dtype).tolist() for a in (pose, pose_dot, pose_ddot, u_ref))
+            self._vec(a, kind, name)[0].tolist()
+            for a, kind, name in ((pose, "pose", "pose"), (pose_dot, "pose", "pose_dot"),
+                                  (pose_ddot, "pose", "pose_ddot"), (u_ref, "input", "u_ref")))
         return ref
 
     def start(self, y0, v0, controller: str = "bc"):
@@ -833,8 +843,10 @@ class HostLibrary:
         controller : {"bc", "pid"}
             Backstepping or the PID baseline.
         """
+        if controller not in ("bc", "pid"):
+            raise ArgumentError(f"controller must be 'bc' or 'pid', got {controller!r}")
         g = self.Instance()
-        (_, y), (_, v) = self._vec(y0), self._vec(v0)
+        (_, y), (_, v) = self._vec(y0, "measurement", "y0"), self._vec(v0, 3, "v0")
         status = self._lib.glider_init(ctypes.byref(g), None, 1 if controller == "pid" else 0, y, v)
         if status:
             raise GliderError(f"glider_init returned {status}")
@@ -856,9 +868,10 @@ class HostLibrary:
             The reference's input (the copy's; default NaN: not known, no buoyancy band).
         """
         ref, out = self._reference(pose, pose_dot, pose_ddot, u_ref), self.Output()
-        _, xp = self._vec(x)
+        _, xp = self._vec(x, "state", "x")
         if self.robust:
-            _, mp = self._vec(np.zeros(len(vector("robust_local"))) if memory is None else memory)
+            _, mp = self._vec(np.zeros(len(vector("robust_local"))) if memory is None else memory,
+                              "robust_local", "memory")
             status = self._lib.glider_robust_law(ctypes.addressof(self.vehicle), mp, xp,
                                                  ctypes.byref(ref), ctypes.byref(out))
         elif memory is not None:
@@ -888,8 +901,9 @@ class HostLibrary:
         """
         if not self.robust:
             raise ArgumentError(f"advance: the {self.law} law has no memory")
-        (mem, mp), (_, xp), (_, up) = self._vec(memory), self._vec(x), self._vec(u)
-        (_, zp), (_, fp), (_, rp) = self._vec(out.zeta[:]), self._vec(out.F[:]), self._vec(u_ref)
+        (mem, mp), (_, xp) = self._vec(memory, "robust_local", "memory"), self._vec(x, "state", "x")
+        (_, up), (_, rp) = self._vec(u, "input", "u"), self._vec(u_ref, "input", "u_ref")
+        (_, zp), (_, fp) = self._vec(out.zeta[:], "zeta", "out.zeta"), self._vec(out.F[:], 15, "out.F")
         status = self._lib.glider_robust_advance(ctypes.addressof(self.vehicle), mp, xp, zp, fp, up,
                                                  rp)
         if status < 0:
@@ -938,12 +952,19 @@ class HostLibrary:
         u : array_like (3,)
             The input the actuators applied over the period.
         """
-        _, up = self._vec(u)
+        self._instance(g)
+        _, up = self._vec(u, "input", "u")
         return int(self._lib.glider_control_applied(ctypes.byref(g), up))
 
+    def _instance(self, g) -> None:
+        if not isinstance(g, self.Instance):
+            raise ArgumentError(f"g must be an instance from this library's start(), got "
+                                f"{type(g).__name__}")
+
     def _call(self, name: str, g, y, pose, pose_dot, pose_ddot, u_ref=None):
+        self._instance(g)
         ref, out = self._reference(pose, pose_dot, pose_ddot, u_ref), self.Output()
-        _, yp = self._vec(y)
+        _, yp = self._vec(y, "measurement", "y")
         status = getattr(self._lib, name)(ctypes.byref(g), yp, ctypes.byref(ref), ctypes.byref(out))
         if status < 0:
             raise GliderError(f"{name} returned {status}")

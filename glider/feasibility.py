@@ -22,14 +22,16 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 from scipy.optimize import least_squares
 
-from .errors import GliderError
+from ._checks import as_vector
+from .errors import ArgumentTypeError, GliderError, StandStillError
 from .model import steady_state
 from .params import Params
-from .scenario import Scenario, Sine
+from .scenario import Scenario, Sine, load_scenario
 
 TOLERANCE = {"relative": 0.02, "speed": 1e-3, "turn": 1e-3}
 """A trim matches when each of horizontal speed (m/s), sink rate (m/s) and turn rate (rad/s) is
@@ -167,7 +169,7 @@ def water_motions(target: np.ndarray, courses: list[float] | None,
 
     Raises
     ------
-    GliderError
+    StandStillError
         Where the plant would have to stand still in the water (a current as fast as the copy).
     """
     speed, sink, turn = (float(v) for v in target)
@@ -177,7 +179,7 @@ def water_motions(target: np.ndarray, courses: list[float] | None,
     cs = float(np.hypot(*c))
     if courses is None:
         if cs >= speed:
-            raise GliderError(f"a current of {cs:.3f} m/s is not slower than the copy's {speed:.3f} m/s")
+            raise StandStillError(f"a current of {cs:.3f} m/s is not slower than the copy's {speed:.3f} m/s")
         return [np.array([speed + cs, sink, turn * speed / (speed + cs)]),
                 np.array([speed - cs, sink, turn * speed / (speed - cs)])]
     out = []
@@ -186,7 +188,7 @@ def water_motions(target: np.ndarray, courses: list[float] | None,
         a = speed * turn * np.array([-math.sin(chi), math.cos(chi)])
         norm2 = float(v_w @ v_w)
         if norm2 <= 1e-12:
-            raise GliderError(f"a current of {cs:.3f} m/s cancels the copy's {speed:.3f} m/s")
+            raise StandStillError(f"a current of {cs:.3f} m/s cancels the copy's {speed:.3f} m/s")
         out.append(np.array([math.sqrt(norm2), sink, float(v_w[0] * a[1] - v_w[1] * a[0]) / norm2]))
     return out
 
@@ -268,6 +270,14 @@ def feasible(plant: Params, params: Params, scenario: Scenario,
         feasible, with the trims so far, where the plant would have to stand still in the water
         (a current as fast as the copy).
     """
+    if isinstance(scenario, (str, Path)):
+        scenario = load_scenario(scenario)
+    for name, value in (("plant", plant), ("params", params)):
+        if not isinstance(value, Params):
+            raise ArgumentTypeError(f"{name} must be glider.Params, got {type(value).__name__}")
+    if not isinstance(scenario, Scenario):
+        raise ArgumentTypeError(f"scenario must be a Scenario or its name, got {type(scenario).__name__}")
+    current = tuple(as_vector(current, 2, "current"))
     points = steady_conditions(scenario)
     moving = bool(np.any(np.asarray(current, float)))
     if moving and courses is None:
@@ -276,7 +286,7 @@ def feasible(plant: Params, params: Params, scenario: Scenario,
     for i, u in enumerate(points):
         try:                             # in still water: the copy's own motion
             targets = water_motions(motion(params, u), courses[i] if moving else None, current)
-        except GliderError:              # a current as fast as the copy: no trim holds it
+        except StandStillError:               # a current as fast as the copy: no trim holds it
             return False, trims
         trims += [closest_trim(plant, params, u, target) for target in targets]
     return all(t.feasible for t in trims), trims

@@ -479,6 +479,8 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
     dt = r.number(run, "dt", "run.dt", default=0.05, positive=True)
     if dt > 0.2:
         r.fail("run.dt", f"must be at most 0.2 s (the plant's fastest mode is about 7 1/s), got {dt}")
+    if dt < 1e-3:
+        r.fail("run.dt", f"must be at least 0.001 s (a two-hour mission at 1 kHz takes minutes), got {dt}")
     law = run.get("law", "robust")
     if law not in LAWS:
         r.fail("run.law", f"must be one of {sorted(LAWS)}, got {law!r}")
@@ -489,6 +491,10 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         r.fail("run.seed", f"must be a whole number >= 0, got {seed!r}")
     record_period = r.number(run, "record_period", "run.record_period", default=1.0, positive=True)
+    if record_period < dt:
+        r.fail("run.record_period", f"must be at least run.dt ({dt:g} s), got {record_period:g}")
+    if gps_interval < dt:
+        r.fail("surfacing.gps_interval", f"must be at least run.dt ({dt:g} s), got {gps_interval:g}")
     if abs(record_period / dt - round(record_period / dt)) > 1e-9:
         r.fail("run.record_period", f"must be a whole number of run.dt ({dt:g} s), got {record_period:g}")
     if record_period > gps_interval:
@@ -1014,6 +1020,9 @@ def with_rules(mission: Mission, spec: str) -> Mission:
     spec : str
         The rules.
     """
+    if not isinstance(spec, str):
+        raise ArgumentError(f"surfacing rules must be a string such as 'every_yos=4+at_waypoints', "
+                            f"got {spec!r}")
     rules = {"every_yos": 0, "every_seconds": 0.0, "at_waypoints": False}
     for part in filter(None, spec.split("+")):
         key, _, value = part.partition("=")
@@ -1023,8 +1032,9 @@ def with_rules(mission: Mission, spec: str) -> Mission:
             rules[key] = True if RULE_KEYS[key] is bool else RULE_KEYS[key](value)
         except ValueError:
             raise ArgumentError(f"surfacing rule {part!r} needs a number: {key}=N") from None
-        if RULE_KEYS[key] is not bool and (rules[key] < 0 or (key == "every_yos" and rules[key] == 0)):
-            raise ArgumentError(f"surfacing rule {part!r} must be positive")
+        if RULE_KEYS[key] is not bool and (not math.isfinite(rules[key]) or rules[key] < 0
+                                           or (key == "every_yos" and rules[key] == 0)):
+            raise ArgumentError(f"surfacing rule {part!r} must be a positive, finite number")
     if not any(rules.values()):
         raise ArgumentError(f"{spec!r} names no surfacing rule")
     return replace(mission, **rules)

@@ -326,6 +326,12 @@ def steady_state(params: Params, u: np.ndarray, tol: float = 1e-12, max_iter: in
         raise ArgumentTypeError(f"params must be glider.Params, got {type(params).__name__}")
     names = params.input_names
     u = as_vector(u, len(names), "u")
+    if isinstance(tol, bool) or not isinstance(tol, (int, float, np.integer, np.floating)) \
+            or not 0 < tol <= 1e-6:
+        raise ArgumentError(f"tol must be a number in (0, 1e-6], got {tol!r}")
+    if isinstance(max_iter, bool) or not isinstance(max_iter, (int, np.integer)) \
+            or not 1 <= max_iter <= 10_000:
+        raise ArgumentError(f"max_iter must be an integer from 1 to 10000, got {max_iter!r}")
     m0 = u[names.index("m0")]
     if m0 == 0:
         raise ArgumentError("u: m0 must be nonzero for a steady glide (neutral buoyancy only hovers)")
@@ -346,6 +352,9 @@ def steady_state(params: Params, u: np.ndarray, tol: float = 1e-12, max_iter: in
     path = [u]
     if steering is not None:
         at = names.index(steering)
+        if not abs(u[at]) <= math.pi:       # an angle; allow_outside admits the limits, not this
+            raise ArgumentError(f"u: {steering} = {u[at]:g} rad is beyond any steering angle "
+                                "(|value| <= pi)")
         n_steps = max(1, math.ceil(abs(u[at]) / 0.05))
         path = [np.r_[u[:at], value, u[at + 1:]] for value in np.linspace(0.0, u[at], n_steps + 1)]
     for point in path:

@@ -184,6 +184,18 @@ class Params(NamedVector):
         unknown = sorted(set(changes) - set(names))
         if unknown:
             raise ArgumentError(f"vehicle {self.name!r} has no parameter {unknown[0]!r}")
+        group = "paper" if manifest()["configurations"][self.configuration]["mass"] == "totals" \
+            else "bodies"
+        for key, value in changes.items():
+            if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer,
+                                                                             np.floating)):
+                raise ArgumentError(f"{key} must be a number, got {value!r}")
+            if not math.isfinite(value):
+                raise ArgumentError(f"{key} must be finite, got {value!r}")
+            if key in POSITIVE[group] and value <= 0:
+                raise ArgumentError(f"{key} must be positive, got {value!r}")
+            if key in NON_NEGATIVE[group] and value < 0:
+                raise ArgumentError(f"{key} must be non-negative, got {value!r}")
         values = tuple((k, float(changes.get(k, v))) for k, v in self.values)
         return Params(self.configuration, values, self.limits, self.source, self.name,
                       self.published, self.actuators, self.energy)

@@ -54,6 +54,9 @@ def check_every(every: object) -> int:
     """
     if isinstance(every, (bool, np.bool_)) or not isinstance(every, (int, np.integer)) or every < 1:
         raise ArgumentError(f"record_every must be a positive integer, got {every!r}")
+    if every > MAX_PERIODS:              # the generated loop takes it as a C integer
+        raise ArgumentError(f"record_every must be at most {MAX_PERIODS:.0e} (a run's most periods), "
+                            f"got {every!r}")
     return int(every)
 
 

@@ -587,6 +587,29 @@ def test_in_the_loop_refuses_another_vehicle(libraries, params):
         run_in_loop(libraries["exact", False], "spiral", params=params.replace(m1=5.3), duration=1.0)
 
 
+def test_the_binding_checks_every_array_before_the_call(libraries):
+    """Every array the C side reads is checked for its length first: a short one was read past
+    its end (a different command on each call)."""
+    pose = np.zeros(4)
+    for key in (("exact", False), ("robust", True)):
+        lib = libraries[key]
+        with pytest.raises(ArgumentError, match=r"x must have shape \(12,\), got \(1,\)"):
+            lib.evaluate_law(np.zeros(1), pose, pose, pose)
+        with pytest.raises(ArgumentError, match=r"pose_dot must have shape \(4,\)"):
+            lib.evaluate_law(np.zeros(12), pose, np.zeros(3), pose)
+        with pytest.raises(ArgumentError, match="y0 must have shape"):
+            lib.start(np.zeros((9, 1)), np.zeros(3))
+        with pytest.raises(ArgumentError, match="controller must be 'bc' or 'pid'"):
+            lib.start(np.zeros(9), np.zeros(3), controller="zz")
+        g = lib.start(np.zeros(9), np.r_[0.2, 0.0, 0.02])
+        with pytest.raises(ArgumentError, match="y must be 9 real numbers"):
+            lib.step(g, ["a"] * 9, pose, pose, pose)
+        with pytest.raises(ArgumentError, match="g must be an instance"):
+            lib.applied(object(), np.zeros(3))
+    with pytest.raises(ArgumentError, match=r"memory must have shape"):
+        libraries["robust", True].evaluate_law(np.zeros(12), pose, pose, pose, memory=np.zeros(2))
+
+
 # ---- on a Cortex-M4 ---------------------------------------------------------------------------
 
 @needs_cc

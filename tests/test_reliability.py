@@ -721,3 +721,93 @@ def test_9_a_rerun_removes_the_temporaries_a_killed_run_left(tmp_path):
         glider._io.write_text(second.target("a.txt"), "a")
     assert not any(p.exists() for p in left) and kept.exists()
     assert list(verify(out)["files"]) == ["a.txt"]
+
+
+# 10. The review of the Python API: a crash, a hang and silent nonsense --------------------------
+
+def test_10_a_record_every_beyond_a_c_integer_is_refused(params):
+    """2**64 + 1 wrapped to 1 in the call and the loop wrote past its one-row buffer (a crash)."""
+    for every in (2**64 + 1, 2**63, 10**13):
+        with pytest.raises(glider.ArgumentError, match="record_every must be at most"):
+            glider.simulate("sawtooth", params=params, duration=1.0, record_every=every)
+
+
+def test_10_steady_state_refuses_what_it_cannot_mean(params):
+    with pytest.raises(glider.ArgumentError, match="beyond any steering angle"):
+        glider.steady_state(params, [0.05, 0.005, 1e6], allow_outside=True)   # was a hang
+    for tol in (math.inf, 1e3, 0.0, math.nan, "x", None):
+        with pytest.raises(glider.ArgumentError, match="tol must be"):
+            glider.steady_state(params, [0.05, 0.005, 0.0], tol=tol)
+    for max_iter in (0, 1.5, None, "x"):
+        with pytest.raises(glider.ArgumentError, match="max_iter must be"):
+            glider.steady_state(params, [0.05, 0.005, 0.0], max_iter=max_iter)
+
+
+def test_10_params_replace_and_the_objects_built_on_params_check_them(params):
+    for value, match in ((math.nan, "finite"), (-1.0, "positive"), (0.0, "positive"), ("x", "number"),
+                         (True, "number")):
+        with pytest.raises(glider.ArgumentError, match=f"m1 must be .*{match}"):
+            params.replace(m1=value)
+    assert params.replace(m1=5.3).array()[list(params.names()).index("m1")] == 5.3
+    from glider.observer import VelocityObserver
+
+    for cls in (glider.PIDController, VelocityObserver):
+        with pytest.raises(glider.GliderError, match="params must be glider.Params of the paper"):
+            cls(None)
+        with pytest.raises(glider.GliderError, match="params must be glider.Params of the paper"):
+            cls(glider.load_params("slocum-like"))
+
+
+def test_10_sensor_models_and_observer_starts_are_checked(params):
+    from glider.observer import SensorModel, VelocityObserver
+
+    for bad in ({"angle_noise": math.nan}, {"rate_noise": -1.0}, {"depth_noise": "a"},
+                {"seed": -1}, {"seed": 1.5}, {"bias": np.zeros(3)}, {"timing": None}):
+        kwargs = {"angle_noise": 0.01, "rate_noise": 0.01, "depth_noise": 0.01, **bad}
+        with pytest.raises(glider.ArgumentError, match="SensorModel"):
+            SensorModel(**kwargs)
+    observer = VelocityObserver(params)
+    with pytest.raises(glider.ArgumentError, match="init_error must be a finite number"):
+        observer.start(np.r_[np.zeros(6), 0.2, 0.0, 0.02, np.zeros(3)], np.zeros(9), math.nan)
+
+
+def test_10_feasibility_does_not_take_a_wrong_argument_for_an_infeasible_plant(params):
+    from glider.feasibility import feasible
+
+    slocum = glider.load_params("slocum-like")
+    with pytest.raises(glider.ArgumentError, match="u must have shape"):
+        feasible(slocum, slocum, "sawtooth")
+    with pytest.raises(glider.ArgumentError, match="current must be finite"):
+        feasible(params, params, "sawtooth", (math.nan, 0.0))
+    with pytest.raises(glider.GliderError, match="plant must be glider.Params"):
+        feasible(None, params, "sawtooth")
+    ok, trims = feasible(params, params, "sawtooth", (0.0, 0.0))
+    assert ok and trims                                 # the nominal plant holds its own copy
+
+
+def test_10_mission_settings_and_rules_refuse_nonsense(tmp_path):
+    from glider.errors import MissionError
+    from glider.mission import load_mission, with_rules
+
+    mission = load_mission("lake-survey")
+    for spec in ("every_seconds=nan", "every_seconds=inf", "every_yos=-1"):
+        with pytest.raises(glider.ArgumentError, match="must be a positive, finite number"):
+            with_rules(mission, spec)
+    with pytest.raises(glider.ArgumentError, match="must be a string"):
+        with_rules(mission, None)
+    for old, new, match in (("dt = 0.05", "dt = 1e-310", r"\[run.dt\] must be at least 0.001 s"),
+                            ("record_period = ", "record_period = 1e-320 #",
+                             r"\[run.record_period\] must be at least run.dt")):
+        path = _lake(tmp_path, old, new)
+        with pytest.raises(MissionError, match=match):
+            load_mission(path)
+
+
+def test_10_sweep_specs_refuse_factors_that_overflow():
+    from glider.batch import parse_sweep_spec
+
+    with pytest.raises(glider.SweepSpecError, match=r"\[params_rel_std.m1\] must be at most 3"):
+        parse_sweep_spec({"scenario": "spiral", "runs": 2, "params_rel_std": {"m1": 1e308}})
+    with pytest.raises(glider.SweepSpecError, match=r"\[params_follow.m2\] must name a parameter"):
+        parse_sweep_spec({"scenario": "spiral", "runs": 2, "params_rel_std": {"m1": 0.1},
+                          "params_follow": {"m2": ["m1"]}})
