@@ -3,10 +3,20 @@
 from __future__ import annotations
 
 import math
+import os
 
 import numpy as np
 
-from .errors import ArgumentError
+from .errors import ArgumentError, ArgumentTypeError
+
+
+def check_path(value: object, what: str) -> None:
+    """:class:`ArgumentTypeError` unless ``value`` is a name or a path (``str`` or a path-like
+    object; not bytes, not a number): Python's own ``TypeError`` from :class:`pathlib.Path` names
+    nothing."""
+    if isinstance(value, bytes) or not isinstance(value, (str, os.PathLike)):
+        raise ArgumentTypeError(f"{what} must be a name or a file path (str or Path), got "
+                                f"{type(value).__name__} {value!r:.60}")
 
 
 def as_vector(value: object, size: int, name: str) -> np.ndarray:

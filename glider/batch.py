@@ -44,6 +44,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ._checks import check_path
 from ._data import read_toml
 from ._manifest import manifest, vector
 from .control import RobustGains, resolve_robust_gains
@@ -258,6 +259,7 @@ def load_sweep_spec(path: str | Path) -> SweepSpec:
     path : str or Path
         The TOML file.
     """
+    check_path(path, "sweep file")
     return parse_sweep_spec(read_toml(path, SweepSpecError), str(path))
 
 

@@ -163,7 +163,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         results = []
         for controller in args.controller:
             result = simulate(scenario, controller, law=args.law or "simplified", params=params,
-                              pid_gains=args.pid_gains, dt=args.dt, substeps=args.substeps,
+                              pid_gains=args.pid_gains or "paper", dt=args.dt, substeps=args.substeps,
                               duration=args.duration, feedback=args.feedback or "state",
                               record_every=args.record_every, current=current,
                               actuators=args.actuators,
@@ -198,7 +198,8 @@ def _check_controllers(args: argparse.Namespace) -> None:
     for name in args.controller:
         if name in ("bc", "pid"):
             loop = LoopSpec(name, (args.law or "simplified") if name == "bc" else None,
-                            args.feedback or "state", args.pid_gains if name == "pid" else None)
+                            args.feedback or "state",
+                            (args.pid_gains or "paper") if name == "pid" else None)
         else:
             try:
                 loop = LoopSpec.from_label(name)
@@ -210,10 +211,15 @@ def _check_controllers(args: argparse.Namespace) -> None:
                                     f"{loop.with_feedback(args.feedback).label}")
             if args.law is not None and loop.law is not None and loop.law != args.law:
                 raise ArgumentError(f"--law {args.law} contradicts --controller {name}")
+            if args.pid_gains is not None and loop.controller == "pid" and loop.pid_gains != args.pid_gains:
+                raise ArgumentError(f"--pid-gains {args.pid_gains} contradicts --controller {name}")
         if loop.label in seen:
             raise ArgumentError(f"--controller: {name!r} is the loop {loop.label!r} of "
                                 f"{seen[loop.label][0]!r} again")
         seen[loop.label] = (name, loop)
+    if args.pid_gains is not None and all(loop.controller != "pid" for _, loop in seen.values()):
+        raise ArgumentError(f"--pid-gains {args.pid_gains} is for the PID; --controller "
+                            f"{' '.join(args.controller)} has none")
     if args.law is not None and all(loop.law is None for _, loop in seen.values()):
         raise ArgumentError(f"--law {args.law} is for the backstepping law; --controller "
                             f"{' '.join(args.controller)} has none")
@@ -554,7 +560,8 @@ def build_parser() -> argparse.ArgumentParser:
                      help="bc, pid, or loop labels such as bc-exact+obs (glider.loops)")
     sim.add_argument("--law", choices=("simplified", "exact"), default=None,
                      help="the law of 'bc' (default: simplified)")
-    sim.add_argument("--pid-gains", default="paper", help="packaged PID gains: paper or retuned")
+    sim.add_argument("--pid-gains", default=None,
+                     help="packaged PID gains of 'pid': paper (default) or retuned")
     sim.add_argument("--dt", type=_number, default=0.02, help="control period (s)")
     sim.add_argument("--substeps", type=_positive_int, default=1, help="RK4 steps per period")
     sim.add_argument("--duration", type=_number, default=None, help="override the duration (s)")

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ._checks import check_path
 from ._io import atomic_path, write_text
 from ._manifest import manifest, vector
 from .engines import record_kinds
@@ -96,6 +97,7 @@ def load_run(path: Path | str) -> dict[str, np.ndarray]:
     RunFileError
         If the file is unreadable, misses an entry, or its blocks disagree in length or width.
     """
+    check_path(path, "run file")
     try:
         with np.load(path, allow_pickle=False) as data:
             run = {k: data[k] for k in data.files}

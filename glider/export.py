@@ -27,6 +27,7 @@ import hashlib
 import json
 import math
 import subprocess
+from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
@@ -37,7 +38,7 @@ from . import engines
 from ._data import packaged_toml, read_toml
 from ._manifest import PACKAGE_DIR, REBUILD, manifest, vector
 from ._native import function
-from .control import BacksteppingGains, RobustGains, resolve_robust_gains
+from .control import BacksteppingGains, RobustGains, resolve_gains, resolve_robust_gains
 from .errors import ArgumentError, GliderError, ParameterError, StaleLibraryError, SteadyStateError
 from .observer import ObserverGains
 from .outputs import OutputDir
@@ -632,7 +633,8 @@ def _readme(template: str, params: Params, law: str, single: bool, pid_gains: PI
 
 def export_c(out: str | Path, vehicle: str | Path | Params | None = None, law: str = "exact",
              float32: bool = False, pid_gains: str = "paper", dt: float = DEFAULT_DT,
-             gains: BacksteppingGains | None = None, observer_gains: ObserverGains | None = None,
+             gains: BacksteppingGains | Mapping[str, float] | None = None,
+             observer_gains: ObserverGains | None = None,
              robust_gains: RobustGains | None = None,
              command: list[str] | None = None) -> ExportResult:
     """Write the standalone C library for one vehicle and law into ``out``.
@@ -655,8 +657,8 @@ def export_c(out: str | Path, vehicle: str | Path | Params | None = None, law: s
         The packaged PID gain set of the PID baseline (``paper`` or ``retuned``).
     dt : float
         The control period (s).
-    gains : BacksteppingGains, optional
-        Backstepping gains (default: the packaged ones).
+    gains : BacksteppingGains or mapping, optional
+        Backstepping gains (default: the packaged ones; a mapping overrides some of them).
     observer_gains : ObserverGains, optional
         Observer gains (default: the packaged ones, x and y measured).
     robust_gains : RobustGains, optional
@@ -676,7 +678,7 @@ def export_c(out: str | Path, vehicle: str | Path | Params | None = None, law: s
     _check_vehicle(params)
     if isinstance(dt, bool) or not isinstance(dt, (int, float)) or not (math.isfinite(dt) and dt > 0):
         raise ArgumentError(f"dt must be a positive number of seconds, got {dt!r}")
-    gains = (gains or BacksteppingGains.default()).validate()
+    gains = resolve_gains(gains).validate()      # as simulate: a set, a mapping of overrides, None
     obs = (observer_gains or ObserverGains.default()).validate()
     pid = PIDGains.load(pid_gains)
     law_function, update_function = laws[law], meta.get("updates", {}).get(law)

@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._checks import number_problem, safe_name
+from ._checks import check_path, number_problem, safe_name
 from ._data import packaged_path, packaged_toml, read_toml
 from ._manifest import layout_sizes, loop_variant, vector
 from ._native import function
@@ -583,6 +583,7 @@ def load_mission(name_or_path: str | Path) -> Mission:
         If the file is missing, unreadable or invalid (naming the file and the key), or no
         packaged mission has that name.
     """
+    check_path(name_or_path, "mission")
     path = Path(name_or_path)
     if path.suffix == ".toml" or path.exists():
         return parse_mission(read_toml(path, MissionError), path)

@@ -26,6 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ._checks import check_path
 from ._data import packaged_path, packaged_toml, read_toml
 from ._manifest import NamedVector, manifest, vector
 from .errors import ArgumentError, ParameterError
@@ -403,6 +404,8 @@ def load_params(path: str | Path | None = None) -> Params:
         If the file is missing, unreadable or invalid (the message names the file and the key),
         or no packaged vehicle has that name.
     """
+    if path is not None:
+        check_path(path, "vehicle")
     name = DEFAULT_VEHICLE if path is None else str(path)
     if path is None or (name in packaged_vehicles() and not Path(name).suffix):
         relative = f"vehicles/{name}.toml"

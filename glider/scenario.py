@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._checks import number_problem, safe_name
+from ._checks import check_path, number_problem, safe_name
 from ._data import packaged_path, packaged_toml, read_toml
 from ._manifest import manifest, vector
 from .errors import ArgumentError, DataFileError, ScenarioError
@@ -303,6 +303,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     ScenarioError
         If the file is invalid (naming the file and field) or no such scenario exists.
     """
+    check_path(name_or_path, "scenario")
     path = Path(name_or_path)
     if path.suffix == ".toml" or path.exists():
         return parse_scenario(read_toml(path, ScenarioError), path)

@@ -573,6 +573,10 @@ def _spiral(tmp_path, old: str, new: str) -> Path:
       "--out", "{tmp}/o"], {}, "--law simplified contradicts --controller bc-exact"),
     (["simulate", "--scenario", "spiral", "--controller", "pid", "--law", "exact", "--out", "{tmp}/o"], {},
      "--law exact is for the backstepping law; --controller pid has none"),
+    (["simulate", "--scenario", "spiral", "--controller", "bc", "--pid-gains", "retuned", "--out", "{tmp}/o"],
+     {}, "--pid-gains retuned is for the PID; --controller bc has none"),
+    (["simulate", "--scenario", "spiral", "--controller", "pid-retuned", "--pid-gains", "paper",
+      "--out", "{tmp}/o"], {}, "--pid-gains paper contradicts --controller pid-retuned"),
     (["simulate", "--scenario", "spiral", "--out", ""], {}, "--out must name a folder"),
     (["simulate", "--scenario", "{tmp}/scenario.toml", "--out", "{tmp}/o"],
      {"scenario": ("m0 = 0.05", "m0 = 5")},
@@ -811,3 +815,16 @@ def test_10_sweep_specs_refuse_factors_that_overflow():
     with pytest.raises(glider.SweepSpecError, match=r"\[params_follow.m2\] must name a parameter"):
         parse_sweep_spec({"scenario": "spiral", "runs": 2, "params_rel_std": {"m1": 0.1},
                           "params_follow": {"m2": ["m1"]}})
+
+
+def test_10_names_and_paths_of_the_wrong_type_are_argument_errors():
+    from glider.batch import load_sweep_spec
+    from glider.experiment import load_run
+    from glider.mission import load_mission
+
+    for call, what in ((lambda v: glider.simulate(v), "scenario"), (glider.load_params, "vehicle"),
+                       (load_mission, "mission"), (load_sweep_spec, "sweep file"),
+                       (load_run, "run file")):
+        for value in (123, b"sawtooth", {}):
+            with pytest.raises(glider.GliderError, match=f"{what} must be a name or a file path"):
+                call(value)
