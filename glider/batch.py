@@ -657,10 +657,7 @@ def trajectory_step(every: float, dt: float, name: str = "trajectory_every") -> 
     if isinstance(every, bool) or not isinstance(every, (int, float)) or not math.isfinite(every):
         raise ArgumentError(f"{name} must be a number of seconds, got {every!r}")
     ratio = every / dt
-    if not math.isfinite(ratio):
-        raise ArgumentError(f"{name} must be a positive multiple of the control period "
-                            f"({dt:g} s), got {every!r}")
-    steps = int(round(ratio))
+    steps = int(round(ratio)) if math.isfinite(ratio) else 0   # 1e308 s over dt is inf
     if steps < 1 or not math.isclose(steps * dt, every, rel_tol=1e-9, abs_tol=1e-12):
         raise ArgumentError(f"{name} must be a positive multiple of the control period "
                             f"({dt:g} s), got {every!r}")

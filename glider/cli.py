@@ -193,14 +193,14 @@ def _check_controllers(args: argparse.Namespace) -> None:
     """``simulate --controller``: each loop once, and ``--law`` / ``--feedback`` only where a
     label does not name its own (``bc-exact+obs`` with ``--feedback state`` is a contradiction)."""
     from .loops import LoopSpec
+    from .simulate import _loop_of
 
     seen = {}
     for name in args.controller:
-        if name in ("bc", "pid"):
-            loop = LoopSpec(name, (args.law or "simplified") if name == "bc" else None,
-                            args.feedback or "state",
-                            (args.pid_gains or "paper") if name == "pid" else None)
-        else:
+        if name in ("bc", "pid"):               # as simulate resolves them
+            loop, _ = _loop_of(name, args.law or "simplified", args.feedback or "state",
+                               args.pid_gains or "paper")
+        else:                                   # a label: it names its own law, feedback, gains
             try:
                 loop = LoopSpec.from_label(name)
             except ValueError as exc:
@@ -345,12 +345,12 @@ def _cmd_tune(args: argparse.Namespace) -> int:
     from .tune import tune_pid, write_gains
 
     target = Path(args.write)              # checked before the optimisation, not after it
-    if not target.name or target.is_dir():
+    if target.is_dir():
         raise ArgumentError(f"--write {target} is a folder: give a TOML file")
-    above = next(p for p in (target, *target.parents) if p.exists() or p == Path(p.anchor or "."))
-    if above != target and not above.is_dir():
+    above = next(p for p in target.parents if p.exists())  # ends at "." or "/", which exist
+    if not above.is_dir():
         raise ArgumentError(f"--write {target} cannot be written: {above} is not a folder")
-    if not os.access(above if above != target else target.parent, os.W_OK):
+    if not os.access(above, os.W_OK):
         raise ArgumentError(f"--write {target} cannot be written: no permission")
     gains, report = tune_pid(args.scenario, params=load_params(args.params),
                              max_evaluations=args.evaluations, progress=not args.no_progress)

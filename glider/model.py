@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._checks import as_vector
+from ._checks import as_vector, number_problem
 from ._manifest import config_function, configuration, manifest
 from ._native import function
 from .errors import (
@@ -326,8 +326,7 @@ def steady_state(params: Params, u: np.ndarray, tol: float = 1e-12, max_iter: in
         raise ArgumentTypeError(f"params must be glider.Params, got {type(params).__name__}")
     names = params.input_names
     u = as_vector(u, len(names), "u")
-    if isinstance(tol, bool) or not isinstance(tol, (int, float, np.integer, np.floating)) \
-            or not 0 < tol <= 1e-6:
+    if number_problem(tol, positive=True) or not tol <= 1e-6:
         raise ArgumentError(f"tol must be a number in (0, 1e-6], got {tol!r}")
     if isinstance(max_iter, bool) or not isinstance(max_iter, (int, np.integer)) \
             or not 1 <= max_iter <= 10_000:

@@ -12,13 +12,13 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
-from ._checks import as_vector
+from ._checks import as_vector, number_problem
 from ._data import packaged_toml
 from ._manifest import NamedVector
 from ._native import function
-from .errors import ArgumentError, ArgumentTypeError, GainError
+from .errors import ArgumentError, GainError
 from .field import SensorTiming
-from .params import Params
+from .params import Params, paper_params
 
 
 @dataclass(frozen=True)
@@ -91,9 +91,7 @@ class SensorModel:
     def __post_init__(self) -> None:
         for name in ("angle_noise", "rate_noise", "depth_noise"):
             value = getattr(self, name)
-            if isinstance(value, (bool, np.bool_)) or not isinstance(
-                    value, (int, float, np.integer, np.floating)) or not (math.isfinite(value)
-                                                                          and value >= 0):
+            if number_problem(value, non_negative=True):
                 raise ArgumentError(f"SensorModel {name} must be a finite, non-negative standard "
                                     f"deviation, got {value!r}")
         object.__setattr__(self, "bias", as_vector(self.bias, 9, "SensorModel bias"))
@@ -149,10 +147,7 @@ class VelocityObserver:
     """
 
     def __init__(self, params: Params, gains: ObserverGains | None = None) -> None:
-        if not isinstance(params, Params) or params.configuration != "paper":
-            raise ArgumentTypeError(f"params must be glider.Params of the paper configuration "
-                                    f"(m0, rp1, delta), got "
-                                    f"{getattr(params, 'configuration', type(params).__name__)}")
+        paper_params(params)
         self.gains = (gains or ObserverGains.default()).validate()
         self.step_fn = function("glider_observer_step", p=params, obs_gains=self.gains)
         self.estimate_fn = function("glider_observer_estimate", obs_gains=self.gains)
@@ -172,8 +167,7 @@ class VelocityObserver:
         init_error : float
             The estimate starts at ``1 - init_error`` times the true velocity.
         """
-        if isinstance(init_error, (bool, np.bool_)) or not isinstance(
-                init_error, (int, float, np.integer, np.floating)) or not math.isfinite(init_error):
+        if number_problem(init_error):
             raise ArgumentError(f"init_error must be a finite number, got {init_error!r}")
         out = self.start_fn.evaluate(x=as_vector(x, 12, "x"), noise=as_vector(noise, 9, "noise"),
                                      init_error=float(init_error))

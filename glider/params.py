@@ -26,10 +26,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ._checks import check_path
+from ._checks import check_path, number_problem
 from ._data import packaged_path, packaged_toml, read_toml
 from ._manifest import NamedVector, manifest, vector
-from .errors import ArgumentError, ParameterError
+from .errors import ArgumentError, ArgumentTypeError, ParameterError
 
 DEFAULT_VEHICLE = "default"
 """The packaged stand-in gliding robotic fish."""
@@ -185,21 +185,32 @@ class Params(NamedVector):
         unknown = sorted(set(changes) - set(names))
         if unknown:
             raise ArgumentError(f"vehicle {self.name!r} has no parameter {unknown[0]!r}")
-        group = "paper" if manifest()["configurations"][self.configuration]["mass"] == "totals" \
-            else "bodies"
+        mass = manifest()["configurations"][self.configuration]["mass"]
         for key, value in changes.items():
-            if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer,
-                                                                             np.floating)):
-                raise ArgumentError(f"{key} must be a number, got {value!r}")
-            if not math.isfinite(value):
-                raise ArgumentError(f"{key} must be finite, got {value!r}")
-            if key in POSITIVE[group] and value <= 0:
-                raise ArgumentError(f"{key} must be positive, got {value!r}")
-            if key in NON_NEGATIVE[group] and value < 0:
-                raise ArgumentError(f"{key} must be non-negative, got {value!r}")
+            problem = _value_problem(mass, key, value)
+            if problem:
+                raise ArgumentError(f"{key} {problem}")
         values = tuple((k, float(changes.get(k, v))) for k, v in self.values)
         return Params(self.configuration, values, self.limits, self.source, self.name,
                       self.published, self.actuators, self.energy)
+
+
+def _value_problem(mass: str, key: str, value: object) -> str | None:
+    """Why ``value`` cannot be parameter ``key`` of a vehicle whose masses are ``mass`` (the
+    configuration's "totals" or "bodies"): not a finite number, or of the wrong sign
+    (:data:`POSITIVE`, :data:`NON_NEGATIVE`); None if it can."""
+    group = "paper" if mass == "totals" else "bodies"
+    return number_problem(value, positive=key in POSITIVE[group], non_negative=key in NON_NEGATIVE[group])
+
+
+def paper_params(params: object) -> Params:
+    """``params`` if it is a vehicle of the paper configuration (m0, rp1, delta), else
+    :class:`ArgumentTypeError` (the PID and the observer are generated for it alone)."""
+    if not isinstance(params, Params) or params.configuration != "paper":
+        raise ArgumentTypeError(f"params must be glider.Params of the paper configuration "
+                                f"(m0, rp1, delta), got "
+                                f"{getattr(params, 'configuration', type(params).__name__)}")
+    return params
 
 
 def _entry_number(path: Path, key: str, entry: object, field_name: str) -> float:
@@ -288,12 +299,10 @@ def parse_params(data: dict, path: Path | str = "<memory>", name: str = "") -> P
         for coefficient, dimensional in COEFFICIENT_NAMES.items():
             raw[dimensional] = scale * raw.pop(coefficient)
     group = "paper" if mass == "totals" else "bodies"
-    for key in POSITIVE[group]:
-        if key in raw and raw[key] <= 0:
-            raise ParameterError(path, f"parameters.{key}", f"must be positive, got {raw[key]}")
-    for key in NON_NEGATIVE[group]:
-        if key in raw and raw[key] < 0:
-            raise ParameterError(path, f"parameters.{key}", f"must be non-negative, got {raw[key]}")
+    for key in (*POSITIVE[group], *NON_NEGATIVE[group]):
+        problem = _value_problem(mass, key, raw[key]) if key in raw else None
+        if problem:
+            raise ParameterError(path, f"parameters.{key}", problem)
 
     inputs = vector(info["inputs"])
     limits_table = data["limits"]

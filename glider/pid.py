@@ -20,8 +20,8 @@ from ._data import packaged_path, packaged_toml, read_toml
 from ._manifest import NamedVector, vector
 from ._native import function
 from .control import BacksteppingGains, ControlOutput, ReferencePoint, resolve_gains
-from .errors import ArgumentError, ArgumentTypeError, GainFileError
-from .params import Params
+from .errors import ArgumentError, GainFileError
+from .params import Params, paper_params
 
 CHANNELS = ("z_e", "xi", "psi_e")
 """The error driving each input, in input order [m0, rp1, delta] (the gain file's tables)."""
@@ -152,10 +152,7 @@ class PIDController:
 
     def __init__(self, params: Params, gains: PIDGains | str | None = None,
                  error_gains: BacksteppingGains | Mapping[str, float] | None = None) -> None:
-        if not isinstance(params, Params) or params.configuration != "paper":
-            raise ArgumentTypeError(f"params must be glider.Params of the paper configuration "
-                                    f"(m0, rp1, delta), got "
-                                    f"{getattr(params, 'configuration', type(params).__name__)}")
+        paper_params(params)
         self.params = params
         self.gains = gains if isinstance(gains, PIDGains) else PIDGains.load(gains or "paper")
         self.error_gains = resolve_gains(error_gains)

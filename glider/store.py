@@ -411,7 +411,7 @@ def _check_complete_cases(data, store: Path, record: dict) -> None:
     """:class:`StoreError` if a case its batch marks done reads as missing: its inputs, its
     ``diverged`` flag or, where it did not diverge, its final planar error NaN (a chunk file
     that was lost reads as NaN)."""
-    done = np.repeat(np.asarray(data["batch_done"].values) != 0, record["batch_size"])[:record["runs"]]
+    done = done_cases(data)
     checks = []
     if "inputs" in data:
         checks.append(("inputs", np.isnan(np.asarray(data["inputs"].values)).any(axis=1)))
