@@ -205,7 +205,13 @@ def _value_problem(mass: str, key: str, value: object) -> str | None:
 
 def paper_params(params: object) -> Params:
     """``params`` if it is a vehicle of the paper configuration (m0, rp1, delta), else
-    :class:`ArgumentTypeError` (the PID and the observer are generated for it alone)."""
+    :class:`ArgumentTypeError` (the PID and the observer are generated for it alone).
+
+    Parameters
+    ----------
+    params : object
+        What the caller gave.
+    """
     if not isinstance(params, Params) or params.configuration != "paper":
         raise ArgumentTypeError(f"params must be glider.Params of the paper configuration "
                                 f"(m0, rp1, delta), got "
