@@ -1,7 +1,5 @@
 """``python -m glider`` is the ``glider`` command."""
 
-import sys
+from .cli import run
 
-from .cli import main
-
-sys.exit(main())
+run()

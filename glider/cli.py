@@ -684,7 +684,14 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _terminate(signum, frame):
+_received: list[int] = []
+"""The signal that interrupted the last :func:`main` (SIGINT or SIGTERM), for :func:`run`."""
+
+
+def _interrupt(signum, frame):
+    """Ctrl-C and SIGTERM both unwind as a KeyboardInterrupt (atomic files, the journal); the
+    signal is remembered so that the process can end by it (:func:`run`)."""
+    _received[:] = [signum]
     raise KeyboardInterrupt
 
 
@@ -723,10 +730,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     argv : sequence of str, optional
         Arguments (default: ``sys.argv[1:]``).
     """
-    args = build_parser().parse_args(argv)
-    args.command = _command(argv)
-    previous = signal.signal(signal.SIGTERM, _terminate)  # unwind (atomic files) like Ctrl-C
+    _received.clear()
+    previous = {s: signal.signal(s, _interrupt) for s in (signal.SIGINT, signal.SIGTERM)}
+    args = None                         # an interrupt while the arguments are parsed has none
     try:
+        args = build_parser().parse_args(argv)
+        args.command = _command(argv)
         return args.func(args)
     except KeyboardInterrupt:
         if getattr(args, "debug", False):
@@ -748,8 +757,26 @@ def main(argv: Sequence[str] | None = None) -> int:
               "traceback, and please report it)", file=sys.stderr)
         return EXIT_FAILURE
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+
+
+def run() -> None:
+    """The ``glider`` command as a process (the console script and ``python -m glider``): exit
+    with :func:`main`'s status, except after Ctrl-C or SIGTERM, where the one line is said and the
+    process then ends by that signal, as a shell expects of an interrupted program (its status is
+    130 or 143 there; a parent in Python sees -2 or -15). Python ends that way after an uncaught
+    KeyboardInterrupt too, and did so, unasked, after some caught ones: an interrupt that
+    reached an ``eval`` inside an import (``collections.namedtuple``) left CPython 3.11's
+    flag set, and the process ended by SIGINT although ``main`` had returned 130."""
+    status = main()
+    if status == EXIT_INTERRUPTED and _received:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        signal.signal(_received[0], signal.SIG_DFL)
+        signal.raise_signal(_received[0])
+    sys.exit(status)
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run()

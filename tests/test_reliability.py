@@ -86,8 +86,9 @@ def _complete_files(folder: Path) -> list[Path]:
 
 @pytest.mark.parametrize("delay", [1.0, 2.2, 3.4])
 def test_1_interrupted_run_leaves_no_partial_file_and_says_so(tmp_path, delay):
-    """SIGINT at several moments of `glider run`: exit 130 with one line, every final-named file
-    whole, no manifest, the journal present (the folder is marked incomplete)."""
+    """SIGINT at several moments of `glider run`: one line, then the process ends by SIGINT (the
+    shell's status 130), every final-named file whole, no manifest, the journal present (the
+    folder is marked incomplete)."""
     out = tmp_path / "out"
     proc = _glider("run", "--scenario", "spiral", "arbitrary", "--out", str(out), "--no-progress")
     time.sleep(delay)
@@ -95,9 +96,10 @@ def test_1_interrupted_run_leaves_no_partial_file_and_says_so(tmp_path, delay):
     stdout, stderr = proc.communicate(timeout=120)
     if proc.returncode == 0:
         pytest.skip("the run finished before the signal")
-    assert proc.returncode == 130, stderr
+    assert proc.returncode == -signal.SIGINT, stderr
     if not (out / JOURNAL).is_file():     # a loaded machine: the signal came before the folder opened
-        assert stderr.strip().splitlines() == [f"glider: interrupted before anything was written to {out}"]
+        assert stderr.strip().splitlines() in ([f"glider: interrupted before anything was written to {out}"],
+                                               ["glider: interrupted"])    # (while parsing the arguments)
         assert not out.exists() or not _complete_files(out)
         return
     assert stderr.strip().splitlines() == [f"glider: interrupted; {out} is incomplete (see {JOURNAL} there)"]
@@ -105,6 +107,25 @@ def test_1_interrupted_run_leaves_no_partial_file_and_says_so(tmp_path, delay):
     assert not (out / RUN_MANIFEST).exists()
     with pytest.raises(glider.GliderError, match="no finished glider run"):
         verify(out)
+
+
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_1_the_process_ends_by_the_signal_that_interrupted_it(tmp_path, signum):
+    """The `glider` process says its one line and then ends by the signal it got, SIGINT or
+    SIGTERM, also where the interrupt reached an ``eval`` inside an import (what
+    ``collections.namedtuple`` does while matplotlib loads). There CPython 3.11 set a flag that
+    ended the process by SIGINT after `main` had returned 130, whatever the signal (seen as a rare
+    failure of the test above); here the signal is raised inside an ``eval`` on purpose."""
+    out = tmp_path / "out"
+    (tmp_path / "interrupted.py").write_text(   # run with -m, as `python -m glider` is (not -c)
+        "import sys, glider.cli as cli\n"
+        f"cli._cmd_run = lambda args: eval('__import__(\"signal\").raise_signal({int(signum)})')\n"
+        f"sys.argv = ['glider', 'run', '--out', {str(out)!r}]\n"
+        "cli.run()\n")
+    proc = subprocess.run([sys.executable, "-m", "interrupted"], cwd=tmp_path, capture_output=True,
+                          text=True, preexec_fn=_default_sigint, timeout=120)
+    assert proc.returncode == -signum, proc.stderr
+    assert proc.stderr.strip().splitlines() == [f"glider: interrupted before anything was written to {out}"]
 
 
 def test_1_the_interrupt_line_says_whether_the_folder_was_opened(tmp_path, capsys):
@@ -120,6 +141,8 @@ def test_1_the_interrupt_line_says_whether_the_folder_was_opened(tmp_path, capsy
         assert capsys.readouterr().err == f"glider: interrupted before anything was written to {out}\n"
     out.mkdir()
     (out / JOURNAL).write_text("{}")
+    _say_interrupted(None)                                  # the arguments not parsed yet
+    assert capsys.readouterr().err == "glider: interrupted\n"
     _say_interrupted(SimpleNamespace(out=str(out), command_name="sweep"))
     assert capsys.readouterr().err == (f"glider: interrupted; {out} is incomplete (see {JOURNAL} there); "
                                        "rerun with --resume to compute only what is missing\n")
@@ -178,7 +201,7 @@ def test_1_rerun_never_leaves_an_earlier_runs_files_looking_current(tmp_path):
     time.sleep(0.5)
     proc.send_signal(signal.SIGINT)
     proc.communicate(timeout=120)
-    assert proc.returncode == 130
+    assert proc.returncode == -signal.SIGINT
     journal = json.loads((out / JOURNAL).read_text())
     assert str(heavy) in journal["command"]
     present = {str(p.relative_to(out)) for p in _complete_files(out)} - {JOURNAL}
