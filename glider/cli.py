@@ -4,7 +4,8 @@ for the robot).
 
 It answers like a tool: a user's mistake prints one line, ``glider: error: ...``, and exits 2
 (usage: bad arguments, files, ``--out``); a failure (a run that diverged, no steady state) exits
-1; an interruption exits 130 and says the output folder is incomplete. ``--debug`` shows the
+1; an interruption (Ctrl-C, SIGTERM) says the output folder is incomplete, and :func:`main`
+returns 130 while the process ends by the signal (:func:`run`). ``--debug`` shows the
 traceback instead. ``--out`` is checked and locked before any work (:mod:`glider.outputs`).
 """
 
