@@ -17,6 +17,7 @@ import math
 import os
 import signal
 import sys
+import warnings
 from collections import namedtuple
 from collections.abc import Sequence
 from pathlib import Path
@@ -29,6 +30,7 @@ from .errors import (
     DataFileError,
     GainError,
     GliderError,
+    GliderWarning,
     MissingExtraError,
     OutputBusyError,
     StoreError,
@@ -723,6 +725,17 @@ def _say_interrupted(args) -> int:
     return EXIT_INTERRUPTED
 
 
+def _one_line_warnings(fallback):
+    """A ``warnings.showwarning`` that says the package's warnings in one line each, as the
+    command line says its errors, and hands the others to ``fallback``."""
+    def show(message, category, filename, lineno, file=None, line=None):
+        if issubclass(category, GliderWarning):
+            print(f"glider: warning: {message}", file=sys.stderr)
+        else:
+            fallback(message, category, filename, lineno, file, line)
+    return show
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line.
 
@@ -734,6 +747,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     _received.clear()
     previous = {s: signal.signal(s, _interrupt) for s in (signal.SIGINT, signal.SIGTERM)}
     args = None                         # an interrupt while the arguments are parsed has none
+    shown = warnings.showwarning
+    warnings.showwarning = _one_line_warnings(shown)
     try:
         args = build_parser().parse_args(argv)
         args.command = _command(argv)
@@ -758,6 +773,7 @@ def main(argv: Sequence[str] | None = None) -> int:
               "traceback, and please report it)", file=sys.stderr)
         return EXIT_FAILURE
     finally:
+        warnings.showwarning = shown
         for s, handler in previous.items():
             signal.signal(s, handler)
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import os
+import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 
@@ -19,7 +20,7 @@ from ._checks import as_vector
 from ._manifest import configuration, layout_sizes, loop_variant, vector
 from ._native import function
 from .control import BacksteppingGains, Controller, RobustGains, resolve_gains, resolve_robust_gains
-from .errors import ArgumentError, ArgumentTypeError, ScenarioError
+from .errors import ArgumentError, ArgumentTypeError, GliderWarning, ScenarioError
 from .field import Actuators, Current, SensorTiming, resolve_actuators, resolve_current
 from .loops import LoopSpec, feedback_suffix, variant_on
 from .observer import ObserverGains, SensorModel
@@ -430,6 +431,9 @@ def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions
                             f"({', '.join(scen.input_names)}); vehicle {params.name} has "
                             f"({', '.join(params.input_names)})")
     _check_schedule(scen, params)
+    if scen.vehicle and scen.vehicle != params.name:
+        warnings.warn(f"{scen.source}: vehicle: scenario {scen.name} is made for vehicle "
+                      f"{scen.vehicle}, flown on {params.name}", GliderWarning, stacklevel=2)
     if o.plant_params is not None and o.plant_params.configuration != params.configuration:
         raise ArgumentError(f"plant_params is a {o.plant_params.configuration} vehicle, params a "
                             f"{params.configuration} one")

@@ -108,7 +108,8 @@ class Scenario:
         The inputs the segments schedule, in the vehicle's order (the paper's m0, rp1, delta; or
         another configuration's).
     vehicle : str
-        The vehicle the scenario is made for ("" for any vehicle with its inputs).
+        The vehicle the scenario is made for ("" for any vehicle with its inputs); flown on
+        another, a run warns (:class:`~glider.GliderWarning`).
     current : Current or None
         The scenario's ``[current]`` (None: still water unless the run gives one).
     sensor_timing : SensorTiming or None

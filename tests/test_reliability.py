@@ -851,3 +851,24 @@ def test_10_names_and_paths_of_the_wrong_type_are_argument_errors():
         for value in (123, b"sawtooth", {}):
             with pytest.raises(glider.GliderError, match=f"{what} must be a name or a file path"):
                 call(value)
+
+
+# 11. Left alone by the reviews, mended later ------------------------------------------------------
+
+def test_11_a_scenario_made_for_another_vehicle_is_flown_with_a_warning(tmp_path, capsys):
+    """A scenario whose `vehicle` key names another vehicle than the one flown (ROGUE's sawtooth
+    on the Slocum-like glider: the same inputs, within its limits, its m0 saturated nearly
+    throughout) runs, with a GliderWarning naming the file, the key and both vehicles; the command
+    line says it in one line. The scenario's own vehicle flies it without one."""
+    slocum = glider.load_params("slocum-like")
+    with pytest.warns(glider.GliderWarning, match=r"rogue-sawtooth.toml: vehicle: scenario "
+                      r"rogue-sawtooth is made for vehicle rogue, flown on slocum-like"):
+        glider.simulate("rogue-sawtooth", "bc-vertical", params=slocum, duration=2.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", glider.GliderWarning)
+        glider.simulate("rogue-sawtooth", "bc-vertical", params=glider.load_params("rogue"), duration=2.0)
+    assert cli_main(["simulate", "--scenario", "rogue-sawtooth", "--vehicle", "slocum-like",
+                     "--controller", "bc-vertical", "--duration", "2", "--no-progress",
+                     "--out", str(tmp_path / "out")]) == 0
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("glider: warning: ") and "flown on slocum-like" in err[0], err
