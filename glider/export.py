@@ -423,11 +423,16 @@ def _runs(params: Params, law: str, gains, obs_gains, pid_gains, robust_gains, d
     from .loops import LoopSpec
     from .prepare import RunOptions, prepare
     from .results import SimulationResult
-    from .scenario import packaged_scenarios
+    from .scenario import load_scenario, packaged_scenarios
 
     scenarios = packaged_scenarios(params)
     if not scenarios:
         raise ArgumentError(f"--vehicle {params.name}: no packaged scenario fits its inputs")
+    shortest = min(load_scenario(name).duration for name in scenarios)
+    if SEQUENCE_PERIODS * dt > shortest:
+        raise ArgumentError(f"dt = {dt:g} s: the golden sequences hold {SEQUENCE_PERIODS} control "
+                            f"periods of the golden scenarios, the shortest {shortest:g} s long (dt "
+                            f"at most {shortest / SEQUENCE_PERIODS:g} s)")
     runs = {}
     for loop in (LoopSpec("bc", law, "observer"), LoopSpec("pid", None, "observer", pid_gains.name)):
         pid = loop.controller == "pid"
@@ -437,6 +442,9 @@ def _runs(params: Params, law: str, gains, obs_gains, pid_gains, robust_gains, d
                 pid_gains=pid_gains if pid else None,
                 robust_gains=robust_gains if not pid and law == "robust" else None))
             result = SimulationResult.from_records(setup, *engines.run(setup))
+            if result.status != "ok":      # the golden vectors are cut from whole runs
+                raise ArgumentError(f"dt = {dt:g} s: the closed loop {loop.label} diverges on the "
+                                    f"golden scenario {name}: {result.message}")
             runs[loop.controller, name] = (result, setup)
     return scenarios, runs
 

@@ -872,3 +872,20 @@ def test_11_a_scenario_made_for_another_vehicle_is_flown_with_a_warning(tmp_path
                      "--out", str(tmp_path / "out")]) == 0
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("glider: warning: ") and "flown on slocum-like" in err[0], err
+
+
+def test_11_export_refuses_a_control_period_its_golden_runs_cannot_hold(tmp_path):
+    """`export c --dt` too long for the golden sequences (150 periods of 300 s scenarios) says
+    so, and one at which the closed loop diverges names the loop and the scenario; both reached an
+    internal error (a sample larger than the diverged run) or spoke of a duration not asked for.
+    Nothing is written."""
+    from glider.export import export_c
+
+    for dt, match in ((1e300, r"dt = 1e\+300 s: the golden sequences hold 150 control periods .* "
+                              r"\(dt at most 2 s\)"),
+                      (2.5, r"dt at most 2 s"),
+                      (0.5, r"dt = 0.5 s: the closed loop bc-exact\+obs diverges on the golden "
+                            r"scenario \w+: stopped at t = ")):
+        with pytest.raises(glider.ArgumentError, match=match):
+            export_c(tmp_path / "lib", law="exact", dt=dt)
+        assert not (tmp_path / "lib").exists()
