@@ -42,10 +42,13 @@ def _loop_of(controller, law: str, feedback: str, pid_gains) -> tuple[LoopSpec |
         if controller == "pid":
             return LoopSpec("pid", None, feedback, gain_set), {}
         return LoopSpec.from_label(controller), {}
+    if isinstance(controller, type):      # a class has reset and step too, unbound
+        raise ArgumentTypeError(f"controller must be a Controller object, got the class "
+                                f"{controller.__name__} (make one: {controller.__name__}(...))")
     if isinstance(controller, Controller):
         return None, {}
     raise ArgumentTypeError(f"controller must be 'bc', 'pid', a loop label, a LoopSpec or a Controller "
-                    f"object, got {type(controller).__name__}")
+                            f"object, got {type(controller).__name__}")
 
 
 def simulate(

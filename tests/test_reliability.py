@@ -889,3 +889,13 @@ def test_11_export_refuses_a_control_period_its_golden_runs_cannot_hold(tmp_path
         with pytest.raises(glider.ArgumentError, match=match):
             export_c(tmp_path / "lib", law="exact", dt=dt)
         assert not (tmp_path / "lib").exists()
+
+
+def test_11_a_controller_class_for_an_instance_is_an_argument_error():
+    """A controller class where an object is expected (its reset and step are unbound) is refused
+    by name; it raised a TypeError from inside the engine."""
+    from glider.errors import ArgumentTypeError
+
+    for cls in (glider.BacksteppingController, glider.PIDController):
+        with pytest.raises(ArgumentTypeError, match=f"got the class {cls.__name__}"):
+            glider.simulate("spiral", cls, duration=1.0)
