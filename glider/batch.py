@@ -49,7 +49,7 @@ from ._data import read_toml
 from ._manifest import manifest, vector
 from .control import RobustGains, resolve_robust_gains
 from .engines import layout_of, run_rollout
-from .errors import ArgumentError, DataFileError, GainError, GliderError, SweepSpecError
+from .errors import ArgumentError, ArgumentTypeError, DataFileError, GainError, GliderError, SweepSpecError
 from .field import Actuators, Current
 from .loops import LoopSpec
 from .metrics import TRANSIENT, total_variation_per_s, tracking_summary
@@ -137,6 +137,9 @@ def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
     def fail(key, problem):
         raise SweepSpecError(where, key, problem)
 
+    if not isinstance(data, dict):
+        raise ArgumentTypeError(f"data must be a table (dict) of sweep fields, got "
+                                f"{type(data).__name__}")
     for key in sorted(set(data) - SPEC_FIELDS):
         fail(key, f"unknown field (allowed: {sorted(SPEC_FIELDS)})")
     for key in ("scenario", "runs"):

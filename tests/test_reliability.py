@@ -891,6 +891,15 @@ def test_11_export_refuses_a_control_period_its_golden_runs_cannot_hold(tmp_path
         assert not (tmp_path / "lib").exists()
 
 
+def test_11_a_sweep_spec_that_is_not_a_table_is_an_argument_error():
+    from glider.batch import parse_sweep_spec
+    from glider.errors import ArgumentTypeError
+
+    for data in ([1], "spiral", None):
+        with pytest.raises(ArgumentTypeError, match="data must be a table"):
+            parse_sweep_spec(data)
+
+
 def test_11_a_controller_class_for_an_instance_is_an_argument_error():
     """A controller class where an object is expected (its reset and step are unbound) is refused
     by name; it raised a TypeError from inside the engine."""
