@@ -138,7 +138,7 @@ def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
         raise SweepSpecError(where, key, problem)
 
     if not isinstance(data, dict):
-        raise ArgumentTypeError(f"data must be a table (dict) of sweep fields, got "
+        raise ArgumentTypeError(f"{where}: a sweep spec must be a table (dict) of fields, got "
                                 f"{type(data).__name__}")
     for key in sorted(set(data) - SPEC_FIELDS):
         fail(key, f"unknown field (allowed: {sorted(SPEC_FIELDS)})")

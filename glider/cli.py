@@ -12,11 +12,14 @@ traceback instead. ``--out`` is checked and locked before any work (:mod:`glider
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import math
 import os
 import signal
 import sys
+import threading
+import traceback
 import warnings
 from collections import namedtuple
 from collections.abc import Sequence
@@ -726,14 +729,31 @@ def _say_interrupted(args) -> int:
 
 
 def _one_line_warnings(fallback):
-    """A ``warnings.showwarning`` that says the package's warnings in one line each, as the
-    command line says its errors, and hands the others to ``fallback``."""
-    def show(message, category, filename, lineno, file=None, line=None):
+    """A ``warnings.formatwarning`` that gives the package's warnings one line each, as the
+    command line says its errors, and hands the others to ``fallback``. Formatting, not showing:
+    ``warnings.catch_warnings(record=True)`` and pytest still record them."""
+    def format_warning(message, category, filename, lineno, line=None):
         if issubclass(category, GliderWarning):
-            print(f"glider: warning: {message}", file=sys.stderr)
-        else:
-            fallback(message, category, filename, lineno, file, line)
-    return show
+            return f"glider: warning: {message}\n"
+        return fallback(message, category, filename, lineno, line)
+    return format_warning
+
+
+@contextlib.contextmanager
+def _interrupts_unwind():
+    """Ctrl-C and SIGTERM raise KeyboardInterrupt inside the block and are remembered
+    (:func:`_interrupt`); a signal the process inherited as ignored stays ignored, and off the
+    main thread (where Python allows no handlers) nothing changes."""
+    previous = {}
+    try:
+        if threading.current_thread() is threading.main_thread():
+            for s in (signal.SIGINT, signal.SIGTERM):
+                if signal.getsignal(s) is not signal.SIG_IGN:
+                    previous[s] = signal.signal(s, _interrupt)
+        yield
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -745,14 +765,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         Arguments (default: ``sys.argv[1:]``).
     """
     _received.clear()
-    previous = {s: signal.signal(s, _interrupt) for s in (signal.SIGINT, signal.SIGTERM)}
     args = None                         # an interrupt while the arguments are parsed has none
-    shown = warnings.showwarning
-    warnings.showwarning = _one_line_warnings(shown)
+    formatted = warnings.formatwarning
     try:
-        args = build_parser().parse_args(argv)
-        args.command = _command(argv)
-        return args.func(args)
+        with _interrupts_unwind():
+            warnings.formatwarning = _one_line_warnings(formatted)
+            args = build_parser().parse_args(argv)
+            args.command = _command(argv)
+            return args.func(args)
     except KeyboardInterrupt:
         if getattr(args, "debug", False):
             raise
@@ -773,9 +793,7 @@ def main(argv: Sequence[str] | None = None) -> int:
               "traceback, and please report it)", file=sys.stderr)
         return EXIT_FAILURE
     finally:
-        warnings.showwarning = shown
-        for s, handler in previous.items():
-            signal.signal(s, handler)
+        warnings.formatwarning = formatted
 
 
 def run() -> None:
@@ -786,8 +804,16 @@ def run() -> None:
     KeyboardInterrupt too, and did so, unasked, after some caught ones: an interrupt that
     reached an ``eval`` inside an import (``collections.namedtuple``) left CPython 3.11's
     flag set, and the process ended by SIGINT although ``main`` had returned 130."""
-    status = main()
+    try:
+        status = main()
+    except KeyboardInterrupt:           # --debug: the traceback, then the signal as without it
+        if not _received:
+            raise
+        traceback.print_exc()
+        status = EXIT_INTERRUPTED
     if status == EXIT_INTERRUPTED and _received:
+        # Ends the process at once, without Python's shutdown: every output is closed by now (the
+        # commands unwind their files, locks and Dask clients on the interrupt).
         sys.stdout.flush()
         sys.stderr.flush()
         signal.signal(_received[0], signal.SIG_DFL)

@@ -430,7 +430,7 @@ def _runs(params: Params, law: str, gains, obs_gains, pid_gains, robust_gains, d
         raise ArgumentError(f"--vehicle {params.name}: no packaged scenario fits its inputs")
     shortest = min(load_scenario(name).duration for name in scenarios)
     if SEQUENCE_PERIODS * dt > shortest:
-        raise ArgumentError(f"dt = {dt:g} s: the golden sequences hold {SEQUENCE_PERIODS} control "
+        raise ArgumentError(f"--dt {dt:g}: the golden sequences hold {SEQUENCE_PERIODS} control "
                             f"periods of the golden scenarios, the shortest {shortest:g} s long (dt "
                             f"at most {shortest / SEQUENCE_PERIODS:g} s)")
     runs = {}
@@ -443,7 +443,7 @@ def _runs(params: Params, law: str, gains, obs_gains, pid_gains, robust_gains, d
                 robust_gains=robust_gains if not pid and law == "robust" else None))
             result = SimulationResult.from_records(setup, *engines.run(setup))
             if result.status != "ok":      # the golden vectors are cut from whole runs
-                raise ArgumentError(f"dt = {dt:g} s: the closed loop {loop.label} diverges on the "
+                raise ArgumentError(f"--dt {dt:g}: the closed loop {loop.label} diverges on the "
                                     f"golden scenario {name}: {result.message}")
             runs[loop.controller, name] = (result, setup)
     return scenarios, runs

@@ -43,8 +43,8 @@ def _loop_of(controller, law: str, feedback: str, pid_gains) -> tuple[LoopSpec |
             return LoopSpec("pid", None, feedback, gain_set), {}
         return LoopSpec.from_label(controller), {}
     if isinstance(controller, type):      # a class has reset and step too, unbound
-        raise ArgumentTypeError(f"controller must be a Controller object, got the class "
-                                f"{controller.__name__} (make one: {controller.__name__}(...))")
+        raise ArgumentTypeError(f"controller must be a Controller object (an instance), got the "
+                                f"class {controller.__name__}")
     if isinstance(controller, Controller):
         return None, {}
     raise ArgumentTypeError(f"controller must be 'bc', 'pid', a loop label, a LoopSpec or a Controller "

@@ -96,6 +96,9 @@ def test_1_interrupted_run_leaves_no_partial_file_and_says_so(tmp_path, delay):
     stdout, stderr = proc.communicate(timeout=120)
     if proc.returncode == 0:
         pytest.skip("the run finished before the signal")
+    if stderr.rstrip().endswith("KeyboardInterrupt") and ", in main\n" not in stderr:
+        pytest.skip("a loaded machine: the signal came while Python imported the package, before "
+                    "`main` (Python's own traceback; the README says so)")
     assert proc.returncode == -signal.SIGINT, stderr
     if not (out / JOURNAL).is_file():     # a loaded machine: the signal came before the folder opened
         assert stderr.strip().splitlines() in ([f"glider: interrupted before anything was written to {out}"],
@@ -109,17 +112,21 @@ def test_1_interrupted_run_leaves_no_partial_file_and_says_so(tmp_path, delay):
         verify(out)
 
 
-@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
-def test_1_the_process_ends_by_the_signal_that_interrupted_it(tmp_path, signum):
+@pytest.mark.parametrize("signum, inside", [(signal.SIGINT, "eval"), (signal.SIGTERM, "eval"),
+                                            (signal.SIGINT, "call")])
+def test_1_the_process_ends_by_the_signal_that_interrupted_it(tmp_path, signum, inside):
     """The `glider` process says its one line and then ends by the signal it got, SIGINT or
     SIGTERM, also where the interrupt reached an ``eval`` inside an import (what
     ``collections.namedtuple`` does while matplotlib loads). There CPython 3.11 set a flag that
     ended the process by SIGINT after `main` had returned 130, whatever the signal (seen as a rare
-    failure of the test above); here the signal is raised inside an ``eval`` on purpose."""
+    failure of the test above); here the signal is raised inside an ``eval`` on purpose (and,
+    for SIGINT, outside one too, where the process used to exit 130)."""
     out = tmp_path / "out"
+    raised = f"__import__('signal').raise_signal({int(signum)})"
+    command = f'eval("{raised}")' if inside == "eval" else raised
     (tmp_path / "interrupted.py").write_text(   # run with -m, as `python -m glider` is (not -c)
         "import sys, glider.cli as cli\n"
-        f"cli._cmd_run = lambda args: eval('__import__(\"signal\").raise_signal({int(signum)})')\n"
+        f"cli._cmd_run = lambda args: {command}\n"
         f"sys.argv = ['glider', 'run', '--out', {str(out)!r}]\n"
         "cli.run()\n")
     proc = subprocess.run([sys.executable, "-m", "interrupted"], cwd=tmp_path, capture_output=True,
@@ -855,7 +862,7 @@ def test_10_names_and_paths_of_the_wrong_type_are_argument_errors():
 
 # 11. Left alone by the reviews, mended later ------------------------------------------------------
 
-def test_11_a_scenario_made_for_another_vehicle_is_flown_with_a_warning(tmp_path, capsys):
+def test_11_a_scenario_made_for_another_vehicle_is_flown_with_a_warning(tmp_path):
     """A scenario whose `vehicle` key names another vehicle than the one flown (ROGUE's sawtooth
     on the Slocum-like glider: the same inputs, within its limits, its m0 saturated nearly
     throughout) runs, with a GliderWarning naming the file, the key and both vehicles; the command
@@ -867,10 +874,18 @@ def test_11_a_scenario_made_for_another_vehicle_is_flown_with_a_warning(tmp_path
     with warnings.catch_warnings():
         warnings.simplefilter("error", glider.GliderWarning)
         glider.simulate("rogue-sawtooth", "bc-vertical", params=glider.load_params("rogue"), duration=2.0)
-    assert cli_main(["simulate", "--scenario", "rogue-sawtooth", "--vehicle", "slocum-like",
-                     "--controller", "bc-vertical", "--duration", "2", "--no-progress",
-                     "--out", str(tmp_path / "out")]) == 0
-    err = capsys.readouterr().err.strip().splitlines()
+    with warnings.catch_warnings(record=True) as caught:      # the command line records it too
+        warnings.simplefilter("always")
+        assert cli_main(["simulate", "--scenario", "rogue-sawtooth", "--vehicle", "slocum-like",
+                         "--controller", "bc-vertical", "--duration", "2", "--no-progress",
+                         "--out", str(tmp_path / "a")]) == 0
+    assert [w.category for w in caught] == [glider.GliderWarning]
+    proc = _glider("simulate", "--scenario", "rogue-sawtooth", "--vehicle", "slocum-like",
+                   "--controller", "bc-vertical", "--duration", "2", "--no-progress",
+                   "--out", str(tmp_path / "b"))
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 0, err
+    err = err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("glider: warning: ") and "flown on slocum-like" in err[0], err
 
 
@@ -881,10 +896,10 @@ def test_11_export_refuses_a_control_period_its_golden_runs_cannot_hold(tmp_path
     Nothing is written."""
     from glider.export import export_c
 
-    for dt, match in ((1e300, r"dt = 1e\+300 s: the golden sequences hold 150 control periods .* "
+    for dt, match in ((1e300, r"--dt 1e\+300: the golden sequences hold 150 control periods .* "
                               r"\(dt at most 2 s\)"),
                       (2.5, r"dt at most 2 s"),
-                      (0.5, r"dt = 0.5 s: the closed loop bc-exact\+obs diverges on the golden "
+                      (0.5, r"--dt 0.5: the closed loop bc-exact\+obs diverges on the golden "
                             r"scenario \w+: stopped at t = ")):
         with pytest.raises(glider.ArgumentError, match=match):
             export_c(tmp_path / "lib", law="exact", dt=dt)
@@ -896,7 +911,7 @@ def test_11_a_sweep_spec_that_is_not_a_table_is_an_argument_error():
     from glider.errors import ArgumentTypeError
 
     for data in ([1], "spiral", None):
-        with pytest.raises(ArgumentTypeError, match="data must be a table"):
+        with pytest.raises(ArgumentTypeError, match="<memory>: a sweep spec must be a table"):
             parse_sweep_spec(data)
 
 
@@ -908,3 +923,29 @@ def test_11_a_controller_class_for_an_instance_is_an_argument_error():
     for cls in (glider.BacksteppingController, glider.PIDController):
         with pytest.raises(ArgumentTypeError, match=f"got the class {cls.__name__}"):
             glider.simulate("spiral", cls, duration=1.0)
+
+
+def test_11_main_keeps_an_ignored_sigint_and_runs_off_the_main_thread(monkeypatch):
+    """`main` installs its interrupt handlers only where a signal is not ignored (a background
+    job's SIGINT stays ignored) and only on the main thread (off it Python allows none: `main`
+    still runs)."""
+    import glider.cli as cli
+
+    seen = {}
+
+    def command(args):
+        seen["sigint"] = signal.getsignal(signal.SIGINT)
+        return 0
+
+    monkeypatch.setattr(cli, "_cmd_steady", command)
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        assert cli_main(["steady", "0.05", "0.005", "0.5"]) == 0
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    assert seen["sigint"] is signal.SIG_IGN
+    result = {}
+    worker = threading.Thread(target=lambda: result.update(code=cli_main(["steady", "0.05", "0.005", "0.5"])))
+    worker.start()
+    worker.join(60)
+    assert result == {"code": 0}
