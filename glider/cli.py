@@ -6,7 +6,7 @@ It answers like a tool: a user's mistake prints one line, ``glider: error: ...``
 (usage: bad arguments, files, ``--out``); a failure (a run that diverged, no steady state) exits
 1; an interruption (Ctrl-C, SIGTERM) says the output folder is incomplete, and :func:`main`
 returns 130 while the process ends by the signal (:func:`run`). ``--debug`` shows the
-traceback instead. ``--out`` is checked and locked before any work (:mod:`glider.outputs`).
+traceback as well, with the same exit status. ``--out`` is checked and locked before any work (:mod:`glider.outputs`).
 """
 
 from __future__ import annotations
@@ -798,7 +798,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def run() -> None:
     """The ``glider`` command as a process (the console script and ``python -m glider``): exit
-    with :func:`main`'s status, except after Ctrl-C or SIGTERM, where the one line is said and the
+    with :func:`main`'s status (with ``--debug``, where :func:`main` raises, the traceback and then
+    the same status), except after Ctrl-C or SIGTERM, where the one line is said and the
     process then ends by that signal, as a shell expects of an interrupted program (its status is
     130 or 143 there; a parent in Python sees -2 or -15). Python ends that way after an uncaught
     KeyboardInterrupt too, and did so, unasked, after some caught ones: an interrupt that
@@ -811,6 +812,9 @@ def run() -> None:
             raise
         traceback.print_exc()
         status = EXIT_INTERRUPTED
+    except Exception as exc:            # --debug: the traceback, then the status as without it
+        traceback.print_exc()
+        status = EXIT_USAGE if isinstance(exc, USAGE_ERRORS) else EXIT_FAILURE
     if status == EXIT_INTERRUPTED and _received:
         # Ends the process at once, without Python's shutdown: every output is closed by now (the
         # commands unwind their files, locks and Dask clients on the interrupt).

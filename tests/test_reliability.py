@@ -383,9 +383,11 @@ def test_5_out_is_checked_before_any_work(tmp_path, capsys):
 
 
 def test_5_debug_shows_the_traceback(tmp_path):
+    """--debug adds the traceback and keeps the exit status (2 for a usage error; it was 1,
+    Python's for an uncaught exception)."""
     proc = _glider("--debug", "steady", "0.05", "0.005", "10")
     _, err = proc.communicate(timeout=60)
-    assert proc.returncode != 0 and "Traceback" in err and "ArgumentError" in err
+    assert proc.returncode == 2 and "Traceback" in err and "ArgumentError" in err
 
 
 # 6. No silent full dive ------------------------------------------------------------------------
