@@ -6,7 +6,8 @@ It answers like a tool: a user's mistake prints one line, ``glider: error: ...``
 (usage: bad arguments, files, ``--out``); a failure (a run that diverged, no steady state) exits
 1; an interruption (Ctrl-C, SIGTERM) says the output folder is incomplete, and :func:`main`
 returns 130 while the process ends by the signal (:func:`run`). ``--debug`` shows the
-traceback as well, with the same exit status. ``--out`` is checked and locked before any work (:mod:`glider.outputs`).
+traceback as well, with the same exit status. ``--out`` is checked and locked before any work
+(:mod:`glider.outputs`).
 """
 
 from __future__ import annotations
