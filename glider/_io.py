@@ -17,6 +17,24 @@ DEFERRED_SIGNALS = (signal.SIGINT, signal.SIGTERM)
 
 
 @contextlib.contextmanager
+def signal_handlers(handler, keep_ignored: bool = False) -> Iterator[None]:
+    """Ctrl-C's and SIGTERM's handlers (:data:`DEFERRED_SIGNALS`) replaced by ``handler`` for the
+    block and restored after it, on the main thread (Python runs handlers there and allows none
+    to be set elsewhere; off it nothing changes). ``keep_ignored`` leaves a signal the process
+    ignores ignored (a background job's SIGINT)."""
+    previous = {}
+    try:
+        if threading.current_thread() is threading.main_thread():
+            for s in DEFERRED_SIGNALS:
+                if not (keep_ignored and signal.getsignal(s) is signal.SIG_IGN):
+                    previous[s] = signal.signal(s, handler)
+        yield
+    finally:
+        for s, old in previous.items():
+            signal.signal(s, old)
+
+
+@contextlib.contextmanager
 def signals_deferred() -> Iterator[None]:
     """Hold Ctrl-C and SIGTERM back for the block: their handlers are replaced by one that only
     records the signal, and the first signal recorded is raised again (``signal.raise_signal``)
@@ -25,17 +43,11 @@ def signals_deferred() -> Iterator[None]:
     interrupt raised inside a writer (NumPy's npz is a zip file) leaves it half-closed, and its
     cleanup then raises a ValueError that hides the interrupt, so a run would report an internal
     error instead of "interrupted"."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
     pending: list[int] = []
-    previous = {s: signal.signal(s, lambda signum, frame: pending.append(signum))
-                for s in DEFERRED_SIGNALS}
     try:
-        yield
+        with signal_handlers(lambda signum, frame: pending.append(signum)):
+            yield
     finally:
-        for s, handler in previous.items():
-            signal.signal(s, handler)
         if pending:
             signal.raise_signal(pending[0])
 

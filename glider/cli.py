@@ -13,13 +13,11 @@ traceback as well, with the same exit status. ``--out`` is checked and locked be
 from __future__ import annotations
 
 import argparse
-import contextlib
 import json
 import math
 import os
 import signal
 import sys
-import threading
 import traceback
 import warnings
 from collections import namedtuple
@@ -27,7 +25,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from ._data import packaged_path
-from ._io import write_text
+from ._io import signal_handlers, write_text
 from .errors import (
     ArgumentError,
     ArgumentTypeError,
@@ -740,21 +738,9 @@ def _one_line_warnings(fallback):
     return format_warning
 
 
-@contextlib.contextmanager
-def _interrupts_unwind():
-    """Ctrl-C and SIGTERM raise KeyboardInterrupt inside the block and are remembered
-    (:func:`_interrupt`); a signal the process inherited as ignored stays ignored, and off the
-    main thread (where Python allows no handlers) nothing changes."""
-    previous = {}
-    try:
-        if threading.current_thread() is threading.main_thread():
-            for s in (signal.SIGINT, signal.SIGTERM):
-                if signal.getsignal(s) is not signal.SIG_IGN:
-                    previous[s] = signal.signal(s, _interrupt)
-        yield
-    finally:
-        for s, handler in previous.items():
-            signal.signal(s, handler)
+def _status_of(exc: Exception) -> int:
+    """The exit status of a command that raised ``exc``: 2 for a usage error, else 1."""
+    return EXIT_USAGE if isinstance(exc, USAGE_ERRORS) else EXIT_FAILURE
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -769,7 +755,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = None                         # an interrupt while the arguments are parsed has none
     formatted = warnings.formatwarning
     try:
-        with _interrupts_unwind():
+        with signal_handlers(_interrupt, keep_ignored=True):   # unwinds, as Ctrl-C does
             warnings.formatwarning = _one_line_warnings(formatted)
             args = build_parser().parse_args(argv)
             args.command = _command(argv)
@@ -784,7 +770,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if _interrupted(exc):
             return _say_interrupted(args)
         print(f"glider: error: {exc}", file=sys.stderr)
-        return EXIT_USAGE if isinstance(exc, USAGE_ERRORS) else EXIT_FAILURE
+        return _status_of(exc)
     except Exception as exc:  # a bug: say so in one line; --debug shows it
         if getattr(args, "debug", False):
             raise
@@ -815,7 +801,7 @@ def run() -> None:
         status = EXIT_INTERRUPTED
     except Exception as exc:            # --debug: the traceback, then the status as without it
         traceback.print_exc()
-        status = EXIT_USAGE if isinstance(exc, USAGE_ERRORS) else EXIT_FAILURE
+        status = _status_of(exc)
     if status == EXIT_INTERRUPTED and _received:
         # Ends the process at once, without Python's shutdown: every output is closed by now (the
         # commands unwind their files, locks and Dask clients on the interrupt).
