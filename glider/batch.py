@@ -55,7 +55,7 @@ from .loops import LoopSpec
 from .metrics import TRANSIENT, total_variation_per_s, tracking_summary
 from .observer import SensorModel
 from .params import Params, load_params
-from .prepare import RunOptions, memory_limit, positive_seconds, prepare
+from .prepare import RunOptions, memory_limit, positive_seconds, prepare, warn_if_made_for_another
 from .reference import copy_start
 from .results import SimulationResult
 from .scenario import Scenario, load_scenario
@@ -554,12 +554,20 @@ class CaseRunner:
         The nominal vehicle.
     trajectory_every : float or None
         Keep each run's position and errors every this many seconds (None: metrics only).
+    warned : bool
+        The caller has already warned that the scenario is made for another vehicle (a
+        campaign's client, for the runners in its worker processes). Otherwise the runner warns,
+        once: its runs do not.
     """
 
-    def __init__(self, spec: SweepSpec, params: Params, trajectory_every: float | None = None) -> None:
+    def __init__(self, spec: SweepSpec, params: Params, trajectory_every: float | None = None,
+                 warned: bool = False) -> None:
         check_vehicle(spec, params)
         self.spec, self.params = spec, params
         self.scenario = load_scenario(spec.scenario)
+        if not warned:
+            warn_if_made_for_another(self.scenario, params)
+        self.scenario = replace(self.scenario, vehicle="")      # said once, not once per run
         self.x_start = nominal_start(params, self.scenario)
         if spec.duration is not None:   # once, so that every run shares this scenario object
             self.scenario = replace(self.scenario, duration=positive_seconds(spec.duration, "duration"))

@@ -40,7 +40,8 @@ import numpy as np
 from .batch import BatchResult, CaseRunner, SweepSpec, check_vehicle, library_version, trajectory_step
 from .errors import ArgumentError, GliderError
 from .params import Params, load_params
-from .prepare import DEFAULT_DT
+from .prepare import DEFAULT_DT, warn_if_made_for_another
+from .scenario import load_scenario
 
 TASK_ROLLOUTS = 200
 """Rollouts per task by default: about 3 s of work at 15 ms per 300 s rollout, against a
@@ -125,7 +126,8 @@ def _runner(plan: Plan) -> CaseRunner:
     with _RUNNERS_LOCK:
         runner = _RUNNERS.get(plan.token)
         if runner is None:
-            runner = _RUNNERS[plan.token] = CaseRunner(plan.spec, plan.params, plan.trajectory_every)
+            runner = _RUNNERS[plan.token] = CaseRunner(plan.spec, plan.params, plan.trajectory_every,
+                                                        warned=True)
             while len(_RUNNERS) > 2:
                 _RUNNERS.popitem(last=False)
         return runner
@@ -371,6 +373,8 @@ def run_campaign(spec: SweepSpec, store, params: Params | None = None, workers: 
 
     params = params or load_params()
     check_vehicle(spec, params)
+    # said here, in this process, once: the runners (in worker processes too) do not say it again
+    warn_if_made_for_another(load_scenario(spec.scenario), params)
     if batch_size is not None and (isinstance(batch_size, bool) or not isinstance(batch_size, int)
                                    or batch_size < 1):
         raise ArgumentError(f"batch_size must be a positive integer, got {batch_size!r}")

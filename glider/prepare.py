@@ -362,6 +362,25 @@ def _check_schedule(scen: Scenario, params: Params) -> None:
                                     f"[{lo:g}, {hi:g}]")
 
 
+def warn_if_made_for_another(scen: Scenario, params: Params, stacklevel: int = 2) -> None:
+    """Warn (:class:`~glider.GliderWarning`, naming the file and its key) when scenario ``scen``
+    is made for another vehicle than ``params``; it is flown all the same.
+
+    Parameters
+    ----------
+    scen : Scenario
+        The loaded scenario.
+    params : Params
+        The vehicle flown.
+    stacklevel : int
+        As :func:`warnings.warn`'s, counted from the caller of this function.
+    """
+    if scen.vehicle and scen.vehicle != params.name:
+        warnings.warn(f"{scen.source}: vehicle: scenario {scen.name} is made for vehicle "
+                      f"{scen.vehicle}, flown on {params.name}", GliderWarning,
+                      stacklevel=stacklevel + 1)
+
+
 def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions = RunOptions(),
             controller: Controller | None = None, feedback: str | None = None,
             reuse: RunSetup | None = None) -> RunSetup:
@@ -431,9 +450,7 @@ def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions
                             f"({', '.join(scen.input_names)}); vehicle {params.name} has "
                             f"({', '.join(params.input_names)})")
     _check_schedule(scen, params)
-    if scen.vehicle and scen.vehicle != params.name:
-        warnings.warn(f"{scen.source}: vehicle: scenario {scen.name} is made for vehicle "
-                      f"{scen.vehicle}, flown on {params.name}", GliderWarning, stacklevel=2)
+    warn_if_made_for_another(scen, params, stacklevel=3)
     if o.plant_params is not None and o.plant_params.configuration != params.configuration:
         raise ArgumentError(f"plant_params is a {o.plant_params.configuration} vehicle, params a "
                             f"{params.configuration} one")

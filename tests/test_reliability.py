@@ -19,6 +19,7 @@ import numpy as np
 import pytest
 
 import glider
+from glider.batch import parse_sweep_spec, run_sweep
 from glider.cli import main as cli_main
 from glider.experiment import load_run
 from glider.outputs import JOURNAL, RUN_MANIFEST, OutputDir, verify
@@ -889,6 +890,29 @@ def test_11_a_scenario_made_for_another_vehicle_is_flown_with_a_warning(tmp_path
     assert proc.returncode == 0, err
     err = err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("glider: warning: ") and "flown on slocum-like" in err[0], err
+
+
+def test_11_a_dask_campaign_says_the_vehicle_warning_once_in_one_line(tmp_path):
+    """A campaign on a LocalCluster flies a scenario made for another vehicle: the command line
+    says so once, in its one-line form; the worker processes (which print their warnings in
+    Python's own format) say nothing, nor does each run."""
+    pytest.importorskip("distributed")
+    spec = tmp_path / "s.toml"
+    spec.write_text('scenario = "rogue-sawtooth"\nruns = 4\nseed = 1\nduration = 5.0\n'
+                    'controllers = ["bc-vertical"]\n')
+    proc = _glider("sweep", "--spec", str(spec), "--out", str(tmp_path / "out"), "--vehicle",
+                   "slocum-like", "--scheduler", "local", "--workers", "2", "--no-progress")
+    _, err = proc.communicate(timeout=300)
+    assert proc.returncode == 0, err
+    said = [line for line in err.splitlines() if "made for vehicle" in line]
+    assert len(said) == 1 and said[0].startswith("glider: warning: "), err
+    assert "flown on slocum-like" in said[0] and "GliderWarning" not in err, err
+    with warnings.catch_warnings(record=True) as caught:     # threads: the same, in this process
+        warnings.simplefilter("always")
+        run_sweep(parse_sweep_spec(
+            {"scenario": "rogue-sawtooth", "runs": 3, "seed": 1, "duration": 5.0,
+             "controllers": ["bc-vertical"]}), params=glider.load_params("slocum-like"))
+    assert [str(w.message).count("made for vehicle rogue") for w in caught] == [1], caught
 
 
 def test_11_export_refuses_a_control_period_its_golden_runs_cannot_hold(tmp_path):
