@@ -12,6 +12,11 @@ The public API (SI units throughout; see the README):
 - :class:`GliderError` - the base of every exception raised on purpose.
 """
 
+# ruff: noqa: E402  (the imports below come after the guard, on purpose)
+from ._start import guard_command_start as _guard_command_start
+
+_guard_command_start()   # first: Ctrl-C while the `glider` command starts says one line
+
 from ._version import __version__  # noqa: F401  (re-exported)
 from .control import (
     BacksteppingController,

@@ -26,6 +26,7 @@ from pathlib import Path
 
 from ._data import packaged_path
 from ._io import signal_handlers, write_text
+from ._start import release_command_start
 from .errors import (
     ArgumentError,
     ArgumentTypeError,
@@ -793,7 +794,7 @@ def run() -> None:
     reached an ``eval`` inside an import (``collections.namedtuple``) left CPython 3.11's
     flag set, and the process ended by SIGINT although ``main`` had returned 130."""
     try:
-        status = main()
+        status = main()                 # its handlers take over from the package's start guard
     except KeyboardInterrupt:           # --debug: the traceback, then the signal as without it
         if not _received:
             raise
@@ -802,6 +803,7 @@ def run() -> None:
     except Exception as exc:            # --debug: the traceback, then the status as without it
         traceback.print_exc()
         status = _status_of(exc)
+    release_command_start()
     if status == EXIT_INTERRUPTED and _received:
         # Ends the process at once, without Python's shutdown: every output is closed by now (the
         # commands unwind their files, locks and Dask clients on the interrupt).

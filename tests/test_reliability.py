@@ -85,6 +85,37 @@ def _complete_files(folder: Path) -> list[Path]:
 
 # 1. Interrupted or concurrent runs -------------------------------------------------------------
 
+_INTERRUPT_AT_NUMPY = """import os, signal, sys
+class Hook:                    # Ctrl-C while the package imports NumPy, its first heavy import
+    def find_spec(self, name, path=None, target=None):
+        if name == "numpy":
+            os.kill(os.getpid(), signal.SIGINT)
+sys.meta_path.insert(0, Hook())
+from glider.cli import run
+run()
+"""
+
+
+@pytest.mark.parametrize("name", ["glider", "other.py"])
+def test_1_interrupted_while_the_command_starts_says_one_line(tmp_path, name):
+    """Ctrl-C while the `glider` command imports the package (before its own handlers are in
+    place): one line and the end by SIGINT, not Python's traceback, and nothing written. A
+    script of another name that imports the package keeps Python's KeyboardInterrupt."""
+    script = tmp_path / name
+    script.write_text(_INTERRUPT_AT_NUMPY)
+    proc = subprocess.Popen([sys.executable, str(script), "simulate", "--scenario", "spiral",
+                             "--duration", "5", "--no-progress", "--out", str(tmp_path / "out")],
+                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=_default_sigint)
+    _, err = proc.communicate(timeout=120)
+    assert not (tmp_path / "out").exists()
+    if name == "glider":
+        assert proc.returncode == -signal.SIGINT, err
+        assert err == "glider: interrupted while starting, before anything was written\n", err
+    else:
+        assert "Traceback" in err and err.strip().endswith("KeyboardInterrupt"), err
+
+
 @pytest.mark.parametrize("delay", [1.0, 2.2, 3.4])
 def test_1_interrupted_run_leaves_no_partial_file_and_says_so(tmp_path, delay):
     """SIGINT at several moments of `glider run`: one line, then the process ends by SIGINT (the
