@@ -756,13 +756,18 @@ class SweepResult:
         for loop, final in self.final_planar_error.items():
             rms, depth = self.rms_planar_after[loop], self.rms_depth_after[loop]
 
-            def q(a, p):
-                return float(np.nanpercentile(a, p)) if np.isfinite(a).any() else math.nan
+            def q(a, p, scale=1.0, digits=3):
+                """A percentile of the finite values, '-' where there are none."""
+                if not np.isfinite(a).any():
+                    return "-"
+                return f"{scale * float(np.nanpercentile(a, p)):.{digits}f}"
 
             lines.append(f"| {loop.label} | {final.size} | {self.diverged[loop]} "
-                         f"| {q(final, 50):.3f} / {q(final, 90):.3f} / {q(final, 100):.3f} "
-                         f"| {q(rms, 50):.3f} / {q(rms, 90):.3f} "
-                         f"| {100 * q(depth, 50):.2f} / {100 * q(depth, 90):.2f} |")
+                         f"| {q(final, 50)} / {q(final, 90)} / {q(final, 100)} "
+                         f"| {q(rms, 50)} / {q(rms, 90)} "
+                         f"| {q(depth, 50, 100, 2)} / {q(depth, 90, 100, 2)} |")
+        if self.spec.duration is not None and self.spec.duration <= TRANSIENT:
+            lines.append(f"\n('-' after {TRANSIENT:g} s: the runs end at {self.spec.duration:g} s.)")
         return "\n".join(lines)
 
     def figure(self):

@@ -946,6 +946,19 @@ def test_11_a_dask_campaign_says_the_vehicle_warning_once_in_one_line(tmp_path):
     assert [str(w.message).count("made for vehicle rogue") for w in caught] == [1], caught
 
 
+def test_11_a_sweep_shorter_than_the_transient_says_so_in_its_table():
+    """Runs that end before the 150 s transient have no error after it: the table says '-' and
+    why, not 'nan'."""
+    result = run_sweep(parse_sweep_spec({"scenario": "spiral", "runs": 2, "seed": 1,
+                                         "duration": 5.0, "controllers": ["bc-exact"]}))
+    table = result.table()
+    assert "nan" not in table and "| - / - | - / - |" in table, table
+    assert table.endswith("('-' after 150 s: the runs end at 5 s.)"), table
+    longer = run_sweep(parse_sweep_spec({"scenario": "spiral", "runs": 2, "seed": 1,
+                                         "duration": 160.0, "controllers": ["bc-exact"]})).table()
+    assert "- / -" not in longer and "runs end" not in longer, longer
+
+
 def test_11_export_refuses_a_control_period_its_golden_runs_cannot_hold(tmp_path):
     """`export c --dt` too long for the golden sequences (150 periods of 300 s scenarios) says
     so, and one at which the closed loop diverges names the loop and the scenario; both reached an
