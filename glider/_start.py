@@ -20,9 +20,12 @@ def _interrupted_starting(signum, frame) -> None:
 def _is_the_command() -> bool:
     """Is this process the ``glider`` command: its console script, or ``python -m glider``?"""
     script = getattr(sys.modules.get("__main__"), "__file__", None) or ""
+    if os.path.basename(script) == "glider":
+        return True
+    # python -m glider: while Python locates the module, sys.argv[0] is "-m"; the interpreter's
+    # own -m is the first in its command line (a later one is the program's: pytest -m glider)
     argv = getattr(sys, "orig_argv", [])
-    return (os.path.basename(script) == "glider"
-            or any(a == "-m" and b == "glider" for a, b in zip(argv, argv[1:], strict=False)))
+    return sys.argv[:1] == ["-m"] and "-m" in argv and argv[argv.index("-m") + 1:][:1] == ["glider"]
 
 
 def guard_command_start() -> None:
@@ -30,7 +33,8 @@ def guard_command_start() -> None:
     are in place), Ctrl-C says one line and ends the process by SIGINT instead of Python's
     traceback. Only in that process, on its main thread, over Python's default handler (an
     ignored SIGINT stays ignored); an ``import glider`` anywhere else changes nothing.
-    :func:`release_command_start` puts Python's handler back."""
+    :func:`release_command_start` (called first by the command's ``main``) puts Python's
+    handler back."""
     if (_is_the_command() and threading.current_thread() is threading.main_thread()
             and signal.getsignal(signal.SIGINT) is signal.default_int_handler):
         signal.signal(signal.SIGINT, _interrupted_starting)

@@ -766,8 +766,11 @@ class SweepResult:
                          f"| {q(final, 50)} / {q(final, 90)} / {q(final, 100)} "
                          f"| {q(rms, 50)} / {q(rms, 90)} "
                          f"| {q(depth, 50, 100, 2)} / {q(depth, 90, 100, 2)} |")
-        if self.spec.duration is not None and self.spec.duration <= TRANSIENT:
-            lines.append(f"\n('-' after {TRANSIENT:g} s: the runs end at {self.spec.duration:g} s.)")
+        duration = self.spec.duration
+        if duration is None:
+            duration = load_scenario(self.spec.scenario).duration
+        if duration <= TRANSIENT:
+            lines.append(f"\n('-' after {TRANSIENT:g} s: the runs end at {duration:g} s.)")
         return "\n".join(lines)
 
     def figure(self):

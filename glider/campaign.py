@@ -134,7 +134,8 @@ def _runner(plan: Plan) -> CaseRunner:
 
 
 def run_batch(plan: Plan, batch: int, cancel: threading.Event | None = None) -> BatchResult:
-    """Batch ``batch`` of ``plan``: every loop on its cases (one engine task).
+    """Batch ``batch`` of ``plan``: every loop on its cases (one engine task). It does not warn
+    of a scenario made for another vehicle: :func:`run_campaign` does, once, in its process.
 
     Parameters
     ----------

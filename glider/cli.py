@@ -756,6 +756,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = None                         # an interrupt while the arguments are parsed has none
     formatted = warnings.formatwarning
     try:
+        release_command_start()         # the package's start guard: from here on, main's handling
         with signal_handlers(_interrupt, keep_ignored=True):   # unwinds, as Ctrl-C does
             warnings.formatwarning = _one_line_warnings(formatted)
             args = build_parser().parse_args(argv)
@@ -794,7 +795,7 @@ def run() -> None:
     reached an ``eval`` inside an import (``collections.namedtuple``) left CPython 3.11's
     flag set, and the process ended by SIGINT although ``main`` had returned 130."""
     try:
-        status = main()                 # its handlers take over from the package's start guard
+        status = main()
     except KeyboardInterrupt:           # --debug: the traceback, then the signal as without it
         if not _received:
             raise
@@ -803,7 +804,6 @@ def run() -> None:
     except Exception as exc:            # --debug: the traceback, then the status as without it
         traceback.print_exc()
         status = _status_of(exc)
-    release_command_start()
     if status == EXIT_INTERRUPTED and _received:
         # Ends the process at once, without Python's shutdown: every output is closed by now (the
         # commands unwind their files, locks and Dask clients on the interrupt).

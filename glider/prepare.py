@@ -450,7 +450,7 @@ def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions
                             f"({', '.join(scen.input_names)}); vehicle {params.name} has "
                             f"({', '.join(params.input_names)})")
     _check_schedule(scen, params)
-    warn_if_made_for_another(scen, params, stacklevel=3)
+    warn_if_made_for_another(scen, params)           # at prepare's caller
     if o.plant_params is not None and o.plant_params.configuration != params.configuration:
         raise ArgumentError(f"plant_params is a {o.plant_params.configuration} vehicle, params a "
                             f"{params.configuration} one")

@@ -96,14 +96,30 @@ run()
 """
 
 
-@pytest.mark.parametrize("name", ["glider", "other.py"])
-def test_1_interrupted_while_the_command_starts_says_one_line(tmp_path, name):
+def test_1_the_commands_main_takes_over_from_the_start_guard(tmp_path):
+    """In the `glider` process the guard is in place once the package is imported, and gone for
+    good once `main` starts: what follows is `main`'s handling, then Python's handler again."""
+    script = tmp_path / "glider"
+    script.write_text("import signal\nimport glider\nfrom glider._start import _interrupted_starting\n"
+                      "from glider.cli import main\n"
+                      "print(signal.getsignal(signal.SIGINT) is _interrupted_starting)\n"
+                      "print(main(['report', 'no-such-folder']))\n"
+                      "print(signal.getsignal(signal.SIGINT) is signal.default_int_handler)\n")
+    done = subprocess.run([sys.executable, str(script)], cwd=ROOT, capture_output=True, text=True,
+                          timeout=120, preexec_fn=_default_sigint)
+    assert done.stdout.split() == ["True", "2", "True"], done.stderr
+
+
+@pytest.mark.parametrize("name, first", [("glider", []), ("other.py", []),
+                                         ("other.py", ["-m", "glider"])])
+def test_1_interrupted_while_the_command_starts_says_one_line(tmp_path, name, first):
     """Ctrl-C while the `glider` command imports the package (before its own handlers are in
     place): one line and the end by SIGINT, not Python's traceback, and nothing written. A
-    script of another name that imports the package keeps Python's KeyboardInterrupt."""
+    script of another name that imports the package keeps Python's KeyboardInterrupt, even
+    with `-m glider` among its own arguments."""
     script = tmp_path / name
     script.write_text(_INTERRUPT_AT_NUMPY)
-    proc = subprocess.Popen([sys.executable, str(script), "simulate", "--scenario", "spiral",
+    proc = subprocess.Popen([sys.executable, str(script), *first, "simulate", "--scenario", "spiral",
                              "--duration", "5", "--no-progress", "--out", str(tmp_path / "out")],
                             cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             preexec_fn=_default_sigint)
