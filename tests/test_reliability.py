@@ -145,12 +145,15 @@ def test_1_interrupted_run_leaves_no_partial_file_and_says_so(tmp_path, delay):
     if proc.returncode == 0:
         pytest.skip("the run finished before the signal")
     if stderr.rstrip().endswith("KeyboardInterrupt") and ", in main\n" not in stderr:
-        pytest.skip("a loaded machine: the signal came while Python imported the package, before "
-                    "`main` (Python's own traceback; the README says so)")
+        pytest.skip("a loaded machine: the signal came in Python's own start, before the package's "
+                    "first line (Python's traceback; the README says so)")
     assert proc.returncode == -signal.SIGINT, stderr
     if not (out / JOURNAL).is_file():     # a loaded machine: the signal came before the folder opened
         assert stderr.strip().splitlines() in ([f"glider: interrupted before anything was written to {out}"],
-                                               ["glider: interrupted"])    # (while parsing the arguments)
+                                               ["glider: interrupted"],    # (while parsing the arguments)
+                                               # (while the package imports: glider/_start.py)
+                                               ["glider: interrupted while starting, before anything "
+                                                "was written"])
         assert not out.exists() or not _complete_files(out)
         return
     assert stderr.strip().splitlines() == [f"glider: interrupted; {out} is incomplete (see {JOURNAL} there)"]
