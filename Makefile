@@ -57,7 +57,8 @@ run: $(STAMP)
 	  every_yos=2+at_waypoints
 
 bench: $(STAMP) bench-embedded
-	PYTHONPATH=. $(PY) benchmarks/bench.py --json $(OUT)/bench.json
+	PYTHONPATH=. $(PY) benchmarks/bench.py --json $(OUT)/bench.json > $(OUT)/bench.txt.part
+	mv $(OUT)/bench.txt.part $(OUT)/bench.txt && cat $(OUT)/bench.txt
 
 # The exported C library (glider export c): host timings, Cortex-M4F sizes and instruction counts
 # (where gcc-arm-none-eabi and qemu-system-arm exist), float32 in the loop.
