@@ -128,9 +128,14 @@ def _cmd_run(args: argparse.Namespace) -> int:
                             f"({', '.join(params.input_names)}): use `glider vehicles {params.name}` "
                             "or `glider simulate`")
     scenarios = args.scenario or packaged_scenarios(params)
-    for name in scenarios:
-        load_scenario(name)
     _once("--scenario", args.scenario or [])
+    named: dict[str, str] = {}
+    for given in scenarios:             # outputs are named by the scenario's name, not its file
+        name = load_scenario(given).name
+        if name in named:
+            raise ArgumentError(f"--scenario: {named[name]!r} and {given!r} are both named {name!r} "
+                                "(their runs and figures would overwrite each other)")
+        named[name] = given
     _once("--loops", args.loops or [])
     loops = ([LoopSpec.from_label(label) for label in args.loops] if args.loops
              else default_loops(params))
@@ -353,6 +358,9 @@ def _cmd_tune(args: argparse.Namespace) -> int:
     target = Path(args.write)              # checked before the optimisation, not after it
     if target.is_dir():
         raise ArgumentError(f"--write {target} is a folder: give a TOML file")
+    if target.is_symlink() or (target.exists() and not target.is_file()):
+        raise ArgumentError(f"--write {target} is not a regular file (a link, a pipe or a device): "
+                            "give the path of a TOML file, which is replaced atomically")
     above = next(p for p in target.parents if p.exists())  # ends at "." or "/", which exist
     if not above.is_dir():
         raise ArgumentError(f"--write {target} cannot be written: {above} is not a folder")
@@ -360,7 +368,10 @@ def _cmd_tune(args: argparse.Namespace) -> int:
         raise ArgumentError(f"--write {target} cannot be written: no permission")
     gains, report = tune_pid(args.scenario, params=load_params(args.params),
                              max_evaluations=args.evaluations, progress=not args.no_progress)
-    path = write_gains(gains, report, args.write)
+    try:
+        path = write_gains(gains, report, args.write)
+    except OSError as exc:
+        raise ArgumentError(f"--write {target} cannot be written: {exc.strerror or exc}") from exc
     print(json.dumps(report, indent=1))
     print(f"wrote {path}")
     return 0
@@ -729,13 +740,18 @@ def _say_interrupted(args) -> int:
 
 
 def _one_line_warnings(fallback):
-    """A ``warnings.formatwarning`` that gives the package's warnings one line each, as the
-    command line says its errors, and hands the others to ``fallback``. Formatting, not showing:
+    """A ``warnings.formatwarning`` that gives every warning one line, as the command line says
+    its errors: the package's as their message, the others (NumPy's overflow, a library's
+    deprecation) with their category and where they rose, without the source line. ``fallback``
+    (Python's own format) is kept for ``--debug``. Formatting, not showing:
     ``warnings.catch_warnings(record=True)`` and pytest still record them."""
     def format_warning(message, category, filename, lineno, line=None):
         if issubclass(category, GliderWarning):
             return f"glider: warning: {message}\n"
-        return fallback(message, category, filename, lineno, line)
+        if "--debug" in sys.argv[1:]:
+            return fallback(message, category, filename, lineno, line)
+        first = str(message).strip().splitlines()[0] if str(message).strip() else ""
+        return f"glider: warning: {category.__name__}: {first} ({Path(filename).name}:{lineno})\n"
     return format_warning
 
 

@@ -33,11 +33,11 @@ from ._manifest import layout_sizes, loop_variant, vector
 from ._native import function
 from .control import resolve_gains, resolve_robust_gains
 from .engines import _split, rollout
-from .errors import ArgumentError, DataFileError, MissionError
+from .errors import ArgumentError, DataFileError, MissionError, SteadyStateError
 from .field import Current, resolve_actuators
 from .observer import ObserverGains, SensorModel
 from .params import Params, load_params
-from .prepare import MEMORY_LIMIT_ENV, memory_limit
+from .prepare import MEMORY_LIMIT_ENV, memory_limit, steady_problem
 from .reference import copy_start
 
 MAX_WAYPOINTS = 16
@@ -342,6 +342,8 @@ class _Reader:
             lon = self.number(entry, "lon", f"{where}.lon")
             if not -90 <= lat <= 90:
                 self.fail(f"{where}.lat", f"must be within [-90, 90], got {lat}")
+            if not -180 <= lon <= 360:
+                self.fail(f"{where}.lon", f"must be within [-180, 360], got {lon}")
             return local_from_geodetic(lat, lon, origin)
         self.fail(where, f"needs either north and east (m) or lat and lon (degrees), got "
                   f"{sorted(keys)}")
@@ -407,6 +409,8 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
         origin = (r.number(frame, "lat", "frame.lat"), r.number(frame, "lon", "frame.lon"))
         if not -89 <= origin[0] <= 89:
             r.fail("frame.lat", f"must be within [-89, 89], got {origin[0]}")
+        if not -180 <= origin[1] <= 360:
+            r.fail("frame.lon", f"must be within [-180, 360], got {origin[1]}")
     start = (0.0, 0.0)
     if "start" in data:
         start = r.point(data["start"], "start", origin, has_frame)
@@ -503,6 +507,9 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
     if abs(gps_interval / dt - round(gps_interval / dt)) > 1e-9:
         r.fail("surfacing.gps_interval", f"must be a whole number of run.dt ({dt:g} s)")
     init_error = r.number(run, "observer_init_error", "run.observer_init_error", default=0.5)
+    if not -1 <= init_error <= 1:      # the observer starts from (1 - e) times the true velocity
+        r.fail("run.observer_init_error", f"must be within [-1, 1] (a fraction of the velocity), "
+               f"got {init_error:g}")
     robust = run.get("robust", {})
     if not isinstance(robust, dict):
         r.fail("run.robust", "must be a table of the robust law's settings")
@@ -717,7 +724,11 @@ def _initial_state(m: Mission, p: Params, meta: dict, sensors: SensorModel,
     plus the water's; the observer starts from ``1 - observer_init_error`` times the glide's
     through-water velocity, which is what it estimates."""
     u0 = np.array([m.guidance["m0"], m.guidance["rp1"], 0.0])
-    copy = np.array(copy_start(p, tuple(u0)))
+    try:
+        copy = np.array(copy_start(p, tuple(u0)))
+    except (ArgumentError, SteadyStateError) as exc:   # the file's dive inputs, named as such
+        raise MissionError(m.source, "guidance", "the vehicle deploys in the steady dive glide of "
+                           f"guidance.m0 and guidance.rp1: {steady_problem(exc)}") from None
     copy[0], copy[1], copy[2] = m.start[0], m.start[1], m.surface_depth
     first = m.waypoints[0]
     copy[5] = math.atan2(first[1] - m.start[1], first[0] - m.start[0])

@@ -72,10 +72,12 @@ class OutputDir:
         self.extra: dict = {}
         """More entries for the manifest (e.g. a campaign store's digest), set while running."""
         self._lock_fd: int | None = None
+        self._created = False
 
     def __enter__(self) -> OutputDir:
         if self.path.exists() and not self.path.is_dir():
             raise ArgumentError(f"--out {self.path} exists and is not a folder")
+        self._created = not self.path.exists()
         try:
             self.path.mkdir(parents=True, exist_ok=True)
             fd = os.open(self.path / LOCK, os.O_RDWR | os.O_CREAT, 0o644)
@@ -102,8 +104,23 @@ class OutputDir:
         try:
             if kind is None:
                 self._finish()
+            elif not self.files and self._created:
+                self._withdraw()
         finally:
             self._release()
+
+    def _withdraw(self) -> None:
+        """A run that failed (a usage error found late, an interrupt) before it named any file, in
+        a folder it created: the folder is removed again, so nothing is left that a later reader
+        could take for output."""
+        try:
+            if {p.name for p in self.path.iterdir()} - {JOURNAL, LOCK}:
+                return                  # something was written there all the same (a store): keep
+            for name in (JOURNAL, LOCK):
+                (self.path / name).unlink(missing_ok=True)
+            self.path.rmdir()
+        except OSError:                 # something else was put there meanwhile: leave it
+            pass
 
     def target(self, relative: str) -> Path:
         """The path of a file of this run, inside the folder (recorded in the journal first).

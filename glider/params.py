@@ -20,6 +20,7 @@ new vehicle needs no regeneration unless it needs a new configuration.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -225,6 +226,11 @@ def _entry_number(path: Path, key: str, entry: object, field_name: str) -> float
     for required in (field_name, "unit"):
         if required not in entry:
             raise ParameterError(path, key, f"has no '{required}'")
+    allowed = ("value", "unit", "note", "source") if field_name == "value" else (
+        "min", "max", "unit", "note", "source")
+    for extra in entry:
+        if extra not in allowed:
+            raise ParameterError(path, f"{key}.{extra}", f"unknown key (known: {', '.join(allowed)})")
     value = entry[field_name]
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ParameterError(path, key, f"'{field_name}' must be a number, got {value!r}")
@@ -253,6 +259,75 @@ def _configuration(path: Path, data: dict) -> tuple[str, str]:
         raise ParameterError(path, "model.hydrodynamics",
                              f"must be one of {list(allowed)} for the {config} configuration")
     return config, hydro
+
+
+PUBLISHED_KEYS = ("case", "note", "inputs", "values", "exact", "exact_values", "tolerance",
+                  "inconsistent", "inverse")
+"""The keys of a ``[[published]]`` row (``glider.validation`` says what each reading means)."""
+
+
+def _published(path: Path, rows: object, inputs: tuple[str, ...]) -> list[dict]:
+    """The ``[[published]]`` rows, checked: known keys; the inputs (every input of the
+    configuration, numbers), the values (known quantities, numbers), the tolerances (known
+    quantities or ``<quantity>_rel``, positive), ``inconsistent`` (a list of the row's values)
+    and ``inverse`` (``solve``: inputs, ``match``: values)."""
+    from .validation import QUANTITIES  # validation imports this module
+
+    if not isinstance(rows, list) or not all(isinstance(row, dict) for row in rows):
+        raise ParameterError(path, "published", "must be a list of [[published]] tables")
+
+    def numbers(where: str, table: object, known: Sequence[str], complete: bool) -> None:
+        if not isinstance(table, dict) or not table:
+            raise ParameterError(path, where, "must be a non-empty table of numbers")
+        for key, value in table.items():
+            if key not in known:
+                raise ParameterError(path, f"{where}.{key}", f"unknown (known: {', '.join(known)})")
+            problem = number_problem(value)
+            if problem:
+                raise ParameterError(path, f"{where}.{key}", problem)
+        if complete and set(table) != set(known):
+            missing = [k for k in known if k not in table]
+            raise ParameterError(path, f"{where}.{missing[0]}", "missing")
+
+    quantities = tuple(QUANTITIES)
+    for i, row in enumerate(rows):
+        at = f"published[{i}]"
+        for key in row:
+            if key not in PUBLISHED_KEYS:
+                raise ParameterError(path, f"{at}.{key}", f"unknown key (known: {', '.join(PUBLISHED_KEYS)})")
+        for key in ("case", "inputs", "values"):
+            if key not in row:
+                raise ParameterError(path, f"{at}.{key}", "missing")
+        for key in ("case", "note"):
+            if key in row and not (isinstance(row[key], str) and row[key].strip()):
+                raise ParameterError(path, f"{at}.{key}", "must be a non-empty string")
+        numbers(f"{at}.inputs", row["inputs"], inputs, True)
+        numbers(f"{at}.values", row["values"], quantities, False)
+        if "exact" in row:
+            numbers(f"{at}.exact", row["exact"], inputs, True)
+        if "exact_values" in row:
+            numbers(f"{at}.exact_values", row["exact_values"], quantities, False)
+        if "tolerance" in row:
+            numbers(f"{at}.tolerance", row["tolerance"],
+                    [*quantities, *(f"{q}_rel" for q in quantities)], False)
+            for key, value in row["tolerance"].items():
+                if not value > 0:
+                    raise ParameterError(path, f"{at}.tolerance.{key}", f"must be positive, got {value}")
+        listed = row.get("inconsistent", [])
+        if not isinstance(listed, list) or not all(q in row["values"] for q in listed):
+            raise ParameterError(path, f"{at}.inconsistent",
+                                 "must be a list of the row's values (names in its `values`)")
+        if "inverse" in row:
+            inverse = row["inverse"]
+            if (not isinstance(inverse, dict) or set(inverse) != {"solve", "match"}
+                    or not isinstance(inverse["solve"], list) or not inverse["solve"]
+                    or not all(n in inputs for n in inverse["solve"])
+                    or not isinstance(inverse["match"], list)
+                    or len(inverse["match"]) != len(inverse["solve"])
+                    or not all(q in row["values"] for q in inverse["match"])):
+                raise ParameterError(path, f"{at}.inverse",
+                                     "must be { solve = [inputs], match = [as many of the row's values] }")
+    return rows
 
 
 def parse_params(data: dict, path: Path | str = "<memory>", name: str = "") -> Params:
@@ -329,9 +404,7 @@ def parse_params(data: dict, path: Path | str = "<memory>", name: str = "") -> P
         bounds.append((lo, hi))
     actuators = _actuators(path, data.get("actuators"), inputs)
     energy = _energy(path, data.get("energy"))
-    published = data.get("published", [])
-    if not isinstance(published, list) or not all(isinstance(row, dict) for row in published):
-        raise ParameterError(path, "published", "must be a list of [[published]] tables")
+    published = _published(path, data.get("published", []), tuple(inputs))
     if "m_rb" in raw and raw["m_rb"] > min(raw["m1"], raw["m2"], raw["m3"]):
         raise ParameterError(path, "parameters.m_rb", "the rigid-body mass cannot exceed the total "
                              "masses m1, m2, m3 (the rest is added mass)")
@@ -377,6 +450,10 @@ def _actuators(path: Path, table: object, inputs: tuple[str, ...]) -> tuple | No
         entry = table.get(key)
         if not isinstance(entry, dict):
             raise ParameterError(path, f"actuators.{key}", "missing (needs rate and tau)")
+        for extra in entry:
+            if extra not in ("rate", "tau", "unit", "note", "source"):
+                raise ParameterError(path, f"actuators.{key}.{extra}",
+                                     "unknown key (known: rate, tau, unit, note, source)")
         values = []
         for field_name in ("rate", "tau"):
             value = entry.get(field_name)

@@ -20,7 +20,7 @@ from ._checks import as_vector
 from ._manifest import configuration, layout_sizes, loop_variant, vector
 from ._native import function
 from .control import BacksteppingGains, Controller, RobustGains, resolve_gains, resolve_robust_gains
-from .errors import ArgumentError, ArgumentTypeError, GliderWarning, ScenarioError
+from .errors import ArgumentError, ArgumentTypeError, GliderWarning, ScenarioError, SteadyStateError
 from .field import Actuators, Current, SensorTiming, resolve_actuators, resolve_current
 from .loops import LoopSpec, feedback_suffix, variant_on
 from .observer import ObserverGains, SensorModel
@@ -381,6 +381,20 @@ def warn_if_made_for_another(scen: Scenario, params: Params, stacklevel: int = 2
                       stacklevel=stacklevel + 1)
 
 
+def steady_problem(exc: Exception) -> str:
+    """The message of a steady-state error without its API argument (``u: ...``) and its API
+    advice (``allow_outside=True``): what a file's reader can act on.
+
+    Parameters
+    ----------
+    exc : Exception
+        From :func:`glider.model.steady_state`.
+    """
+    text = str(exc)
+    text = text[3:] if text.startswith("u: ") else text
+    return text.split(" (allow_outside=True")[0]
+
+
 def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions = RunOptions(),
             controller: Controller | None = None, feedback: str | None = None,
             reuse: RunSetup | None = None) -> RunSetup:
@@ -484,7 +498,11 @@ def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions
     else:
         t = np.arange(n) * dt
         u_copy = scen.inputs_at(t)
-    x_copy = copy_start(params, tuple(u_copy[0]))
+    try:
+        x_copy = copy_start(params, tuple(u_copy[0]))
+    except (ArgumentError, SteadyStateError) as exc:  # the file's first inputs, named as such
+        raise ScenarioError(scen.source, "segments[0]", f"the copy starts in the steady glide of "
+                            f"its first inputs: {steady_problem(exc)}") from None
     start = x_copy + scen.start_offset if o.start is None else as_vector(o.start, 12, "start").copy()
     noise = np.zeros((n, 9))
     if fb != "state":

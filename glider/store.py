@@ -189,6 +189,7 @@ class CampaignStore:
                                      f"asked {batch_size}: resume without --batch-size")
                 for debris in path.rglob("*.partial"):  # zarr's chunk writes a kill interrupted
                     debris.unlink(missing_ok=True)
+                open_store(path, partial=True)     # a damaged store: StoreError, before any work
                 store = cls(folder, Plan(spec, params, record["batch_size"], trajectory_every), meta)
                 store._open()
                 return store
@@ -399,6 +400,11 @@ def open_store(path: str | Path, partial: bool = False):
     except Exception as exc:
         raise StoreError(f"{store} is damaged: {type(exc).__name__}: {exc} (rerun the sweep with "
                          "--overwrite)") from None
+    wanted = ["inputs"] if record.get("inputs") else []       # a campaign that draws nothing has none
+    absent = [name for name in [*wanted, "batch_done", *record["metrics"]] if name not in data]
+    if absent:
+        raise StoreError(f"{store} is damaged: its array {absent[0]} is missing ({len(absent)} of the "
+                         "record's arrays are; rerun the sweep with --overwrite)")
     _check_complete_cases(data, store, record)
     return data
 

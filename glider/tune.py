@@ -9,6 +9,7 @@ import numpy as np
 from scipy.optimize import minimize
 
 from ._io import write_text
+from .errors import GliderError
 from .params import Params, load_params
 from .pid import CHANNELS, PIDChannel, PIDGains
 from .simulate import simulate
@@ -81,6 +82,9 @@ def tune_pid(scenario: str = "arbitrary", start: PIDGains | None = None, params:
                             "initial_simplex": x0 + np.vstack([np.zeros(9), 0.7 * np.eye(9)])})
     if bar is not None:
         bar.close()
+    if not math.isfinite(float(res.fun)):
+        raise GliderError(f"tuning on {scenario} failed: every one of the {int(res.nfev)} runs "
+                          "diverged or left the model's domain (cost inf); no gains written")
     tuned = _gains(res.x)
     return tuned, {"scenario": scenario, "cost_before": before, "cost_after": float(res.fun),
                    "evaluations": int(res.nfev), "cost": "RMS(rho_e) + RMS(z_e) + RMS(theta_e)"}

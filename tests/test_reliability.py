@@ -673,6 +673,8 @@ def _spiral(tmp_path, old: str, new: str) -> Path:
     (["run", "--params", "rogue", "--out", "{tmp}/o"], {}, "use `glider vehicles rogue`"),
     (["run", "--scenario", "spiral", "spiral", "--out", "{tmp}/o"], {},
      "--scenario: 'spiral' is given twice"),
+    (["run", "--no-field", "--scenario", "spiral", "{tmp}/scenario.toml", "--out", "{tmp}/o"],
+     {"scenario": ("duration = 300.0", "duration = 20.0")}, "are both named 'spiral'"),
     (["sweep", "--spec", "{tmp}/s.toml", "--out", "{tmp}/o"], {"s.toml": b'scenario = 5\nruns = 2\n'},
      "s.toml: [scenario] must be a packaged scenario's name"),
     (["sweep", "--spec", "{tmp}/s.toml", "--out", "{tmp}/o"], {"s.toml": b'scenario = "spirl"\nruns = 2\n'},
@@ -702,6 +704,11 @@ def _spiral(tmp_path, old: str, new: str) -> Path:
      "mission.toml: [vehicle] missions fly the paper configuration's loops"),
     (["mission", "{tmp}/mission.toml", "--out", "{tmp}/o"], {"mission": ("max_time = ", "max_time = 1e12 #")},
      "mission.toml: [limits.max_time] a 1e+12 s mission at run.dt = 0.05 s needs"),
+    (["mission", "{tmp}/mission.toml", "--out", "{tmp}/o"],
+     {"mission": ("[run]", "[run]\nobserver_init_error = 1e300")},
+     "mission.toml: [run.observer_init_error] must be within [-1, 1]"),
+    (["mission", "{tmp}/mission.toml", "--out", "{tmp}/o"], {"mission": ("lon = 6.60", "lon = 600")},
+     "mission.toml: [frame.lon] must be within [-180, 360], got 600"),
     (["mission", "lake-survey", "--compare", "at_waypoints", "at_waypoints", "--out", "{tmp}/o"], {},
      "--compare: 'at_waypoints' is given twice"),
     (["vehicles", "--params", "{tmp}/bad.toml", "--out", "{tmp}/o"], {"bad.toml": b"x = [\n"},
@@ -738,6 +745,54 @@ def test_9_bad_input_is_one_line_naming_it_and_exit_2(tmp_path, capsys, argv, fi
     assert time.perf_counter() - started < 30      # refused before any long work
 
 
+def test_9_tune_pid_writes_only_a_regular_file_and_fails_loudly(tmp_path, capsys):
+    """--write replaced a link, a pipe or a device node with a regular file (exit 0), and a tuning
+    whose every run diverged wrote its gains with cost inf (exit 0)."""
+    short = _spiral(tmp_path, "duration = 300.0", "duration = 10.0")
+    os.mkfifo(tmp_path / "pipe")
+    (tmp_path / "link.toml").symlink_to(tmp_path / "elsewhere.toml")
+    for target in ("pipe", "link.toml"):
+        code = cli_main(["tune-pid", "--scenario", str(short), "--evaluations", "1", "--no-progress",
+                         "--write", str(tmp_path / target)])
+        lines = capsys.readouterr().err.strip().splitlines()
+        assert code == 2 and len(lines) == 1 and "is not a regular file" in lines[0], lines
+    assert (tmp_path / "pipe").is_fifo() and not (tmp_path / "elsewhere.toml").exists()
+    lost = _edited(short, tmp_path / "lost.toml", "x = -1.0", "x = 1e300")
+    code = cli_main(["tune-pid", "--scenario", str(lost), "--evaluations", "2", "--no-progress",
+                     "--write", str(tmp_path / "g.toml")])
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert code == 1 and len(lines) == 1 and "every one of the" in lines[0], lines
+    assert not (tmp_path / "g.toml").exists()
+
+
+@pytest.mark.parametrize("old, new, match", [
+    ("inputs = { m0 = 0.36, rp1 = 0.0041 }", "inputs = { m0 = 0.36 }", r"\[published\[0\].inputs.rp1\] missing"),
+    ("values = { glide_deg = -30.0,", 'values = { glide_deg = "a",',
+     r"\[published\[0\].values.glide_deg\] must be a number"),
+    ("inputs = { m0 = 0.36, rp1 = 0.0041 }", 'inputs = { m0 = "x", rp1 = 0.0041 }',
+     r"\[published\[0\].inputs.m0\] must be a number"),
+    ('inconsistent = ["u"]', 'inconsistent = ["zz"]', r"\[published\[0\].inconsistent\] must be a list"),
+    ('inconsistent = ["u"]', 'inconsistent = "u"', r"\[published\[0\].inconsistent\] must be a list"),
+    ('inconsistent = ["u"]', 'inconsistent = ["u"]\ncolour = 5', r"\[published\[0\].colour\] unknown key"),
+    ('case = "glide -30 deg"', "case = 5", r"\[published\[0\].case\] must be a non-empty string"),
+    ("tolerance = { speed = 0.005,", "tolerance = { speed = -0.005,",
+     r"\[published\[0\].tolerance.speed\] must be positive"),
+    ('m0  = { min', 'm0  = { mx = 0.05, min', r"\[limits.m0.mx\] unknown key"),
+])
+def test_9_a_vehicle_file_is_checked_to_its_published_rows(tmp_path, old, new, match):
+    """A [[published]] row missing an input was a KeyError, a string value a ValueError (internal
+    errors), and unknown keys, a misspelled limit field or a negative tolerance passed."""
+    path = _edited(ROOT / "glider" / "data" / "vehicles" / "rogue.toml", tmp_path / "v.toml", old, new, 1)
+    with pytest.raises(glider.ParameterError, match=r"v.toml: " + match):
+        glider.load_params(path)
+
+
+def test_9_an_actuator_entry_with_an_unknown_key_is_refused(tmp_path):
+    path = _vehicle(tmp_path, "m0    = { rate = 0.005,", "m0    = { rat = 1, rate = 0.005,")
+    with pytest.raises(glider.ParameterError, match=r"\[actuators.m0.rat\] unknown key"):
+        glider.load_params(path)
+
+
 def _small_store(tmp_path) -> Path:
     spec = tmp_path / "s.toml"
     spec.write_text('scenario = "spiral"\nruns = 4\nseed = 3\nduration = 20.0\n'
@@ -759,6 +814,10 @@ def _damage(store: Path, how: str) -> None:
         import shutil
 
         shutil.rmtree(zarr_dir / "batch_done")
+    elif how == "lost metric array":
+        import shutil
+
+        shutil.rmtree(zarr_dir / "final_rho_e")
     elif how == "garbled metadata":
         (zarr_dir / "tv_m0" / "zarr.json").write_text("{garbage")
     elif how == "record without spec":
@@ -773,6 +832,7 @@ def _damage(store: Path, how: str) -> None:
     ("lost array", "is damaged: batch_done cannot be read"),
     ("garbled metadata", "is damaged: tv_m0/zarr.json cannot be read"),
     ("record without spec", "is damaged: its record lacks spec"),
+    ("lost metric array", "is damaged: its array final_rho_e is missing"),
 ])
 def test_9_a_damaged_store_is_reported_in_one_line(tmp_path, capsys, how, match):
     store = _small_store(tmp_path)
@@ -784,6 +844,23 @@ def test_9_a_damaged_store_is_reported_in_one_line(tmp_path, capsys, how, match)
     err = capsys.readouterr().err
     lines = err.strip().splitlines()
     assert code == 2 and len(lines) == 1 and match in lines[0], err
+
+
+@pytest.mark.parametrize("how, match", [
+    ("truncated chunk", "is damaged: RuntimeError"),
+    ("lost metric array", "is damaged: its array final_rho_e is missing"),
+    ("garbled metadata", "is damaged: tv_m0/zarr.json cannot be read"),
+])
+def test_9_a_damaged_store_is_not_resumed(tmp_path, capsys, how, match):
+    """--resume checks the store before it computes or writes anything (it said a KeyError, or
+    zarr's decompression error, as an internal error)."""
+    store = _small_store(tmp_path)
+    _damage(store, how)
+    capsys.readouterr()
+    code = cli_main(["sweep", "--spec", str(tmp_path / "s.toml"), "--out", str(store), "--resume",
+                     "--no-progress"])
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(lines) == 1 and match in lines[0] and "--overwrite" in lines[0], lines
 
 
 def test_9_report_refuses_to_write_into_the_store(tmp_path, capsys):
