@@ -55,7 +55,15 @@ from .loops import LoopSpec
 from .metrics import TRANSIENT, total_variation_per_s, tracking_summary
 from .observer import SensorModel
 from .params import Params, load_params
-from .prepare import RunOptions, memory_limit, positive_seconds, prepare, warn_if_made_for_another
+from .prepare import (
+    DEFAULT_DT,
+    MAX_PERIODS,
+    RunOptions,
+    memory_limit,
+    positive_seconds,
+    prepare,
+    warn_if_made_for_another,
+)
 from .reference import copy_start
 from .results import SimulationResult
 from .scenario import Scenario, load_scenario
@@ -165,6 +173,9 @@ def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
     if duration is not None and (isinstance(duration, bool) or not isinstance(duration, (int, float))
                                  or not math.isfinite(duration) or duration <= 0):
         fail("duration", f"must be a positive number of seconds, got {duration!r}")
+    if duration is not None and not DEFAULT_DT <= duration < MAX_PERIODS * DEFAULT_DT:
+        fail("duration", f"must be from one control period ({DEFAULT_DT:g} s) to "
+             f"{MAX_PERIODS:.0e} of them, got {duration:g} s")
     names = data.get("controllers", list(DEFAULT_LOOPS))
     if not isinstance(names, list) or not names or not all(isinstance(n, str) for n in names):
         fail("controllers", f"must be a non-empty list of loop names, got {names!r}")

@@ -137,8 +137,11 @@ def _cmd_run(args: argparse.Namespace) -> int:
                                 "(their runs and figures would overwrite each other)")
         named[name] = given
     _once("--loops", args.loops or [])
-    loops = ([LoopSpec.from_label(label) for label in args.loops] if args.loops
-             else default_loops(params))
+    try:
+        loops = ([LoopSpec.from_label(label) for label in args.loops] if args.loops
+                 else default_loops(params))
+    except GliderError as exc:
+        raise ArgumentError(f"--loops: {exc}") from None
     with OutputDir(args.out, args.command, {"vehicle": params.source}) as out:
         table = steady_table(params, STEADY_CASES)
         write_text(out.target("steady_states.md"), table + "\n")
@@ -270,7 +273,12 @@ def _cmd_mission(args: argparse.Namespace) -> int:
         from .mission import rules_table, with_rules
 
         _once("--compare", args.compare)
-        variants = {spec: with_rules(mission, spec) for spec in args.compare}
+        variants = {}
+        for spec in args.compare:
+            try:
+                variants[spec] = with_rules(mission, spec)
+            except ArgumentError as exc:
+                raise ArgumentError(f"--compare: {exc}") from None
         with OutputDir(args.out, args.command, inputs) as out:
             results = {spec: run_mission(prepare_mission(m, params, current=current),
                                          progress=not args.no_progress)
@@ -543,6 +551,9 @@ class _Parser(argparse.ArgumentParser):
         message : str
             What argparse found wrong.
         """
+        if "required: command_name" in message:   # the subcommand's dest, a name no user knows
+            message = "give a command (run, simulate, mission, sweep, ...)"
+        message = message.replace("argument command_name:", "command:")
         self.exit(EXIT_USAGE, f"glider: error: {message} (see `{self.prog} --help`)\n")
 
 
@@ -577,9 +588,9 @@ def build_parser() -> argparse.ArgumentParser:
                      help="bc, pid, or loop labels such as bc-exact+obs (glider.loops)")
     sim.add_argument("--law", choices=("simplified", "exact"), default=None,
                      help="the law of 'bc' (default: simplified)")
-    sim.add_argument("--pid-gains", default=None,
+    sim.add_argument("--pid-gains", default=None, choices=("paper", "retuned"),
                      help="packaged PID gains of 'pid': paper (default) or retuned")
-    sim.add_argument("--dt", type=_number, default=0.02, help="control period (s)")
+    sim.add_argument("--dt", type=_positive_number, default=0.02, help="control period (s)")
     sim.add_argument("--substeps", type=_positive_int, default=1, help="RK4 steps per period")
     sim.add_argument("--duration", type=_number, default=None, help="override the duration (s)")
     sim.add_argument("--record-every", type=_positive_int, default=1,
@@ -695,8 +706,9 @@ def build_parser() -> argparse.ArgumentParser:
                                                      "tests and example)")
     export.add_argument("--float32", action="store_true",
                         help="single precision (an FPU without doubles, e.g. a Cortex-M4F)")
-    export.add_argument("--pid-gains", default="paper", help="packaged PID gains: paper or retuned")
-    export.add_argument("--dt", type=_number, default=0.02, help="control period (s)")
+    export.add_argument("--pid-gains", default="paper", choices=("paper", "retuned"),
+                        help="packaged PID gains: paper or retuned")
+    export.add_argument("--dt", type=_positive_number, default=0.02, help="control period (s)")
     export.set_defaults(func=_cmd_export)
     return parser
 

@@ -130,6 +130,15 @@ class Current(NamedVector):
         for key in table:
             if key not in allowed:
                 raise DataFileError(where, f"current.{key}", f"unknown key (allowed: {sorted(allowed)})")
+        shapes = {"uniform": ((list, tuple), "a list [north, east, down] (m/s)"),
+                  "tide": (Mapping, "a table { amplitude, period, phase, direction }"),
+                  "profile": ((list, tuple), "a list of [depth, east, north] rows"),
+                  "profile_csv": (str, "the path of a CSV file (depth, east, north)")}
+        for key, (kind, what) in shapes.items():
+            if key in table and not isinstance(table[key], kind):
+                raise DataFileError(where, f"current.{key}", f"must be {what}, got {table[key]!r}")
+        if not all(isinstance(r, (list, tuple)) for r in table.get("profile", [])):
+            raise DataFileError(where, "current.profile", "must be a list of [depth, east, north] rows")
         try:
             tide = table.get("tide", {})
             unknown = sorted(set(tide) - {"amplitude", "period", "phase", "direction"})

@@ -671,6 +671,29 @@ def _spiral(tmp_path, old: str, new: str) -> Path:
     (["simulate", "--scenario", "spiral", "--current-profile", "{tmp}/p.csv", "--out", "{tmp}/o"],
      {"p.csv": b"depth,east,north\n5,0.1,0\n2,0,0\n"}, "p.csv: [row 3] depths must increase"),
     (["run", "--params", "rogue", "--out", "{tmp}/o"], {}, "use `glider vehicles rogue`"),
+    (["simulate", "--scenario", "spiral", "--controller", "pid", "--pid-gains", "nosuch", "--out", "{tmp}/o"],
+     {}, "argument --pid-gains: invalid choice: 'nosuch'"),
+    (["simulate", "--scenario", "spiral", "--dt", "0", "--out", "{tmp}/o"], {},
+     "argument --dt: must be positive"),
+    (["run", "--loops", "nosuch", "--out", "{tmp}/o"], {}, "--loops: unknown loop 'nosuch'"),
+    (["mission", "lake-survey", "--compare", "foo", "--out", "{tmp}/o"], {},
+     "--compare: unknown surfacing rule"),
+    ([], {}, "give a command (run, simulate"),
+    (["simulate", "--scenario", "{tmp}/scenario.toml", "--out", "{tmp}/o"],
+     {"scenario": ("duration = 300.0", "duration = 300.0\n[current]\nprofile = 5")},
+     "scenario.toml: [current.profile] must be a list of [depth, east, north] rows"),
+    (["simulate", "--scenario", "{tmp}/scenario.toml", "--out", "{tmp}/o"],
+     {"scenario": ("duration = 300.0", "duration = 300.0\n[current]\nprofile_csv = 5")},
+     "scenario.toml: [current.profile_csv] must be the path of a CSV file"),
+    (["simulate", "--scenario", "{tmp}/scenario.toml", "--out", "{tmp}/o"],
+     {"scenario": ("m0 = 0.05", "m0 = 0.0")},
+     "scenario.toml: [segments[0]] the copy starts in the steady glide of its first inputs: m0 must be"),
+    (["mission", "{tmp}/mission.toml", "--out", "{tmp}/o"],
+     {"mission": ("[run]", "[guidance]\nm0 = 5.0\n[run]")},
+     "mission.toml: [guidance] the vehicle deploys in the steady dive glide of guidance.m0 and"),
+    (["sweep", "--spec", "{tmp}/s.toml", "--out", "{tmp}/o"],
+     {"s.toml": b'scenario = "spiral"\nruns = 2\nduration = 1e12\n'},
+     "s.toml: [duration] must be from one control period"),
     (["run", "--scenario", "spiral", "spiral", "--out", "{tmp}/o"], {},
      "--scenario: 'spiral' is given twice"),
     (["run", "--no-field", "--scenario", "spiral", "{tmp}/scenario.toml", "--out", "{tmp}/o"],
@@ -743,6 +766,16 @@ def test_9_bad_input_is_one_line_naming_it_and_exit_2(tmp_path, capsys, argv, fi
     lines = err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("glider: error: ") and match in lines[0], err
     assert time.perf_counter() - started < 30      # refused before any long work
+    assert not (tmp_path / "o").exists()           # nothing left that could pass for output
+
+
+def test_9_every_warning_is_one_line(capsys):
+    """NumPy's and the libraries' warnings printed their source line under the message."""
+    from glider.cli import _one_line_warnings
+
+    text = _one_line_warnings(warnings.formatwarning)(RuntimeWarning("overflow encountered in exp\nmore"),
+                                                      RuntimeWarning, "/x/numeric.py", 12, "y = exp(x)")
+    assert text == "glider: warning: RuntimeWarning: overflow encountered in exp (numeric.py:12)\n"
 
 
 def test_9_tune_pid_writes_only_a_regular_file_and_fails_loudly(tmp_path, capsys):
@@ -766,7 +799,8 @@ def test_9_tune_pid_writes_only_a_regular_file_and_fails_loudly(tmp_path, capsys
 
 
 @pytest.mark.parametrize("old, new, match", [
-    ("inputs = { m0 = 0.36, rp1 = 0.0041 }", "inputs = { m0 = 0.36 }", r"\[published\[0\].inputs.rp1\] missing"),
+    ("inputs = { m0 = 0.36, rp1 = 0.0041 }", "inputs = { m0 = 0.36 }",
+     r"\[published\[0\].inputs.rp1\] missing"),
     ("values = { glide_deg = -30.0,", 'values = { glide_deg = "a",',
      r"\[published\[0\].values.glide_deg\] must be a number"),
     ("inputs = { m0 = 0.36, rp1 = 0.0041 }", 'inputs = { m0 = "x", rp1 = 0.0041 }',
