@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import contextlib
 import itertools
+import logging
 import math
 import threading
 import uuid
@@ -296,7 +297,8 @@ def connect(scheduler: str, workers: int = 2):
         raise ArgumentError(f"--scheduler {scheduler} needs Dask: pip install 'glider[cluster]'") from None
     if scheduler == "local":
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None)
+                               dashboard_address=None, silence_logs=logging.ERROR)  # its workers'
+        # warnings while an interrupt stops them are not the command line's one line
         client = Client(cluster)
         client.close_cluster = True
         return client

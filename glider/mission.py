@@ -1036,10 +1036,18 @@ def with_rules(mission: Mission, spec: str) -> Mission:
         raise ArgumentError(f"surfacing rules must be a string such as 'every_yos=4+at_waypoints', "
                             f"got {spec!r}")
     rules = {"every_yos": 0, "every_seconds": 0.0, "at_waypoints": False}
-    for part in filter(None, spec.split("+")):
+    named = set()
+    for part in spec.split("+"):
         key, _, value = part.partition("=")
+        if not part:
+            raise ArgumentError(f"an empty surfacing rule in {spec!r} (rules are joined by one '+')")
         if key not in RULE_KEYS:
             raise ArgumentError(f"unknown surfacing rule {key!r} in {spec!r} (rules: {sorted(RULE_KEYS)})")
+        if key in named:
+            raise ArgumentError(f"surfacing rule {key!r} is named twice in {spec!r}")
+        named.add(key)
+        if RULE_KEYS[key] is bool and value:
+            raise ArgumentError(f"surfacing rule {part!r} takes no value: {key}")
         try:
             rules[key] = True if RULE_KEYS[key] is bool else RULE_KEYS[key](value)
         except ValueError:
