@@ -180,6 +180,9 @@ def read_profile_csv(path: str | Path) -> tuple[tuple[float, float, float], ...]
         raise DataFileError(path, "file", "has no rows under a header naming depth, east, north")
     out = []
     for i, row in enumerate(rows):
+        if None in row:                 # csv.DictReader's key for the fields beyond the header's
+            raise DataFileError(path, f"row {i + 2}", f"has {len(row) - 1 + len(row[None])} fields, "
+                                f"the header {len(row) - 1}")
         try:
             values = tuple(float(row[k]) for k in ("depth", "east", "north"))
         except (KeyError, TypeError, ValueError):

@@ -670,6 +670,8 @@ def _spiral(tmp_path, old: str, new: str) -> Path:
      {"p.csv": b"depth,east,north\n5,0.1,0\n-1,0,0\n"}, "p.csv: [row 3] depth must be at least 0 m"),
     (["simulate", "--scenario", "spiral", "--current-profile", "{tmp}/p.csv", "--out", "{tmp}/o"],
      {"p.csv": b"depth,east,north\n5,0.1,0\n2,0,0\n"}, "p.csv: [row 3] depths must increase"),
+    (["simulate", "--scenario", "spiral", "--current-profile", "{tmp}/p.csv", "--out", "{tmp}/o"],
+     {"p.csv": b"depth,east,north\n5,0.1,0,7\n"}, "p.csv: [row 2] has 4 fields, the header 3"),
     (["run", "--params", "rogue", "--out", "{tmp}/o"], {}, "use `glider vehicles rogue`"),
     (["simulate", "--scenario", "spiral", "--controller", "pid", "--pid-gains", "nosuch", "--out", "{tmp}/o"],
      {}, "argument --pid-gains: invalid choice: 'nosuch'"),
