@@ -376,11 +376,14 @@ def _cmd_tune(args: argparse.Namespace) -> int:
         raise ArgumentError(f"--write {target} cannot be written: no permission")
     gains, report = tune_pid(args.scenario, params=load_params(args.params),
                              max_evaluations=args.evaluations, progress=not args.no_progress)
-    try:
+    from .pid import CHANNELS
+
+    print(json.dumps({**report, "gains": {c: vars(getattr(gains, c)) for c in CHANNELS}}, indent=1))
+    try:                                # the gains are printed above: not lost if this fails
         path = write_gains(gains, report, args.write)
     except OSError as exc:
-        raise ArgumentError(f"--write {target} cannot be written: {exc.strerror or exc}") from exc
-    print(json.dumps(report, indent=1))
+        raise GliderError(f"--write {target} cannot be written: {exc.strerror or exc} (the tuned "
+                          "gains are printed above)") from None
     print(f"wrote {path}")
     return 0
 
@@ -751,16 +754,16 @@ def _say_interrupted(args) -> int:
     return EXIT_INTERRUPTED
 
 
-def _one_line_warnings(fallback):
+def _one_line_warnings(fallback, debug=lambda: False):
     """A ``warnings.formatwarning`` that gives every warning one line, as the command line says
     its errors: the package's as their message, the others (NumPy's overflow, a library's
     deprecation) with their category and where they rose, without the source line. ``fallback``
-    (Python's own format) is kept for ``--debug``. Formatting, not showing:
+    (Python's own format) is kept where ``debug()`` is true (``--debug``). Formatting, not showing:
     ``warnings.catch_warnings(record=True)`` and pytest still record them."""
     def format_warning(message, category, filename, lineno, line=None):
         if issubclass(category, GliderWarning):
             return f"glider: warning: {message}\n"
-        if "--debug" in sys.argv[1:]:
+        if debug():
             return fallback(message, category, filename, lineno, line)
         first = str(message).strip().splitlines()[0] if str(message).strip() else ""
         return f"glider: warning: {category.__name__}: {first} ({Path(filename).name}:{lineno})\n"
@@ -786,7 +789,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         release_command_start()         # the package's start guard: from here on, main's handling
         with signal_handlers(_interrupt, keep_ignored=True):   # unwinds, as Ctrl-C does
-            warnings.formatwarning = _one_line_warnings(formatted)
+            warnings.formatwarning = _one_line_warnings(formatted,
+                                                        lambda: bool(getattr(args, "debug", False)))
             args = build_parser().parse_args(argv)
             args.command = _command(argv)
             return args.func(args)

@@ -254,7 +254,7 @@ def run_experiment(out: Path | str | OutputDir, scenarios: Sequence[str] | None 
             bar.update()
     if bar is not None:
         bar.close()
-    for scenario in scenarios:
+    for scenario in dict.fromkeys(r.scenario for r in results):  # names, as given or from a file
         shown = [r for r in results if r.scenario == scenario and r.loop.feedback == "state"
                  and (r.loop in FIGURE_LOOPS or params.configuration != "paper")]
         if shown:

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import csv
 import math
+import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -130,15 +131,20 @@ class Current(NamedVector):
         for key in table:
             if key not in allowed:
                 raise DataFileError(where, f"current.{key}", f"unknown key (allowed: {sorted(allowed)})")
-        shapes = {"uniform": ((list, tuple), "a list [north, east, down] (m/s)"),
-                  "tide": (Mapping, "a table { amplitude, period, phase, direction }"),
-                  "profile": ((list, tuple), "a list of [depth, east, north] rows"),
-                  "profile_csv": (str, "the path of a CSV file (depth, east, north)")}
-        for key, (kind, what) in shapes.items():
-            if key in table and not isinstance(table[key], kind):
-                raise DataFileError(where, f"current.{key}", f"must be {what}, got {table[key]!r}")
-        if not all(isinstance(r, (list, tuple)) for r in table.get("profile", [])):
-            raise DataFileError(where, "current.profile", "must be a list of [depth, east, north] rows")
+        def listed(value) -> bool:      # a TOML array, or from Python a tuple or an ndarray
+            return isinstance(value, (Sequence, np.ndarray)) and not isinstance(value, (str, bytes))
+
+        shapes = {"uniform": (listed, "a list [north, east, down] (m/s)"),
+                  "tide": (lambda v: isinstance(v, Mapping), "a table { amplitude, period, phase, "
+                           "direction }"),
+                  "profile": (lambda v: listed(v) and all(listed(r) for r in v),
+                              "a list of [depth, east, north] rows"),
+                  "profile_csv": (lambda v: isinstance(v, (str, os.PathLike)),
+                                  "the path of a CSV file (depth, east, north)")}
+        for key, (fits, what) in shapes.items():
+            if key in table and not fits(table[key]):
+                raise DataFileError(where, f"current.{key}", f"must be {what}, got "
+                                    f"{type(table[key]).__name__} {str(table[key])[:40]!r}")
         try:
             tide = table.get("tide", {})
             unknown = sorted(set(tide) - {"amplitude", "period", "phase", "direction"})

@@ -726,9 +726,12 @@ def _initial_state(m: Mission, p: Params, meta: dict, sensors: SensorModel,
     u0 = np.array([m.guidance["m0"], m.guidance["rp1"], 0.0])
     try:
         copy = np.array(copy_start(p, tuple(u0)))
-    except (ArgumentError, SteadyStateError) as exc:   # the file's dive inputs, named as such
+    except ArgumentError as exc:        # the file's dive inputs, named as such
         raise MissionError(m.source, "guidance", "the vehicle deploys in the steady dive glide of "
                            f"guidance.m0 and guidance.rp1: {steady_problem(exc)}") from None
+    except SteadyStateError as exc:     # the vehicle's physics as much as the file: the same type
+        raise SteadyStateError(f"{m.source}: [guidance] vehicle {p.name} has no steady dive glide at "
+                               f"guidance.m0 and guidance.rp1: {steady_problem(exc)}") from None
     copy[0], copy[1], copy[2] = m.start[0], m.start[1], m.surface_depth
     first = m.waypoints[0]
     copy[5] = math.atan2(first[1] - m.start[1], first[0] - m.start[0])

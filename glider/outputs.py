@@ -78,17 +78,24 @@ class OutputDir:
         if self.path.exists() and not self.path.is_dir():
             raise ArgumentError(f"--out {self.path} exists and is not a folder")
         self._created = not self.path.exists()
-        try:
-            self.path.mkdir(parents=True, exist_ok=True)
-            fd = os.open(self.path / LOCK, os.O_RDWR | os.O_CREAT, 0o644)
-        except OSError as exc:
-            raise ArgumentError(f"--out {self.path} cannot be written: {exc.strerror or exc}") from None
-        try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except OSError:
-            os.close(fd)
-            raise OutputBusyError(f"another glider run is writing to {self.path}; wait for it to "
-                                  "finish or choose another --out") from None
+        busy = OutputBusyError(f"another glider run is writing to {self.path}; wait for it to "
+                               "finish or choose another --out")
+        for _ in range(5):              # again if the lock file was withdrawn while we opened it
+            try:
+                self.path.mkdir(parents=True, exist_ok=True)
+                fd = os.open(self.path / LOCK, os.O_RDWR | os.O_CREAT, 0o644)
+            except OSError as exc:
+                raise ArgumentError(f"--out {self.path} cannot be written: {exc.strerror or exc}") from None
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError:
+                os.close(fd)
+                raise busy from None
+            if self._holds(fd):
+                break
+            os.close(fd)                # closing releases the lock on the withdrawn file
+        else:
+            raise busy
         self._lock_fd = fd
         try:
             if self.admit is not None:
@@ -108,6 +115,16 @@ class OutputDir:
                 self._withdraw()
         finally:
             self._release()
+
+    def _holds(self, fd: int) -> bool:
+        """Whether the locked ``fd`` is still the folder's lock file (:meth:`_withdraw` of another
+        run may have removed it, and a third run made a new one, between our open and our lock)."""
+        try:
+            now = os.stat(self.path / LOCK)
+        except OSError:
+            return False
+        mine = os.fstat(fd)
+        return (now.st_dev, now.st_ino) == (mine.st_dev, mine.st_ino)
 
     def _withdraw(self) -> None:
         """A run that failed (a usage error found late, an interrupt) before it named any file, in

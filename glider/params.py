@@ -313,18 +313,23 @@ def _published(path: Path, rows: object, inputs: tuple[str, ...]) -> list[dict]:
             for key, value in row["tolerance"].items():
                 if not value > 0:
                     raise ParameterError(path, f"{at}.tolerance.{key}", f"must be positive, got {value}")
+        if "exact" in row and "speed" not in row["values"]:
+            raise ParameterError(path, f"{at}.values.speed", "missing (the exact reading is checked "
+                                 "at the printed speed)")
         listed = row.get("inconsistent", [])
-        if not isinstance(listed, list) or not all(q in row["values"] for q in listed):
+        if not isinstance(listed, (list, tuple)) or not all(
+                isinstance(q, str) and q in row["values"] for q in listed):
             raise ParameterError(path, f"{at}.inconsistent",
                                  "must be a list of the row's values (names in its `values`)")
         if "inverse" in row:
             inverse = row["inverse"]
+            def names(value, known) -> bool:
+                return (isinstance(value, (list, tuple)) and bool(value)
+                        and all(isinstance(n, str) and n in known for n in value))
+
             if (not isinstance(inverse, dict) or set(inverse) != {"solve", "match"}
-                    or not isinstance(inverse["solve"], list) or not inverse["solve"]
-                    or not all(n in inputs for n in inverse["solve"])
-                    or not isinstance(inverse["match"], list)
-                    or len(inverse["match"]) != len(inverse["solve"])
-                    or not all(q in row["values"] for q in inverse["match"])):
+                    or not names(inverse["solve"], inputs) or not names(inverse["match"], row["values"])
+                    or len(inverse["match"]) != len(inverse["solve"])):
                 raise ParameterError(path, f"{at}.inverse",
                                      "must be { solve = [inputs], match = [as many of the row's values] }")
     return rows

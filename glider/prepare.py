@@ -500,9 +500,12 @@ def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions
         u_copy = scen.inputs_at(t)
     try:
         x_copy = copy_start(params, tuple(u_copy[0]))
-    except (ArgumentError, SteadyStateError) as exc:  # the file's first inputs, named as such
+    except ArgumentError as exc:        # the file's first inputs, named as such
         raise ScenarioError(scen.source, "segments[0]", f"the copy starts in the steady glide of "
                             f"its first inputs: {steady_problem(exc)}") from None
+    except SteadyStateError as exc:     # the vehicle's physics as much as the file: the same type
+        raise SteadyStateError(f"{scen.source}: [segments[0]] vehicle {params.name} has no steady "
+                               f"glide at the scenario's first inputs: {steady_problem(exc)}") from None
     start = x_copy + scen.start_offset if o.start is None else as_vector(o.start, 12, "start").copy()
     noise = np.zeros((n, 9))
     if fb != "state":

@@ -827,6 +827,63 @@ def test_9_a_vehicle_file_is_checked_to_its_published_rows(tmp_path, old, new, m
         glider.load_params(path)
 
 
+@pytest.mark.parametrize("old, new, match", [
+    ('inconsistent = ["u"]', 'inconsistent = [["u"]]', r"\[published\[0\].inconsistent\] must be a list"),
+    ("speed = 0.30, u = 0.29,", "u = 0.29,", r"\[published\[0\].values.speed\] missing"),
+])
+def test_9_published_rows_that_crashed_the_review_of_the_check(tmp_path, old, new, match):
+    """An unhashable name in `inconsistent` (a TypeError) and an `exact` reading without the
+    printed speed (a KeyError in `glider vehicles`)."""
+    path = _edited(ROOT / "glider" / "data" / "vehicles" / "rogue.toml", tmp_path / "v.toml", old, new, 1)
+    with pytest.raises(glider.ParameterError, match=r"v.toml: " + match):
+        glider.load_params(path)
+
+
+def test_9_a_vehicle_without_the_scenarios_first_glide_is_a_steady_state_error(tmp_path, capsys):
+    """The vehicle's physics, not only the file: the error keeps its type (exit 1) and names the
+    scenario's first segment and the vehicle."""
+    weak = _vehicle(tmp_path, "C_MY_b = { value = 1.0, ", "C_MY_b = { value = 0.01,")
+    with pytest.raises(glider.SteadyStateError, match=r"spiral.toml: \[segments\[0\]\] vehicle vehicle "
+                       "has no steady glide at the scenario's first inputs"):
+        glider.simulate("spiral", params=glider.load_params(weak), duration=1.0)
+    assert cli_main(["simulate", "--params", str(weak), "--scenario", "spiral", "--out",
+                     str(tmp_path / "o")]) == 1
+    assert len(capsys.readouterr().err.strip().splitlines()) == 1 and not (tmp_path / "o").exists()
+
+
+def test_9_a_withdrawn_lock_file_is_not_held(tmp_path):
+    """A run that withdraws its folder removes its lock file: a run that had opened that file
+    before, and locks it after, must not take it for the folder's lock."""
+    out = tmp_path / "o"
+    first = OutputDir(out, ["first"]).__enter__()
+    stale = os.open(out / ".glider-run.lock", os.O_RDWR)
+    first.__exit__(KeyboardInterrupt, KeyboardInterrupt(), None)
+    assert not out.exists()
+    with OutputDir(out, ["second"]) as second:
+        assert not second._holds(stale) and second._holds(second._lock_fd)
+        with pytest.raises(glider.errors.OutputBusyError):
+            OutputDir(out, ["third"]).__enter__()
+    os.close(stale)
+
+
+def test_9_run_draws_the_figure_of_a_scenario_given_as_a_file(tmp_path):
+    """Figures were matched by the name given (a path), results by the scenario's name: none drawn."""
+    short = _edited(ROOT / "glider" / "data" / "scenarios" / "spiral.toml", tmp_path / "mine.toml",
+                    'name = "spiral"', 'name = "mine"')
+    _edited(short, short, "duration = 300.0", "duration = 20.0")
+    assert cli_main(["run", "--no-field", "--no-progress", "--scenario", str(short), "--loops",
+                     "bc-simplified", "--out", str(tmp_path / "o")]) == 0
+    assert (tmp_path / "o" / "mine.png").is_file()
+
+
+def test_9_a_current_from_python_takes_arrays_and_paths(tmp_path):
+    table = {"uniform": np.array([0.01, 0.02, 0.0]), "profile": np.array([[0, 0.01, 0], [10, 0, 0]])}
+    current = glider.field.Current.from_table(table)
+    assert current.uniform == (0.01, 0.02, 0.0) and current.profile[1] == (10.0, 0.0, 0.0)
+    (tmp_path / "p.csv").write_text("depth,east,north\n0,0.1,0\n5,0,0\n")
+    assert glider.field.Current.from_table({"profile_csv": tmp_path / "p.csv"}).profile[0] == (0, 0.1, 0)
+
+
 def test_9_an_actuator_entry_with_an_unknown_key_is_refused(tmp_path):
     path = _vehicle(tmp_path, "m0    = { rate = 0.005,", "m0    = { rat = 1, rate = 0.005,")
     with pytest.raises(glider.ParameterError, match=r"\[actuators.m0.rat\] unknown key"):
