@@ -383,10 +383,13 @@ def test_export_errors_are_one_line(tmp_path, capsys):
         (["--law", "exact", "--vehicle", "rogue"], "--vehicle rogue: a glide vehicle"),
         (["--law", "exact", "--vehicle", "seawing"], "--vehicle seawing: a roll vehicle"),
         (["--law", "exact", "--vehicle", str(tmp_path / "none.toml")], "none.toml: [file]"),
-        (["--law", "exact", "--pid-gains", "nope"], "pid.nope"),
+        (["--law", "exact", "--pid-gains", "nope"], "argument --pid-gains: invalid choice: 'nope'"),
     ]
     for args, message in cases:
-        status = main(["export", "c", "--out", str(tmp_path / "out"), *args])
+        try:
+            status = main(["export", "c", "--out", str(tmp_path / "out"), *args])
+        except SystemExit as exc:       # argparse's own exit path (a choice it checks)
+            status = exc.code
         err = capsys.readouterr().err
         assert status == 2 and err.count("\n") == 1 and message in err, (args, err)
         assert "Traceback" not in err
