@@ -33,12 +33,11 @@ from ._manifest import layout_sizes, loop_variant, vector
 from ._native import function
 from .control import resolve_gains, resolve_robust_gains
 from .engines import _split, rollout
-from .errors import ArgumentError, DataFileError, MissionError, SteadyStateError
+from .errors import ArgumentError, DataFileError, MissionError
 from .field import Current, resolve_actuators
 from .observer import ObserverGains, SensorModel
 from .params import Params, load_params
-from .prepare import MEMORY_LIMIT_ENV, memory_limit, steady_problem
-from .reference import copy_start
+from .prepare import MEMORY_LIMIT_ENV, first_glide, memory_limit
 
 MAX_WAYPOINTS = 16
 """The most waypoints a mission may have (the generated code's fixed size)."""
@@ -724,14 +723,9 @@ def _initial_state(m: Mission, p: Params, meta: dict, sensors: SensorModel,
     plus the water's; the observer starts from ``1 - observer_init_error`` times the glide's
     through-water velocity, which is what it estimates."""
     u0 = np.array([m.guidance["m0"], m.guidance["rp1"], 0.0])
-    try:
-        copy = np.array(copy_start(p, tuple(u0)))
-    except ArgumentError as exc:        # the file's dive inputs, named as such
-        raise MissionError(m.source, "guidance", "the vehicle deploys in the steady dive glide of "
-                           f"guidance.m0 and guidance.rp1: {steady_problem(exc)}") from None
-    except SteadyStateError as exc:     # the vehicle's physics as much as the file: the same type
-        raise SteadyStateError(f"{m.source}: [guidance] vehicle {p.name} has no steady dive glide at "
-                               f"guidance.m0 and guidance.rp1: {steady_problem(exc)}") from None
+    copy = np.array(first_glide(p, u0, m.source, "guidance", MissionError,
+                                "the vehicle deploys in the steady dive glide of guidance.m0 and "
+                                "guidance.rp1", "steady dive glide at guidance.m0 and guidance.rp1"))
     copy[0], copy[1], copy[2] = m.start[0], m.start[1], m.surface_depth
     first = m.waypoints[0]
     copy[5] = math.atan2(first[1] - m.start[1], first[0] - m.start[0])

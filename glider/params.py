@@ -289,6 +289,10 @@ def _published(path: Path, rows: object, inputs: tuple[str, ...]) -> list[dict]:
             missing = [k for k in known if k not in table]
             raise ParameterError(path, f"{where}.{missing[0]}", "missing")
 
+    def names(value, known) -> bool:
+        return (isinstance(value, (list, tuple)) and bool(value)
+                and all(isinstance(n, str) and n in known for n in value))
+
     quantities = tuple(QUANTITIES)
     for i, row in enumerate(rows):
         at = f"published[{i}]"
@@ -323,10 +327,6 @@ def _published(path: Path, rows: object, inputs: tuple[str, ...]) -> list[dict]:
                                  "must be a list of the row's values (names in its `values`)")
         if "inverse" in row:
             inverse = row["inverse"]
-            def names(value, known) -> bool:
-                return (isinstance(value, (list, tuple)) and bool(value)
-                        and all(isinstance(n, str) and n in known for n in value))
-
             if (not isinstance(inverse, dict) or set(inverse) != {"solve", "match"}
                     or not names(inverse["solve"], inputs) or not names(inverse["match"], row["values"])
                     or len(inverse["match"]) != len(inverse["solve"])):

@@ -381,18 +381,39 @@ def warn_if_made_for_another(scen: Scenario, params: Params, stacklevel: int = 2
                       stacklevel=stacklevel + 1)
 
 
-def steady_problem(exc: Exception) -> str:
-    """The message of a steady-state error without its API argument (``u: ...``) and its API
-    advice (``allow_outside=True``): what a file's reader can act on.
+def first_glide(params: Params, u0, source: str, key: str, file_error: type,
+                starts: str, has_none: str) -> np.ndarray:
+    """The copy's start (:func:`glider.reference.copy_start`, read-only) for inputs a file gave,
+    its errors naming the file and key: inputs the steady-state solver refuses (zero buoyancy,
+    beyond the limits) as ``file_error(source, key, "<starts>: ...")``; a vehicle with no
+    physical glide there stays a :class:`SteadyStateError` (the vehicle's physics as much as the
+    file), ``"<source>: [<key>] vehicle <name> has no <has_none>: ..."``. The solver's API
+    argument (``u: ``) and API advice (``allow_outside=True``) are left out.
 
     Parameters
     ----------
-    exc : Exception
-        From :func:`glider.model.steady_state`.
+    params : Params
+        The vehicle.
+    u0 : array_like (3,)
+        The inputs.
+    source, key : str
+        The file and the key the inputs came from.
+    file_error : type
+        The file's :class:`~glider.errors.DataFileError` (``ScenarioError``, ``MissionError``).
+    starts, has_none : str
+        The two messages' wording.
     """
-    text = str(exc)
-    text = text[3:] if text.startswith("u: ") else text
-    return text.split(" (allow_outside=True")[0]
+    def problem(exc: Exception) -> str:
+        text = str(exc)
+        return (text[3:] if text.startswith("u: ") else text).split(" (allow_outside=True")[0]
+
+    try:
+        return copy_start(params, tuple(u0))
+    except ArgumentError as exc:
+        raise file_error(source, key, f"{starts}: {problem(exc)}") from None
+    except SteadyStateError as exc:
+        raise SteadyStateError(f"{source}: [{key}] vehicle {params.name} has no {has_none}: "
+                               f"{problem(exc)}") from None
 
 
 def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions = RunOptions(),
@@ -498,14 +519,9 @@ def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions
     else:
         t = np.arange(n) * dt
         u_copy = scen.inputs_at(t)
-    try:
-        x_copy = copy_start(params, tuple(u_copy[0]))
-    except ArgumentError as exc:        # the file's first inputs, named as such
-        raise ScenarioError(scen.source, "segments[0]", f"the copy starts in the steady glide of "
-                            f"its first inputs: {steady_problem(exc)}") from None
-    except SteadyStateError as exc:     # the vehicle's physics as much as the file: the same type
-        raise SteadyStateError(f"{scen.source}: [segments[0]] vehicle {params.name} has no steady "
-                               f"glide at the scenario's first inputs: {steady_problem(exc)}") from None
+    x_copy = first_glide(params, u_copy[0], scen.source, "segments[0]", ScenarioError,
+                         "the copy starts in the steady glide of its first inputs",
+                         "steady glide at the scenario's first inputs")
     start = x_copy + scen.start_offset if o.start is None else as_vector(o.start, 12, "start").copy()
     noise = np.zeros((n, 9))
     if fb != "state":
