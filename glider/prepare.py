@@ -381,11 +381,11 @@ def warn_if_made_for_another(scen: Scenario, params: Params, stacklevel: int = 2
                       stacklevel=stacklevel + 1)
 
 
-def first_glide(params: Params, u0, source: str, key: str, file_error: type,
+def first_glide(params: Params, u0, source: str, key: str, error: type,
                 starts: str, has_none: str) -> np.ndarray:
     """The copy's start (:func:`glider.reference.copy_start`, read-only) for inputs a file gave,
     its errors naming the file and key: inputs the steady-state solver refuses (zero buoyancy,
-    beyond the limits) as ``file_error(source, key, "<starts>: ...")``; a vehicle with no
+    beyond the limits) as ``error(source, key, "<starts>: ...")``; a vehicle with no
     physical glide there stays a :class:`SteadyStateError` (the vehicle's physics as much as the
     file), ``"<source>: [<key>] vehicle <name> has no <has_none>: ..."``. The solver's API
     argument (``u: ``) and API advice (``allow_outside=True``) are left out.
@@ -398,7 +398,7 @@ def first_glide(params: Params, u0, source: str, key: str, file_error: type,
         The inputs.
     source, key : str
         The file and the key the inputs came from.
-    file_error : type
+    error : type
         The file's :class:`~glider.errors.DataFileError` (``ScenarioError``, ``MissionError``).
     starts, has_none : str
         The two messages' wording.
@@ -410,7 +410,7 @@ def first_glide(params: Params, u0, source: str, key: str, file_error: type,
     try:
         return copy_start(params, tuple(u0))
     except ArgumentError as exc:
-        raise file_error(source, key, f"{starts}: {problem(exc)}") from None
+        raise error(source, key, f"{starts}: {problem(exc)}") from None
     except SteadyStateError as exc:
         raise SteadyStateError(f"{source}: [{key}] vehicle {params.name} has no {has_none}: "
                                f"{problem(exc)}") from None
