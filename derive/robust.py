@@ -1,7 +1,7 @@
 """The robust backstepping law (``law="robust"``; ``docs/robust.md``).
 
 The exact law of :mod:`derive.tracking` (every term of the zeta-chain kept, row 2 a quadratic in
-delta), with seven additions, each switchable at run time by its gain (``symbols.ROBUST_GAINS``):
+delta), with eight additions, each switchable at run time by its gain (``symbols.ROBUST_GAINS``):
 
 1. **A disturbance estimator on the zeta-chain.** On the real plant
    ``zeta' = F5 + G u + d``, where ``d`` lumps model error, the current and anything else the
@@ -47,6 +47,10 @@ delta), with seven additions, each switchable at run time by its gain (``symbols
    and m0 was not, m0 is re-solved from row 1 (depth) with the clipped rp1; at ``resolve = 2``
    (an option) the tail then solves row 2 (the turn) with the m0 and rp1 the actuators will
    have (:func:`resolved`).
+8. **The pitch reference's ratio** (``pitch_ratio``): the law tracks ``theta_d (1 +
+   pitch_ratio)`` (and its rates) instead of the copy's pitch, so that a plant whose trim for the
+   copy's motion is at another pitch (a fitted model's, :mod:`glider.identify`) is not asked to
+   trade the difference for a lag along the track. 0 (the default) is the copy's pitch.
 
 The law is split in two generated functions because the estimator needs the input the actuators
 actually applied: :func:`robust_controller` (the command, from the memory) and
@@ -345,7 +349,9 @@ def _command(seen: ca.SX, pd: ca.SX, dpd: ca.SX, ddpd: ca.SX, u_ref: ca.SX, gain
     inner = ca.Function("robust_inner", [xs, pds, dpds, ddpds, gains, rgains, p_vec],
                         [trk.errors, trk.rates, trk.zeta, trk.near_target, rates.table_exact,
                          rates.table_simplified])
-    errors, err_rates, zeta, near, table, table_s = inner(seen, pd, dpd, ddpd, gains, rgains, p_vec)
+    scale = ca.vertcat(1, 1, 1, 1 + g["pitch_ratio"])      # the pitch reference's ratio (8.)
+    errors, err_rates, zeta, near, table, table_s = inner(seen, scale * pd, scale * dpd, scale * ddpd,
+                                                          gains, rgains, p_vec)
     d_hat = ca.if_else(parts["started"] > 0, parts["d_hat"], ca.DM.zeros(3))
     k_second = ca.vertcat(k["k1"], k["k2"], k["k3"])
     gamma_s = -table_s[:, 4] - k_second * zeta - d_hat

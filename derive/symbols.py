@@ -77,7 +77,7 @@ PID_GAINS = tuple(f"{c}_{k}" for c in PID_CHANNELS for k in ("kp", "ki", "kd"))
 
 ROBUST_GAINS = ("w_d", "tau_angle", "tau_rate", "tau_depth", "tau_velocity", "k_bias", "smooth",
                 "depth_scale", "m0_shed", "m0_restore", "m0_floor", "m0_band", "tau_trim", "m0_lead",
-                "resolve")
+                "resolve", "pitch_ratio")
 """The robust law's own settings (``docs/robust.md``): bandwidth of the disturbance estimator on the
 zeta-chain (1/s; 0: none), time constants of the measurement filter for the angles, the rates,
 depth and the linear velocities (s; 0: none), the gain of the filter's estimate of the model's
@@ -93,7 +93,8 @@ with which the band's centre learns the plant's trim, as a ratio to the referenc
 how far ahead (s; 0: none) the band's centre runs along the reference's buoyancy ramp; and
 whether (1) or not (0) the law re-solves one input from its own row of the zeta-chain when the
 other is clipped (rp1 from the hybrid error's row with the clipped m0, m0 from the depth row with
-the clipped rp1)."""
+the clipped rp1); and the ratio by which the law's pitch reference is scaled, ``theta_d (1 +
+pitch_ratio)`` with its rates (0: the copy's pitch; from a fitted model's trim, ``glider.identify``)."""
 FILTER_BIAS = tuple(f"{n}_bias" for n in STATE[2:])
 """The measurement filter's estimate of what the nominal model's one-period prediction misses, per
 filtered channel (z to w3; x and y are taken as measured), in the channel's units."""

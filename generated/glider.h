@@ -355,7 +355,7 @@ int glider_controller_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
  *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
  *   5. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   6. robust_gains[15] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
+ *   6. robust_gains[16] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   8. robust_state[32] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
  *   9. dt[1]: control period (s)
@@ -369,7 +369,7 @@ int glider_controller_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1756 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 177. Returns 0 on success.
+ * Cost: 1761 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 177. Returns 0 on success.
  */
 int glider_controller_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_controller_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -383,7 +383,7 @@ int glider_controller_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
  *   5. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
- *   6. robust_gains[15] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
+ *   6. robust_gains[16] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   8. dt[1]: control period (s)
  * Outputs (res[i]):
@@ -402,7 +402,7 @@ int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
  *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
  *   5. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   6. robust_gains[15] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
+ *   6. robust_gains[16] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   8. robust_state[44] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
  *   9. dt[1]: control period (s)
@@ -416,7 +416,7 @@ int glider_robust_update_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1759 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 177. Returns 0 on success.
+ * Cost: 1764 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 177. Returns 0 on success.
  */
 int glider_controller_robust_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_controller_robust_local_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -430,7 +430,7 @@ int glider_controller_robust_local_work(casadi_int* sz_arg, casadi_int* sz_res, 
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
  *   5. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
- *   6. robust_gains[15] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
+ *   6. robust_gains[16] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   8. dt[1]: control period (s)
  * Outputs (res[i]):
@@ -769,12 +769,12 @@ int glider_step_bc_exact_observer_work(casadi_int* sz_arg, casadi_int* sz_res, c
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[15] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[16] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. s_next[56]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 5269 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 339. Returns 0 on success.
+ * Cost: 5274 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 340. Returns 0 on success.
  */
 int glider_step_bc_robust_state(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -790,12 +790,12 @@ int glider_step_bc_robust_state_work(casadi_int* sz_arg, casadi_int* sz_res, cas
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[15] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[16] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. dt[1]: control period (s)
  * Outputs (res[i]):
  *   0. s_next[62]: step state after the period
  *   1. out[72]: record of the period, taken at its start (manifest: rollout)
- * Cost: 6046 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 355. Returns 0 on success.
+ * Cost: 6051 CasADi instructions. Work: sz_arg 10, sz_res 2, sz_iw 0, sz_w 356. Returns 0 on success.
  */
 int glider_step_bc_robust_observer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_observer_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -947,7 +947,7 @@ int glider_step_bc_exact_observer_field_work(casadi_int* sz_arg, casadi_int* sz_
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[15] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[16] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
@@ -956,7 +956,7 @@ int glider_step_bc_exact_observer_field_work(casadi_int* sz_arg, casadi_int* sz_
  * Outputs (res[i]):
  *   0. s_next[63]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 6067 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 421. Returns 0 on success.
+ * Cost: 6072 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 422. Returns 0 on success.
  */
 int glider_step_bc_robust_state_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -972,7 +972,7 @@ int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_re
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[15] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[16] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
@@ -981,7 +981,7 @@ int glider_step_bc_robust_state_field_work(casadi_int* sz_arg, casadi_int* sz_re
  * Outputs (res[i]):
  *   0. s_next[114]: step state after the period
  *   1. out[81]: record of the period, taken at its start (manifest: rollout)
- * Cost: 7287 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 483. Returns 0 on success.
+ * Cost: 7292 CasADi instructions. Work: sz_arg 14, sz_res 2, sz_iw 0, sz_w 484. Returns 0 on success.
  */
 int glider_step_bc_robust_observer_field(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_bc_robust_observer_field_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -1183,7 +1183,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  *   5. gains[9] (vector 'gains'): backstepping gains (they also define the PID's errors)
  *   6. pid_gains[9] (vector 'pid_gains'): kp, ki (1/s), kd (s) of z_e, xi, psi_e
  *   7. obs_gains[4] (vector 'obs_gains'): [lambda1 (m/s), lambda2 (m/s^2), layer (m), dead_reckoning (0/1)]
- *   8. robust_gains[15] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
+ *   8. robust_gains[16] (vector 'robust_gains'): the robust law's estimator bandwidth, filter time constants and bias gain, smooth switch, depth first, buoyancy governor
  *   9. current[57] (vector 'current'): the water's velocity: uniform, tidal and depth-profile parts (docs/model.md, 9)
  *   10. actuators[6] (vector 'actuators'): the plant's actuators per period: largest step, lag's kept fraction
  *   11. copy_actuators[6] (vector 'actuators'): the virtual copy's actuators
@@ -1195,7 +1195,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  * Outputs (res[i]):
  *   0. s_next[195]: step state after the period
  *   1. out[162]: record of the period (manifest: rollout)
- * Cost: 9758 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 603. Returns 0 on success.
+ * Cost: 9763 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 604. Returns 0 on success.
  */
 int glider_step_mission_bc_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);

@@ -123,7 +123,7 @@ static const casadi_int casadi_s6[3] = {3, 5, 1};
 static const casadi_int casadi_s7[3] = {3, 9, 1};
 static const casadi_int casadi_s8[3] = {2, 1, 1};
 static const casadi_int casadi_s9[3] = {8, 1, 1};
-static const casadi_int casadi_s10[3] = {15, 1, 1};
+static const casadi_int casadi_s10[3] = {16, 1, 1};
 static const casadi_int casadi_s11[3] = {32, 1, 1};
 static const casadi_int casadi_s12[3] = {1, 1, 1};
 static const casadi_int casadi_s13[3] = {44, 1, 1};
@@ -3921,7 +3921,7 @@ CASADI_SYMBOL_EXPORT int glider_controller_exact_work_bytes(casadi_int *sz_arg, 
   return 0;
 }
 
-/* glider_controller_robust:(x[12],pd[4],dpd[4],ddpd[4],u_ref[3],gains[9],robust_gains[15],p[34],robust_state[32],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
+/* glider_controller_robust:(x[12],pd[4],dpd[4],ddpd[4],u_ref[3],gains[9],robust_gains[16],p[34],robust_state[32],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -4676,10 +4676,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a080=(a080-a040);
   a080=(a073*a080);
   a161=(a161+a080);
-  a080=arg[3]? arg[3][3] : 0;
-  a161=(a161-a080);
-  a080=(2.*a162);
-  a080=(a148*a080);
+  a080=arg[6]? arg[6][15] : 0;
+  a080=(a000+a080);
+  a040=arg[3]? arg[3][3] : 0;
+  a040=(a080*a040);
+  a161=(a161-a040);
+  a040=(2.*a162);
+  a040=(a148*a040);
   a160=(a026*a160);
   a160=(-a160);
   a160=(a018?a160:0);
@@ -4700,7 +4703,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a149=(a149*a068);
   a075=(a075-a149);
   a147=(a147*a075);
-  a080=(a080+a147);
+  a040=(a040+a147);
   a147=(a015*a160);
   a014=(a014*a147);
   a011=(2.*a011);
@@ -4710,8 +4713,8 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a028=(a006*a014);
   a011=(a029*a165);
   a028=(a028-a011);
-  a080=(a080+a028);
-  a080=(a162*a080);
+  a040=(a040+a028);
+  a040=(a162*a040);
   a028=arg[3]? arg[3][0] : 0;
   a011=(a136*a113);
   a163=(a005*a165);
@@ -4746,10 +4749,10 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a011=(a011+a147);
   a028=(a028-a011);
   a011=(a150*a028);
-  a080=(a080+a011);
-  a161=(a161+a080);
-  a080=(2.*a166);
-  a148=(a148*a080);
+  a040=(a040+a011);
+  a161=(a161+a040);
+  a040=(2.*a166);
+  a148=(a148*a040);
   a151=(a151*a075);
   a148=(a148+a151);
   a151=(a029*a168);
@@ -4956,6 +4959,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a161=(a161+a042);
   a042=arg[5]? arg[5][3] : 0;
   a032=arg[2]? arg[2][3] : 0;
+  a032=(a080*a032);
   a029=(a085-a032);
   a160=(a051*a160);
   a167=(a027*a167);
@@ -4979,9 +4983,10 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a164=(a031*a164);
   a085=(a085+a164);
   a164=arg[1]? arg[1][3] : 0;
-  a164=(a020-a164);
+  a080=(a080*a164);
+  a080=(a020-a080);
   a027=(a027*a051);
-  a027=(a164+a027);
+  a027=(a080+a027);
   a042=(a042*a027);
   a042=(a085+a042);
   a160=(a160*a042);
@@ -4989,25 +4994,25 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a051=arg[8]? arg[8][3] : 0;
   a051=(a002?a051:0);
   a160=(a160+a051);
-  a166=(a123*a160);
-  a114=(a114-a166);
+  a164=(a123*a160);
+  a114=(a114-a164);
   a114=(a114/a130);
-  a166=(a045*a114);
-  a142=(a142+a166);
-  a166=arg[5]? arg[5][2] : 0;
-  a067=(a166*a067);
+  a164=(a045*a114);
+  a142=(a142+a164);
+  a164=arg[5]? arg[5][2] : 0;
+  a067=(a164*a067);
   a151=(a151+a067);
   a067=arg[5]? arg[5][5] : 0;
-  a162=(a166*a069);
-  a162=(a113+a162);
-  a067=(a067*a162);
-  a032=(a151+a067);
-  a167=arg[8]? arg[8][2] : 0;
-  a167=(a002?a167:0);
-  a032=(a032+a167);
-  a142=(a142+a032);
-  a014=(a047*a132);
-  a168=(a107*a131);
+  a166=(a164*a069);
+  a166=(a113+a166);
+  a067=(a067*a166);
+  a162=(a151+a067);
+  a032=arg[8]? arg[8][2] : 0;
+  a032=(a002?a032:0);
+  a162=(a162+a032);
+  a142=(a142+a162);
+  a167=(a047*a132);
+  a014=(a107*a131);
   a153=(a153*a131);
   a153=(-a153);
   a018=(a018?a153:0);
@@ -5065,27 +5070,27 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a031=(a031*a038);
   a018=(a018+a031);
   a031=(a123*a018);
-  a168=(a168-a031);
-  a168=(a168/a130);
-  a130=(a045*a168);
-  a014=(a014+a130);
-  a014=(a014+a079);
-  a130=casadi_fabs(a014);
+  a014=(a014-a031);
+  a014=(a014/a130);
+  a130=(a045*a014);
+  a167=(a167+a130);
+  a167=(a167+a079);
+  a130=casadi_fabs(a167);
   a130=(a130<a127);
-  a031=(a014<a001);
+  a031=(a167<a001);
   a073=(a031?a129:0);
   a078=(!a031);
   a054=(a078?a127:0);
   a073=(a073+a054);
   a073=(a130?a073:0);
   a054=(!a130);
-  a054=(a054?a014:0);
+  a054=(a054?a167:0);
   a073=(a073+a054);
   a073=(a142/a073);
   a073=(-a073);
   a073=(a146?a073:0);
   a054=(!a146);
-  a066=casadi_sq(a014);
+  a066=casadi_sq(a167);
   a134=4.;
   a134=(a134*a093);
   a134=(a134*a142);
@@ -5103,7 +5108,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a006=(!a006);
   a006=(a006?a055:0);
   a013=(a013+a006);
-  a013=(a014/a013);
+  a013=(a167/a013);
   a013=(-a013);
   a013=(a134?a013:0);
   a006=(!a134);
@@ -5115,8 +5120,8 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a066=casadi_fmax(a066,a001);
   a066=sqrt(a066);
   a031=(a031*a066);
-  a014=(a014+a031);
-  a014=(a055*a014);
+  a167=(a167+a031);
+  a167=(a055*a167);
   a031=(a093<a001);
   a066=(a031?a129:0);
   a031=(!a031);
@@ -5125,18 +5130,18 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a066=(a146?a066:0);
   a093=(a054?a093:0);
   a066=(a066+a093);
-  a066=(a014/a066);
-  a166=(a166*a113);
-  a087=(a087+a166);
+  a066=(a167/a066);
+  a164=(a164*a113);
+  a087=(a087+a164);
   a087=(a087+a067);
-  a087=(a087+a167);
+  a087=(a087+a032);
   a067=casadi_fabs(a038);
   a067=(a067<a127);
-  a166=(a038<a001);
-  a093=(a166?a129:0);
-  a166=(!a166);
-  a166=(a166?a127:0);
-  a093=(a093+a166);
+  a164=(a038<a001);
+  a093=(a164?a129:0);
+  a164=(!a164);
+  a164=(a164?a127:0);
+  a093=(a093+a164);
   a093=(a067?a093:0);
   a067=(!a067);
   a067=(a067?a038:0);
@@ -5144,18 +5149,18 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a087=(a087/a093);
   a093=(a066+a087);
   a093=casadi_fabs(a093);
-  a067=casadi_fabs(a014);
+  a067=casadi_fabs(a167);
   a067=(a067<a127);
-  a038=(a014<a001);
-  a166=(a038?a129:0);
+  a038=(a167<a001);
+  a164=(a038?a129:0);
   a038=(!a038);
   a038=(a038?a127:0);
-  a166=(a166+a038);
-  a166=(a067?a166:0);
+  a164=(a164+a038);
+  a164=(a067?a164:0);
   a038=(!a067);
-  a038=(a038?a014:0);
-  a166=(a166+a038);
-  a142=(a142/a166);
+  a038=(a038?a167:0);
+  a164=(a164+a038);
+  a142=(a142/a164);
   a087=(a142+a087);
   a087=casadi_fabs(a087);
   a093=(a093<a087);
@@ -5177,8 +5182,8 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a094=(a094<a013);
   a094=(a094==a000);
   a094=(a000&&a094);
-  a168=(a168*a073);
-  a114=(a114+a168);
+  a014=(a014*a073);
+  a114=(a114+a014);
   a154=(a154*a132);
   a114=(a114+a154);
   a154=casadi_fabs(a114);
@@ -5207,15 +5212,15 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a132=(a132==a000);
   a094=(a094&&a132);
   a132=casadi_fabs(a049);
-  a168=(a132<a013);
-  a168=(a168==a000);
-  a094=(a094&&a168);
-  a168=casadi_fabs(a131);
-  a168=(a168<a013);
-  a168=(a168==a000);
-  a094=(a094&&a168);
-  a168=casadi_fabs(a079);
-  a006=(a168<a013);
+  a014=(a132<a013);
+  a014=(a014==a000);
+  a094=(a094&&a014);
+  a014=casadi_fabs(a131);
+  a014=(a014<a013);
+  a014=(a014==a000);
+  a094=(a094&&a014);
+  a014=casadi_fabs(a079);
+  a006=(a014<a013);
   a006=(a006==a000);
   a094=(a094&&a006);
   a006=casadi_fabs(a018);
@@ -5250,7 +5255,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a066=(a066<a013);
   a066=(a066==a000);
   a094=(a094&&a066);
-  a066=casadi_fabs(a162);
+  a066=casadi_fabs(a166);
   a066=(a066<a013);
   a066=(a066==a000);
   a094=(a094&&a066);
@@ -5269,7 +5274,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a066=(a066<a013);
   a066=(a066==a000);
   a094=(a094&&a066);
-  a066=casadi_fabs(a164);
+  a066=casadi_fabs(a080);
   a066=(a066<a013);
   a066=(a066==a000);
   a094=(a094&&a066);
@@ -5281,10 +5286,10 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a121=(a121<a013);
   a121=(a121==a000);
   a094=(a094&&a121);
-  a167=casadi_fabs(a167);
-  a167=(a167<a013);
-  a167=(a167==a000);
-  a094=(a094&&a167);
+  a032=casadi_fabs(a032);
+  a032=(a032<a013);
+  a032=(a032==a000);
+  a094=(a094&&a032);
   a051=casadi_fabs(a051);
   a051=(a051<a013);
   a051=(a051==a000);
@@ -5340,16 +5345,16 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a051=arg[6]? arg[6][8] : 0;
   a051=(a001<a051);
   a051=(a002&&a051);
-  a167=arg[8]? arg[8][19] : 0;
-  a121=(a167<a001);
+  a032=arg[8]? arg[8][19] : 0;
+  a121=(a032<a001);
   a121=(!a121);
   a066=arg[6]? arg[6][10] : 0;
   a066=(a000-a066);
   a066=casadi_fmax(a066,a001);
-  a093=(a066<a167);
+  a093=(a066<a032);
   a066=(a093?a066:0);
   a093=(!a093);
-  a093=(a093?a167:0);
+  a093=(a093?a032:0);
   a066=(a066+a093);
   a121=(a121?a066:0);
   a051=(a051?a121:0);
@@ -5362,7 +5367,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a121=(a002&&a121);
   a066=arg[8]? arg[8][20] : 0;
   a093=(a066<a055);
-  a167=(a093?a055:0);
+  a032=(a093?a055:0);
   a093=(!a093);
   a142=(a000<a066);
   a087=(a142?a000:0);
@@ -5370,14 +5375,14 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a142=(a142?a066:0);
   a087=(a087+a142);
   a093=(a093?a087:0);
-  a167=(a167+a093);
-  a121=(a121?a167:0);
-  a167=casadi_fabs(a121);
-  a167=(a167<a013);
-  a167=(a167==a000);
-  a094=(a094&&a167);
-  a167=arg[6]? arg[6][13] : 0;
-  a093=(a001<a167);
+  a032=(a032+a093);
+  a121=(a121?a032:0);
+  a032=casadi_fabs(a121);
+  a032=(a032<a013);
+  a032=(a032==a000);
+  a094=(a094&&a032);
+  a032=arg[6]? arg[6][13] : 0;
+  a093=(a001<a032);
   a002=(a002&&a093);
   a093=arg[4]? arg[4][0] : 0;
   a087=casadi_fabs(a093);
@@ -5388,58 +5393,58 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a066=(a087&&a066);
   a002=(a002&&a066);
   a142=(a093-a142);
-  a167=(a167*a142);
-  a167=(a167/a004);
+  a032=(a032*a142);
+  a032=(a032/a004);
   a004=arg[6]? arg[6][11] : 0;
   a142=(-a004);
-  a167=casadi_fmax(a167,a142);
-  a167=casadi_fmin(a167,a004);
-  a002=(a002?a167:0);
-  a167=casadi_fabs(a002);
-  a167=(a167<a013);
-  a167=(a167==a000);
-  a094=(a094&&a167);
-  a167=arg[6]? arg[6][14] : 0;
-  a013=(a001<a167);
+  a032=casadi_fmax(a032,a142);
+  a032=casadi_fmin(a032,a004);
+  a002=(a002?a032:0);
+  a032=casadi_fabs(a002);
+  a032=(a032<a013);
+  a032=(a032==a000);
+  a094=(a094&&a032);
+  a032=arg[6]? arg[6][14] : 0;
+  a013=(a001<a032);
   a142=(-a122);
   a066=(a001<a004);
   a066=(a066&&a087);
   a051=(a000-a051);
   a087=arg[7]? arg[7][28] : 0;
-  a166=(a051*a087);
+  a164=(a051*a087);
   a093=(a093+a002);
   a121=(a000+a121);
   a093=(a093*a121);
   a121=(a093-a004);
-  a121=casadi_fmax(a166,a121);
+  a121=casadi_fmax(a164,a121);
   a002=arg[7]? arg[7][29] : 0;
   a051=(a051*a002);
   a121=casadi_fmin(a121,a051);
   a121=(a066?a121:0);
   a038=(!a066);
-  a014=(a038?a166:0);
-  a121=(a121+a014);
-  a014=casadi_fmax(a142,a121);
+  a167=(a038?a164:0);
+  a121=(a121+a167);
+  a167=casadi_fmax(a142,a121);
   a093=(a093+a004);
   a093=casadi_fmin(a051,a093);
-  a093=casadi_fmax(a093,a166);
+  a093=casadi_fmax(a093,a164);
   a066=(a066?a093:0);
   a038=(a038?a051:0);
   a066=(a066+a038);
-  a014=casadi_fmin(a014,a066);
-  a122=(a014+a122);
+  a167=casadi_fmin(a167,a066);
+  a122=(a167+a122);
   a122=casadi_fabs(a122);
   a122=(a001<a122);
   a122=(a013&&a122);
   a132=(a132<a127);
   a038=(!a132);
   a051=(a122&&a038);
-  a014=(a107*a014);
-  a160=(a160+a014);
-  a014=arg[7]? arg[7][32] : 0;
-  a093=casadi_fmax(a073,a014);
-  a166=arg[7]? arg[7][33] : 0;
-  a093=casadi_fmin(a093,a166);
+  a167=(a107*a167);
+  a160=(a160+a167);
+  a167=arg[7]? arg[7][32] : 0;
+  a093=casadi_fmax(a073,a167);
+  a164=arg[7]? arg[7][33] : 0;
+  a093=casadi_fmin(a093,a164);
   a004=(a018*a093);
   a160=(a160+a004);
   a004=casadi_sq(a093);
@@ -5505,12 +5510,12 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a051=(a078?a051:0);
   a087=(a087+a051);
   if (res[0]!=0) res[0][1]=a087;
-  a167=(a000<a167);
+  a032=(a000<a032);
   a122=(a122||a013);
-  a167=(a167&&a122);
+  a032=(a032&&a122);
   a006=(a006<a127);
-  a168=(a168<a127);
-  a122=(a006?a168:0);
+  a014=(a014<a127);
+  a122=(a006?a014:0);
   a013=(!a006);
   a051=(a079<a001);
   a062=(a051?a062:0);
@@ -5522,7 +5527,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a132=(a045*a132);
   a121=(a047*a121);
   a132=(a132-a121);
-  a132=(a132+a032);
+  a132=(a132+a162);
   a155=(a155*a132);
   a000=(a000+a155);
   a155=casadi_fmax(a000,a001);
@@ -5538,45 +5543,45 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a155=(a000&&a013);
   a122=(a122||a155);
   a122=(!a122);
-  a167=(a167&&a122);
+  a032=(a032&&a122);
   a051=(a051?a129:0);
   a038=(a038?a127:0);
   a051=(a051+a038);
-  a051=(a168?a051:0);
-  a168=(!a168);
-  a168=(a168?a079:0);
-  a051=(a051+a168);
+  a051=(a014?a051:0);
+  a014=(!a014);
+  a014=(a014?a079:0);
+  a051=(a051+a014);
   a051=(a132/a051);
   a051=(-a051);
   a051=(a006?a051:0);
   a156=(-a156);
-  a168=(2.*a156);
-  a038=casadi_fabs(a168);
+  a014=(2.*a156);
+  a038=casadi_fabs(a014);
   a038=(a038<a127);
-  a122=(a168<a001);
+  a122=(a014<a001);
   a155=(a122?a129:0);
   a122=(!a122);
   a122=(a122?a127:0);
   a155=(a155+a122);
   a155=(a038?a155:0);
   a038=(!a038);
-  a038=(a038?a168:0);
+  a038=(a038?a014:0);
   a155=(a155+a038);
   a155=(a079/a155);
   a155=(-a155);
   a155=(a000?a155:0);
   a000=(!a000);
   a038=(a156<a001);
-  a168=(a038?a129:0);
+  a014=(a038?a129:0);
   a038=(!a038);
   a038=(a038?a127:0);
-  a168=(a168+a038);
-  a006=(a006?a168:0);
-  a168=(a013?a156:0);
-  a006=(a006+a168);
+  a014=(a014+a038);
+  a006=(a006?a014:0);
+  a014=(a013?a156:0);
+  a006=(a006+a014);
   a006=(a055/a006);
-  a168=(a006-a073);
-  a168=casadi_fabs(a168);
+  a014=(a006-a073);
+  a014=casadi_fabs(a014);
   a038=(a055<a001);
   a129=(a038?a129:0);
   a038=(!a038);
@@ -5589,26 +5594,26 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a132=(a132/a129);
   a129=(a132-a073);
   a129=casadi_fabs(a129);
-  a168=(a168<a129);
-  a006=(a168?a006:0);
-  a168=(!a168);
-  a168=(a168?a132:0);
-  a006=(a006+a168);
+  a014=(a014<a129);
+  a006=(a014?a006:0);
+  a014=(!a014);
+  a014=(a014?a132:0);
+  a006=(a006+a014);
   a000=(a000?a006:0);
   a155=(a155+a000);
   a013=(a013?a155:0);
   a051=(a051+a013);
-  a051=(a167?a051:0);
-  a167=(!a167);
-  a167=(a167?a073:0);
-  a051=(a051+a167);
-  a167=casadi_fmax(a051,a014);
-  a167=casadi_fmin(a167,a166);
-  a094=(a094?a167:0);
-  a014=casadi_fmax(a001,a014);
-  a014=casadi_fmin(a014,a166);
-  a014=(a078?a014:0);
-  a094=(a094+a014);
+  a051=(a032?a051:0);
+  a032=(!a032);
+  a032=(a032?a073:0);
+  a051=(a051+a032);
+  a032=casadi_fmax(a051,a167);
+  a032=casadi_fmin(a032,a164);
+  a094=(a094?a032:0);
+  a167=casadi_fmax(a001,a167);
+  a167=casadi_fmin(a167,a164);
+  a167=(a078?a167:0);
+  a094=(a094+a167);
   if (res[0]!=0) res[0][2]=a094;
   if (res[1]!=0) res[1][0]=a142;
   if (res[1]!=0) res[1][1]=a114;
@@ -5616,7 +5621,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[2]!=0) res[2][0]=a053;
   if (res[2]!=0) res[2][1]=a069;
   if (res[2]!=0) res[2][2]=a021;
-  if (res[2]!=0) res[2][3]=a164;
+  if (res[2]!=0) res[2][3]=a080;
   if (res[2]!=0) res[2][4]=a027;
   if (res[3]!=0) res[3][0]=a034;
   if (res[3]!=0) res[3][1]=a113;
@@ -5624,7 +5629,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[3]!=0) res[3][3]=a029;
   if (res[3]!=0) res[3][4]=a085;
   if (res[4]!=0) res[4][0]=a108;
-  if (res[4]!=0) res[4][1]=a162;
+  if (res[4]!=0) res[4][1]=a166;
   if (res[4]!=0) res[4][2]=a042;
   a027=casadi_sq(a027);
   a021=casadi_sq(a021);
@@ -5634,8 +5639,8 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a027=(a104*a027);
   if (res[5]!=0) res[5][0]=a027;
   a108=casadi_sq(a108);
-  a162=casadi_sq(a162);
-  a108=(a108+a162);
+  a166=casadi_sq(a166);
+  a108=(a108+a166);
   a042=casadi_sq(a042);
   a108=(a108+a042);
   a104=(a104*a108);
@@ -5706,7 +5711,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
  *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
  *   5. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   6. robust_gains[15] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
+ *   6. robust_gains[16] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   8. robust_state[32] (vector 'robust_state'): the robust law's memory: started, disturbance estimate, estimator zeta, filtered state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
  *   9. dt[1]: control period (s)
@@ -5720,7 +5725,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1756 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 177. Returns 0 on success.
+ * Cost: 1761 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 177. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_controller_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f4(arg, res, iw, w, mem);
@@ -5827,7 +5832,7 @@ CASADI_SYMBOL_EXPORT int glider_controller_robust_work_bytes(casadi_int *sz_arg,
   return 0;
 }
 
-/* glider_robust_update:(robust_state[32],x_seen[12],zeta[3],F[3x5],u[3],u_ref[3],robust_gains[15],p[34],dt)->(robust_state_next[32]) */
+/* glider_robust_update:(robust_state[32],x_seen[12],zeta[3],F[3x5],u[3],u_ref[3],robust_gains[16],p[34],dt)->(robust_state_next[32]) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -7427,7 +7432,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
  *   5. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
- *   6. robust_gains[15] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
+ *   6. robust_gains[16] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   8. dt[1]: control period (s)
  * Outputs (res[i]):
@@ -7521,7 +7526,7 @@ CASADI_SYMBOL_EXPORT int glider_robust_update_work_bytes(casadi_int *sz_arg, cas
   return 0;
 }
 
-/* glider_controller_robust_local:(x[12],pd[4],dpd[4],ddpd[4],u_ref[3],gains[9],robust_gains[15],p[34],robust_state[44],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
+/* glider_controller_robust_local:(x[12],pd[4],dpd[4],ddpd[4],u_ref[3],gains[9],robust_gains[16],p[34],robust_state[44],dt)->(u[3],u_raw[3],errors[5],rates[5],zeta[3],lyapunov[2],F[3x5],flags[8],x_seen[12]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -8279,10 +8284,13 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a100=(a100-a039);
   a100=(a072*a100);
   a161=(a161+a100);
-  a100=arg[3]? arg[3][3] : 0;
-  a161=(a161-a100);
-  a100=(2.*a162);
-  a100=(a148*a100);
+  a100=arg[6]? arg[6][15] : 0;
+  a100=(a000+a100);
+  a039=arg[3]? arg[3][3] : 0;
+  a039=(a100*a039);
+  a161=(a161-a039);
+  a039=(2.*a162);
+  a039=(a148*a039);
   a160=(a025*a160);
   a160=(-a160);
   a160=(a017?a160:0);
@@ -8303,7 +8311,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a149=(a149*a067);
   a074=(a074-a149);
   a147=(a147*a074);
-  a100=(a100+a147);
+  a039=(a039+a147);
   a147=(a014*a160);
   a013=(a013*a147);
   a011=(2.*a011);
@@ -8313,8 +8321,8 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a027=(a007*a013);
   a011=(a028*a165);
   a027=(a027-a011);
-  a100=(a100+a027);
-  a100=(a162*a100);
+  a039=(a039+a027);
+  a039=(a162*a039);
   a027=arg[3]? arg[3][0] : 0;
   a011=(a136*a113);
   a163=(a033*a165);
@@ -8349,10 +8357,10 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a011=(a011+a147);
   a027=(a027-a011);
   a011=(a150*a027);
-  a100=(a100+a011);
-  a161=(a161+a100);
-  a100=(2.*a166);
-  a148=(a148*a100);
+  a039=(a039+a011);
+  a161=(a161+a039);
+  a039=(2.*a166);
+  a148=(a148*a039);
   a151=(a151*a074);
   a148=(a148+a151);
   a151=(a028*a168);
@@ -8559,6 +8567,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a161=(a161+a041);
   a041=arg[5]? arg[5][3] : 0;
   a031=arg[2]? arg[2][3] : 0;
+  a031=(a100*a031);
   a028=(a090-a031);
   a160=(a050*a160);
   a167=(a026*a167);
@@ -8582,9 +8591,10 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a164=(a030*a164);
   a090=(a090+a164);
   a164=arg[1]? arg[1][3] : 0;
-  a164=(a020-a164);
+  a100=(a100*a164);
+  a100=(a020-a100);
   a026=(a026*a050);
-  a026=(a164+a026);
+  a026=(a100+a026);
   a041=(a041*a026);
   a041=(a090+a041);
   a160=(a160*a041);
@@ -8592,25 +8602,25 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a050=arg[8]? arg[8][3] : 0;
   a050=(a003?a050:0);
   a160=(a160+a050);
-  a166=(a123*a160);
-  a114=(a114-a166);
+  a164=(a123*a160);
+  a114=(a114-a164);
   a114=(a114/a130);
-  a166=(a044*a114);
-  a142=(a142+a166);
-  a166=arg[5]? arg[5][2] : 0;
-  a066=(a166*a066);
+  a164=(a044*a114);
+  a142=(a142+a164);
+  a164=arg[5]? arg[5][2] : 0;
+  a066=(a164*a066);
   a151=(a151+a066);
   a066=arg[5]? arg[5][5] : 0;
-  a162=(a166*a068);
-  a162=(a113+a162);
-  a066=(a066*a162);
-  a031=(a151+a066);
-  a167=arg[8]? arg[8][2] : 0;
-  a167=(a003?a167:0);
-  a031=(a031+a167);
-  a142=(a142+a031);
-  a013=(a046*a132);
-  a168=(a107*a131);
+  a166=(a164*a068);
+  a166=(a113+a166);
+  a066=(a066*a166);
+  a162=(a151+a066);
+  a031=arg[8]? arg[8][2] : 0;
+  a031=(a003?a031:0);
+  a162=(a162+a031);
+  a142=(a142+a162);
+  a167=(a046*a132);
+  a013=(a107*a131);
   a153=(a153*a131);
   a153=(-a153);
   a017=(a017?a153:0);
@@ -8668,27 +8678,27 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a030=(a030*a037);
   a017=(a017+a030);
   a030=(a123*a017);
-  a168=(a168-a030);
-  a168=(a168/a130);
-  a130=(a044*a168);
-  a013=(a013+a130);
-  a013=(a013+a078);
-  a130=casadi_fabs(a013);
+  a013=(a013-a030);
+  a013=(a013/a130);
+  a130=(a044*a013);
+  a167=(a167+a130);
+  a167=(a167+a078);
+  a130=casadi_fabs(a167);
   a130=(a130<a127);
-  a030=(a013<a002);
+  a030=(a167<a002);
   a072=(a030?a129:0);
   a077=(!a030);
   a053=(a077?a127:0);
   a072=(a072+a053);
   a072=(a130?a072:0);
   a053=(!a130);
-  a053=(a053?a013:0);
+  a053=(a053?a167:0);
   a072=(a072+a053);
   a072=(a142/a072);
   a072=(-a072);
   a072=(a146?a072:0);
   a053=(!a146);
-  a065=casadi_sq(a013);
+  a065=casadi_sq(a167);
   a134=4.;
   a134=(a134*a092);
   a134=(a134*a142);
@@ -8706,7 +8716,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a007=(!a007);
   a007=(a007?a054:0);
   a012=(a012+a007);
-  a012=(a013/a012);
+  a012=(a167/a012);
   a012=(-a012);
   a012=(a134?a012:0);
   a007=(!a134);
@@ -8718,8 +8728,8 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a065=casadi_fmax(a065,a002);
   a065=sqrt(a065);
   a030=(a030*a065);
-  a013=(a013+a030);
-  a013=(a054*a013);
+  a167=(a167+a030);
+  a167=(a054*a167);
   a030=(a092<a002);
   a065=(a030?a129:0);
   a030=(!a030);
@@ -8728,18 +8738,18 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a065=(a146?a065:0);
   a092=(a053?a092:0);
   a065=(a065+a092);
-  a065=(a013/a065);
-  a166=(a166*a113);
-  a086=(a086+a166);
+  a065=(a167/a065);
+  a164=(a164*a113);
+  a086=(a086+a164);
   a086=(a086+a066);
-  a086=(a086+a167);
+  a086=(a086+a031);
   a066=casadi_fabs(a037);
   a066=(a066<a127);
-  a166=(a037<a002);
-  a092=(a166?a129:0);
-  a166=(!a166);
-  a166=(a166?a127:0);
-  a092=(a092+a166);
+  a164=(a037<a002);
+  a092=(a164?a129:0);
+  a164=(!a164);
+  a164=(a164?a127:0);
+  a092=(a092+a164);
   a092=(a066?a092:0);
   a066=(!a066);
   a066=(a066?a037:0);
@@ -8747,18 +8757,18 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a086=(a086/a092);
   a092=(a065+a086);
   a092=casadi_fabs(a092);
-  a066=casadi_fabs(a013);
+  a066=casadi_fabs(a167);
   a066=(a066<a127);
-  a037=(a013<a002);
-  a166=(a037?a129:0);
+  a037=(a167<a002);
+  a164=(a037?a129:0);
   a037=(!a037);
   a037=(a037?a127:0);
-  a166=(a166+a037);
-  a166=(a066?a166:0);
+  a164=(a164+a037);
+  a164=(a066?a164:0);
   a037=(!a066);
-  a037=(a037?a013:0);
-  a166=(a166+a037);
-  a142=(a142/a166);
+  a037=(a037?a167:0);
+  a164=(a164+a037);
+  a142=(a142/a164);
   a086=(a142+a086);
   a086=casadi_fabs(a086);
   a092=(a092<a086);
@@ -8780,8 +8790,8 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a093=(a093<a012);
   a093=(a093==a000);
   a093=(a000&&a093);
-  a168=(a168*a072);
-  a114=(a114+a168);
+  a013=(a013*a072);
+  a114=(a114+a013);
   a154=(a154*a132);
   a114=(a114+a154);
   a154=casadi_fabs(a114);
@@ -8810,15 +8820,15 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a132=(a132==a000);
   a093=(a093&&a132);
   a132=casadi_fabs(a048);
-  a168=(a132<a012);
-  a168=(a168==a000);
-  a093=(a093&&a168);
-  a168=casadi_fabs(a131);
-  a168=(a168<a012);
-  a168=(a168==a000);
-  a093=(a093&&a168);
-  a168=casadi_fabs(a078);
-  a007=(a168<a012);
+  a013=(a132<a012);
+  a013=(a013==a000);
+  a093=(a093&&a013);
+  a013=casadi_fabs(a131);
+  a013=(a013<a012);
+  a013=(a013==a000);
+  a093=(a093&&a013);
+  a013=casadi_fabs(a078);
+  a007=(a013<a012);
   a007=(a007==a000);
   a093=(a093&&a007);
   a007=casadi_fabs(a017);
@@ -8853,7 +8863,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a065=(a065<a012);
   a065=(a065==a000);
   a093=(a093&&a065);
-  a065=casadi_fabs(a162);
+  a065=casadi_fabs(a166);
   a065=(a065<a012);
   a065=(a065==a000);
   a093=(a093&&a065);
@@ -8872,7 +8882,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a065=(a065<a012);
   a065=(a065==a000);
   a093=(a093&&a065);
-  a065=casadi_fabs(a164);
+  a065=casadi_fabs(a100);
   a065=(a065<a012);
   a065=(a065==a000);
   a093=(a093&&a065);
@@ -8884,10 +8894,10 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a121=(a121<a012);
   a121=(a121==a000);
   a093=(a093&&a121);
-  a167=casadi_fabs(a167);
-  a167=(a167<a012);
-  a167=(a167==a000);
-  a093=(a093&&a167);
+  a031=casadi_fabs(a031);
+  a031=(a031<a012);
+  a031=(a031==a000);
+  a093=(a093&&a031);
   a050=casadi_fabs(a050);
   a050=(a050<a012);
   a050=(a050==a000);
@@ -8943,16 +8953,16 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a050=arg[6]? arg[6][8] : 0;
   a050=(a002<a050);
   a050=(a003&&a050);
-  a167=arg[8]? arg[8][31] : 0;
-  a121=(a167<a002);
+  a031=arg[8]? arg[8][31] : 0;
+  a121=(a031<a002);
   a121=(!a121);
   a065=arg[6]? arg[6][10] : 0;
   a065=(a000-a065);
   a065=casadi_fmax(a065,a002);
-  a092=(a065<a167);
+  a092=(a065<a031);
   a065=(a092?a065:0);
   a092=(!a092);
-  a092=(a092?a167:0);
+  a092=(a092?a031:0);
   a065=(a065+a092);
   a121=(a121?a065:0);
   a050=(a050?a121:0);
@@ -8965,7 +8975,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a121=(a003&&a121);
   a065=arg[8]? arg[8][32] : 0;
   a092=(a065<a054);
-  a167=(a092?a054:0);
+  a031=(a092?a054:0);
   a092=(!a092);
   a142=(a000<a065);
   a086=(a142?a000:0);
@@ -8973,14 +8983,14 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a142=(a142?a065:0);
   a086=(a086+a142);
   a092=(a092?a086:0);
-  a167=(a167+a092);
-  a121=(a121?a167:0);
-  a167=casadi_fabs(a121);
-  a167=(a167<a012);
-  a167=(a167==a000);
-  a093=(a093&&a167);
-  a167=arg[6]? arg[6][13] : 0;
-  a092=(a002<a167);
+  a031=(a031+a092);
+  a121=(a121?a031:0);
+  a031=casadi_fabs(a121);
+  a031=(a031<a012);
+  a031=(a031==a000);
+  a093=(a093&&a031);
+  a031=arg[6]? arg[6][13] : 0;
+  a092=(a002<a031);
   a003=(a003&&a092);
   a092=arg[4]? arg[4][0] : 0;
   a086=casadi_fabs(a092);
@@ -8991,58 +9001,58 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a065=(a086&&a065);
   a003=(a003&&a065);
   a142=(a092-a142);
-  a167=(a167*a142);
-  a167=(a167/a005);
+  a031=(a031*a142);
+  a031=(a031/a005);
   a005=arg[6]? arg[6][11] : 0;
   a142=(-a005);
-  a167=casadi_fmax(a167,a142);
-  a167=casadi_fmin(a167,a005);
-  a003=(a003?a167:0);
-  a167=casadi_fabs(a003);
-  a167=(a167<a012);
-  a167=(a167==a000);
-  a093=(a093&&a167);
-  a167=arg[6]? arg[6][14] : 0;
-  a012=(a002<a167);
+  a031=casadi_fmax(a031,a142);
+  a031=casadi_fmin(a031,a005);
+  a003=(a003?a031:0);
+  a031=casadi_fabs(a003);
+  a031=(a031<a012);
+  a031=(a031==a000);
+  a093=(a093&&a031);
+  a031=arg[6]? arg[6][14] : 0;
+  a012=(a002<a031);
   a142=(-a122);
   a065=(a002<a005);
   a065=(a065&&a086);
   a050=(a000-a050);
   a086=arg[7]? arg[7][28] : 0;
-  a166=(a050*a086);
+  a164=(a050*a086);
   a092=(a092+a003);
   a121=(a000+a121);
   a092=(a092*a121);
   a121=(a092-a005);
-  a121=casadi_fmax(a166,a121);
+  a121=casadi_fmax(a164,a121);
   a003=arg[7]? arg[7][29] : 0;
   a050=(a050*a003);
   a121=casadi_fmin(a121,a050);
   a121=(a065?a121:0);
   a037=(!a065);
-  a013=(a037?a166:0);
-  a121=(a121+a013);
-  a013=casadi_fmax(a142,a121);
+  a167=(a037?a164:0);
+  a121=(a121+a167);
+  a167=casadi_fmax(a142,a121);
   a092=(a092+a005);
   a092=casadi_fmin(a050,a092);
-  a092=casadi_fmax(a092,a166);
+  a092=casadi_fmax(a092,a164);
   a065=(a065?a092:0);
   a037=(a037?a050:0);
   a065=(a065+a037);
-  a013=casadi_fmin(a013,a065);
-  a122=(a013+a122);
+  a167=casadi_fmin(a167,a065);
+  a122=(a167+a122);
   a122=casadi_fabs(a122);
   a122=(a002<a122);
   a122=(a012&&a122);
   a132=(a132<a127);
   a037=(!a132);
   a050=(a122&&a037);
-  a013=(a107*a013);
-  a160=(a160+a013);
-  a013=arg[7]? arg[7][32] : 0;
-  a092=casadi_fmax(a072,a013);
-  a166=arg[7]? arg[7][33] : 0;
-  a092=casadi_fmin(a092,a166);
+  a167=(a107*a167);
+  a160=(a160+a167);
+  a167=arg[7]? arg[7][32] : 0;
+  a092=casadi_fmax(a072,a167);
+  a164=arg[7]? arg[7][33] : 0;
+  a092=casadi_fmin(a092,a164);
   a005=(a017*a092);
   a160=(a160+a005);
   a005=casadi_sq(a092);
@@ -9108,12 +9118,12 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a050=(a077?a050:0);
   a086=(a086+a050);
   if (res[0]!=0) res[0][1]=a086;
-  a167=(a000<a167);
+  a031=(a000<a031);
   a122=(a122||a012);
-  a167=(a167&&a122);
+  a031=(a031&&a122);
   a007=(a007<a127);
-  a168=(a168<a127);
-  a122=(a007?a168:0);
+  a013=(a013<a127);
+  a122=(a007?a013:0);
   a012=(!a007);
   a050=(a078<a002);
   a061=(a050?a061:0);
@@ -9125,7 +9135,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a132=(a044*a132);
   a121=(a046*a121);
   a132=(a132-a121);
-  a132=(a132+a031);
+  a132=(a132+a162);
   a155=(a155*a132);
   a000=(a000+a155);
   a155=casadi_fmax(a000,a002);
@@ -9141,45 +9151,45 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a155=(a000&&a012);
   a122=(a122||a155);
   a122=(!a122);
-  a167=(a167&&a122);
+  a031=(a031&&a122);
   a050=(a050?a129:0);
   a037=(a037?a127:0);
   a050=(a050+a037);
-  a050=(a168?a050:0);
-  a168=(!a168);
-  a168=(a168?a078:0);
-  a050=(a050+a168);
+  a050=(a013?a050:0);
+  a013=(!a013);
+  a013=(a013?a078:0);
+  a050=(a050+a013);
   a050=(a132/a050);
   a050=(-a050);
   a050=(a007?a050:0);
   a156=(-a156);
-  a168=(2.*a156);
-  a037=casadi_fabs(a168);
+  a013=(2.*a156);
+  a037=casadi_fabs(a013);
   a037=(a037<a127);
-  a122=(a168<a002);
+  a122=(a013<a002);
   a155=(a122?a129:0);
   a122=(!a122);
   a122=(a122?a127:0);
   a155=(a155+a122);
   a155=(a037?a155:0);
   a037=(!a037);
-  a037=(a037?a168:0);
+  a037=(a037?a013:0);
   a155=(a155+a037);
   a155=(a078/a155);
   a155=(-a155);
   a155=(a000?a155:0);
   a000=(!a000);
   a037=(a156<a002);
-  a168=(a037?a129:0);
+  a013=(a037?a129:0);
   a037=(!a037);
   a037=(a037?a127:0);
-  a168=(a168+a037);
-  a007=(a007?a168:0);
-  a168=(a012?a156:0);
-  a007=(a007+a168);
+  a013=(a013+a037);
+  a007=(a007?a013:0);
+  a013=(a012?a156:0);
+  a007=(a007+a013);
   a007=(a054/a007);
-  a168=(a007-a072);
-  a168=casadi_fabs(a168);
+  a013=(a007-a072);
+  a013=casadi_fabs(a013);
   a037=(a054<a002);
   a129=(a037?a129:0);
   a037=(!a037);
@@ -9192,26 +9202,26 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a132=(a132/a129);
   a129=(a132-a072);
   a129=casadi_fabs(a129);
-  a168=(a168<a129);
-  a007=(a168?a007:0);
-  a168=(!a168);
-  a168=(a168?a132:0);
-  a007=(a007+a168);
+  a013=(a013<a129);
+  a007=(a013?a007:0);
+  a013=(!a013);
+  a013=(a013?a132:0);
+  a007=(a007+a013);
   a000=(a000?a007:0);
   a155=(a155+a000);
   a012=(a012?a155:0);
   a050=(a050+a012);
-  a050=(a167?a050:0);
-  a167=(!a167);
-  a167=(a167?a072:0);
-  a050=(a050+a167);
-  a167=casadi_fmax(a050,a013);
-  a167=casadi_fmin(a167,a166);
-  a093=(a093?a167:0);
-  a013=casadi_fmax(a002,a013);
-  a013=casadi_fmin(a013,a166);
-  a013=(a077?a013:0);
-  a093=(a093+a013);
+  a050=(a031?a050:0);
+  a031=(!a031);
+  a031=(a031?a072:0);
+  a050=(a050+a031);
+  a031=casadi_fmax(a050,a167);
+  a031=casadi_fmin(a031,a164);
+  a093=(a093?a031:0);
+  a167=casadi_fmax(a002,a167);
+  a167=casadi_fmin(a167,a164);
+  a167=(a077?a167:0);
+  a093=(a093+a167);
   if (res[0]!=0) res[0][2]=a093;
   if (res[1]!=0) res[1][0]=a142;
   if (res[1]!=0) res[1][1]=a114;
@@ -9219,7 +9229,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[2]!=0) res[2][0]=a052;
   if (res[2]!=0) res[2][1]=a068;
   if (res[2]!=0) res[2][2]=a019;
-  if (res[2]!=0) res[2][3]=a164;
+  if (res[2]!=0) res[2][3]=a100;
   if (res[2]!=0) res[2][4]=a026;
   if (res[3]!=0) res[3][0]=a004;
   if (res[3]!=0) res[3][1]=a113;
@@ -9227,7 +9237,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[3]!=0) res[3][3]=a028;
   if (res[3]!=0) res[3][4]=a090;
   if (res[4]!=0) res[4][0]=a108;
-  if (res[4]!=0) res[4][1]=a162;
+  if (res[4]!=0) res[4][1]=a166;
   if (res[4]!=0) res[4][2]=a041;
   a026=casadi_sq(a026);
   a019=casadi_sq(a019);
@@ -9237,8 +9247,8 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a026=(a104*a026);
   if (res[5]!=0) res[5][0]=a026;
   a108=casadi_sq(a108);
-  a162=casadi_sq(a162);
-  a108=(a108+a162);
+  a166=casadi_sq(a166);
+  a108=(a108+a166);
   a041=casadi_sq(a041);
   a108=(a108+a041);
   a104=(a104*a108);
@@ -9309,7 +9319,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   3. ddpd[4] (vector 'pose'): its second time derivative (m/s^2, rad/s^2)
  *   4. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
  *   5. gains[9] (vector 'gains'): backstepping gains, in manifest order
- *   6. robust_gains[15] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
+ *   6. robust_gains[16] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   8. robust_state[44] (vector 'robust_local'): the robust law's memory, measurement-centred: started, disturbance estimate, estimator zeta, the prediction's offset from the last state given, that state, the governor's shed fraction, the band's trim ratio, the filter's bias estimate
  *   9. dt[1]: control period (s)
@@ -9323,7 +9333,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   6. F[3x5]: coefficients f_i1..f_i4 of m0, rp1, delta, delta^2 and f_i5
  *   7. flags[8] (vector 'flags'): diagnostics, 1 raised (see the manifest's flags vector)
  *   8. x_seen[12] (vector 'state'): the filtered state the law used
- * Cost: 1759 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 177. Returns 0 on success.
+ * Cost: 1764 CasADi instructions. Work: sz_arg 10, sz_res 9, sz_iw 0, sz_w 177. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_controller_robust_local(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f6(arg, res, iw, w, mem);
@@ -9430,7 +9440,7 @@ CASADI_SYMBOL_EXPORT int glider_controller_robust_local_work_bytes(casadi_int *s
   return 0;
 }
 
-/* glider_robust_update_local:(robust_state[44],x[12],zeta[3],F[3x5],u[3],u_ref[3],robust_gains[15],p[34],dt)->(robust_state_next[44]) */
+/* glider_robust_update_local:(robust_state[44],x[12],zeta[3],F[3x5],u[3],u_ref[3],robust_gains[16],p[34],dt)->(robust_state_next[44]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -11175,7 +11185,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3] (vector 'input'): the input the actuators applied over the period
  *   5. u_ref[3] (vector 'input'): the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
- *   6. robust_gains[15] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
+ *   6. robust_gains[16] (vector 'robust_gains'): the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1)
  *   7. p[34] (vector 'params'): vehicle parameters and actuator limits, in manifest order
  *   8. dt[1]: control period (s)
  * Outputs (res[i]):

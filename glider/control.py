@@ -264,6 +264,11 @@ class RobustGains(NamedVector):
         with the clipped m0 and rp1 (an option: over three seeds of the campaign it moved only
         the spiral's depth p90 beyond the sampling noise, by -1.7 cm; docs/robust.md, section
         7). 0: each input of the joint solution clipped alone, as the exact law.
+    pitch_ratio : float
+        The law tracks the reference's pitch times ``1 + pitch_ratio`` (and its rates), within
+        [-0.5, 0.5]: the ratio of a fitted model's trim pitch to the copy's, less 1
+        (:func:`glider.identify.pitch_ratio`; ``docs/robust.md``, section 11). 0 (the default):
+        the reference's pitch.
     """
 
     w_d: float
@@ -281,6 +286,7 @@ class RobustGains(NamedVector):
     tau_trim: float
     m0_lead: float
     resolve: float
+    pitch_ratio: float = 0.0
 
     VECTOR = "robust_gains"
 
@@ -296,13 +302,17 @@ class RobustGains(NamedVector):
         return cls(**{f.name: 0.0 for f in fields(cls)})
 
     def validate(self) -> RobustGains:
-        """Raise :class:`GainError` unless every setting is finite and non-negative, ``smooth``
-        0 or 1, ``resolve`` 0, 1 or 2, ``m0_floor`` and ``k_bias`` at most 1."""
+        """Raise :class:`GainError` unless every setting is finite and non-negative (``pitch_ratio``
+        within [-0.5, 0.5]), ``smooth`` 0 or 1, ``resolve`` 0, 1 or 2, ``m0_floor`` and ``k_bias`` at most 1."""
         for f in fields(self):
             value = getattr(self, f.name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
                 raise GainError(f"robust gain {f.name} must be a finite number, got {value!r}")
-            if value < 0:
+            if f.name == "pitch_ratio":
+                if abs(value) > 0.5:
+                    raise GainError(f"robust gain pitch_ratio must be within [-0.5, 0.5], got "
+                                    f"{value!r}")
+            elif value < 0:
                 raise GainError(f"robust gain {f.name} must be non-negative, got {value!r}")
         if self.smooth not in (0.0, 1.0):
             raise GainError(f"robust gain smooth must be 0 or 1, got {self.smooth!r}")

@@ -97,11 +97,11 @@ static const casadi_int casadi_s0[3] = {44, 1, 1};
 static const casadi_int casadi_s1[3] = {12, 1, 1};
 static const casadi_int casadi_s2[3] = {3, 1, 1};
 static const casadi_int casadi_s3[3] = {3, 5, 1};
-static const casadi_int casadi_s4[3] = {15, 1, 1};
+static const casadi_int casadi_s4[3] = {16, 1, 1};
 static const casadi_int casadi_s5[3] = {34, 1, 1};
 static const casadi_int casadi_s6[3] = {1, 1, 1};
 
-/* glider_robust_update_local:(robust_state[44],x[12],zeta[3],F[3x5],u[3],u_ref[3],robust_gains[15],p[34],dt)->(robust_state_next[44]) */
+/* glider_robust_update_local:(robust_state[44],x[12],zeta[3],F[3x5],u[3],u_ref[3],robust_gains[16],p[34],dt)->(robust_state_next[44]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)iw; (void)w; (void)mem;
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
@@ -1847,7 +1847,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  *   3. F[3x5]: the law's coefficient table
  *   4. u[3]: the input the actuators applied over the period
  *   5. u_ref[3]: the reference's input (the virtual copy's): its m0 times 1 + the learned trim ratio is the centre of the buoyancy band; NaN where not known (no band, the ratio held)
- *   6. robust_gains[15]: the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1) [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
+ *   6. robust_gains[16]: the robust law's settings: estimator bandwidth (1/s), filter time constants (s) and bias gain, smooth switch, depth_scale (m), buoyancy governor (1/s, 1/s, floor), buoyancy band (kg), its learned centre's time constant (s) and lead (s), saturation-aware priority (0/1) [constant: GLIDER_CONST(.., ROBUST, ..); baked as GLIDER_BAKED_ROBUST_<i>]
  *   7. p[34]: vehicle parameters and actuator limits, in manifest order [constant: GLIDER_CONST(.., P, ..); baked as GLIDER_BAKED_P_<i>]
  *   8. dt[1]: control period (s) [constant: GLIDER_CONST(.., DT, ..); baked as GLIDER_BAKED_DT_<i>]
  * Outputs (res[i]):

@@ -181,8 +181,8 @@ enum {
     GLIDER_PID_GAINS_psi_e_ki = 7,
     GLIDER_PID_GAINS_psi_e_kd = 8
 };
-/* robust_gains[15]: w_d tau_angle tau_rate tau_depth tau_velocity k_bias smooth depth_scale m0_shed m0_restore m0_floor m0_band tau_trim m0_lead resolve */
-#define GLIDER_N_ROBUST_GAINS 15
+/* robust_gains[16]: w_d tau_angle tau_rate tau_depth tau_velocity k_bias smooth depth_scale m0_shed m0_restore m0_floor m0_band tau_trim m0_lead resolve pitch_ratio */
+#define GLIDER_N_ROBUST_GAINS 16
 enum {
     GLIDER_ROBUST_GAINS_w_d = 0,
     GLIDER_ROBUST_GAINS_tau_angle = 1,
@@ -198,7 +198,8 @@ enum {
     GLIDER_ROBUST_GAINS_m0_band = 11,
     GLIDER_ROBUST_GAINS_tau_trim = 12,
     GLIDER_ROBUST_GAINS_m0_lead = 13,
-    GLIDER_ROBUST_GAINS_resolve = 14
+    GLIDER_ROBUST_GAINS_resolve = 14,
+    GLIDER_ROBUST_GAINS_pitch_ratio = 15
 };
 /* pid_state[7]: int_z_e int_xi int_psi_e prev_z_e prev_xi prev_psi_e started */
 #define GLIDER_N_PID_STATE 7

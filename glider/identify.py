@@ -1,0 +1,307 @@
+"""An identification manoeuvre: the vehicle fitted to a short flight of input steps, and the pitch
+reference's ratio that the fitted vehicle's trim asks for (``docs/robust.md``, section 11).
+
+A plant whose masses and coefficients differ from the vehicle file's keeps the copy's depth and
+speed only at another pitch than the copy's; the robust law, tracking the copy's pitch, pays for it
+with a lag along the track. Before a run the glider flies its first glide, steps its buoyancy, its
+movable mass and its tail in turn (:class:`Manoeuvre`), and logs its attitude, rates and depth
+(with the sensors' noise) and the positions its actuators reached (:func:`fly`). The vehicle's
+masses, inertias and hydrodynamic coefficients are then fitted to that log as a maximum a
+posteriori estimate, with a log-normal prior around the vehicle file's values (:func:`fit`), and
+the fitted vehicle's trims for the copy's steady motions give the ratio by which the law's pitch
+reference is scaled (:func:`pitch_ratio`; the robust gain ``pitch_ratio``).
+
+The flight runs the generated pieces of the field loop (actuators, the plant in the current, the
+sensors); the fit integrates the generated RK4 step of each candidate vehicle. A step is undone
+(the inputs return to the glide's) as soon as pitch or roll leaves the glide's by more than the
+manoeuvre's ``guard``, so the manoeuvre stays inside the envelope of any plant that can glide.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from ._native import function
+from .errors import ArgumentError, GliderError
+from .feasibility import closest_trim
+from .field import Actuators, Current
+from .model import RK4Plant, steady_state
+from .observer import SensorModel
+from .params import Params
+
+FITTED = ("m1", "m2", "m3", "mbar", "m_w", "J1", "J2", "J3", "C_D0", "C_D_a", "C_D_d", "C_L0",
+          "C_L_a", "C_FS_b", "C_FS_d", "C_M0", "C_M_a", "C_MR_b", "C_MY_b", "C_MY_d", "K_q1",
+          "K_q2", "K_q3")
+"""The vehicle's parameters the fit moves (its masses, inertias and hydrodynamic coefficients); the
+rigid-body mass ``m_rb`` follows ``m1``."""
+
+FOLLOW = {"m_rb": "m1"}
+
+# The log's channels the fit compares: theta, phi, w1, w2, w3, then depth and heading, whose
+# offsets (from the sensors' first sample) are left free.
+_ANGLES = (4, 3)
+_RATES = (6, 7, 8)
+
+
+@dataclass(frozen=True)
+class Manoeuvre:
+    """Input steps from a steady glide: each step multiplies one input of the glide by a factor,
+    from its time to the end, unless the guard has undone the manoeuvre.
+
+    Attributes
+    ----------
+    duration : float
+        Length of the flight (s).
+    dt : float
+        Sampling period of the log (s), and the fit's integration step.
+    control_dt : float
+        Control period of the flight (s): the actuators and the plant's integration (a
+        divisor of ``dt``).
+    steps : tuple of (float, int, float)
+        ``(time in s, input index 0-2 for m0, rp1, delta, factor)``.
+    guard : float
+        Pitch or roll change from the glide's (rad) at which every input returns to the glide's
+        for the rest of the flight.
+    """
+
+    duration: float = 90.0
+    dt: float = 0.1
+    control_dt: float = 0.02
+    steps: tuple[tuple[float, int, float], ...] = ((9.0, 0, 1.25), (36.0, 1, 1.5), (63.0, 2, 0.5))
+    guard: float = math.radians(15.0)
+
+    def __post_init__(self) -> None:
+        for name in ("duration", "dt", "control_dt", "guard"):
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+                raise ArgumentError(f"Manoeuvre {name} must be a positive number, got {value!r}")
+        if self.duration < 10 * self.dt:
+            raise ArgumentError(f"Manoeuvre duration ({self.duration:g} s) must be at least ten "
+                                f"periods of dt ({self.dt:g} s)")
+        ratio = self.dt / self.control_dt
+        if abs(ratio - round(ratio)) > 1e-9:
+            raise ArgumentError(f"Manoeuvre dt ({self.dt:g} s) must be a whole number of control "
+                                f"periods ({self.control_dt:g} s)")
+        for step in self.steps:
+            if (len(step) != 3 or not 0 <= step[0] < self.duration or step[1] not in (0, 1, 2)
+                    or not (math.isfinite(step[2]) and step[2] > 0)):
+                raise ArgumentError(f"Manoeuvre steps need (time within the flight, input 0-2, "
+                                    f"positive factor), got {step!r}")
+
+    def commands(self, u0: np.ndarray) -> np.ndarray:
+        """The planned input per control period, ``(n, 3)``, from the glide's inputs ``u0``.
+
+        Parameters
+        ----------
+        u0 : ndarray (3,)
+            The glide's inputs.
+        """
+        t = np.arange(int(round(self.duration / self.control_dt))) * self.control_dt
+        out = np.tile(np.asarray(u0, dtype=float), (len(t), 1))
+        for when, which, factor in self.steps:
+            out[t >= when - 1e-9, which] *= factor
+        return out
+
+
+@dataclass(frozen=True)
+class Flight:
+    """The log of a manoeuvre.
+
+    Attributes
+    ----------
+    dt : float
+        Sampling period (s).
+    u : ndarray (n, 3)
+        The inputs the actuators applied (their logged positions), averaged over each sample.
+    y : ndarray (n, 9)
+        The measurements, with the sensors' noise (``x, y`` are not used).
+    sigma : ndarray (9,)
+        The sensors' noise per measurement.
+    guarded_at : float or None
+        When the guard undid the manoeuvre (s), or None.
+    """
+
+    dt: float
+    u: np.ndarray
+    y: np.ndarray
+    sigma: np.ndarray
+    guarded_at: float | None
+
+
+def fly(plant: Params, u0: np.ndarray, manoeuvre: Manoeuvre | None = None,
+        sensors: SensorModel | None = None, actuators: Actuators | None = None,
+        current: Current | None = None) -> Flight:
+    """Fly ``manoeuvre`` on ``plant`` from its steady glide at ``u0`` and log it.
+
+    Parameters
+    ----------
+    plant : Params
+        The vehicle flown (in a campaign, the perturbed plant).
+    u0 : ndarray (3,)
+        The glide's inputs (the scenario's first).
+    manoeuvre : Manoeuvre, optional
+        The steps (default :class:`Manoeuvre`).
+    sensors : SensorModel, optional
+        The sensors' noise (default: the packaged levels, seed 0).
+    actuators : Actuators, optional
+        The actuator dynamics (default: the plant's own, ideal if it has none).
+    current : Current, optional
+        The water's current (default: still water).
+    """
+    m = Manoeuvre() if manoeuvre is None else manoeuvre
+    sensors = SensorModel.default() if sensors is None else sensors
+    if actuators is None:
+        actuators = Actuators.of(plant) if plant.actuators is not None else Actuators.ideal()
+    current = Current() if current is None else current
+    u0 = np.asarray(u0, dtype=float)
+    plan = m.commands(u0)
+    n, every = len(plan), int(round(m.dt / m.control_dt))
+    actuate = function("glider_actuate", actuators=actuators.array(m.control_dt), p=plant.array())
+    step = function("glider_rk4_in_current", p=plant.array(), current=current.array(),
+                    h=m.control_dt)
+    measure = function("glider_measure")
+    noise = sensors.noise(n)
+    x = steady_state(plant, u0).x.copy()
+    act = u0.copy()
+    rows = -(-n // every)
+    us, ys = np.zeros((rows, 3)), np.zeros((rows, 9))
+    start, guarded_at = None, None
+    for k in range(n):
+        y = measure.evaluate(x=x, noise=noise[k])["y"]
+        if start is None:
+            start = y[list(_ANGLES)].copy()
+        if guarded_at is None and np.any(np.abs(y[list(_ANGLES)] - start) > m.guard):
+            guarded_at = k * m.control_dt
+        act = actuate.evaluate(position=act, command=u0 if guarded_at is not None else plan[k])["next"]
+        us[k // every] += act / every           # the inputs applied over the sample, on average
+        if k % every == 0:
+            ys[k // every] = y
+        x = step.evaluate(x=x, u=act, t=k * m.control_dt)["x_next"]
+        if not np.isfinite(x).all():
+            raise GliderError(f"the manoeuvre's flight left the finite numbers at "
+                              f"{k * m.control_dt:g} s")
+    return Flight(m.dt, us, ys, sensors.sigma.copy(), guarded_at)
+
+
+def _fitted_params(params: Params, log_factors: np.ndarray) -> Params:
+    changes = {k: getattr(params, k) * math.exp(f) for k, f in zip(FITTED, log_factors)}
+    for follower, leader in FOLLOW.items():
+        changes[follower] = getattr(params, follower) * math.exp(log_factors[FITTED.index(leader)])
+    return params.replace(**changes)
+
+
+def response(params: Params, flight: Flight) -> np.ndarray:
+    """What ``params`` would log flown through ``flight``'s applied inputs from its own steady
+    glide at the first: ``(n, 9)`` measurements without noise.
+
+    Parameters
+    ----------
+    params : Params
+        The candidate vehicle.
+    flight : Flight
+        The log whose inputs are replayed.
+    """
+    plant = RK4Plant(params, flight.dt)
+    x = steady_state(params, flight.u[0], allow_outside=True).x.copy()
+    out = np.zeros_like(flight.y)
+    for k in range(len(flight.u)):
+        out[k, 2:6] = x[2:6]
+        out[k, 6:] = x[9:]
+        x = plant.advance(x, flight.u[k])
+    return out
+
+
+def _residual(model: np.ndarray, flight: Flight) -> np.ndarray:
+    sigma = np.maximum(flight.sigma, 1e-3)
+    parts = [(model[:, i] - flight.y[:, i]) / sigma[i] for i in (*_ANGLES, *_RATES)]
+    for i in (2, 5):                     # depth and heading: their offsets are free
+        d = model[:, i] - model[0, i] - np.unwrap(flight.y[:, i]) if i == 5 else \
+            model[:, i] - model[0, i] - flight.y[:, i]
+        parts.append((d - d.mean()) / sigma[i])
+    return np.concatenate(parts)
+
+
+@dataclass(frozen=True)
+class Identified:
+    """A vehicle fitted to a flight.
+
+    Attributes
+    ----------
+    params : Params
+        The fitted vehicle.
+    log_factors : ndarray (23,)
+        ``log(fitted / file)`` per parameter of :data:`FITTED`.
+    cost : float
+        Half the sum of squared weighted residuals at the fit (the prior's included).
+    rms : float
+        The measurements' weighted RMS residual (1: the sensors' noise).
+    """
+
+    params: Params
+    log_factors: np.ndarray
+    cost: float
+    rms: float
+
+
+def fit(params: Params, flight: Flight, prior: float = 0.1, max_evaluations: int = 100) -> Identified:
+    """The vehicle's :data:`FITTED` parameters fitted to ``flight`` (maximum a posteriori: least
+    squares on the log, weighted by the sensors' noise, with a log-normal prior of relative
+    standard deviation ``prior`` around ``params``).
+
+    Parameters
+    ----------
+    params : Params
+        The vehicle file (the prior's centre).
+    flight : Flight
+        The manoeuvre's log (:func:`fly`).
+    prior : float
+        The prior's relative standard deviation.
+    max_evaluations : int
+        The least-squares solver's budget of function evaluations.
+    """
+    if not (isinstance(prior, (int, float)) and math.isfinite(prior) and prior > 0):
+        raise ArgumentError(f"prior must be a positive number, got {prior!r}")
+    size = 7 * len(flight.u) + len(FITTED)
+
+    def residual(f: np.ndarray) -> np.ndarray:
+        try:
+            out = np.concatenate([_residual(response(_fitted_params(params, f), flight), flight),
+                                  f / prior])
+        except (GliderError, ValueError, FloatingPointError):
+            return np.full(size, 1e3)
+        return out if np.isfinite(out).all() else np.full(size, 1e3)
+
+    best = least_squares(residual, np.zeros(len(FITTED)), diff_step=1e-4, max_nfev=max_evaluations)
+    data = best.fun[:-len(FITTED)]
+    return Identified(_fitted_params(params, best.x), best.x.copy(), float(best.cost),
+                      float(np.sqrt(np.mean(data ** 2))))
+
+
+def pitch_ratio(fitted: Params, params: Params, conditions: list[np.ndarray]) -> float:
+    """The ratio by which the law's pitch reference is scaled so that it asks for the fitted
+    vehicle's pitch: the median over the copy's steady inputs ``conditions`` of the fitted
+    vehicle's trim pitch for the copy's motion (:func:`glider.feasibility.closest_trim`) over the
+    copy's pitch, less 1. Conditions whose copy glides within 1 deg of level are left out; 0 if
+    none is left.
+
+    Parameters
+    ----------
+    fitted : Params
+        The fitted vehicle (:attr:`Identified.params`).
+    params : Params
+        The vehicle the copy flies.
+    conditions : list of ndarray (3,)
+        The copy's steady inputs (:func:`glider.feasibility.steady_conditions`).
+    """
+    ratios = []
+    for u in conditions:
+        theta = steady_state(params, u).theta
+        if abs(theta) < math.radians(1.0):
+            continue
+        trim = closest_trim(fitted, params, u)
+        ratios.append(steady_state(fitted, trim.inputs, allow_outside=True).theta / theta - 1.0)
+    return float(np.median(ratios)) if ratios else 0.0

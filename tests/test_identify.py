@@ -1,0 +1,136 @@
+"""The identification manoeuvre (glider.identify; docs/robust.md, section 11): the flight and its
+replay agree, the guard undoes a step that would leave the envelope, the fit finds the plant's
+trim pitch, and the robust law's pitch_ratio scales the pitch reference it tracks."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+import glider
+from glider import RobustGains
+from glider._manifest import vector
+from glider._native import function
+from glider.errors import ArgumentError, GainError
+from glider.feasibility import steady_conditions
+from glider.field import Actuators, Current
+from glider.identify import FITTED, Manoeuvre, fit, fly, pitch_ratio, response
+from glider.observer import SensorModel
+from glider.scenario import load_scenario
+
+SPIRAL = np.array([0.05, 0.005, 0.5])
+
+
+def test_the_flight_replayed_on_its_own_vehicle_is_its_log(params):
+    """Noise-free sensors, the nominal vehicle: the fit's replay of the logged inputs (one RK4 step
+    per sample) reproduces the flight (five per sample, with the actuators' ramps) to within a
+    small fraction of the sensors' noise, and before the first step the glide is steady."""
+    flight = fly(params, SPIRAL, sensors=SensorModel.noise_free(), actuators=Actuators.of(params))
+    replay = response(params, flight)
+    assert flight.guarded_at is None and flight.u.shape == (900, 3) and flight.y.shape == (900, 9)
+    sigma = SensorModel.default().sigma
+    for i in (3, 4, 6, 7, 8):                      # phi, theta, w1, w2, w3
+        assert np.max(np.abs(replay[:, i] - flight.y[:, i])) < 0.1 * sigma[i]
+    depth = (replay[:, 2] - replay[0, 2]) - (flight.y[:, 2] - flight.y[0, 2])
+    assert np.max(np.abs(depth)) < 0.1 * sigma[2]
+    assert np.ptp(flight.y[:85, 4]) < 1e-9                          # steady pitch before 9 s
+    assert np.ptp(flight.y[100:, 4]) > math.radians(1)              # the steps move it
+    # the steps reached the actuators, at their rates and within their limits: buoyancy 1.25x
+    # from 9 s, the movable mass 1.5x (to its 7 mm limit), the tail halved
+    assert flight.u[0, 0] == pytest.approx(0.05) and flight.u[-1, 0] == pytest.approx(0.0625)
+    assert flight.u[-1, 1] == pytest.approx(min(0.0075, params.limits.upper[1])) and flight.u[-1, 2] == pytest.approx(0.25)
+    assert 0.05 < flight.u[92, 0] < 0.0625                         # mid-ramp at 9.2 s
+
+
+def test_the_guard_undoes_a_step_that_would_leave_the_envelope(params):
+    """A movable-mass step of 1.4x pitches the glider down by about 14 deg: with a guard of 5 deg
+    every input returns to the glide's once pitch has moved that far, and the glider comes back to
+    its glide; with the guard out of the way the step runs to the end."""
+    hard = Manoeuvre(steps=((9.0, 1, 1.4),), guard=math.radians(5))
+    flight = fly(params, SPIRAL, hard, sensors=SensorModel.noise_free(),
+                 actuators=Actuators.of(params))
+    assert flight.guarded_at is not None and 9.0 < flight.guarded_at < 30.0
+    k = int(flight.guarded_at / hard.dt)
+    assert np.max(np.abs(flight.y[: k + 1, 4] - flight.y[0, 4])) < math.radians(5) + 0.005
+    assert np.max(np.abs(flight.u[-1] - SPIRAL)) < 1e-12            # back at the glide's inputs
+    assert abs(flight.y[-1, 4] - flight.y[0, 4]) < math.radians(1)
+    free = fly(params, SPIRAL, dataclasses.replace(hard, guard=math.radians(80)),
+               sensors=SensorModel.noise_free(), actuators=Actuators.of(params))
+    assert free.guarded_at is None and np.ptp(free.y[:, 4]) > math.radians(10)
+    assert free.u[-1, 1] == pytest.approx(0.007)
+
+
+def test_the_fit_finds_the_plants_trim_pitch(params):
+    """A plant with 15 % less lift slope, 15 % more drag at zero lift and a 10 % larger m3 trims for
+    the copy's spiral about a degree and a half flatter than the copy. Fitted to the manoeuvre (the packaged
+    sensors' noise, seeded; a 2 cm/s current, which changes nothing the fit sees), the vehicle's
+    trim pitch ratio is within 15 % of the plant's own and of the right sign; the nominal vehicle's
+    own flight fits to factors near zero."""
+    plant = params.replace(m3=params.m3 * 1.1, C_L_a=params.C_L_a * 0.85, C_D0=params.C_D0 * 1.15)
+    conditions = [SPIRAL]
+    truth = pitch_ratio(plant, params, conditions)
+    theta = glider.steady_state(params, SPIRAL).theta
+    assert abs(truth * theta) > math.radians(1.0)
+    flight = fly(plant, SPIRAL, sensors=SensorModel.default(seed=3), actuators=Actuators.of(params),
+                 current=Current(uniform=(0.02, 0.0, 0.0)))
+    found = fit(params, flight)
+    assert 0.9 < found.rms < 1.1                                  # down to the sensors' noise
+    estimate = pitch_ratio(found.params, params, conditions)
+    assert estimate * truth > 0 and abs(estimate - truth) < 0.15 * abs(truth)
+    assert pitch_ratio(params, params, conditions) == pytest.approx(0.0, abs=1e-9)
+    nominal = fit(params, fly(params, SPIRAL, sensors=SensorModel.default(seed=4),
+                              actuators=Actuators.of(params)))
+    assert abs(pitch_ratio(nominal.params, params, conditions)) < 0.2 * abs(truth)
+    assert len(nominal.log_factors) == len(FITTED)
+
+
+def test_the_ratio_is_over_the_scenarios_steady_glides(params):
+    """The sawtooth's glides down and up give one ratio each; the ratio is their median;
+    no condition, no ratio."""
+    plant = params.replace(m3=params.m3 * 1.1)
+    conditions = steady_conditions(load_scenario("sawtooth"))
+    each = [pitch_ratio(plant, params, [u]) for u in conditions]
+    assert len(conditions) == 2 and pitch_ratio(plant, params, conditions) == pytest.approx(
+        float(np.median(each)))
+    assert each[0] != each[1] and pitch_ratio(plant, params, []) == 0.0
+
+
+def test_pitch_ratio_scales_the_pitch_reference_the_law_tracks(params):
+    """glider_controller_robust with pitch_ratio r is the law with r = 0 given the reference's pitch,
+    and its rates, times 1 + r; the other entries of the reference are its own."""
+    x = glider.steady_state(params, SPIRAL).x
+    target = np.array([x[0] + 0.5, x[1] - 0.2, x[2] + 0.1, x[4] + 0.05])
+    rates, accel = np.array([0.2, 0.1, 0.05, 0.01]), np.array([0.01, -0.02, 0.0, 0.003])
+    memory = np.zeros(len(vector("robust_state")))
+    r = -0.07
+
+    def law(ratio, scale):
+        g = dataclasses.replace(RobustGains.default(), pitch_ratio=ratio)
+        fn = function("glider_controller_robust", p=params, gains=glider.BacksteppingGains.default(),
+                      robust_gains=g)
+        s = np.array([1, 1, 1, scale])
+        return fn.evaluate(x=x, pd=target * s, dpd=rates * s, ddpd=accel * s, dt=0.02,
+                           robust_state=memory, u_ref=SPIRAL)
+
+    scaled, given = law(r, 1.0), law(0.0, 1.0 + r)
+    for key in ("u", "u_raw", "errors", "zeta"):
+        np.testing.assert_allclose(scaled[key], given[key], rtol=1e-12, atol=1e-15)
+    assert abs(scaled["errors"][3] - law(0.0, 1.0)["errors"][3]) > 1e-4
+
+
+def test_bad_settings_are_refused():
+    with pytest.raises(GainError, match="pitch_ratio"):
+        dataclasses.replace(RobustGains.default(), pitch_ratio=0.6).validate()
+    assert dataclasses.replace(RobustGains.default(), pitch_ratio=-0.3).validate().pitch_ratio == -0.3
+    assert RobustGains.default().pitch_ratio == 0.0
+    with pytest.raises(ArgumentError, match="guard"):
+        Manoeuvre(guard=0.0)
+    with pytest.raises(ArgumentError, match="whole number"):
+        Manoeuvre(dt=0.05, control_dt=0.03)
+    with pytest.raises(ArgumentError, match="steps"):
+        Manoeuvre(steps=((100.0, 0, 1.2),))
+    with pytest.raises(ArgumentError, match="prior"):
+        fit(glider.load_params(), None, prior=-1.0)
