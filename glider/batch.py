@@ -22,6 +22,9 @@ finish (:mod:`glider.store`). The perturbations come from a sweep file (TOML, da
     random_speed = [0.0, 0.05]    #   speed ~ U(min, max) m/s, direction ~ U(0, 2 pi), per case
     [robust_gains]                # optional: the bc-robust loops' settings (0 switches one off)
     w_d = 0.0
+    [identify]                    # optional: before each case, the identification manoeuvre on
+    prior = 0.1                   #   its plant, and the bc-robust loops' pitch_ratio from the fit
+                                  #   (glider.identify; prior: the fit's, relative, default 0.1)
 
 ``docs/robust_campaign/*.toml`` use all but ``[robust_gains]``.
 
@@ -70,7 +73,7 @@ from .scenario import Scenario, load_scenario
 
 SPEC_FIELDS = {"scenario", "runs", "seed", "duration", "controllers", "feedback", "actuators",
                "copy_rate_fraction", "current", "start_offset_std", "params_rel_std", "params_follow",
-               "robust_gains"}
+               "robust_gains", "identify"}
 DEFAULT_LOOPS = ("bc-simplified", "bc-exact", "pid-paper")
 MAX_REL_STD = 3.0
 """The widest ``params_rel_std`` (factors ``exp(N(0, s))``: at 3, a factor of 20 one run in 6)."""
@@ -115,6 +118,13 @@ class SweepSpec:
     robust_gains : dict of str to float
         Settings of the robust law (:class:`~glider.control.RobustGains`) that differ from the
         packaged ones, for the ``bc-robust`` loops (an ablation switches an addition off with 0).
+    identify : float or None
+        The prior (relative standard deviation) of the identification fit, or None for none.
+        With it every case first flies the identification manoeuvre on its plant (in its current,
+        with its actuators and seeded sensors), the vehicle is fitted to the log, and the
+        ``bc-robust`` loops get the fitted vehicle's ``pitch_ratio`` (:mod:`glider.identify`); the
+        store keeps it as the case's input ``pitch_ratio``, and ``identified`` (1, or 0 where the
+        manoeuvre or the fit failed and the law kept the copy's pitch).
     """
 
     scenario: str
@@ -130,6 +140,7 @@ class SweepSpec:
     copy_rate_fraction: float | None = None
     params_follow: dict[str, str] = field(default_factory=dict)
     robust_gains: dict[str, float] = field(default_factory=dict)
+    identify: float | None = None
 
 
 def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
@@ -260,9 +271,23 @@ def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
         resolve_robust_gains(robust)
     except GainError as exc:
         fail("robust_gains", str(exc))
+    identify = data.get("identify")
+    if identify is not None:
+        if not isinstance(identify, dict):
+            fail("identify", "must be a table (its optional key: prior)")
+        for key in sorted(set(identify) - {"prior"}):
+            fail(f"identify.{key}", "unknown key (allowed: ['prior'])")
+        identify = identify.get("prior", 0.1)
+        if isinstance(identify, bool) or not isinstance(identify, (int, float)) \
+                or not 0 < identify <= MAX_REL_STD:
+            fail("identify.prior", f"must be a number in (0, {MAX_REL_STD:g}], got {identify!r}")
+        if "pitch_ratio" in robust:
+            fail("robust_gains.pitch_ratio", "is the fit's with [identify]; give one or the other")
+        identify = float(identify)
     return SweepSpec(str(data["scenario"]), runs, seed, None if duration is None else float(duration),
                      tuple(loops), tables["start_offset_std"], tables["params_rel_std"], actuators,
-                     current, speed, fraction, dict(follow), {k: float(v) for k, v in robust.items()})
+                     current, speed, fraction, dict(follow), {k: float(v) for k, v in robust.items()},
+                     identify)
 
 
 def load_sweep_spec(path: str | Path) -> SweepSpec:
@@ -401,9 +426,11 @@ def iter_cases(spec: SweepSpec, params: Params, scenario: Scenario | None = None
         yield make_case(spec, params, x_start, index)
 
 
-def case_options(spec: SweepSpec, params: Params, case: Case) -> RunOptions:
+def case_options(spec: SweepSpec, params: Params, case: Case, scenario: Scenario | None = None,
+                 pitch_ratio: float | None = None) -> RunOptions:
     """How case ``case`` runs: the nominal vehicle for the law, the observer and the copy, the
-    case's plant, start and current, and sensor noise seeded by the case.
+    case's plant, start and current, and sensor noise seeded by the case. With ``spec.identify``
+    the identification manoeuvre is flown and fitted first (:func:`case_pitch_ratio`; seconds).
 
     Parameters
     ----------
@@ -413,16 +440,61 @@ def case_options(spec: SweepSpec, params: Params, case: Case) -> RunOptions:
         The nominal vehicle.
     case : Case
         The case.
+    scenario : Scenario, optional
+        The sweep's scenario, loaded (default: loaded from ``spec.scenario``); for the
+        identification only.
+    pitch_ratio : float, optional
+        With ``spec.identify``: the case's :func:`case_pitch_ratio`, if computed already (NaN:
+        the identification failed, and the law keeps the copy's pitch).
     """
     copy = None
     if spec.copy_rate_fraction is not None:
         copy = Actuators.of(params).slower(spec.copy_rate_fraction)
+    robust = dict(spec.robust_gains)
+    if spec.identify is not None:
+        if pitch_ratio is None:
+            pitch_ratio = case_pitch_ratio(spec, params, case, scenario)
+        robust["pitch_ratio"] = pitch_ratio if math.isfinite(pitch_ratio) else 0.0
     return RunOptions(params=params, plant_params=case.plant_params, start=case.start,
                       duration=spec.duration, current=case.current, actuators=spec.actuators,
                       copy_actuators=copy,
-                      robust_gains={**vars(RobustGains.default()), **spec.robust_gains}
-                      if spec.robust_gains else None,
+                      robust_gains={**vars(RobustGains.default()), **robust} if robust else None,
                       sensors=SensorModel.default(seed=spec.seed * 100_003 + case.index))
+
+
+IDENTIFY_SEED = 2**40
+"""Added to a case's sensor seed for its identification manoeuvre's noise (not the run's)."""
+
+
+def case_pitch_ratio(spec: SweepSpec, params: Params, case: Case,
+                     scenario: Scenario | None = None) -> float:
+    """The robust law's ``pitch_ratio`` for ``case`` of a sweep with ``[identify]``: the
+    manoeuvre flown on the case's plant from the scenario's first glide, in the case's current,
+    with the sweep's actuators and sensors seeded by the case, and the vehicle fitted with the
+    sweep's prior (:func:`glider.identify.identified_ratio`). NaN where the manoeuvre or the fit
+    fails (the law then keeps the copy's pitch, and the store shows which cases).
+
+    Parameters
+    ----------
+    spec : SweepSpec
+        The sweep (``spec.identify`` the prior).
+    params : Params
+        The nominal vehicle.
+    case : Case
+        The case.
+    scenario : Scenario, optional
+        The sweep's scenario, loaded (default: loaded from ``spec.scenario``).
+    """
+    from .identify import identified_ratio
+
+    scenario = load_scenario(spec.scenario) if scenario is None else scenario
+    actuators = Actuators.of(params) if spec.actuators == "vehicle" else Actuators.ideal()
+    sensors = SensorModel.default(seed=spec.seed * 100_003 + case.index + IDENTIFY_SEED)
+    try:
+        return identified_ratio(case.plant_params, params, scenario, spec.identify or 0.1,
+                                sensors, actuators, case.current)[0]
+    except (GliderError, ValueError, FloatingPointError):
+        return math.nan
 
 
 METRICS = {
@@ -608,7 +680,7 @@ class CaseRunner:
             :func:`case_options` of the case, if made already (the loops of a case share it, and
             with it their sensor noise).
         """
-        options = options or case_options(self.spec, self.params, case)
+        options = options or case_options(self.spec, self.params, case, self.scenario)
         setup = self._local.last = prepare(self.scenario, loop, options,
                                            reuse=getattr(self._local, "last", None))
         out = getattr(self._local, "out", None)
@@ -632,14 +704,20 @@ class CaseRunner:
         metrics, names, inputs, trajectory, every = None, None, None, None, None
         for row, index in enumerate(range(start, stop)):
             case = self.case(index)
+            drawn = dict(case.inputs)
+            ratio = None
+            if self.spec.identify is not None:
+                ratio = case_pitch_ratio(self.spec, self.params, case, self.scenario)
+                drawn["pitch_ratio"] = ratio if math.isfinite(ratio) else 0.0   # what the law had
+                drawn["identified"] = float(math.isfinite(ratio))
             if names is None:
-                names = tuple(case.inputs)
+                names = tuple(drawn)
                 inputs = np.full((n, len(names)), math.nan)
-            elif tuple(case.inputs) != names:
-                raise GliderError(f"case {index} draws {sorted(case.inputs)}, case {start} "
+            elif tuple(drawn) != names:
+                raise GliderError(f"case {index} draws {sorted(drawn)}, case {start} "
                                   f"{sorted(names)}: every case must draw the same inputs")
-            inputs[row] = [case.inputs[k] for k in names]
-            options = case_options(self.spec, self.params, case)
+            inputs[row] = [drawn[k] for k in names]
+            options = case_options(self.spec, self.params, case, self.scenario, ratio)
             for col, loop in enumerate(loops):
                 if cancel is not None and cancel.is_set():
                     raise KeyboardInterrupt

@@ -303,7 +303,8 @@ class RobustGains(NamedVector):
 
     def validate(self) -> RobustGains:
         """Raise :class:`GainError` unless every setting is finite and non-negative (``pitch_ratio``
-        within [-0.5, 0.5]), ``smooth`` 0 or 1, ``resolve`` 0, 1 or 2, ``m0_floor`` and ``k_bias`` at most 1."""
+        within [-0.5, 0.5]), ``smooth`` 0 or 1, ``resolve`` 0, 1 or 2, ``m0_floor`` and
+        ``k_bias`` at most 1."""
         for f in fields(self):
             value = getattr(self, f.name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):

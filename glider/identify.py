@@ -32,6 +32,7 @@ from .field import Actuators, Current
 from .model import RK4Plant, steady_state
 from .observer import SensorModel
 from .params import Params
+from .scenario import Scenario
 
 FITTED = ("m1", "m2", "m3", "mbar", "m_w", "J1", "J2", "J3", "C_D0", "C_D_a", "C_D_d", "C_L0",
           "C_L_a", "C_FS_b", "C_FS_d", "C_M0", "C_M_a", "C_MR_b", "C_MY_b", "C_MY_d", "K_q1",
@@ -188,7 +189,7 @@ def fly(plant: Params, u0: np.ndarray, manoeuvre: Manoeuvre | None = None,
 
 
 def _fitted_params(params: Params, log_factors: np.ndarray) -> Params:
-    changes = {k: getattr(params, k) * math.exp(f) for k, f in zip(FITTED, log_factors)}
+    changes = {k: getattr(params, k) * math.exp(f) for k, f in zip(FITTED, log_factors, strict=True)}
     for follower, leader in FOLLOW.items():
         changes[follower] = getattr(params, follower) * math.exp(log_factors[FITTED.index(leader)])
     return params.replace(**changes)
@@ -305,3 +306,32 @@ def pitch_ratio(fitted: Params, params: Params, conditions: list[np.ndarray]) ->
         trim = closest_trim(fitted, params, u)
         ratios.append(steady_state(fitted, trim.inputs, allow_outside=True).theta / theta - 1.0)
     return float(np.median(ratios)) if ratios else 0.0
+
+
+def identified_ratio(plant: Params, params: Params, scenario: Scenario, prior: float = 0.1,
+                     sensors: SensorModel | None = None, actuators: Actuators | None = None,
+                     current: Current | None = None,
+                     manoeuvre: Manoeuvre | None = None) -> tuple[float, Identified]:
+    """The manoeuvre flown on ``plant`` from ``scenario``'s first glide, the vehicle fitted to it,
+    and the pitch ratio for the scenario's steady glides (within [-0.5, 0.5], the robust gain's
+    range): what a sweep with an ``[identify]`` table gives each case's robust law.
+
+    Parameters
+    ----------
+    plant : Params
+        The vehicle flown.
+    params : Params
+        The vehicle file (the fit's prior, and the copy's).
+    scenario : Scenario
+        The run's scenario: its first inputs start the manoeuvre, its steady glides give the ratio.
+    prior : float
+        The fit's prior (relative standard deviation).
+    sensors, actuators, current, manoeuvre : optional
+        As :func:`fly`.
+    """
+    from .feasibility import steady_conditions
+
+    u0 = scenario.inputs_at(np.array([0.0]))[0]
+    found = fit(params, fly(plant, u0, manoeuvre, sensors, actuators, current), prior)
+    ratio = pitch_ratio(found.params, params, steady_conditions(scenario))
+    return float(np.clip(ratio, -0.5, 0.5)), found

@@ -41,7 +41,8 @@ def test_the_flight_replayed_on_its_own_vehicle_is_its_log(params):
     # the steps reached the actuators, at their rates and within their limits: buoyancy 1.25x
     # from 9 s, the movable mass 1.5x (to its 7 mm limit), the tail halved
     assert flight.u[0, 0] == pytest.approx(0.05) and flight.u[-1, 0] == pytest.approx(0.0625)
-    assert flight.u[-1, 1] == pytest.approx(min(0.0075, params.limits.upper[1])) and flight.u[-1, 2] == pytest.approx(0.25)
+    assert flight.u[-1, 1] == pytest.approx(min(0.0075, params.limits.upper[1]))
+    assert flight.u[-1, 2] == pytest.approx(0.25)
     assert 0.05 < flight.u[92, 0] < 0.0625                         # mid-ramp at 9.2 s
 
 
@@ -134,3 +135,45 @@ def test_bad_settings_are_refused():
         Manoeuvre(steps=((100.0, 0, 1.2),))
     with pytest.raises(ArgumentError, match="prior"):
         fit(glider.load_params(), None, prior=-1.0)
+
+
+def test_a_sweep_with_identify_gives_each_case_its_fitted_ratio(params, tmp_path):
+    """``[identify]`` in a sweep: each case flies the manoeuvre on its own plant (seeded apart from
+    the run's sensors), its robust loop tracks the fitted pitch_ratio, the store's inputs keep it,
+    and the same spec without the table runs the copy's pitch; bad tables name their key."""
+    from glider.batch import (
+        case_options,
+        case_pitch_ratio,
+        make_case,
+        nominal_start,
+        parse_sweep_spec,
+        run_sweep,
+    )
+    from glider.errors import SweepSpecError
+    from glider.store import open_store
+
+    base = {"scenario": "spiral", "runs": 2, "seed": 6, "duration": 40.0, "actuators": "vehicle",
+            "controllers": ["bc-robust"], "params_rel_std": {"C_L_a": 0.1, "m3": 0.1}}
+    spec = parse_sweep_spec({**base, "identify": {}})
+    assert spec.identify == 0.1
+    case = make_case(spec, params, nominal_start(params, load_scenario("spiral")), 1)
+    ratio = case_pitch_ratio(spec, params, case)
+    plant_own = pitch_ratio(case.plant_params, params, [SPIRAL])
+    assert abs(plant_own) > 0.03 and abs(ratio - plant_own) < 0.3 * abs(plant_own)
+    assert case_options(spec, params, case, pitch_ratio=ratio).robust_gains["pitch_ratio"] == ratio
+    assert case_options(spec, params, case, pitch_ratio=math.nan).robust_gains["pitch_ratio"] == 0.0
+    result = run_sweep(spec, params, workers=1, progress=False, store=tmp_path / "c")
+    inputs = open_store(tmp_path / "c")["inputs"]
+    assert list(inputs["input"].values[-2:]) == ["pitch_ratio", "identified"]
+    assert float(inputs[1, -2]) == ratio and list(inputs[:, -1].values) == [1.0, 1.0]
+    first = make_case(spec, params, nominal_start(params, load_scenario("spiral")), 0)
+    assert float(inputs[0, -2]) * pitch_ratio(first.plant_params, params, [SPIRAL]) > 0
+    plain = run_sweep(parse_sweep_spec(base), params, workers=1, progress=False, store=tmp_path / "p")
+    assert "pitch_ratio" not in list(open_store(tmp_path / "p")["inputs"]["input"].values)
+    loop = spec.loops[0]
+    assert not np.array_equal(plain.metrics["final_rho_e"][loop], result.metrics["final_rho_e"][loop])
+    for bad, key in (({"identify": 0.1}, "identify"), ({"identify": {"prior": 0.0}}, "identify.prior"),
+                     ({"identify": {"priors": 0.1}}, "identify.priors"),
+                     ({"identify": {}, "robust_gains": {"pitch_ratio": 0.1}}, "robust_gains.pitch_ratio")):
+        with pytest.raises(SweepSpecError, match=rf"spec\.toml.*\[{key}\]"):
+            parse_sweep_spec({**base, **bad}, "spec.toml")
