@@ -50,8 +50,11 @@ _RATES = (6, 7, 8)
 
 @dataclass(frozen=True)
 class Manoeuvre:
-    """Input steps from a steady glide: each step multiplies one input of the glide by a factor,
-    from its time to the end, unless the guard has undone the manoeuvre.
+    """Input steps from a steady glide: each step adds a fraction of one input's upper limit to
+    it, from its time to the end (within the limits), unless the guard has undone the manoeuvre.
+    On the stand-in vehicle's spiral (0.05 kg, 5 mm, 0.5 rad) the default steps are the buoyancy
+    1.25x, the movable mass to its 7 mm limit and the tail to 0.24 rad; a straight glide's tail is
+    stepped as much.
 
     Attributes
     ----------
@@ -63,7 +66,8 @@ class Manoeuvre:
         Control period of the flight (s): the actuators and the plant's integration (a
         divisor of ``dt``).
     steps : tuple of (float, int, float)
-        ``(time in s, input index 0-2 for m0, rp1, delta, factor)``.
+        ``(time in s, input index 0-2 for m0, rp1, delta, change as a fraction of the input's
+        upper limit)``.
     guard : float
         Pitch or roll change from the glide's (rad) at which every input returns to the glide's
         for the rest of the flight.
@@ -72,7 +76,7 @@ class Manoeuvre:
     duration: float = 90.0
     dt: float = 0.1
     control_dt: float = 0.02
-    steps: tuple[tuple[float, int, float], ...] = ((9.0, 0, 1.25), (36.0, 1, 1.5), (63.0, 2, 0.5))
+    steps: tuple[tuple[float, int, float], ...] = ((9.0, 0, 0.125), (36.0, 1, 0.35), (63.0, 2, -0.25))
     guard: float = math.radians(15.0)
 
     def __post_init__(self) -> None:
@@ -89,23 +93,26 @@ class Manoeuvre:
                                 f"periods ({self.control_dt:g} s)")
         for step in self.steps:
             if (len(step) != 3 or not 0 <= step[0] < self.duration or step[1] not in (0, 1, 2)
-                    or not (math.isfinite(step[2]) and step[2] > 0)):
+                    or not (math.isfinite(step[2]) and 0 < abs(step[2]) <= 2)):
                 raise ArgumentError(f"Manoeuvre steps need (time within the flight, input 0-2, "
-                                    f"positive factor), got {step!r}")
+                                    f"a change of the input within +-2 of its upper limit, not 0), "
+                                    f"got {step!r}")
 
-    def commands(self, u0: np.ndarray) -> np.ndarray:
+    def commands(self, u0: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
         """The planned input per control period, ``(n, 3)``, from the glide's inputs ``u0``.
 
         Parameters
         ----------
         u0 : ndarray (3,)
             The glide's inputs.
+        lower, upper : ndarray (3,)
+            The inputs' limits.
         """
         t = np.arange(int(round(self.duration / self.control_dt))) * self.control_dt
         out = np.tile(np.asarray(u0, dtype=float), (len(t), 1))
-        for when, which, factor in self.steps:
-            out[t >= when - 1e-9, which] *= factor
-        return out
+        for when, which, change in self.steps:
+            out[t >= when - 1e-9, which] += change * upper[which]
+        return np.clip(out, lower, upper)
 
 
 @dataclass(frozen=True)
@@ -159,7 +166,7 @@ def fly(plant: Params, u0: np.ndarray, manoeuvre: Manoeuvre | None = None,
         actuators = Actuators.of(plant) if plant.actuators is not None else Actuators.ideal()
     current = Current() if current is None else current
     u0 = np.asarray(u0, dtype=float)
-    plan = m.commands(u0)
+    plan = m.commands(u0, plant.limits.lower, plant.limits.upper)
     n, every = len(plan), int(round(m.dt / m.control_dt))
     actuate = function("glider_actuate", actuators=actuators.array(m.control_dt), p=plant.array())
     step = function("glider_rk4_in_current", p=plant.array(), current=current.array(),

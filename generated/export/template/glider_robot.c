@@ -82,7 +82,8 @@ int glider_config_ok(const glider_config *c)
     {
         int i;
         for (i = 0; i < GLIDER_N_ROBUST_GAINS; i++)
-            if (!isfinite(c->robust_gains[i]) || c->robust_gains[i] < 0) return 0;
+            if (!isfinite(c->robust_gains[i])
+                || (c->robust_gains[i] < 0 && i != GLIDER_ROBUST_GAINS_pitch_ratio)) return 0;
         if (c->robust_gains[GLIDER_ROBUST_GAINS_smooth] != 0
             && c->robust_gains[GLIDER_ROBUST_GAINS_smooth] != 1) return 0;
         if (c->robust_gains[GLIDER_ROBUST_GAINS_resolve] != 0
@@ -90,6 +91,7 @@ int glider_config_ok(const glider_config *c)
             && c->robust_gains[GLIDER_ROBUST_GAINS_resolve] != 2) return 0;
         if (c->robust_gains[GLIDER_ROBUST_GAINS_m0_floor] > 1) return 0;
         if (c->robust_gains[GLIDER_ROBUST_GAINS_k_bias] > 1) return 0;
+        if (fabs(c->robust_gains[GLIDER_ROBUST_GAINS_pitch_ratio]) > 0.5) return 0;
     }
 #endif
     return all_finite(c->p, GLIDER_N_PARAMS) && all_finite(c->gains, GLIDER_N_GAINS)

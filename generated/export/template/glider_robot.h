@@ -331,8 +331,8 @@ enum {
     GLIDER_EINVAL = -1,      /**< a NULL pointer, an unknown controller, a non-finite start or
                                   applied input */
     GLIDER_ECONFIG = -2,     /**< a config with a non-finite entry or dt <= 0 (robust: a negative
-                                  setting, smooth not 0 or 1, resolve not 0, 1 or 2, m0_floor
-                                  or k_bias above 1) */
+                                  setting but pitch_ratio, smooth not 0 or 1, resolve not 0, 1
+                                  or 2, m0_floor or k_bias above 1, |pitch_ratio| above 0.5) */
     GLIDER_EBAKED = -3,      /**< a baked build (GLIDER_BAKED=1) given a config other than
                                   glider_vehicle (its values are compiled in) */
     GLIDER_EGENERATED = -4,  /**< a generated function reported an error (never expected) */
@@ -378,7 +378,10 @@ typedef struct glider_config {
                                                     ramp; 0: none), resolve (1: one input
                                                     re-solved from its own row when the
                                                     other is clipped; 2: and delta from
-                                                    its row with both; 0, 1 or 2) */
+                                                    its row with both; 0, 1 or 2),
+                                                    pitch_ratio (the law tracks the pitch
+                                                    reference times 1 + pitch_ratio, within
+                                                    [-0.5, 0.5]; 0: ref's own) */
 #endif
     glider_real dt;                          /**< control period (s): the observer's RK4 step, the
                                                   PID's sample time, the robust law's period */
@@ -537,10 +540,9 @@ int glider_pid_law(const glider_config *config, glider_real pid_state[GLIDER_N_P
                    const glider_real x[GLIDER_N_STATE], const glider_reference *ref,
                    glider_output *out);
 
-/** 1 if every entry of config is finite and dt > 0 (robust: its settings >= 0, smooth and
- * resolve 0, 1 or 2,
- * m0_floor <= 1, k_bias <= 1),
- *  else 0. */
+/** 1 if every entry of config is finite and dt > 0 (robust: its settings >= 0 but
+ * pitch_ratio, |pitch_ratio| <= 0.5, smooth 0 or 1, resolve 0, 1 or 2, m0_floor <= 1,
+ * k_bias <= 1), else 0. */
 int glider_config_ok(const glider_config *config);
 
 /** The library's build: "exact double struct", "robust float baked" and the like (law,

@@ -329,6 +329,11 @@ static long test_errors(void)
     bad.robust_gains[GLIDER_ROBUST_GAINS_m0_floor] = 0;
     bad.robust_gains[GLIDER_ROBUST_GAINS_k_bias] = (glider_real)1.5;
     failures += glider_config_ok(&bad) != 0;
+    bad.robust_gains[GLIDER_ROBUST_GAINS_k_bias] = 0;
+    bad.robust_gains[GLIDER_ROBUST_GAINS_pitch_ratio] = (glider_real)-0.2;   /* may be negative */
+    failures += glider_config_ok(&bad) != 1;
+    bad.robust_gains[GLIDER_ROBUST_GAINS_pitch_ratio] = (glider_real)-0.6;
+    failures += glider_config_ok(&bad) != 0;
 #endif
     failures += glider_config_ok(&glider_vehicle) != 1;
     printf("%-10s %s\n", "errors", failures ? "FAIL" : "pass");
