@@ -765,8 +765,9 @@ def trajectory_step(every: float, dt: float, name: str = "trajectory_every") -> 
 
 
 def check_vehicle(spec: SweepSpec, params: Params, where: str | None = None) -> None:
-    """Raise :class:`ArgumentError` if the sweep perturbs a parameter the vehicle lacks
-    (:class:`SweepSpecError` naming the file, given ``where``).
+    """Raise :class:`ArgumentError` if the sweep perturbs a parameter the vehicle lacks, or
+    identifies a vehicle whose configuration the fit does not know (:class:`SweepSpecError`
+    naming the file, given ``where``).
 
     Parameters
     ----------
@@ -783,6 +784,12 @@ def check_vehicle(spec: SweepSpec, params: Params, where: str | None = None) -> 
         if where is not None:
             raise SweepSpecError(where, f"params_rel_std.{unknown[0]}", problem)
         raise ArgumentError(f"params_rel_std.{unknown[0]}: {problem}")
+    if spec.identify is not None and params.configuration != "paper":
+        problem = (f"the identification fits the paper configuration's parameters; vehicle "
+                   f"{params.name} has the {params.configuration!r} configuration")
+        if where is not None:
+            raise SweepSpecError(where, "identify", problem)
+        raise ArgumentError(f"identify: {problem}")
 
 
 @dataclass

@@ -195,6 +195,13 @@ def fly(plant: Params, u0: np.ndarray, manoeuvre: Manoeuvre | None = None,
     return Flight(m.dt, us, ys, sensors.sigma.copy(), guarded_at)
 
 
+def _check_configuration(params: Params) -> None:
+    if params.configuration != "paper":
+        raise ArgumentError(f"the identification fits the paper configuration's parameters "
+                            f"({', '.join(FITTED[:3])}, ...); vehicle {params.name} has the "
+                            f"{params.configuration!r} configuration")
+
+
 def _fitted_params(params: Params, log_factors: np.ndarray) -> Params:
     changes = {k: getattr(params, k) * math.exp(f) for k, f in zip(FITTED, log_factors, strict=True)}
     for follower, leader in FOLLOW.items():
@@ -273,6 +280,7 @@ def fit(params: Params, flight: Flight, prior: float = 0.1, max_evaluations: int
     """
     if not (isinstance(prior, (int, float)) and math.isfinite(prior) and prior > 0):
         raise ArgumentError(f"prior must be a positive number, got {prior!r}")
+    _check_configuration(params)
     size = 7 * len(flight.u) + len(FITTED)
 
     def residual(f: np.ndarray) -> np.ndarray:
@@ -338,6 +346,7 @@ def identified_ratio(plant: Params, params: Params, scenario: Scenario, prior: f
     """
     from .feasibility import steady_conditions
 
+    _check_configuration(params)
     u0 = scenario.inputs_at(np.array([0.0]))[0]
     found = fit(params, fly(plant, u0, manoeuvre, sensors, actuators, current), prior)
     ratio = pitch_ratio(found.params, params, steady_conditions(scenario))

@@ -180,3 +180,20 @@ def test_a_sweep_with_identify_gives_each_case_its_fitted_ratio(params, tmp_path
                      ({"identify": {}, "robust_gains": {"pitch_ratio": 0.1}}, "robust_gains.pitch_ratio")):
         with pytest.raises(SweepSpecError, match=rf"spec\.toml.*\[{key}\]"):
             parse_sweep_spec({**base, **bad}, "spec.toml")
+
+
+def test_another_configuration_is_refused_by_name():
+    """The fit knows the paper configuration's parameters: a vehicle of another configuration is
+    refused before any run, naming the sweep's key, and by the fit itself."""
+    from glider.batch import check_vehicle, parse_sweep_spec
+    from glider.errors import SweepSpecError
+
+    rogue = glider.load_params("rogue")
+    spec = parse_sweep_spec({"scenario": "spiral", "runs": 1, "identify": {}})
+    with pytest.raises(SweepSpecError, match=r"spec\.toml.*\[identify\].*rogue.*'glide'"):
+        check_vehicle(spec, rogue, "spec.toml")
+    with pytest.raises(ArgumentError, match="identify: .*configuration"):
+        check_vehicle(spec, rogue)
+    check_vehicle(spec, glider.load_params())
+    with pytest.raises(ArgumentError, match="paper configuration"):
+        fit(rogue, None)
