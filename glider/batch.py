@@ -283,6 +283,8 @@ def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
             fail("identify.prior", f"must be a number in (0, {MAX_REL_STD:g}], got {identify!r}")
         if "pitch_ratio" in robust:
             fail("robust_gains.pitch_ratio", "is the fit's with [identify]; give one or the other")
+        if not any(loop.law == "robust" for loop in loops):
+            fail("identify", "sets the bc-robust loops' pitch_ratio, and controllers has none")
         identify = float(identify)
     return SweepSpec(str(data["scenario"]), runs, seed, None if duration is None else float(duration),
                      tuple(loops), tables["start_offset_std"], tables["params_rel_std"], actuators,

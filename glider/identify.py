@@ -14,7 +14,11 @@ reference is scaled (:func:`pitch_ratio`; the robust gain ``pitch_ratio``).
 The flight runs the generated pieces of the field loop (actuators, the plant in the current, the
 sensors); the fit integrates the generated RK4 step of each candidate vehicle. A step is undone
 (the inputs return to the glide's) as soon as pitch or roll leaves the glide's by more than the
-manoeuvre's ``guard``, so the manoeuvre stays inside the envelope of any plant that can glide.
+manoeuvre's ``guard``: a plant that a step pitches or rolls far is brought back to its glide (on
+the campaign's 300 checked plants none left its envelope).
+
+Every call makes its own generated-function objects, so calls from several threads are safe; the
+fit's loop is Python and holds the GIL, so a campaign runs it in worker processes.
 """
 
 from __future__ import annotations
@@ -154,7 +158,8 @@ def fly(plant: Params, u0: np.ndarray, manoeuvre: Manoeuvre | None = None,
     manoeuvre : Manoeuvre, optional
         The steps (default :class:`Manoeuvre`).
     sensors : SensorModel, optional
-        The sensors' noise (default: the packaged levels, seed 0).
+        The sensors' noise and biases (default: the packaged levels, seed 0); every sensor is
+        sampled every control period (its ``timing`` is not modelled here).
     actuators : Actuators, optional
         The actuator dynamics (default: the plant's own, ideal if it has none).
     current : Current, optional

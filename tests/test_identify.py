@@ -177,6 +177,7 @@ def test_a_sweep_with_identify_gives_each_case_its_fitted_ratio(params, tmp_path
     assert not np.array_equal(plain.metrics["final_rho_e"][loop], result.metrics["final_rho_e"][loop])
     for bad, key in (({"identify": 0.1}, "identify"), ({"identify": {"prior": 0.0}}, "identify.prior"),
                      ({"identify": {"priors": 0.1}}, "identify.priors"),
+                     ({"identify": {}, "controllers": ["bc-exact"]}, "identify"),
                      ({"identify": {}, "robust_gains": {"pitch_ratio": 0.1}}, "robust_gains.pitch_ratio")):
         with pytest.raises(SweepSpecError, match=rf"spec\.toml.*\[{key}\]"):
             parse_sweep_spec({**base, **bad}, "spec.toml")
@@ -189,7 +190,7 @@ def test_another_configuration_is_refused_by_name():
     from glider.errors import SweepSpecError
 
     rogue = glider.load_params("rogue")
-    spec = parse_sweep_spec({"scenario": "spiral", "runs": 1, "identify": {}})
+    spec = parse_sweep_spec({"scenario": "spiral", "runs": 1, "identify": {}, "controllers": ["bc-robust"]})
     with pytest.raises(SweepSpecError, match=r"spec\.toml.*\[identify\].*rogue.*'glide'"):
         check_vehicle(spec, rogue, "spec.toml")
     with pytest.raises(ArgumentError, match="identify: .*configuration"):
