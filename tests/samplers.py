@@ -131,7 +131,8 @@ def random_robust_gains(rng):
                   m0_band=rng.choice([0.0, rng.uniform(0.005, 0.1)]),
                   tau_trim=rng.choice([0.0, rng.uniform(5.0, 200.0)]),
                   m0_lead=rng.choice([0.0, rng.uniform(0.5, 10.0)]),
-                  resolve=rng.choice([0.0, 1.0, 2.0]))
+                  resolve=rng.choice([0.0, 1.0, 2.0]),
+                  pitch_ratio=rng.choice([0.0, rng.uniform(-0.1, 0.1)]))
     return np.array([values[k] for k in vector("robust_gains")])
 
 
