@@ -124,7 +124,7 @@ class SweepSpec:
         with its actuators and seeded sensors), the vehicle is fitted to the log, and the
         ``bc-robust`` loops get the fitted vehicle's ``pitch_ratio`` (:mod:`glider.identify`); the
         store keeps it as the case's input ``pitch_ratio``, and ``identified`` (1, or 0 where the
-        manoeuvre or the fit failed and the law kept the copy's pitch).
+        manoeuvre, the fit or the trims raised an error and the law kept the copy's pitch).
     """
 
     scenario: str
@@ -492,10 +492,11 @@ def case_pitch_ratio(spec: SweepSpec, params: Params, case: Case,
     scenario = load_scenario(spec.scenario) if scenario is None else scenario
     actuators = Actuators.of(params) if spec.actuators == "vehicle" else Actuators.ideal()
     sensors = SensorModel.default(seed=spec.seed * 100_003 + case.index + IDENTIFY_SEED)
+    current = case.current if case.current is not None else scenario.current
     try:
-        return identified_ratio(case.plant_params, params, scenario, spec.identify or 0.1,
-                                sensors, actuators, case.current)[0]
-    except (GliderError, ValueError, FloatingPointError):
+        return identified_ratio(case.plant_params, params, scenario, spec.identify, sensors,
+                                actuators, current)[0]
+    except (GliderError, ValueError, ArithmeticError):
         return math.nan
 
 

@@ -18,7 +18,8 @@ manoeuvre's ``guard``: a plant that a step pitches or rolls far is brought back 
 the campaign's 300 checked plants none left its envelope).
 
 Every call makes its own generated-function objects, so calls from several threads are safe; the
-fit's loop is Python and holds the GIL, so a campaign runs it in worker processes.
+fit's loop is Python and holds the GIL, so run a campaign with ``[identify]`` on worker processes
+(``glider sweep --scheduler local``): on threads its fits take turns.
 """
 
 from __future__ import annotations
@@ -29,8 +30,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import least_squares
 
+from ._checks import as_vector
 from ._native import function
-from .errors import ArgumentError, GliderError
+from .errors import ArgumentError, ArgumentTypeError, GliderError
 from .feasibility import closest_trim
 from .field import Actuators, Current
 from .model import RK4Plant, steady_state
@@ -86,21 +88,32 @@ class Manoeuvre:
     def __post_init__(self) -> None:
         for name in ("duration", "dt", "control_dt", "guard"):
             value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+            if (isinstance(value, bool) or not isinstance(value, (int, float))
+                    or not math.isfinite(value) or value <= 0):
                 raise ArgumentError(f"Manoeuvre {name} must be a positive number, got {value!r}")
         if self.duration < 10 * self.dt:
             raise ArgumentError(f"Manoeuvre duration ({self.duration:g} s) must be at least ten "
                                 f"periods of dt ({self.dt:g} s)")
-        ratio = self.dt / self.control_dt
-        if abs(ratio - round(ratio)) > 1e-9:
-            raise ArgumentError(f"Manoeuvre dt ({self.dt:g} s) must be a whole number of control "
-                                f"periods ({self.control_dt:g} s)")
+        for fine, coarse in (("control_dt", "dt"), ("dt", "duration")):
+            ratio = getattr(self, coarse) / getattr(self, fine)
+            if abs(ratio - round(ratio)) > 1e-9:
+                raise ArgumentError(f"Manoeuvre {coarse} ({getattr(self, coarse):g} s) must be a "
+                                    f"whole number of {fine} ({getattr(self, fine):g} s)")
+        if not isinstance(self.steps, tuple):
+            raise ArgumentError(f"Manoeuvre steps must be a tuple of (time, input, change), got "
+                                f"{type(self.steps).__name__}")
+
+        def number(v) -> bool:
+            return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
         for step in self.steps:
-            if (len(step) != 3 or not 0 <= step[0] < self.duration or step[1] not in (0, 1, 2)
-                    or not (math.isfinite(step[2]) and 0 < abs(step[2]) <= 2)):
-                raise ArgumentError(f"Manoeuvre steps need (time within the flight, input 0-2, "
-                                    f"a change of the input within +-2 of its upper limit, not 0), "
-                                    f"got {step!r}")
+            if (not isinstance(step, tuple) or len(step) != 3 or not number(step[0])
+                    or not 0 <= step[0] < self.duration or isinstance(step[1], bool)
+                    or not isinstance(step[1], int) or step[1] not in (0, 1, 2)
+                    or not number(step[2]) or not 0 < abs(step[2]) <= 2):
+                raise ArgumentError(f"Manoeuvre steps need (time within the flight, input 0, 1 or "
+                                    f"2, a change of the input within +-2 of its upper limit, not "
+                                    f"0), got {step!r}")
 
     def commands(self, u0: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
         """The planned input per control period, ``(n, 3)``, from the glide's inputs ``u0``.
@@ -165,12 +178,21 @@ def fly(plant: Params, u0: np.ndarray, manoeuvre: Manoeuvre | None = None,
     current : Current, optional
         The water's current (default: still water).
     """
+    from .field import resolve_current
+    from .mission import _rotation
+
+    if not isinstance(plant, Params):
+        raise ArgumentTypeError(f"plant must be a Params, got {type(plant).__name__}")
     m = Manoeuvre() if manoeuvre is None else manoeuvre
+    for name, value, kind in (("manoeuvre", m, Manoeuvre), ("sensors", sensors, SensorModel),
+                              ("actuators", actuators, Actuators)):
+        if value is not None and not isinstance(value, kind):
+            raise ArgumentTypeError(f"{name} must be a {kind.__name__}, got {type(value).__name__}")
     sensors = SensorModel.default() if sensors is None else sensors
     if actuators is None:
         actuators = Actuators.of(plant) if plant.actuators is not None else Actuators.ideal()
-    current = Current() if current is None else current
-    u0 = np.asarray(u0, dtype=float)
+    current = resolve_current(current)
+    u0 = as_vector(u0, 3, "u0")
     plan = m.commands(u0, plant.limits.lower, plant.limits.upper)
     n, every = len(plan), int(round(m.dt / m.control_dt))
     actuate = function("glider_actuate", actuators=actuators.array(m.control_dt), p=plant.array())
@@ -178,7 +200,9 @@ def fly(plant: Params, u0: np.ndarray, manoeuvre: Manoeuvre | None = None,
                     h=m.control_dt)
     measure = function("glider_measure")
     noise = sensors.noise(n)
-    x = steady_state(plant, u0).x.copy()
+    x = steady_state(plant, u0).x.copy()     # the glide through the water, in the current:
+    water = function("glider_water", current=current.array()).evaluate(depth=x[2], t=0.0)["water"]
+    x[6:9] += _rotation(x[3], x[4], x[5]).T @ water      # (the state's velocity is over ground)
     act = u0.copy()
     rows = -(-n // every)
     us, ys = np.zeros((rows, 3)), np.zeros((rows, 9))
@@ -283,16 +307,24 @@ def fit(params: Params, flight: Flight, prior: float = 0.1, max_evaluations: int
     max_evaluations : int
         The least-squares solver's budget of function evaluations.
     """
-    if not (isinstance(prior, (int, float)) and math.isfinite(prior) and prior > 0):
+    if isinstance(prior, bool) or not (isinstance(prior, (int, float)) and math.isfinite(prior)
+                                       and prior > 0):
         raise ArgumentError(f"prior must be a positive number, got {prior!r}")
+    if isinstance(max_evaluations, bool) or not isinstance(max_evaluations, int) or max_evaluations < 1:
+        raise ArgumentError(f"max_evaluations must be a positive integer, got {max_evaluations!r}")
+    if not isinstance(params, Params):
+        raise ArgumentTypeError(f"params must be a Params, got {type(params).__name__}")
     _check_configuration(params)
+    if not isinstance(flight, Flight):
+        raise ArgumentTypeError(f"flight must be a Flight (glider.identify.fly), got "
+                                f"{type(flight).__name__}")
     size = 7 * len(flight.u) + len(FITTED)
 
     def residual(f: np.ndarray) -> np.ndarray:
         try:
             out = np.concatenate([_residual(response(_fitted_params(params, f), flight), flight),
                                   f / prior])
-        except (GliderError, ValueError, FloatingPointError):
+        except (GliderError, ValueError, ArithmeticError):
             return np.full(size, 1e3)
         return out if np.isfinite(out).all() else np.full(size, 1e3)
 
@@ -351,6 +383,8 @@ def identified_ratio(plant: Params, params: Params, scenario: Scenario, prior: f
     """
     from .feasibility import steady_conditions
 
+    if not isinstance(scenario, Scenario):
+        raise ArgumentTypeError(f"scenario must be a Scenario, got {type(scenario).__name__}")
     _check_configuration(params)
     u0 = scenario.inputs_at(np.array([0.0]))[0]
     found = fit(params, fly(plant, u0, manoeuvre, sensors, actuators, current), prior)

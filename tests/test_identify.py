@@ -14,7 +14,7 @@ import glider
 from glider import RobustGains
 from glider._manifest import vector
 from glider._native import function
-from glider.errors import ArgumentError, GainError
+from glider.errors import ArgumentError, ArgumentTypeError, GainError
 from glider.feasibility import steady_conditions
 from glider.field import Actuators, Current
 from glider.identify import FITTED, Manoeuvre, fit, fly, pitch_ratio, response
@@ -138,6 +138,16 @@ def test_bad_settings_are_refused():
         Manoeuvre(steps=((10.0, 0, 0.0),))
     with pytest.raises(ArgumentError, match="prior"):
         fit(glider.load_params(), None, prior=-1.0)
+    with pytest.raises(ArgumentTypeError, match="flight must be a Flight"):
+        fit(glider.load_params(), None)
+    with pytest.raises(ArgumentError, match="steps"):
+        Manoeuvre(steps=((1.0, True, 0.1),))                 # a bool is not an input index
+    with pytest.raises(ArgumentError, match="steps"):
+        Manoeuvre(steps=5)
+    with pytest.raises(ArgumentError, match="whole number"):
+        Manoeuvre(duration=2.04)
+    with pytest.raises(ArgumentError, match="u0"):
+        fly(glider.load_params(), [0.05, 0.005])
 
 
 def test_a_sweep_with_identify_gives_each_case_its_fitted_ratio(params, tmp_path):
