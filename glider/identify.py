@@ -305,7 +305,8 @@ def fit(params: Params, flight: Flight, prior: float = 0.1, max_evaluations: int
     prior : float
         The prior's relative standard deviation.
     max_evaluations : int
-        The least-squares solver's budget of function evaluations.
+        The least-squares solver's budget of function evaluations (scipy's ``max_nfev``; the
+        finite-difference Jacobian's 23 evaluations per step are not counted).
     """
     if isinstance(prior, bool) or not (isinstance(prior, (int, float)) and math.isfinite(prior)
                                        and prior > 0):
