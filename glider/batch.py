@@ -787,9 +787,12 @@ def check_vehicle(spec: SweepSpec, params: Params, where: str | None = None) -> 
         if where is not None:
             raise SweepSpecError(where, f"params_rel_std.{unknown[0]}", problem)
         raise ArgumentError(f"params_rel_std.{unknown[0]}: {problem}")
-    if spec.identify is not None and params.configuration != "paper":
-        problem = (f"the identification fits the paper configuration's parameters; vehicle "
-                   f"{params.name} has the {params.configuration!r} configuration")
+    problem = None
+    if spec.identify is not None:
+        from .identify import configuration_problem
+
+        problem = configuration_problem(params)
+    if problem:
         if where is not None:
             raise SweepSpecError(where, "identify", problem)
         raise ArgumentError(f"identify: {problem}")

@@ -30,11 +30,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import least_squares
 
-from ._checks import as_vector
+from ._checks import as_vector, number_problem
 from ._native import function
 from .errors import ArgumentError, ArgumentTypeError, GliderError
 from .feasibility import closest_trim
-from .field import Actuators, Current
+from .field import Actuators, Current, resolve_current
 from .model import RK4Plant, steady_state
 from .observer import SensorModel
 from .params import Params
@@ -87,10 +87,9 @@ class Manoeuvre:
 
     def __post_init__(self) -> None:
         for name in ("duration", "dt", "control_dt", "guard"):
-            value = getattr(self, name)
-            if (isinstance(value, bool) or not isinstance(value, (int, float))
-                    or not math.isfinite(value) or value <= 0):
-                raise ArgumentError(f"Manoeuvre {name} must be a positive number, got {value!r}")
+            problem = number_problem(getattr(self, name), positive=True)
+            if problem:
+                raise ArgumentError(f"Manoeuvre {name} {problem}")
         if self.duration < 10 * self.dt:
             raise ArgumentError(f"Manoeuvre duration ({self.duration:g} s) must be at least ten "
                                 f"periods of dt ({self.dt:g} s)")
@@ -102,15 +101,11 @@ class Manoeuvre:
         if not isinstance(self.steps, tuple):
             raise ArgumentError(f"Manoeuvre steps must be a tuple of (time, input, change), got "
                                 f"{type(self.steps).__name__}")
-
-        def number(v) -> bool:
-            return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
-
         for step in self.steps:
-            if (not isinstance(step, tuple) or len(step) != 3 or not number(step[0])
+            if (not isinstance(step, tuple) or len(step) != 3 or number_problem(step[0])
                     or not 0 <= step[0] < self.duration or isinstance(step[1], bool)
                     or not isinstance(step[1], int) or step[1] not in (0, 1, 2)
-                    or not number(step[2]) or not 0 < abs(step[2]) <= 2):
+                    or number_problem(step[2]) or not 0 < abs(step[2]) <= 2):
                 raise ArgumentError(f"Manoeuvre steps need (time within the flight, input 0, 1 or "
                                     f"2, a change of the input within +-2 of its upper limit, not "
                                     f"0), got {step!r}")
@@ -178,8 +173,7 @@ def fly(plant: Params, u0: np.ndarray, manoeuvre: Manoeuvre | None = None,
     current : Current, optional
         The water's current (default: still water).
     """
-    from .field import resolve_current
-    from .mission import _rotation
+    from .mission import _rotation  # body to inertial (here, not at import: mission is large)
 
     if not isinstance(plant, Params):
         raise ArgumentTypeError(f"plant must be a Params, got {type(plant).__name__}")
@@ -224,11 +218,26 @@ def fly(plant: Params, u0: np.ndarray, manoeuvre: Manoeuvre | None = None,
     return Flight(m.dt, us, ys, sensors.sigma.copy(), guarded_at)
 
 
+def configuration_problem(params: Params) -> str | None:
+    """Why ``params`` cannot be fitted (its configuration is not the paper's, whose parameters
+    :data:`FITTED` names), or None.
+
+    Parameters
+    ----------
+    params : Params
+        The vehicle.
+    """
+    if params.configuration == "paper":
+        return None
+    return (f"the identification fits the paper configuration's parameters "
+            f"({', '.join(FITTED[:3])}, ...); vehicle {params.name} has the "
+            f"{params.configuration!r} configuration")
+
+
 def _check_configuration(params: Params) -> None:
-    if params.configuration != "paper":
-        raise ArgumentError(f"the identification fits the paper configuration's parameters "
-                            f"({', '.join(FITTED[:3])}, ...); vehicle {params.name} has the "
-                            f"{params.configuration!r} configuration")
+    problem = configuration_problem(params)
+    if problem:
+        raise ArgumentError(problem)
 
 
 def _fitted_params(params: Params, log_factors: np.ndarray) -> Params:
@@ -308,9 +317,9 @@ def fit(params: Params, flight: Flight, prior: float = 0.1, max_evaluations: int
         The least-squares solver's budget of function evaluations (scipy's ``max_nfev``; the
         finite-difference Jacobian's 23 evaluations per step are not counted).
     """
-    if isinstance(prior, bool) or not (isinstance(prior, (int, float)) and math.isfinite(prior)
-                                       and prior > 0):
-        raise ArgumentError(f"prior must be a positive number, got {prior!r}")
+    problem = number_problem(prior, positive=True)
+    if problem:
+        raise ArgumentError(f"prior {problem}")
     if isinstance(max_evaluations, bool) or not isinstance(max_evaluations, int) or max_evaluations < 1:
         raise ArgumentError(f"max_evaluations must be a positive integer, got {max_evaluations!r}")
     if not isinstance(params, Params):
