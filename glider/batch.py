@@ -124,7 +124,8 @@ class SweepSpec:
         with its actuators and seeded sensors), the vehicle is fitted to the log, and the
         ``bc-robust`` loops get the fitted vehicle's ``pitch_ratio`` (:mod:`glider.identify`); the
         store keeps it as the case's input ``pitch_ratio``, and ``identified`` (1, or 0 where the
-        manoeuvre, the fit or the trims raised an error and the law kept the copy's pitch).
+        manoeuvre, the fit or the trims raised an error, or the fit was not trusted, and the law
+        kept the copy's pitch).
     """
 
     scenario: str
@@ -474,7 +475,8 @@ def case_pitch_ratio(spec: SweepSpec, params: Params, case: Case,
     manoeuvre flown on the case's plant from the scenario's first glide, in the case's current,
     with the sweep's actuators and sensors seeded by the case, and the vehicle fitted with the
     sweep's prior (:func:`glider.identify.identified_ratio`). NaN where the manoeuvre or the fit
-    fails (the law then keeps the copy's pitch, and the store shows which cases).
+    fails, or the fit is not trusted (:class:`glider.errors.IdentificationError`; the law then keeps
+    the copy's pitch, and the store shows which cases).
 
     Parameters
     ----------

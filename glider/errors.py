@@ -81,6 +81,11 @@ class SteadyStateError(GliderError, RuntimeError):
     """No physical steady glide or spiral was found for the given input."""
 
 
+class IdentificationError(GliderError, RuntimeError):
+    """An identification fit that did not converge, or whose residual is well above the sensors'
+    noise (:func:`glider.identify.identified_ratio`): its vehicle is not trusted."""
+
+
 class StandStillError(GliderError, ValueError):
     """A current as fast as the reference: the plant would have to stand still in the water
     (:func:`glider.feasibility.water_motions`)."""

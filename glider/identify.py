@@ -32,7 +32,7 @@ from scipy.optimize import least_squares
 
 from ._checks import as_vector, number_problem
 from ._native import function
-from .errors import ArgumentError, ArgumentTypeError, GliderError
+from .errors import ArgumentError, ArgumentTypeError, GliderError, IdentificationError
 from .feasibility import closest_trim
 from .field import Actuators, Current, resolve_current
 from .model import RK4Plant, steady_state
@@ -47,6 +47,10 @@ FITTED = ("m1", "m2", "m3", "mbar", "m_w", "J1", "J2", "J3", "C_D0", "C_D_a", "C
 rigid-body mass ``m_rb`` follows ``m1``."""
 
 FOLLOW = {"m_rb": "m1"}
+
+MAX_RMS = 1.5
+"""The largest weighted RMS residual (1: the sensors' noise) of a fit whose vehicle
+:func:`identified_ratio` uses: above it the model did not explain the flight."""
 
 # The log's channels the fit compares: theta, phi, w1, w2, w3, then depth and heading, whose
 # offsets (from the sensors' first sample) are left free.
@@ -292,12 +296,15 @@ class Identified:
         Half the sum of squared weighted residuals at the fit (the prior's included).
     rms : float
         The measurements' weighted RMS residual (1: the sensors' noise).
+    converged : bool
+        Whether the solver stopped on one of its tolerances (not on its budget of evaluations).
     """
 
     params: Params
     log_factors: np.ndarray
     cost: float
     rms: float
+    converged: bool = True
 
 
 def fit(params: Params, flight: Flight, prior: float = 0.1, max_evaluations: int = 100) -> Identified:
@@ -341,7 +348,7 @@ def fit(params: Params, flight: Flight, prior: float = 0.1, max_evaluations: int
     best = least_squares(residual, np.zeros(len(FITTED)), diff_step=1e-4, max_nfev=max_evaluations)
     data = best.fun[:-len(FITTED)]
     return Identified(_fitted_params(params, best.x), best.x.copy(), float(best.cost),
-                      float(np.sqrt(np.mean(data ** 2))))
+                      float(np.sqrt(np.mean(data ** 2))), bool(best.status > 0))
 
 
 def pitch_ratio(fitted: Params, params: Params, conditions: list[np.ndarray]) -> float:
@@ -390,6 +397,11 @@ def identified_ratio(plant: Params, params: Params, scenario: Scenario, prior: f
         The fit's prior (relative standard deviation).
     sensors, actuators, current, manoeuvre : optional
         As :func:`fly`.
+
+    Raises
+    ------
+    IdentificationError
+        The fit stopped on its budget, or its weighted RMS residual is above :data:`MAX_RMS`.
     """
     from .feasibility import steady_conditions
 
@@ -398,5 +410,11 @@ def identified_ratio(plant: Params, params: Params, scenario: Scenario, prior: f
     _check_configuration(params)
     u0 = scenario.inputs_at(np.array([0.0]))[0]
     found = fit(params, fly(plant, u0, manoeuvre, sensors, actuators, current), prior)
+    if not found.converged:
+        raise IdentificationError(f"the identification fit stopped on its budget of evaluations "
+                                  f"(weighted RMS residual {found.rms:.2f}): its vehicle is not used")
+    if found.rms > MAX_RMS:
+        raise IdentificationError(f"the identification fit's weighted RMS residual is {found.rms:.2f}, "
+                                  f"above {MAX_RMS:g} (1: the sensors' noise): its vehicle is not used")
     ratio = pitch_ratio(found.params, params, steady_conditions(scenario))
     return float(np.clip(ratio, -0.5, 0.5)), found

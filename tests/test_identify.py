@@ -193,6 +193,29 @@ def test_a_sweep_with_identify_gives_each_case_its_fitted_ratio(params, tmp_path
             parse_sweep_spec({**base, **bad}, "spec.toml")
 
 
+def test_a_fit_that_does_not_explain_its_flight_is_not_used(params):
+    """A pitch-rate gyro off by 0.05 rad/s (a fault the model has no term for) leaves the fit's
+    weighted residual at about twice the sensors' noise: identified_ratio refuses it (a sweep's
+    case then gets NaN, the law keeps the copy's pitch and the store's ``identified`` is 0). A fit
+    cut short by its budget says so; the healthy sensors' fit is used."""
+    from glider.errors import GliderError, IdentificationError
+    from glider.identify import MAX_RMS, identified_ratio
+
+    spiral = load_scenario("spiral")
+    faulty = dataclasses.replace(SensorModel.default(seed=5), bias=np.eye(9)[7] * 0.05)
+    found = fit(params, fly(params, SPIRAL, sensors=faulty, actuators=Actuators.of(params)))
+    assert found.converged and found.rms > MAX_RMS
+    with pytest.raises(IdentificationError, match=r"residual is 2\.\d+, above 1\.5"):
+        identified_ratio(params, params, spiral, sensors=faulty, actuators=Actuators.of(params))
+    ratio, healthy = identified_ratio(params, params, spiral, sensors=SensorModel.default(seed=5),
+                                      actuators=Actuators.of(params))
+    assert healthy.converged and healthy.rms < 1.1 and abs(ratio) < 0.05
+    short = fit(params, fly(params, SPIRAL, sensors=faulty, actuators=Actuators.of(params)),
+                max_evaluations=2)
+    assert not short.converged
+    assert issubclass(IdentificationError, GliderError)     # a sweep's case: NaN, identified 0
+
+
 def test_another_configuration_is_refused_by_name():
     """The fit knows the paper configuration's parameters: a vehicle of another configuration is
     refused before any run, naming the sweep's key, and by the fit itself."""
