@@ -37,6 +37,7 @@ from glider._io import write_text
 from glider.batch import CaseRunner, case_metrics, case_options, load_sweep_spec, run_sweep
 from glider.campaign import close, connect
 from glider.control import RobustGains
+from glider.errors import GliderError
 from glider.feasibility import campaign_feasibility, steady_conditions
 from glider.identify import pitch_ratio
 from glider.loops import LoopSpec
@@ -78,9 +79,13 @@ def _oracle_chunk(args: tuple[str, int, int, int]) -> np.ndarray:
     out = np.full((stop - start, 1 + len(KEYS)), math.nan)
     for row, index in enumerate(range(start, stop)):
         case = runner.case(index)
-        ratio = float(np.clip(pitch_ratio(case.plant_params, params, conditions), -0.5, 0.5))
+        try:
+            ratio = float(np.clip(pitch_ratio(case.plant_params, params, conditions), -0.5, 0.5))
+        except GliderError:     # the plant's trim for one of the copy's glides is not physical
+            ratio = math.nan
         options = case_options(spec, params, case, runner.scenario)
-        gains = {**vars(RobustGains.default()), **(options.robust_gains or {}), "pitch_ratio": ratio}
+        gains = {**vars(RobustGains.default()), **(options.robust_gains or {}),
+                 "pitch_ratio": ratio if math.isfinite(ratio) else 0.0}
         options = dataclasses.replace(options, robust_gains=gains)
         metrics = case_metrics(case, runner.run(spec.loops[0], case, options))
         out[row] = [ratio, *(metrics[k] for k in KEYS)]
@@ -130,9 +135,10 @@ def scenario_rows(scenario: str, runs: int, stores: Path, client, workers: int) 
                          "tv_m0": quantiles(v["tv_m0"][mask]),
                          "better_planar": None if name == VARIANTS[0] else int(
                              (v["rms_after_rho_e"][mask] < copy).sum())})
-    error = np.abs(ratio - truth[:, 0])[feasible & (identified == 1)]
+    error = np.abs(ratio - truth[:, 0])[feasible & (identified == 1) & np.isfinite(truth[:, 0])]
     return {"scenario": scenario, "rows": rows, "feasible": int(feasible.sum()), "runs": runs,
             "diverged": diverged, "not_identified": np.flatnonzero(identified == 0).tolist(),
+            "no_oracle": np.flatnonzero(~np.isfinite(truth[:, 0])).tolist(),
             "ratio_error": quantiles(error),
             "ratio_error_deg": [math.degrees(e * theta) for e in quantiles(error)],
             "identified_sweep_s": sweep_s,
@@ -156,12 +162,14 @@ def markdown(results: list[dict]) -> str:
                          f"{math.degrees(r['tv_delta'][0]):.2f} / {math.degrees(r['tv_delta'][1]):.2f} | "
                          f"{1e3 * r['tv_m0'][0]:.2f} / {1e3 * r['tv_m0'][1]:.2f} | {better} |")
     lines += ["", "| scenario | cases | fitted ratio's error against the oracle's, feasible (median / p90) | "
-              "not identified | diverged (copy's pitch, identified) |", "|---|---:|---|---|---|"]
+              "not identified | no oracle (the plant's own trim not physical: the copy's pitch) | "
+              "diverged (copy's pitch, identified) |", "|---|---:|---|---|---|---|"]
     for res in results:
         e, d = res["ratio_error"], res["ratio_error_deg"]
         lines.append(f"| {res['scenario']} | {res['runs']} | {e[0]:.4f} / {e[1]:.4f} "
                      f"({d[0]:.2f} / {d[1]:.2f} deg of the first glide's pitch) | "
                      f"{len(res['not_identified'])} {res['not_identified'][:10]} | "
+                     f"{len(res['no_oracle'])} {res['no_oracle'][:10]} | "
                      f"{res['diverged'][VARIANTS[0]]}, {res['diverged'][VARIANTS[1]]} |")
     return "\n".join(lines)
 
