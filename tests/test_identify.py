@@ -203,16 +203,15 @@ def test_a_fit_that_does_not_explain_its_flight_is_not_used(params):
 
     spiral = load_scenario("spiral")
     faulty = dataclasses.replace(SensorModel.default(seed=5), bias=np.eye(9)[7] * 0.05)
-    found = fit(params, fly(params, SPIRAL, sensors=faulty, actuators=Actuators.of(params)))
+    flight = fly(params, SPIRAL, sensors=faulty, actuators=Actuators.of(params))
+    found = fit(params, flight)
     assert found.converged and found.rms > MAX_RMS
     with pytest.raises(IdentificationError, match=r"residual is 2\.\d+, above 1\.5"):
         identified_ratio(params, params, spiral, sensors=faulty, actuators=Actuators.of(params))
     ratio, healthy = identified_ratio(params, params, spiral, sensors=SensorModel.default(seed=5),
                                       actuators=Actuators.of(params))
     assert healthy.converged and healthy.rms < 1.1 and abs(ratio) < 0.05
-    short = fit(params, fly(params, SPIRAL, sensors=faulty, actuators=Actuators.of(params)),
-                max_evaluations=2)
-    assert not short.converged
+    assert not fit(params, flight, max_evaluations=2).converged
     assert issubclass(IdentificationError, GliderError)     # a sweep's case: NaN, identified 0
 
 
