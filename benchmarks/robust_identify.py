@@ -36,7 +36,6 @@ import glider
 from glider._io import write_text
 from glider.batch import CaseRunner, case_metrics, case_options, load_sweep_spec, run_sweep
 from glider.campaign import close, connect
-from glider.control import RobustGains
 from glider.errors import GliderError
 from glider.feasibility import campaign_feasibility, steady_conditions
 from glider.identify import pitch_ratio
@@ -60,11 +59,11 @@ def campaign_spec(scenario: str, runs: int, identify: float | None = None):
                                identify=identify)
 
 
-def stored_sweep(spec, folder: Path, client=None, batch_size: int | None = None):
-    """``spec`` run into ``folder``'s store, resumed where one is there already (in its own
-    batches)."""
+def stored_sweep(spec, folder: Path, workers: int, client=None, batch_size: int | None = None):
+    """``spec`` run into ``folder``'s store (on ``workers`` threads, or ``client``), resumed where
+    one is there already (in its own batches)."""
     resume = (folder / STORE_NAME).exists()
-    run_sweep(spec, workers=2, progress=False, client=client, store=folder, resume=resume,
+    run_sweep(spec, workers=workers, progress=False, client=client, store=folder, resume=resume,
               batch_size=None if resume else batch_size)
     return open_store(folder)
 
@@ -72,7 +71,7 @@ def stored_sweep(spec, folder: Path, client=None, batch_size: int | None = None)
 def _oracle_chunk(args: tuple[str, int, int, int]) -> np.ndarray:
     """Cases ``start`` to ``stop - 1`` with their plant's own trim ratio: (ratio, *KEYS)."""
     scenario, runs, start, stop = args
-    spec = campaign_spec(scenario, runs)
+    spec = campaign_spec(scenario, runs, PRIOR)     # case_options takes the ratio given, no fit
     params = load_params()
     runner = CaseRunner(spec, params)
     conditions = steady_conditions(runner.scenario)
@@ -83,10 +82,7 @@ def _oracle_chunk(args: tuple[str, int, int, int]) -> np.ndarray:
             ratio = float(np.clip(pitch_ratio(case.plant_params, params, conditions), -0.5, 0.5))
         except GliderError:     # the plant's trim for one of the copy's glides is not physical
             ratio = math.nan
-        options = case_options(spec, params, case, runner.scenario)
-        gains = {**vars(RobustGains.default()), **(options.robust_gains or {}),
-                 "pitch_ratio": ratio if math.isfinite(ratio) else 0.0}
-        options = dataclasses.replace(options, robust_gains=gains)
+        options = case_options(spec, params, case, runner.scenario, pitch_ratio=ratio)
         metrics = case_metrics(case, runner.run(spec.loops[0], case, options))
         out[row] = [ratio, *(metrics[k] for k in KEYS)]
     return out
@@ -108,9 +104,9 @@ def quantiles(values: np.ndarray) -> tuple[float, float]:
 
 def scenario_rows(scenario: str, runs: int, stores: Path, client, workers: int) -> dict:
     started = time.time()
-    base = stored_sweep(campaign_spec(scenario, runs), stores / scenario / "base")
-    fitted = stored_sweep(campaign_spec(scenario, runs, PRIOR), stores / scenario / "identify", client,
-                          batch_size=25)   # tasks of about a minute: both workers busy to the end
+    base = stored_sweep(campaign_spec(scenario, runs), stores / scenario / "base", workers)
+    fitted = stored_sweep(campaign_spec(scenario, runs, PRIOR), stores / scenario / "identify", workers,
+                          client, batch_size=25)   # tasks of about a minute: both workers busy to the end
     sweep_s = time.time() - started
     feasible = campaign_feasibility(base)
     truth = oracle(scenario, runs, workers)

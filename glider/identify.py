@@ -304,7 +304,7 @@ class Identified:
     log_factors: np.ndarray
     cost: float
     rms: float
-    converged: bool = True
+    converged: bool
 
 
 def fit(params: Params, flight: Flight, prior: float = 0.1, max_evaluations: int = 100) -> Identified:
