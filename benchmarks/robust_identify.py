@@ -9,12 +9,14 @@ the first ``--runs`` cases) with the robust law and the observer alone, three ti
    manoeuvre on its own plant first; its law tracks the fitted vehicle's ``pitch_ratio``), on a
    LocalCluster of ``--workers`` processes (the fit holds the GIL);
 3. **oracle**: the same cases with the true plant's still-water trim ratio
-   (:func:`glider.identify.pitch_ratio` of the plant itself), which no glider knows.
+   (:func:`glider.identify.pitch_ratio` of the plant itself, its trims held to the same
+   :data:`glider.identify.MAX_MARGIN` as the fitted vehicle's), which no glider knows.
 
 Reported over the feasible runs (:func:`glider.feasibility.campaign_feasibility`, in the case's
 current) and the infeasible ones apart: percentiles of the planar and depth RMS after 150 s and of
 the tail command's activity, how many cases each ratio makes better, the fitted ratio's error
-against the oracle's, and the cases not identified. The two sweeps are kept in campaign stores
+against the oracle's, the cases not identified, and those whose trims are beyond the margin (the
+copy's pitch kept: ratio 0). The two sweeps are kept in campaign stores
 under ``--stores`` and resumed there, so an interrupted run continues and a finished one is read
 back. Not a test: it asserts nothing. About 20 minutes per scenario of 1000 cases on 2 cores.
 Prints markdown, writes ``--out`` (.md, .json, and _cdf.png).
@@ -38,7 +40,7 @@ from glider.batch import CaseRunner, case_metrics, case_options, load_sweep_spec
 from glider.campaign import close, connect
 from glider.errors import GliderError
 from glider.feasibility import campaign_feasibility, steady_conditions
-from glider.identify import pitch_ratio
+from glider.identify import MAX_MARGIN, pitch_ratio
 from glider.loops import LoopSpec
 from glider.params import load_params
 from glider.scenario import load_scenario
@@ -79,7 +81,7 @@ def _oracle_chunk(args: tuple[str, int, int, int]) -> np.ndarray:
     for row, index in enumerate(range(start, stop)):
         case = runner.case(index)
         try:
-            ratio = float(np.clip(pitch_ratio(case.plant_params, params, conditions), -0.5, 0.5))
+            ratio = float(np.clip(pitch_ratio(case.plant_params, params, conditions, MAX_MARGIN), -0.5, 0.5))
         except GliderError:     # the plant's trim for one of the copy's glides is not physical
             ratio = math.nan
         options = case_options(spec, params, case, runner.scenario, pitch_ratio=ratio)
@@ -131,10 +133,14 @@ def scenario_rows(scenario: str, runs: int, stores: Path, client, workers: int) 
                          "tv_m0": quantiles(v["tv_m0"][mask]),
                          "better_planar": None if name == VARIANTS[0] else int(
                              (v["rms_after_rho_e"][mask] < copy).sum())})
-    error = np.abs(ratio - truth[:, 0])[feasible & (identified == 1) & np.isfinite(truth[:, 0])]
+    held, held_oracle = (identified == 1) & (ratio == 0.0), truth[:, 0] == 0.0   # beyond the margin
+    error = np.abs(ratio - truth[:, 0])[feasible & (identified == 1) & np.isfinite(truth[:, 0])
+                                        & ~held & ~held_oracle]
     return {"scenario": scenario, "rows": rows, "feasible": int(feasible.sum()), "runs": runs,
             "diverged": diverged, "not_identified": np.flatnonzero(identified == 0).tolist(),
             "no_oracle": np.flatnonzero(~np.isfinite(truth[:, 0])).tolist(),
+            "held": {subset: [int((held & mask).sum()), int((held_oracle & mask).sum())]
+                     for subset, mask in (("feasible", feasible), ("infeasible", ~feasible))},
             "ratio_error": quantiles(error),
             "ratio_error_deg": [math.degrees(e * theta) for e in quantiles(error)],
             "identified_sweep_s": sweep_s,
@@ -157,15 +163,19 @@ def markdown(results: list[dict]) -> str:
                          f"{100 * r['depth'][0]:.1f} / {100 * r['depth'][1]:.1f} | "
                          f"{math.degrees(r['tv_delta'][0]):.2f} / {math.degrees(r['tv_delta'][1]):.2f} | "
                          f"{1e3 * r['tv_m0'][0]:.2f} / {1e3 * r['tv_m0'][1]:.2f} | {better} |")
-    lines += ["", "| scenario | cases | fitted ratio's error against the oracle's, feasible (median / p90) | "
-              "not identified | no oracle (the plant's own trim not physical: the copy's pitch) | "
-              "diverged (copy's pitch, identified) |", "|---|---:|---|---|---|---|"]
+    lines += ["", "| scenario | cases | fitted ratio's error against the oracle's, feasible, both "
+              "within the margin (median / p90) | not identified | no oracle (the plant's own trim not "
+              "physical: the copy's pitch) | trims beyond the margin, copy's pitch kept (identified, "
+              "oracle; feasible / infeasible runs) | diverged (copy's pitch, identified) |",
+              "|---|---:|---|---|---|---|---|"]
     for res in results:
         e, d = res["ratio_error"], res["ratio_error_deg"]
         lines.append(f"| {res['scenario']} | {res['runs']} | {e[0]:.4f} / {e[1]:.4f} "
                      f"({d[0]:.2f} / {d[1]:.2f} deg of the first glide's pitch) | "
                      f"{len(res['not_identified'])} {res['not_identified'][:10]} | "
                      f"{len(res['no_oracle'])} {res['no_oracle'][:10]} | "
+                     f"{res['held']['feasible'][0]}, {res['held']['feasible'][1]} / "
+                     f"{res['held']['infeasible'][0]}, {res['held']['infeasible'][1]} | "
                      f"{res['diverged'][VARIANTS[0]]}, {res['diverged'][VARIANTS[1]]} |")
     return "\n".join(lines)
 

@@ -52,6 +52,13 @@ MAX_RMS = 1.5
 """The largest weighted RMS residual (1: the sensors' noise) of a fit whose vehicle
 :func:`identified_ratio` uses: above it the model did not explain the flight."""
 
+MAX_MARGIN = 0.9
+"""The largest share of an input's half-range (from the centre of its limits) that the fitted
+vehicle's trims for the copy's glides may take for :func:`identified_ratio` to give their pitch
+(the stand-in's copy takes 0.71: its movable mass's 5 of 7 mm). Beyond it, or with no trim within
+the limits, the ratio is 0 and the law keeps the copy's pitch: depth first, for a plant that has
+no input left to hold its depth at another pitch."""
+
 # The log's channels the fit compares: theta, phi, w1, w2, w3, then depth and heading, whose
 # offsets (from the sensors' first sample) are left free.
 _ANGLES = (4, 3)
@@ -351,12 +358,15 @@ def fit(params: Params, flight: Flight, prior: float = 0.1, max_evaluations: int
                       float(np.sqrt(np.mean(data ** 2))), bool(best.status > 0))
 
 
-def pitch_ratio(fitted: Params, params: Params, conditions: list[np.ndarray]) -> float:
+def pitch_ratio(fitted: Params, params: Params, conditions: list[np.ndarray],
+                max_margin: float | None = None) -> float:
     """The ratio by which the law's pitch reference is scaled so that it asks for the fitted
     vehicle's pitch: the median over the copy's steady inputs ``conditions`` of the fitted
     vehicle's trim pitch for the copy's motion (:func:`glider.feasibility.closest_trim`) over the
     copy's pitch, less 1. Conditions whose copy glides within 1 deg of level are left out; 0 if
-    none is left.
+    none is left. With ``max_margin``, 0 also where the trim for one of the conditions is not
+    within the input limits or takes more than ``max_margin`` of an input's half-range
+    (:attr:`glider.feasibility.Trim.margin`).
 
     Parameters
     ----------
@@ -366,24 +376,38 @@ def pitch_ratio(fitted: Params, params: Params, conditions: list[np.ndarray]) ->
         The vehicle the copy flies.
     conditions : list of ndarray (3,)
         The copy's steady inputs (:func:`glider.feasibility.steady_conditions`).
+    max_margin : float, optional
+        The largest share of an input's half-range the trims may take (:data:`MAX_MARGIN` in
+        :func:`identified_ratio`); default: no bound.
     """
+    if max_margin is not None:
+        problem = number_problem(max_margin, positive=True)
+        if problem or max_margin > 1:
+            raise ArgumentError(f"max_margin must be a number in (0, 1], got {max_margin!r}")
     ratios = []
     for u in conditions:
         theta = steady_state(params, u).theta
-        if abs(theta) < math.radians(1.0):
+        level = abs(theta) < math.radians(1.0)
+        if level and max_margin is None:
             continue
         trim = closest_trim(fitted, params, u)
-        ratios.append(steady_state(fitted, trim.inputs, allow_outside=True).theta / theta - 1.0)
+        if max_margin is not None and (not trim.feasible or trim.margin > max_margin):
+            return 0.0
+        if not level:
+            ratios.append(steady_state(fitted, trim.inputs, allow_outside=True).theta / theta - 1.0)
     return float(np.median(ratios)) if ratios else 0.0
 
 
 def identified_ratio(plant: Params, params: Params, scenario: Scenario, prior: float = 0.1,
                      sensors: SensorModel | None = None, actuators: Actuators | None = None,
                      current: Current | None = None,
-                     manoeuvre: Manoeuvre | None = None) -> tuple[float, Identified]:
+                     manoeuvre: Manoeuvre | None = None,
+                     max_margin: float = MAX_MARGIN) -> tuple[float, Identified]:
     """The manoeuvre flown on ``plant`` from ``scenario``'s first glide, the vehicle fitted to it,
     and the pitch ratio for the scenario's steady glides (within [-0.5, 0.5], the robust gain's
-    range): what a sweep with an ``[identify]`` table gives each case's robust law.
+    range): what a sweep with an ``[identify]`` table gives each case's robust law. The ratio is 0
+    (the copy's pitch) where the fitted vehicle's trims are not within ``max_margin`` of the
+    input limits (:func:`pitch_ratio`).
 
     Parameters
     ----------
@@ -397,6 +421,9 @@ def identified_ratio(plant: Params, params: Params, scenario: Scenario, prior: f
         The fit's prior (relative standard deviation).
     sensors, actuators, current, manoeuvre : optional
         As :func:`fly`.
+    max_margin : float
+        The largest share of an input's half-range the fitted trims may take
+        (:data:`MAX_MARGIN`).
 
     Raises
     ------
@@ -416,5 +443,5 @@ def identified_ratio(plant: Params, params: Params, scenario: Scenario, prior: f
     if found.rms > MAX_RMS:
         raise IdentificationError(f"the identification fit's weighted RMS residual is {found.rms:.2f}, "
                                   f"above {MAX_RMS:g} (1: the sensors' noise): its vehicle is not used")
-    ratio = pitch_ratio(found.params, params, steady_conditions(scenario))
+    ratio = pitch_ratio(found.params, params, steady_conditions(scenario), max_margin)
     return float(np.clip(ratio, -0.5, 0.5)), found

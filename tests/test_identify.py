@@ -100,6 +100,34 @@ def test_the_ratio_is_over_the_scenarios_steady_glides(params):
     assert each[0] != each[1] and pitch_ratio(plant, params, []) == 0.0
 
 
+def test_a_trim_near_the_limits_keeps_the_copys_pitch(params):
+    """With max_margin, a plant whose trim for one of the copy's glides takes more than that share
+    of an input's half-range (10 % larger m3 and a 15 % lighter movable mass: the movable mass at
+    about 95 % of its 7 mm) gives the ratio 0, the copy's pitch; within the margin, or without
+    one, its own ratio; a trim beyond the limits gives 0 whatever the margin."""
+    from glider.feasibility import closest_trim
+    from glider.identify import MAX_MARGIN
+
+    edge = params.replace(m3=params.m3 * 1.1, mbar=params.mbar * 0.85)
+    trim = closest_trim(edge, params, SPIRAL)
+    assert trim.feasible and 0.94 < trim.margin < 0.96 and trim.margin > MAX_MARGIN
+    own = pitch_ratio(edge, params, [SPIRAL])
+    assert abs(own) > 0.005
+    assert pitch_ratio(edge, params, [SPIRAL], max_margin=MAX_MARGIN) == 0.0
+    assert pitch_ratio(edge, params, [SPIRAL], max_margin=0.96) == own
+    inside = params.replace(m3=params.m3 * 1.1)
+    assert closest_trim(inside, params, SPIRAL).margin < MAX_MARGIN
+    assert pitch_ratio(inside, params, [SPIRAL], max_margin=MAX_MARGIN) == pitch_ratio(
+        inside, params, [SPIRAL])
+    beyond = params.replace(m3=params.m3 * 1.1, mbar=params.mbar * 0.75)
+    assert not closest_trim(beyond, params, SPIRAL).feasible
+    assert pitch_ratio(beyond, params, [SPIRAL]) != 0.0
+    assert pitch_ratio(beyond, params, [SPIRAL], max_margin=1.0) == 0.0
+    for bad in (0.0, 1.5, math.nan, "0.9"):
+        with pytest.raises(ArgumentError, match="max_margin"):
+            pitch_ratio(edge, params, [SPIRAL], max_margin=bad)
+
+
 def test_pitch_ratio_scales_the_pitch_reference_the_law_tracks(params):
     """glider_controller_robust with pitch_ratio r is the law with r = 0 given the reference's pitch,
     and its rates, times 1 + r; the other entries of the reference are its own."""
@@ -211,6 +239,11 @@ def test_a_fit_that_does_not_explain_its_flight_is_not_used(params):
     ratio, healthy = identified_ratio(params, params, spiral, sensors=SensorModel.default(seed=5),
                                       actuators=Actuators.of(params))
     assert healthy.converged and healthy.rms < 1.1 and abs(ratio) < 0.05
+    # the copy's own trims take 0.71 of the movable mass's half-range: a margin below it keeps the
+    # copy's pitch, the same fit
+    held, same = identified_ratio(params, params, spiral, sensors=SensorModel.default(seed=5),
+                                  actuators=Actuators.of(params), max_margin=0.5)
+    assert ratio != 0.0 == held and np.array_equal(same.log_factors, healthy.log_factors)
     assert not fit(params, flight, max_evaluations=2).converged
     assert issubclass(IdentificationError, GliderError)     # a sweep's case: NaN, identified 0
 
