@@ -52,7 +52,7 @@ MAX_RMS = 1.5
 """The largest weighted RMS residual (1: the sensors' noise) of a fit whose vehicle
 :func:`identified_ratio` uses: above it the model did not explain the flight."""
 
-MAX_MARGIN = 0.9
+MAX_MARGIN = 0.95
 """The largest share of an input's half-range (from the centre of its limits) that the fitted
 vehicle's trims for the copy's glides may take for :func:`identified_ratio` to give their pitch
 (the stand-in's copy takes 0.71: its movable mass's 5 of 7 mm). Beyond it, or with no trim within

@@ -102,19 +102,19 @@ def test_the_ratio_is_over_the_scenarios_steady_glides(params):
 
 def test_a_trim_near_the_limits_keeps_the_copys_pitch(params):
     """With max_margin, a plant whose trim for one of the copy's glides takes more than that share
-    of an input's half-range (10 % larger m3 and a 15 % lighter movable mass: the movable mass at
-    about 95 % of its 7 mm) gives the ratio 0, the copy's pitch; within the margin, or without
+    of an input's half-range (10 % larger m3 and a 17 % lighter movable mass: the movable mass at
+    about 97 % of its 7 mm) gives the ratio 0, the copy's pitch; within the margin, or without
     one, its own ratio; a trim beyond the limits gives 0 whatever the margin."""
     from glider.feasibility import closest_trim
     from glider.identify import MAX_MARGIN
 
-    edge = params.replace(m3=params.m3 * 1.1, mbar=params.mbar * 0.85)
+    edge = params.replace(m3=params.m3 * 1.1, mbar=params.mbar * 0.83)
     trim = closest_trim(edge, params, SPIRAL)
-    assert trim.feasible and 0.94 < trim.margin < 0.96 and trim.margin > MAX_MARGIN
+    assert trim.feasible and 0.96 < trim.margin < 0.98 and trim.margin > MAX_MARGIN
     own = pitch_ratio(edge, params, [SPIRAL])
     assert abs(own) > 0.005
     assert pitch_ratio(edge, params, [SPIRAL], max_margin=MAX_MARGIN) == 0.0
-    assert pitch_ratio(edge, params, [SPIRAL], max_margin=0.96) == own
+    assert pitch_ratio(edge, params, [SPIRAL], max_margin=0.98) == own
     inside = params.replace(m3=params.m3 * 1.1)
     assert closest_trim(inside, params, SPIRAL).margin < MAX_MARGIN
     assert pitch_ratio(inside, params, [SPIRAL], max_margin=MAX_MARGIN) == pitch_ratio(
