@@ -125,7 +125,8 @@ class SweepSpec:
         ``bc-robust`` loops get the fitted vehicle's ``pitch_ratio`` (:mod:`glider.identify`); the
         store keeps it as the case's input ``pitch_ratio``, and ``identified`` (1, or 0 where the
         manoeuvre, the fit or the trims raised an error, or the fit was not trusted, and the law
-        kept the copy's pitch).
+        kept the copy's pitch). ``pitch_ratio`` is 0 with ``identified`` 1 where the fitted
+        vehicle's trims take more than :data:`glider.identify.MAX_MARGIN` of an input's range.
     """
 
     scenario: str

@@ -9,7 +9,8 @@ movable mass and its tail in turn (:class:`Manoeuvre`), and logs its attitude, r
 masses, inertias and hydrodynamic coefficients are then fitted to that log as a maximum a
 posteriori estimate, with a log-normal prior around the vehicle file's values (:func:`fit`), and
 the fitted vehicle's trims for the copy's steady motions give the ratio by which the law's pitch
-reference is scaled (:func:`pitch_ratio`; the robust gain ``pitch_ratio``).
+reference is scaled (:func:`pitch_ratio`; the robust gain ``pitch_ratio``), unless those trims
+take more than :data:`MAX_MARGIN` of an input's range: then the law keeps the copy's pitch.
 
 The flight runs the generated pieces of the field loop (actuators, the plant in the current, the
 sensors); the fit integrates the generated RK4 step of each candidate vehicle. A step is undone
