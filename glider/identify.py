@@ -359,6 +359,12 @@ def fit(params: Params, flight: Flight, prior: float = 0.1, max_evaluations: int
                       float(np.sqrt(np.mean(data ** 2))), bool(best.status > 0))
 
 
+def _check_margin(max_margin: float) -> None:
+    problem = number_problem(max_margin, positive=True)
+    if problem or max_margin > 1:
+        raise ArgumentError(f"max_margin must be a number in (0, 1], got {max_margin!r}")
+
+
 def pitch_ratio(fitted: Params, params: Params, conditions: list[np.ndarray],
                 max_margin: float | None = None) -> float:
     """The ratio by which the law's pitch reference is scaled so that it asks for the fitted
@@ -382,9 +388,7 @@ def pitch_ratio(fitted: Params, params: Params, conditions: list[np.ndarray],
         :func:`identified_ratio`); default: no bound.
     """
     if max_margin is not None:
-        problem = number_problem(max_margin, positive=True)
-        if problem or max_margin > 1:
-            raise ArgumentError(f"max_margin must be a number in (0, 1], got {max_margin!r}")
+        _check_margin(max_margin)
     ratios = []
     for u in conditions:
         theta = steady_state(params, u).theta
@@ -436,6 +440,7 @@ def identified_ratio(plant: Params, params: Params, scenario: Scenario, prior: f
     if not isinstance(scenario, Scenario):
         raise ArgumentTypeError(f"scenario must be a Scenario, got {type(scenario).__name__}")
     _check_configuration(params)
+    _check_margin(max_margin)                     # before the fit, which takes seconds
     u0 = scenario.inputs_at(np.array([0.0]))[0]
     found = fit(params, fly(plant, u0, manoeuvre, sensors, actuators, current), prior)
     if not found.converged:
