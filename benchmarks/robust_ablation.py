@@ -3,10 +3,14 @@
 1. **Ablation**: the campaign of ``docs/robust_campaign/<scenario>.toml`` (the same draws: same
    seed, the first ``--runs`` cases) with the robust law alone, each of its additions switched off
    in turn through the sweep's ``[robust_gains]`` (0 switches one off; all off is the exact law),
-   and the exact law beside it.
+   and the exact law beside it. Without the campaign's ``[identify]``: the ingredients are the
+   law's, and each variant would fly the same manoeuvre again; what the manoeuvre buys is
+   ``benchmarks/robust_identify.py``'s table, over the whole campaign.
 2. **Nominal**: on the nominal plant in still water with ideal actuators, full state, each
    scenario: the exact and the robust law (RMS errors after 150 s, the commanded inputs' total
-   variation per second, which the campaign's are compared with).
+   variation per second, which the campaign's are compared with); and the robust law as the
+   campaign flies it, with the pitch ratio of the nominal vehicle fitted to its own manoeuvre
+   (the vehicle's actuators and sensor noise there, as in a sweep with ``[identify]``).
 3. **The pump alone**: the nominal plant in still water with full state, but the vehicle's
    actuators (the copy at half their rates, as in the campaign) and the scenario's start offset:
    the exact law, the robust law, and the robust law without its band's lead, without its
@@ -30,10 +34,13 @@ import numpy as np
 
 import glider
 from glider._io import write_text
-from glider.batch import case_metrics, load_sweep_spec, run_sweep
+from glider.batch import IDENTIFY_SEED, case_metrics, load_sweep_spec, run_sweep
 from glider.control import RobustGains
 from glider.field import Actuators
+from glider.identify import identified_ratio
 from glider.loops import LoopSpec
+from glider.observer import SensorModel
+from glider.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENARIOS = ("spiral", "sawtooth", "arbitrary")
@@ -84,7 +91,7 @@ def _row(spec, scenario: str, name: str) -> dict:
 def _spec(scenario: str, runs: int, gains: dict, **changes):
     base = load_sweep_spec(ROOT / "docs" / "robust_campaign" / f"{scenario}.toml")
     return dataclasses.replace(base, runs=runs, loops=(LoopSpec.from_label("bc-robust+obs"),),
-                               robust_gains=gains, **changes)
+                               robust_gains=gains, identify=None, **changes)
 
 
 def ablation(runs: int) -> list[dict]:
@@ -127,12 +134,18 @@ def _campaign_lines(title: str, rows: list[dict], first: str = "scenario") -> li
 
 
 def nominal() -> list[dict]:
+    params = glider.load_params()
     rows = []
     for scenario in SCENARIOS:
+        ratio = identified_ratio(params, params, load_scenario(scenario), 0.1,
+                                 SensorModel.default(seed=IDENTIFY_SEED), Actuators.of(params))[0]
         for label in ("bc-exact", "bc-robust", "bc-exact+obs", "bc-robust+obs"):
-            result = glider.simulate(scenario, label)
-            m = case_metrics(None, result)
-            rows.append({"scenario": scenario, "loop": label, **m})
+            variants = [(label, None)]
+            if label.startswith("bc-robust"):
+                variants.append((f"{label}, identified (pitch_ratio {ratio:+.4f})", {"pitch_ratio": ratio}))
+            for name, gains in variants:
+                m = case_metrics(None, glider.simulate(scenario, label, robust_gains=gains))
+                rows.append({"scenario": scenario, "loop": name, **m})
     return rows
 
 

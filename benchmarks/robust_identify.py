@@ -4,10 +4,11 @@ docs/robust.md, section 11).
 For each scenario, the campaign of ``docs/robust_campaign/<scenario>.toml`` (its draws: same seed,
 the first ``--runs`` cases) with the robust law and the observer alone, three times:
 
-1. **copy's pitch**: the packaged law (``pitch_ratio = 0``), as the campaign runs it;
-2. **identified**: the same cases with the sweep's ``[identify]`` table (each case flies the
-   manoeuvre on its own plant first; its law tracks the fitted vehicle's ``pitch_ratio``), on a
-   LocalCluster of ``--workers`` processes (the fit holds the GIL);
+1. **copy's pitch**: the packaged law (``pitch_ratio = 0``), the campaign without its
+   ``[identify]`` table;
+2. **identified**: the same cases as the campaign runs them, with its ``[identify]`` table (each
+   case flies the manoeuvre on its own plant first; its law tracks the fitted vehicle's
+   ``pitch_ratio``), on a LocalCluster of ``--workers`` processes (the fit holds the GIL);
 3. **oracle**: the same cases with the true plant's still-water trim ratio
    (:func:`glider.identify.pitch_ratio` of the plant itself, its trims held to the same
    :data:`glider.identify.MAX_MARGIN` as the fitted vehicle's), which no glider knows.
@@ -55,8 +56,11 @@ KEYS = ("rms_after_rho_e", "rms_after_z_e", "tv_delta", "tv_m0")
 
 def campaign_spec(scenario: str, runs: int, identify: float | None = None):
     """The robust campaign's spec for ``scenario``: its first ``runs`` cases, the robust law with
-    the observer alone, with or without ``[identify]``."""
+    the observer alone, with ``[identify]``'s prior ``identify`` or without it."""
     base = load_sweep_spec(ROOT / "docs" / "robust_campaign" / f"{scenario}.toml")
+    if base.identify != PRIOR:
+        raise GliderError(f"docs/robust_campaign/{scenario}.toml: [identify] prior {base.identify}, "
+                          f"this table is for {PRIOR}")
     return dataclasses.replace(base, runs=runs, loops=(LoopSpec.from_label("bc-robust+obs"),),
                                identify=identify)
 

@@ -286,34 +286,67 @@ def _campaign_case(params, index):
             offset, int(rng.integers(1 << 30)))
 
 
-def test_a_small_seeded_campaign_ranks_the_robust_law_first_on_the_spiral(params):
-    """16 spiral runs in the campaign's conditions (10 % log-normal plant, a random 0-5 cm/s
-    current, the vehicle's actuators with the copy at half their rates, the observer with sensor
-    noise, random start offsets): the robust law's median planar and depth RMS after 150 s beat
-    the exact law's and both PIDs', and its tail's median total variation is at least 4x lower
-    than the exact law's."""
+def _small_campaign(params, loops, identify=False, runs=16):
+    """``runs`` spiral runs in the campaign's conditions per loop: (median planar RMS, median depth
+    RMS after 150 s, median tail TV per second). With ``identify`` each case's plant flies the
+    identification manoeuvre first (its own sensor noise, the campaign's actuators and the case's
+    current) and the robust law tracks the fitted vehicle's pitch ratio, as the campaign's
+    ``[identify]`` does."""
+    from glider.identify import identified_ratio
+
     copy = Actuators.of(params).slower(0.5)
     scen = glider.scenario.load_scenario("spiral")
     x_copy = glider.reference.copy_start(params, tuple(scen.inputs_at(np.array([0.0]))[0]))
+    cases = [_campaign_case(params, i) for i in range(runs)]
+    ratios = [0.0] * runs
+    if identify:
+        ratios = [identified_ratio(plant, params, scen, 0.1, SensorModel.default(seed=seed + 1),
+                                   Actuators.of(params), glider.field.Current(uniform=current))[0]
+                  for plant, current, _, seed in cases]
     stats = {}
-    for loop in ("bc-robust+obs", "bc-exact+obs", "pid-paper+obs", "pid-retuned+obs"):
+    for loop in loops:
         planar, depth, tv = [], [], []
-        for i in range(16):
-            plant, current, offset, seed = _campaign_case(params, i)
+        for (plant, current, offset, seed), ratio in zip(cases, ratios, strict=True):
+            gains = {"pitch_ratio": ratio} if loop.startswith("bc-robust") and ratio else None
             r = glider.simulate(scen, loop, params=params, plant_params=plant, current=current,
                                 actuators="vehicle", copy_actuators=copy,
                                 start=x_copy + scen.start_offset + offset,
-                                sensors=SensorModel.default(seed=seed))
+                                sensors=SensorModel.default(seed=seed), robust_gains=gains)
             assert r.status == "ok"
             comps = error_components(r)[r.t > 150]
             planar.append(np.sqrt(np.mean(comps[:, 4] ** 2)))
             depth.append(np.sqrt(np.mean(comps[:, 2] ** 2)))
             tv.append(r.metrics["total_variation_per_s"]["delta"])
         stats[loop] = (np.median(planar), np.median(depth), np.median(tv))
+    return stats, ratios
+
+
+def test_a_small_seeded_campaign_ranks_the_robust_law_first_on_the_spiral(params):
+    """16 spiral runs in the campaign's conditions (10 % log-normal plant, a random 0-5 cm/s
+    current, the vehicle's actuators with the copy at half their rates, the observer with sensor
+    noise, random start offsets): the robust law's median planar and depth RMS after 150 s beat
+    the exact law's and both PIDs', and its tail's median total variation is at least 4x lower
+    than the exact law's."""
+    stats, _ = _small_campaign(params, ("bc-robust+obs", "bc-exact+obs", "pid-paper+obs", "pid-retuned+obs"))
     robust = stats.pop("bc-robust+obs")
     for loop, other in stats.items():
         assert robust[0] < other[0] and robust[1] < other[1], (loop, robust, other)
     assert robust[2] * 4 <= stats["bc-exact+obs"][2], (robust, stats["bc-exact+obs"])
+
+
+def test_the_campaigns_identification_keeps_the_ranking_and_shortens_the_lag(params):
+    """The same 16 runs as the campaign flies them ([identify]: the manoeuvre first, the pitch
+    reference's ratio from the fitted vehicle): every case identified, the robust law still ahead
+    of the exact law and both PIDs, and its median planar error below the copy's pitch's (the
+    spiral's lag is the pitch the mismatched plant needs; docs/robust.md, section 11)."""
+    loops = ("bc-robust+obs", "bc-exact+obs", "pid-paper+obs", "pid-retuned+obs")
+    stats, ratios = _small_campaign(params, loops, identify=True)
+    assert all(math.isfinite(r) for r in ratios) and sum(r != 0 for r in ratios) >= 12, ratios
+    copys, _ = _small_campaign(params, loops[:1])
+    robust = stats.pop("bc-robust+obs")
+    for loop, other in stats.items():
+        assert robust[0] < other[0] and robust[1] < other[1], (loop, robust, other)
+    assert robust[0] < copys["bc-robust+obs"][0], (robust, copys)
 
 
 def test_depth_first_ends_the_sawtooth_limit_cycle_with_the_vehicle_pump(params):

@@ -46,6 +46,7 @@ def test_the_campaign_specs_load_and_say_what_the_issue_asks(scenario, params):
     assert {lp.label for lp in spec.loops} == {"bc-robust+obs", "bc-exact+obs", "pid-paper+obs",
                                                "pid-retuned+obs"}
     assert spec.current_speed == (0.0, 0.05) and spec.params_follow == {"m_rb": "m1"}
+    assert spec.identify == 0.1 and not spec.robust_gains      # the manoeuvre, the packaged law
     masses = {"m1", "m2", "m3", "mbar", "m_w", "J1", "J2", "J3"}
     assert masses <= set(spec.params_rel_std) and set(spec.params_rel_std.values()) == {0.1}
     assert {"C_D0", "C_L_a", "C_M_a", "C_MY_d", "K_q2"} <= set(spec.params_rel_std)
