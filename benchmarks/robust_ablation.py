@@ -10,7 +10,8 @@
    scenario: the exact and the robust law (RMS errors after 150 s, the commanded inputs' total
    variation per second, which the campaign's are compared with); and the robust law as the
    campaign flies it, with the pitch ratio of the nominal vehicle fitted to its own manoeuvre
-   (the vehicle's actuators and sensor noise there, as in a sweep with ``[identify]``).
+   (the vehicle's actuators and sensor noise there, as in a sweep with ``[identify]``), over
+   ``--seeds`` manoeuvres with their own noise.
 3. **The pump alone**: the nominal plant in still water with full state, but the vehicle's
    actuators (the copy at half their rates, as in the campaign) and the scenario's start offset:
    the exact law, the robust law, and the robust law without its band's lead, without its
@@ -41,6 +42,7 @@ from glider.identify import identified_ratio
 from glider.loops import LoopSpec
 from glider.observer import SensorModel
 from glider.scenario import load_scenario
+from glider.store import STORE_NAME, open_store
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENARIOS = ("spiral", "sawtooth", "arbitrary")
@@ -94,9 +96,37 @@ def _spec(scenario: str, runs: int, gains: dict, **changes):
                                robust_gains=gains, identify=None, **changes)
 
 
+IDENTIFIED = "with the identification manoeuvre (the campaign's [identify]; from its store)"
+
+
+def _campaign_row(scenario: str, runs: int) -> dict | None:
+    """The robust law's row over the first ``runs`` cases of the campaign as committed (its store
+    under results/robust/<scenario>, written by ``glider sweep``; gitignored): the law with the
+    manoeuvre, beside the variants without it. None (and said so) where there is no such store."""
+    folder = ROOT / "results" / "robust" / scenario
+    if not (folder / STORE_NAME).exists():
+        print(f"(no campaign store in {folder}: run its glider sweep for the row with [identify])")
+        return None
+    data = open_store(folder)
+    loop = [str(v) for v in data["loop"].values].index("bc-robust+obs")
+    if data.sizes["case"] < runs:
+        raise SystemExit(f"{folder}: {data.sizes['case']} cases stored, the ablation needs {runs}")
+    m = {k: np.asarray(data[k].values)[:runs, loop]
+         for k in ("rms_after_rho_e", "rms_after_z_e", "tv_delta", "tv_m0")}
+    return {"scenario": scenario, "variant": IDENTIFIED, "runs": runs,
+            "diverged": int(np.asarray(data["diverged"].values)[:runs, loop].sum()),
+            "planar": quantiles(m["rms_after_rho_e"]), "depth": quantiles(m["rms_after_z_e"]),
+            "tv_delta": quantiles(m["tv_delta"]), "tv_m0": quantiles(m["tv_m0"])}
+
+
 def ablation(runs: int) -> list[dict]:
-    return [_row(_spec(scenario, runs, gains), scenario, name)
-            for scenario in SCENARIOS for name, gains in VARIANTS.items()]
+    rows = []
+    for scenario in SCENARIOS:
+        rows += [_row(_spec(scenario, runs, gains), scenario, name) for name, gains in VARIANTS.items()]
+        identified = _campaign_row(scenario, runs)
+        if identified is not None:
+            rows.append(identified)
+    return rows
 
 
 def depth_first_campaign(runs: int) -> list[dict]:
@@ -134,19 +164,54 @@ def _campaign_lines(title: str, rows: list[dict], first: str = "scenario") -> li
 
 
 def nominal() -> list[dict]:
+    rows = []
+    for scenario in SCENARIOS:
+        for label in ("bc-exact", "bc-robust", "bc-exact+obs", "bc-robust+obs"):
+            result = glider.simulate(scenario, label)
+            m = case_metrics(None, result)
+            rows.append({"scenario": scenario, "loop": label, **m})
+    return rows
+
+
+def nominal_identified(seeds: int) -> list[dict]:
+    """The nominal vehicle fitted to its own manoeuvre, ``seeds`` times (the sensors' noise seeded
+    as a sweep's case ``k`` of seed 0 would be), and the robust law run with each fitted ratio on
+    the nominal plant in still water (ideal actuators, full state and with the observer): the
+    nominal target as the campaign flies the law, the fit's noise included."""
     params = glider.load_params()
     rows = []
     for scenario in SCENARIOS:
-        ratio = identified_ratio(params, params, load_scenario(scenario), 0.1,
-                                 SensorModel.default(seed=IDENTIFY_SEED), Actuators.of(params))[0]
-        for label in ("bc-exact", "bc-robust", "bc-exact+obs", "bc-robust+obs"):
-            variants = [(label, None)]
-            if label.startswith("bc-robust"):
-                variants.append((f"{label}, identified (pitch_ratio {ratio:+.4f})", {"pitch_ratio": ratio}))
-            for name, gains in variants:
-                m = case_metrics(None, glider.simulate(scenario, label, robust_gains=gains))
-                rows.append({"scenario": scenario, "loop": name, **m})
+        exact = case_metrics(None, glider.simulate(scenario, "bc-exact"))["rms_after_rho_e"]
+        ratios = [identified_ratio(params, params, load_scenario(scenario), 0.1,
+                                   SensorModel.default(seed=k + IDENTIFY_SEED), Actuators.of(params))[0]
+                  for k in range(seeds)]
+        for label in ("bc-robust", "bc-robust+obs"):
+            runs = [case_metrics(None, glider.simulate(scenario, label, robust_gains={"pitch_ratio": r}))
+                    for r in ratios]
+            planar = np.array([m["rms_after_rho_e"] for m in runs])
+            rows.append({"scenario": scenario, "loop": label, "seeds": seeds, "ratios": ratios,
+                         "exact_full_state": exact, "planar": planar.tolist(),
+                         "tv_delta": [m["tv_delta"] for m in runs]})
     return rows
+
+
+def _identified_lines(rows: list[dict]) -> list[str]:
+    title = (f"## Nominal plant, still water, ideal actuators: the law with the nominal vehicle's own "
+             f"fitted ratio ({rows[0]['seeds']} manoeuvres, each with its noise; median / p90 / max)")
+    lines = ["", title, "",
+             "| scenario | loop | fitted pitch_ratio: median, p90 of its size | planar RMS t>150 s (m) | "
+             "against the exact law with full state | runs beyond 1.2x | delta command TV median (deg/s) |",
+             "|---|---|---|---:|---:|---:|---:|"]
+    for r in rows:
+        planar, ratio = np.array(r["planar"]), np.array(r["ratios"])
+        q = (np.median(planar), np.percentile(planar, 90), planar.max())
+        lines.append(f"| {r['scenario']} | {r['loop']} | {np.median(ratio):+.4f}, "
+                     f"{np.percentile(np.abs(ratio), 90):.4f} | "
+                     + " / ".join(f"{v:.4f}" for v in q) + " | "
+                     + " / ".join(f"{v / r['exact_full_state']:.2f}x" for v in q) + " | "
+                     f"{int((planar > 1.2 * r['exact_full_state']).sum())} of {r['seeds']} | "
+                     f"{math.degrees(np.median(r['tv_delta'])):.2f} |")
+    return lines
 
 
 def pump_alone() -> list[dict]:
@@ -184,17 +249,21 @@ def main() -> int:
     parser.add_argument("--campaign-runs", type=int, default=1000,
                         help="cases for depth first over the campaign")
     parser.add_argument("--condition-runs", type=int, default=40, help="cases for the sawtooth's conditions")
+    parser.add_argument("--seeds", type=int, default=20,
+                        help="manoeuvres of the nominal vehicle for the nominal target with its fitted ratio")
     parser.add_argument("--out", type=Path, default=ROOT / "results" / "robust" / "ablation")
     args = parser.parse_args()
     started = time.time()
     rows = ablation(args.runs)
     nominal_rows = nominal()
+    identified_rows = nominal_identified(args.seeds)
     pump_rows = pump_alone()
     campaign_rows = depth_first_campaign(args.campaign_runs)
     condition_rows = sawtooth_conditions(args.condition_runs)
     lines = _campaign_lines(f"## Ablation ({args.runs} cases per scenario of docs/robust_campaign/, "
                             "robust law with the observer; median / p90)", rows)[1:]
     lines += _nominal_lines("## Nominal plant, still water, ideal actuators", nominal_rows)
+    lines += _identified_lines(identified_rows)
     lines += _nominal_lines("## Nominal plant, still water, full state, the vehicle's actuators "
                             "(copy at half rates)", pump_rows)
     lines += _campaign_lines(f"## Depth first over the campaign ({args.campaign_runs} cases per scenario, "
@@ -207,7 +276,8 @@ def main() -> int:
     args.out.parent.mkdir(parents=True, exist_ok=True)
     write_text(args.out.with_suffix(".md"), text)
     write_text(args.out.with_suffix(".json"),
-               json.dumps({"ablation": rows, "nominal": nominal_rows, "pump_alone": pump_rows,
+               json.dumps({"ablation": rows, "nominal": nominal_rows, "nominal_identified": identified_rows,
+                           "pump_alone": pump_rows,
                            "depth_first_campaign": campaign_rows, "sawtooth_conditions": condition_rows},
                           indent=1) + "\n")
     return 0
