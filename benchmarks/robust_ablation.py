@@ -182,7 +182,9 @@ def nominal_identified(seeds: int) -> list[dict]:
     rows = []
     for scenario in SCENARIOS:
         exact = case_metrics(None, glider.simulate(scenario, "bc-exact"))["rms_after_rho_e"]
-        ratios = [identified_ratio(params, params, load_scenario(scenario), 0.1,
+        loaded = load_scenario(scenario)
+        prior = load_sweep_spec(ROOT / "docs" / "robust_campaign" / f"{scenario}.toml").identify
+        ratios = [identified_ratio(params, params, loaded, prior,
                                    SensorModel.default(seed=k + IDENTIFY_SEED), Actuators.of(params))[0]
                   for k in range(seeds)]
         for label in ("bc-robust", "bc-robust+obs"):

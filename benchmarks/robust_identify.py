@@ -49,20 +49,18 @@ from glider.store import STORE_NAME, open_store
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENARIOS = ("spiral", "sawtooth", "arbitrary")
-PRIOR = 0.1
 VARIANTS = ("copy's pitch", "identified", "oracle")
 KEYS = ("rms_after_rho_e", "rms_after_z_e", "tv_delta", "tv_m0")
 
 
-def campaign_spec(scenario: str, runs: int, identify: float | None = None):
+def campaign_spec(scenario: str, runs: int, identify: bool = False):
     """The robust campaign's spec for ``scenario``: its first ``runs`` cases, the robust law with
-    the observer alone, with ``[identify]``'s prior ``identify`` or without it."""
+    the observer alone, with the campaign's own ``[identify]`` or without it."""
     base = load_sweep_spec(ROOT / "docs" / "robust_campaign" / f"{scenario}.toml")
-    if base.identify != PRIOR:
-        raise GliderError(f"docs/robust_campaign/{scenario}.toml: [identify] prior {base.identify}, "
-                          f"this table is for {PRIOR}")
+    if identify and base.identify is None:
+        raise GliderError(f"docs/robust_campaign/{scenario}.toml has no [identify] table")
     return dataclasses.replace(base, runs=runs, loops=(LoopSpec.from_label("bc-robust+obs"),),
-                               identify=identify)
+                               identify=base.identify if identify else None)
 
 
 def stored_sweep(spec, folder: Path, workers: int, client=None, batch_size: int | None = None):
@@ -77,7 +75,7 @@ def stored_sweep(spec, folder: Path, workers: int, client=None, batch_size: int 
 def _oracle_chunk(args: tuple[str, int, int, int]) -> np.ndarray:
     """Cases ``start`` to ``stop - 1`` with their plant's own trim ratio: (ratio, *KEYS)."""
     scenario, runs, start, stop = args
-    spec = campaign_spec(scenario, runs, PRIOR)     # case_options takes the ratio given, no fit
+    spec = campaign_spec(scenario, runs, identify=True)     # case_options takes the ratio given, no fit
     params = load_params()
     runner = CaseRunner(spec, params)
     conditions = steady_conditions(runner.scenario)
@@ -111,8 +109,8 @@ def quantiles(values: np.ndarray) -> tuple[float, float]:
 def scenario_rows(scenario: str, runs: int, stores: Path, client, workers: int) -> dict:
     started = time.time()
     base = stored_sweep(campaign_spec(scenario, runs), stores / scenario / "base", workers)
-    fitted = stored_sweep(campaign_spec(scenario, runs, PRIOR), stores / scenario / "identify", workers,
-                          client, batch_size=25)   # tasks of about a minute: both workers busy to the end
+    fitted = stored_sweep(campaign_spec(scenario, runs, identify=True), stores / scenario / "identify",
+                          workers, client, batch_size=25)   # tasks of about a minute: both workers busy
     sweep_s = time.time() - started
     feasible = campaign_feasibility(base)
     truth = oracle(scenario, runs, workers)
