@@ -24,7 +24,9 @@ finish (:mod:`glider.store`). The perturbations come from a sweep file (TOML, da
     w_d = 0.0
     [identify]                    # optional: before each case, the identification manoeuvre on
     prior = 0.1                   #   its plant, and the bc-robust loops' pitch_ratio from the fit
-                                  #   (glider.identify; prior: the fit's, relative, default 0.1)
+    gate = 2.0                    #   (glider.identify; prior: the fit's, relative, default 0.1;
+                                  #   gate: the ratio's noise spreads it must exceed, default
+                                  #   glider.identify.GATE, 0 for none)
 
 ``docs/robust_campaign/*.toml`` use all but ``[robust_gains]``.
 
@@ -47,7 +49,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._checks import check_path
+from ._checks import check_path, number_problem
 from ._data import read_toml
 from ._manifest import manifest, vector
 from .control import RobustGains, resolve_robust_gains
@@ -126,7 +128,11 @@ class SweepSpec:
         store keeps it as the case's input ``pitch_ratio``, and ``identified`` (1, or 0 where the
         manoeuvre, the fit or the trims raised an error, or the fit was not trusted, and the law
         kept the copy's pitch). ``pitch_ratio`` is 0 with ``identified`` 1 where the fitted
-        vehicle's trims take more than :data:`glider.identify.MAX_MARGIN` of an input's range.
+        vehicle's trims take more than :data:`glider.identify.MAX_MARGIN` of an input's range,
+        or the ratio is within ``identify_gate`` of its spreads from the noise.
+    identify_gate : float or None
+        With ``identify``: how many of its spreads from the sensors' noise the fitted ratio must
+        exceed (:func:`glider.identify.ratio_spread`); None: :data:`glider.identify.GATE`.
     """
 
     scenario: str
@@ -143,6 +149,7 @@ class SweepSpec:
     params_follow: dict[str, str] = field(default_factory=dict)
     robust_gains: dict[str, float] = field(default_factory=dict)
     identify: float | None = None
+    identify_gate: float | None = None
 
 
 def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
@@ -274,11 +281,18 @@ def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
     except GainError as exc:
         fail("robust_gains", str(exc))
     identify = data.get("identify")
+    gate = None
     if identify is not None:
         if not isinstance(identify, dict):
-            fail("identify", "must be a table (its optional key: prior)")
-        for key in sorted(set(identify) - {"prior"}):
-            fail(f"identify.{key}", "unknown key (allowed: ['prior'])")
+            fail("identify", "must be a table (its optional keys: prior, gate)")
+        for key in sorted(set(identify) - {"prior", "gate"}):
+            fail(f"identify.{key}", "unknown key (allowed: ['gate', 'prior'])")
+        if "gate" in identify:
+            gate = identify["gate"]
+            problem = number_problem(gate, non_negative=True)
+            if problem:
+                fail("identify.gate", problem)
+            gate = float(gate)
         identify = identify.get("prior", 0.1)
         if isinstance(identify, bool) or not isinstance(identify, (int, float)) \
                 or not 0 < identify <= MAX_REL_STD:
@@ -291,7 +305,7 @@ def parse_sweep_spec(data: dict, where: str = "<memory>") -> SweepSpec:
     return SweepSpec(str(data["scenario"]), runs, seed, None if duration is None else float(duration),
                      tuple(loops), tables["start_offset_std"], tables["params_rel_std"], actuators,
                      current, speed, fraction, dict(follow), {k: float(v) for k, v in robust.items()},
-                     identify)
+                     identify, gate)
 
 
 def load_sweep_spec(path: str | Path) -> SweepSpec:
@@ -475,7 +489,7 @@ def case_pitch_ratio(spec: SweepSpec, params: Params, case: Case,
     """The robust law's ``pitch_ratio`` for ``case`` of a sweep with ``[identify]``: the
     manoeuvre flown on the case's plant from the scenario's first glide, in the case's current,
     with the sweep's actuators and sensors seeded by the case, and the vehicle fitted with the
-    sweep's prior (:func:`glider.identify.identified_ratio`). NaN where the manoeuvre or the fit
+    sweep's prior and gate (:func:`glider.identify.identified_ratio`). NaN where the manoeuvre or the fit
     fails, or the fit is not trusted (:class:`glider.errors.IdentificationError`; the law then keeps
     the copy's pitch, and the store shows which cases).
 
@@ -490,7 +504,7 @@ def case_pitch_ratio(spec: SweepSpec, params: Params, case: Case,
     scenario : Scenario, optional
         The sweep's scenario, loaded (default: loaded from ``spec.scenario``).
     """
-    from .identify import identified_ratio
+    from .identify import GATE, identified_ratio
 
     scenario = load_scenario(spec.scenario) if scenario is None else scenario
     actuators = Actuators.of(params) if spec.actuators == "vehicle" else Actuators.ideal()
@@ -498,7 +512,8 @@ def case_pitch_ratio(spec: SweepSpec, params: Params, case: Case,
     current = case.current if case.current is not None else scenario.current
     try:
         return identified_ratio(case.plant_params, params, scenario, spec.identify, sensors,
-                                actuators, current)[0]
+                                actuators, current,
+                                gate=GATE if spec.identify_gate is None else spec.identify_gate)[0]
     except (GliderError, ValueError, ArithmeticError):
         return math.nan
 

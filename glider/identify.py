@@ -34,7 +34,7 @@ from scipy.optimize import least_squares
 from ._checks import as_vector, number_problem
 from ._native import function
 from .errors import ArgumentError, ArgumentTypeError, GliderError, IdentificationError
-from .feasibility import closest_trim
+from .feasibility import Trim, closest_trim
 from .field import Actuators, Current, resolve_current
 from .model import RK4Plant, steady_state
 from .observer import SensorModel
@@ -59,6 +59,12 @@ vehicle's trims for the copy's glides may take for :func:`identified_ratio` to g
 (the stand-in's copy takes 0.71: its movable mass's 5 of 7 mm). Beyond it, or with no trim within
 the limits, the ratio is 0 and the law keeps the copy's pitch: depth first, for a plant that has
 no input left to hold its depth at another pitch."""
+
+GATE = 2.0
+"""How many of its own spreads from the sensors' noise (:func:`ratio_spread`) the fitted ratio
+must exceed for :func:`identified_ratio` to give it: a smaller one is not told apart from the
+noise (the nominal vehicle's own fit gives ratios of about one spread), and the law keeps the
+copy's pitch. 0: every fitted ratio is used."""
 
 # The log's channels the fit compares: theta, phi, w1, w2, w3, then depth and heading, whose
 # offsets (from the sensors' first sample) are left free.
@@ -306,6 +312,12 @@ class Identified:
         The measurements' weighted RMS residual (1: the sensors' noise).
     converged : bool
         Whether the solver stopped on one of its tolerances (not on its budget of evaluations).
+    noise_covariance : ndarray (23, 23)
+        The covariance of ``log_factors`` from the sensors' noise alone, linearised at the fit
+        (Gauss-Newton: ``C Jd^T Jd C`` with ``C = (J^T J)^-1``, ``J`` the weighted residuals'
+        Jacobian, prior rows included, and ``Jd`` its measurement rows): how far another noise
+        draw on the same flight would move the fit. The prior's rows are left out of the middle
+        factor, so directions the flight does not inform have no spread here.
     """
 
     params: Params
@@ -313,6 +325,7 @@ class Identified:
     cost: float
     rms: float
     converged: bool
+    noise_covariance: np.ndarray
 
 
 def fit(params: Params, flight: Flight, prior: float = 0.1, max_evaluations: int = 100) -> Identified:
@@ -355,8 +368,12 @@ def fit(params: Params, flight: Flight, prior: float = 0.1, max_evaluations: int
 
     best = least_squares(residual, np.zeros(len(FITTED)), diff_step=1e-4, max_nfev=max_evaluations)
     data = best.fun[:-len(FITTED)]
+    jac = np.asarray(best.jac, dtype=float)
+    inverse = np.linalg.inv(jac.T @ jac)          # the prior's rows keep it >= prior^2 I
+    measured = jac[:-len(FITTED)]
     return Identified(_fitted_params(params, best.x), best.x.copy(), float(best.cost),
-                      float(np.sqrt(np.mean(data ** 2))), bool(best.status > 0))
+                      float(np.sqrt(np.mean(data ** 2))), bool(best.status > 0),
+                      inverse @ (measured.T @ measured) @ inverse)
 
 
 def _check_margin(max_margin: float) -> None:
@@ -389,7 +406,14 @@ def pitch_ratio(fitted: Params, params: Params, conditions: list[np.ndarray],
     """
     if max_margin is not None:
         _check_margin(max_margin)
-    ratios = []
+    return _ratio(fitted, _glides(fitted, params, conditions, max_margin))
+
+
+def _glides(fitted: Params, params: Params, conditions: list[np.ndarray],
+            max_margin: float | None) -> list[tuple[float, Trim]] | None:
+    """The copy's pitch and the fitted vehicle's trim per condition that is not level; None where
+    a trim fails ``max_margin`` (:func:`pitch_ratio`)."""
+    glides = []
     for u in conditions:
         theta = steady_state(params, u).theta
         level = abs(theta) < math.radians(1.0)
@@ -397,22 +421,94 @@ def pitch_ratio(fitted: Params, params: Params, conditions: list[np.ndarray],
             continue
         trim = closest_trim(fitted, params, u)
         if max_margin is not None and (not trim.feasible or trim.margin > max_margin):
-            return 0.0
+            return None
         if not level:
-            ratios.append(steady_state(fitted, trim.inputs, allow_outside=True).theta / theta - 1.0)
-    return float(np.median(ratios)) if ratios else 0.0
+            glides.append((theta, trim))
+    return glides
+
+
+def _ratio(fitted: Params, glides: list[tuple[float, Trim]] | None) -> float:
+    if not glides:
+        return 0.0
+    return float(np.median([steady_state(fitted, trim.inputs, allow_outside=True).theta / theta - 1.0
+                            for theta, trim in glides]))
+
+
+def _motion_and_pitch(params: Params, u: np.ndarray) -> np.ndarray:
+    s = steady_state(params, u, allow_outside=True)
+    return np.array([s.speed * math.cos(s.glide_angle), s.descent_rate, s.turn_rate, s.theta])
+
+
+def _spread(found: Identified, params: Params, glides: list[tuple[float, Trim]]) -> float:
+    """The linearised standard deviation of :func:`_ratio` under ``found.noise_covariance``: each
+    glide's trim pitch differentiated through its trim equations (implicit function: the trim's
+    motion held while the factors move), central differences of the steady state."""
+    if not glides:
+        return 0.0
+    x = found.log_factors
+    step_x, step_u = 1e-4, 1e-4 * (params.limits.upper - params.limits.lower) / 2
+    ratios = [steady_state(found.params, trim.inputs, allow_outside=True).theta / theta - 1.0
+              for theta, trim in glides]
+    order = np.argsort(ratios, kind="stable")
+    gradients = []
+    for i in sorted({int(order[(len(order) - 1) // 2]), int(order[len(order) // 2])}):
+        theta, u = glides[i][0], glides[i][1].inputs     # the median's one or two glides
+        by_x = np.column_stack([
+            (_motion_and_pitch(_fitted_params(params, x + step_x * e), u)
+             - _motion_and_pitch(_fitted_params(params, x - step_x * e), u)) / (2 * step_x)
+            for e in np.eye(len(x))])
+        by_u = np.column_stack([
+            (_motion_and_pitch(found.params, u + h * e)
+             - _motion_and_pitch(found.params, u - h * e)) / (2 * h)
+            for h, e in zip(step_u, np.eye(3), strict=True)])
+        try:
+            inputs_by_x = -np.linalg.solve(by_u[:3], by_x[:3])
+        except np.linalg.LinAlgError:
+            return math.inf
+        gradients.append((by_x[3] + by_u[3] @ inputs_by_x) / theta)
+    gradient = np.mean(gradients, axis=0)
+    value = float(np.sqrt(max(gradient @ found.noise_covariance @ gradient, 0.0)))
+    return value if math.isfinite(value) else math.inf
+
+
+def ratio_spread(found: Identified, params: Params, conditions: list[np.ndarray],
+                 max_margin: float | None = None) -> float:
+    """The standard deviation of :func:`pitch_ratio` for ``found``'s vehicle that the sensors'
+    noise alone gives (linearised: :attr:`Identified.noise_covariance` carried through the
+    median glide's trim pitch, whose trim equations are differentiated by central differences);
+    0 where the ratio is 0 for want of glides or by ``max_margin``; inf where a trim's inputs do
+    not determine its motion (a singular trim).
+
+    Parameters
+    ----------
+    found : Identified
+        The fit (:func:`fit`).
+    params : Params
+        The vehicle the copy flies (the fit's prior centre).
+    conditions : list of ndarray (3,)
+        The copy's steady inputs (:func:`glider.feasibility.steady_conditions`).
+    max_margin : float, optional
+        As :func:`pitch_ratio`.
+    """
+    if not isinstance(found, Identified):
+        raise ArgumentTypeError(f"found must be an Identified (glider.identify.fit), got "
+                                f"{type(found).__name__}")
+    if max_margin is not None:
+        _check_margin(max_margin)
+    return _spread(found, params, _glides(found.params, params, conditions, max_margin))
 
 
 def identified_ratio(plant: Params, params: Params, scenario: Scenario, prior: float = 0.1,
                      sensors: SensorModel | None = None, actuators: Actuators | None = None,
                      current: Current | None = None,
                      manoeuvre: Manoeuvre | None = None,
-                     max_margin: float = MAX_MARGIN) -> tuple[float, Identified]:
+                     max_margin: float = MAX_MARGIN, gate: float = GATE) -> tuple[float, Identified]:
     """The manoeuvre flown on ``plant`` from ``scenario``'s first glide, the vehicle fitted to it,
     and the pitch ratio for the scenario's steady glides (within [-0.5, 0.5], the robust gain's
     range): what a sweep with an ``[identify]`` table gives each case's robust law. The ratio is 0
     (the copy's pitch) where the fitted vehicle's trims are not within ``max_margin`` of the
-    input limits (:func:`pitch_ratio`).
+    input limits (:func:`pitch_ratio`), and where it is within ``gate`` of its spreads from the
+    sensors' noise (:func:`ratio_spread`): a fit not told apart from the file's vehicle.
 
     Parameters
     ----------
@@ -429,6 +525,8 @@ def identified_ratio(plant: Params, params: Params, scenario: Scenario, prior: f
     max_margin : float
         The largest share of an input's half-range the fitted trims may take
         (:data:`MAX_MARGIN`).
+    gate : float
+        How many spreads from the noise the ratio must exceed (:data:`GATE`; 0: no gate).
 
     Raises
     ------
@@ -441,6 +539,9 @@ def identified_ratio(plant: Params, params: Params, scenario: Scenario, prior: f
         raise ArgumentTypeError(f"scenario must be a Scenario, got {type(scenario).__name__}")
     _check_configuration(params)
     _check_margin(max_margin)                     # before the fit, which takes seconds
+    problem = number_problem(gate, non_negative=True)
+    if problem:
+        raise ArgumentError(f"gate {problem}")
     u0 = scenario.inputs_at(np.array([0.0]))[0]
     found = fit(params, fly(plant, u0, manoeuvre, sensors, actuators, current), prior)
     if not found.converged:
@@ -449,5 +550,8 @@ def identified_ratio(plant: Params, params: Params, scenario: Scenario, prior: f
     if found.rms > MAX_RMS:
         raise IdentificationError(f"the identification fit's weighted RMS residual is {found.rms:.2f}, "
                                   f"above {MAX_RMS:g} (1: the sensors' noise): its vehicle is not used")
-    ratio = pitch_ratio(found.params, params, steady_conditions(scenario), max_margin)
+    glides = _glides(found.params, params, steady_conditions(scenario), max_margin)
+    ratio = _ratio(found.params, glides)
+    if gate and ratio and abs(ratio) <= gate * _spread(found, params, glides):
+        ratio = 0.0
     return float(np.clip(ratio, -0.5, 0.5)), found

@@ -196,7 +196,8 @@ def test_a_sweep_with_identify_gives_each_case_its_fitted_ratio(params, tmp_path
     base = {"scenario": "spiral", "runs": 2, "seed": 6, "duration": 40.0, "actuators": "vehicle",
             "controllers": ["bc-robust"], "params_rel_std": {"C_L_a": 0.1, "m3": 0.1}}
     spec = parse_sweep_spec({**base, "identify": {}})
-    assert spec.identify == 0.1
+    assert spec.identify == 0.1 and spec.identify_gate is None          # glider.identify.GATE
+    assert parse_sweep_spec({**base, "identify": {"gate": 0}}).identify_gate == 0.0
     case = make_case(spec, params, nominal_start(params, load_scenario("spiral")), 1)
     ratio = case_pitch_ratio(spec, params, case)
     plant_own = pitch_ratio(case.plant_params, params, [SPIRAL])
@@ -215,6 +216,8 @@ def test_a_sweep_with_identify_gives_each_case_its_fitted_ratio(params, tmp_path
     assert not np.array_equal(plain.metrics["final_rho_e"][loop], result.metrics["final_rho_e"][loop])
     for bad, key in (({"identify": 0.1}, "identify"), ({"identify": {"prior": 0.0}}, "identify.prior"),
                      ({"identify": {"priors": 0.1}}, "identify.priors"),
+                     ({"identify": {"gate": -1}}, "identify.gate"),
+                     ({"identify": {"gate": True}}, "identify.gate"),
                      ({"identify": {}, "controllers": ["bc-exact"]}, "identify"),
                      ({"identify": {}, "robust_gains": {"pitch_ratio": 0.1}}, "robust_gains.pitch_ratio")):
         with pytest.raises(SweepSpecError, match=rf"spec\.toml.*\[{key}\]"):
@@ -237,12 +240,12 @@ def test_a_fit_that_does_not_explain_its_flight_is_not_used(params):
     with pytest.raises(IdentificationError, match=r"residual is 2\.\d+, above 1\.5"):
         identified_ratio(params, params, spiral, sensors=faulty, actuators=Actuators.of(params))
     ratio, healthy = identified_ratio(params, params, spiral, sensors=SensorModel.default(seed=5),
-                                      actuators=Actuators.of(params))
+                                      actuators=Actuators.of(params), gate=0)
     assert healthy.converged and healthy.rms < 1.1 and abs(ratio) < 0.05
     # the copy's own trims take 0.71 of the movable mass's half-range: a margin below it keeps the
-    # copy's pitch, the same fit
+    # copy's pitch, the same fit (the gate off, which would hold this noise-sized ratio too)
     held, same = identified_ratio(params, params, spiral, sensors=SensorModel.default(seed=5),
-                                  actuators=Actuators.of(params), max_margin=0.5)
+                                  actuators=Actuators.of(params), max_margin=0.5, gate=0)
     assert ratio != 0.0 == held and np.array_equal(same.log_factors, healthy.log_factors)
     assert not fit(params, flight, max_evaluations=2).converged
     assert issubclass(IdentificationError, GliderError)     # a sweep's case: NaN, identified 0
@@ -263,3 +266,44 @@ def test_another_configuration_is_refused_by_name():
     check_vehicle(spec, glider.load_params())
     with pytest.raises(ArgumentError, match="paper configuration"):
         fit(rogue, None)
+
+
+def test_the_gate_holds_a_ratio_not_told_apart_from_the_noise(params):
+    """The nominal vehicle's own manoeuvre fits to a ratio of about one spread from the sensors'
+    noise (ratio_spread: the fit's noise covariance through the trim's pitch); identified_ratio
+    holds it at 0. The spread's linearisation (the trim equations differentiated implicitly) is
+    the finite difference of the whole pitch_ratio over the 23 factors, to 2 %. A plant with 15 %
+    less lift slope keeps its ratio, many spreads away; the gate is checked by name."""
+    from glider.identify import GATE, MAX_MARGIN, _fitted_params, identified_ratio, ratio_spread
+
+    spiral = load_scenario("spiral")
+    conditions = steady_conditions(spiral)
+    found = fit(params, fly(params, SPIRAL, sensors=SensorModel.default(seed=5),
+                            actuators=Actuators.of(params)))
+    free = pitch_ratio(found.params, params, conditions, MAX_MARGIN)
+    spread = ratio_spread(found, params, conditions, MAX_MARGIN)
+    assert found.noise_covariance.shape == (23, 23)
+    assert np.all(np.linalg.eigvalsh(found.noise_covariance) > -1e-12)
+    assert 0.002 < spread < 0.02 and 0 < abs(free) <= GATE * spread
+    held, same = identified_ratio(params, params, spiral, sensors=SensorModel.default(seed=5),
+                                  actuators=Actuators.of(params))
+    assert held == 0.0 and np.array_equal(same.log_factors, found.log_factors)
+
+    step = 1e-3
+    gradient = np.array([(pitch_ratio(_fitted_params(params, found.log_factors + step * e), params,
+                                      conditions)
+                          - pitch_ratio(_fitted_params(params, found.log_factors - step * e), params,
+                                        conditions)) / (2 * step) for e in np.eye(len(FITTED))])
+    assert spread == pytest.approx(math.sqrt(gradient @ found.noise_covariance @ gradient), rel=0.02)
+    assert ratio_spread(found, params, []) == 0.0 == pitch_ratio(found.params, params, [])
+
+    plant = params.replace(C_L_a=params.C_L_a * 0.85)
+    kept, other = identified_ratio(plant, params, spiral, sensors=SensorModel.default(seed=3),
+                                   actuators=Actuators.of(params))
+    assert kept == pytest.approx(pitch_ratio(other.params, params, conditions, MAX_MARGIN), abs=1e-15)
+    assert abs(kept) > 3 * GATE * ratio_spread(other, params, conditions, MAX_MARGIN)
+    for bad in (-1.0, math.nan, True):
+        with pytest.raises(ArgumentError, match="gate"):
+            identified_ratio(params, params, spiral, gate=bad)
+    with pytest.raises(ArgumentTypeError, match="found must be an Identified"):
+        ratio_spread(params, params, conditions)

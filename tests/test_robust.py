@@ -336,12 +336,13 @@ def test_a_small_seeded_campaign_ranks_the_robust_law_first_on_the_spiral(params
 
 def test_the_campaigns_identification_keeps_the_ranking_and_shortens_the_lag(params):
     """The same 16 runs as the campaign flies them ([identify]: the manoeuvre first, the pitch
-    reference's ratio from the fitted vehicle): every case identified, the robust law still ahead
-    of the exact law and both PIDs, and its median planar error below the copy's pitch's (the
+    reference's ratio from the fitted vehicle, held at 0 within two of its noise spreads): every
+    case identified, most with a ratio (11 of 16 at these seeds), the robust law still ahead of
+    the exact law and both PIDs, and its median planar error below the copy's pitch's (the
     spiral's lag is the pitch the mismatched plant needs; docs/robust.md, section 11)."""
     loops = ("bc-robust+obs", "bc-exact+obs", "pid-paper+obs", "pid-retuned+obs")
     stats, ratios = _small_campaign(params, loops, identify=True)
-    assert all(math.isfinite(r) for r in ratios) and sum(r != 0 for r in ratios) >= 12, ratios
+    assert all(math.isfinite(r) for r in ratios) and sum(r != 0 for r in ratios) >= 10, ratios
     copys, _ = _small_campaign(params, loops[:1])
     robust = stats.pop("bc-robust+obs")
     for loop, other in stats.items():

@@ -27,6 +27,7 @@ from glider.batch import (
 from glider.control import RobustGains
 from glider.feasibility import campaign_feasibility, condition_courses, feasible, water_motions
 from glider.field import Actuators
+from glider.identify import GATE
 from glider.loops import LoopSpec
 from glider.metrics import total_variation_per_s
 from glider.outputs import OutputDir
@@ -47,6 +48,7 @@ def test_the_campaign_specs_load_and_say_what_the_issue_asks(scenario, params):
                                                "pid-retuned+obs"}
     assert spec.current_speed == (0.0, 0.05) and spec.params_follow == {"m_rb": "m1"}
     assert spec.identify == 0.1 and not spec.robust_gains      # the manoeuvre, the packaged law
+    assert spec.identify_gate == GATE                           # and the package's gate
     masses = {"m1", "m2", "m3", "mbar", "m_w", "J1", "J2", "J3"}
     assert masses <= set(spec.params_rel_std) and set(spec.params_rel_std.values()) == {0.1}
     assert {"C_D0", "C_L_a", "C_M_a", "C_MY_d", "K_q2"} <= set(spec.params_rel_std)
