@@ -6,9 +6,11 @@ the first ``--runs`` cases) with the robust law and the observer alone, three ti
 
 1. **copy's pitch**: the packaged law (``pitch_ratio = 0``), the campaign without its
    ``[identify]`` table;
-2. **identified**: the same cases as the campaign runs them, with its ``[identify]`` table (each
-   case flies the manoeuvre on its own plant first; its law tracks the fitted vehicle's
-   ``pitch_ratio``), on a LocalCluster of ``--workers`` processes (the fit holds the GIL);
+2. **identified**: the same cases as the campaign ran them, with its ``[identify]`` table (each
+   case flew the manoeuvre on its own plant first; its law tracked the fitted vehicle's
+   ``pitch_ratio``, held at 0 within the table's gate): read from the campaign's own store
+   (``results/robust/<scenario>``, written by its ``glider sweep``; gitignored), which must be
+   the campaign of the spec as it is now;
 3. **oracle**: the same cases with the true plant's still-water trim ratio
    (:func:`glider.identify.pitch_ratio` of the plant itself, its trims held to the same
    :data:`glider.identify.MAX_MARGIN` as the fitted vehicle's), which no glider knows.
@@ -16,10 +18,11 @@ the first ``--runs`` cases) with the robust law and the observer alone, three ti
 Reported over the feasible runs (:func:`glider.feasibility.campaign_feasibility`, in the case's
 current) and the infeasible ones apart: percentiles of the planar and depth RMS after 150 s and of
 the tail command's activity, how many cases each ratio makes better, the fitted ratio's error
-against the oracle's, the cases not identified, and those whose trims are beyond the margin (the
-copy's pitch kept: ratio 0). The two sweeps are kept in campaign stores
-under ``--stores`` and resumed there, so an interrupted run continues and a finished one is read
-back. Not a test: it asserts nothing. About 20 minutes per scenario of 1000 cases on 2 cores.
+against the oracle's, the cases not identified, and those held at ratio 0 (the copy's pitch kept:
+trims beyond the margin, or the fitted ratio within the gate). The copy's-pitch sweep is kept in a campaign
+store under ``--stores`` and resumed there, so an interrupted run continues and a finished one is
+read back. Not a test: it asserts nothing. About 4 minutes per scenario of 1000 cases on 2 cores
+(the fits are the campaign's).
 Prints markdown, writes ``--out`` (.md, .json, and _cdf.png).
 """
 
@@ -38,14 +41,13 @@ import numpy as np
 import glider
 from glider._io import write_text
 from glider.batch import CaseRunner, case_metrics, case_options, load_sweep_spec, run_sweep
-from glider.campaign import close, connect
 from glider.errors import GliderError
 from glider.feasibility import campaign_feasibility, steady_conditions
 from glider.identify import MAX_MARGIN, pitch_ratio
 from glider.loops import LoopSpec
 from glider.params import load_params
 from glider.scenario import load_scenario
-from glider.store import STORE_NAME, open_store
+from glider.store import STORE_NAME, describe, open_store
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENARIOS = ("spiral", "sawtooth", "arbitrary")
@@ -63,12 +65,31 @@ def campaign_spec(scenario: str, runs: int, identify: bool = False):
                                identify=base.identify if identify else None)
 
 
-def stored_sweep(spec, folder: Path, workers: int, client=None, batch_size: int | None = None):
-    """``spec`` run into ``folder``'s store (on ``workers`` threads, or ``client``), resumed where
-    one is there already (in its own batches)."""
+def campaign_store(scenario: str, runs: int):
+    """The campaign's own store for ``scenario`` (``results/robust/<scenario>``), checked to be the
+    campaign of ``docs/robust_campaign/<scenario>.toml`` as it is now, with at least ``runs`` cases;
+    and the index of its robust loop with the observer. Exits naming the folder otherwise."""
+    folder = ROOT / "results" / "robust" / scenario
+    command = (f"glider sweep --spec docs/robust_campaign/{scenario}.toml --out results/robust/{scenario} "
+               f"--scheduler local")
+    if not (folder / STORE_NAME).exists():
+        raise SystemExit(f"{folder}: no campaign store; run {command}")
+    data = open_store(folder)
+    spec = load_sweep_spec(ROOT / "docs" / "robust_campaign" / f"{scenario}.toml")
+    record = data.attrs["glider_campaign"]
+    if record["spec"] != describe(spec, load_params(), None)["spec"] or not record.get("complete"):
+        raise SystemExit(f"{folder}: not the finished campaign of docs/robust_campaign/{scenario}.toml; "
+                         f"run {command}")
+    if data.sizes["case"] < runs:
+        raise SystemExit(f"{folder}: {data.sizes['case']} cases stored, {runs} asked for")
+    return data, [str(v) for v in data["loop"].values].index("bc-robust+obs")
+
+
+def stored_sweep(spec, folder: Path, workers: int):
+    """``spec`` run into ``folder``'s store (on ``workers`` threads), resumed where one is there
+    already."""
     resume = (folder / STORE_NAME).exists()
-    run_sweep(spec, workers=workers, progress=False, client=client, store=folder, resume=resume,
-              batch_size=None if resume else batch_size)
+    run_sweep(spec, workers=workers, progress=False, store=folder, resume=resume)
     return open_store(folder)
 
 
@@ -106,22 +127,21 @@ def quantiles(values: np.ndarray) -> tuple[float, float]:
     return float(np.median(values)), float(np.percentile(values, 90))
 
 
-def scenario_rows(scenario: str, runs: int, stores: Path, client, workers: int) -> dict:
+def scenario_rows(scenario: str, runs: int, stores: Path, workers: int) -> dict:
+    fitted, loop = campaign_store(scenario, runs)       # first: a stale store stops before any sweep
     started = time.time()
     base = stored_sweep(campaign_spec(scenario, runs), stores / scenario / "base", workers)
-    fitted = stored_sweep(campaign_spec(scenario, runs, identify=True), stores / scenario / "identify",
-                          workers, client, batch_size=25)   # tasks of about a minute: both workers busy
     sweep_s = time.time() - started
     feasible = campaign_feasibility(base)
     truth = oracle(scenario, runs, workers)
     names = [str(n) for n in fitted["input"].values]
-    inputs = np.asarray(fitted["inputs"].values)
+    inputs = np.asarray(fitted["inputs"].values)[:runs]
     ratio, identified = inputs[:, names.index("pitch_ratio")], inputs[:, names.index("identified")]
     values = {VARIANTS[0]: {k: np.asarray(base[k].values)[:, 0] for k in KEYS},
-              VARIANTS[1]: {k: np.asarray(fitted[k].values)[:, 0] for k in KEYS},
+              VARIANTS[1]: {k: np.asarray(fitted[k].values)[:runs, loop] for k in KEYS},
               VARIANTS[2]: {k: truth[:, 1 + i] for i, k in enumerate(KEYS)}}
     diverged = {VARIANTS[0]: int(np.asarray(base["diverged"].values).sum()),
-                VARIANTS[1]: int(np.asarray(fitted["diverged"].values).sum())}
+                VARIANTS[1]: int(np.asarray(fitted["diverged"].values)[:runs, loop].sum())}
     theta = abs(glider.steady_state(load_params(),
                                     steady_conditions(load_scenario(scenario))[0]).theta)
     rows = []
@@ -135,7 +155,8 @@ def scenario_rows(scenario: str, runs: int, stores: Path, client, workers: int) 
                          "tv_m0": quantiles(v["tv_m0"][mask]),
                          "better_planar": None if name == VARIANTS[0] else int(
                              (v["rms_after_rho_e"][mask] < copy).sum())})
-    held, held_oracle = (identified == 1) & (ratio == 0.0), truth[:, 0] == 0.0   # beyond the margin
+    held = (identified == 1) & (ratio == 0.0)               # beyond the margin, or within the gate
+    held_oracle = truth[:, 0] == 0.0                         # beyond the margin
     error = np.abs(ratio - truth[:, 0])[feasible & (identified == 1) & np.isfinite(truth[:, 0])
                                         & ~held & ~held_oracle]
     return {"scenario": scenario, "rows": rows, "feasible": int(feasible.sum()), "runs": runs,
@@ -145,7 +166,7 @@ def scenario_rows(scenario: str, runs: int, stores: Path, client, workers: int) 
                      for subset, mask in (("feasible", feasible), ("infeasible", ~feasible))},
             "ratio_error": quantiles(error),
             "ratio_error_deg": [math.degrees(e * theta) for e in quantiles(error)],
-            "identified_sweep_s": sweep_s,
+            "copy_sweep_s": sweep_s,
             "cdf": {name: np.sort(values[name]["rms_after_rho_e"][feasible]).tolist() for name in VARIANTS},
             "cdf_depth": {name: np.sort(values[name]["rms_after_z_e"][feasible]).tolist()
                           for name in VARIANTS}}
@@ -166,9 +187,10 @@ def markdown(results: list[dict]) -> str:
                          f"{math.degrees(r['tv_delta'][0]):.2f} / {math.degrees(r['tv_delta'][1]):.2f} | "
                          f"{1e3 * r['tv_m0'][0]:.2f} / {1e3 * r['tv_m0'][1]:.2f} | {better} |")
     lines += ["", "| scenario | cases | fitted ratio's error against the oracle's, feasible, both "
-              "within the margin (median / p90) | not identified | no oracle (the plant's own trim not "
-              "physical: the copy's pitch) | trims beyond the margin, copy's pitch kept (identified, "
-              "oracle; feasible / infeasible runs) | diverged (copy's pitch, identified) |",
+              "ratios used (median / p90) | not identified | no oracle (the plant's own trim not "
+              "physical: the copy's pitch) | ratio held at 0, copy's pitch kept (identified: trims "
+              "beyond the margin or the ratio within the gate; oracle: beyond the margin; feasible / "
+              "infeasible runs) | diverged (copy's pitch, identified) |",
               "|---|---:|---|---|---|---|---|"]
     for res in results:
         e, d = res["ratio_error"], res["ratio_error_deg"]
@@ -228,11 +250,7 @@ def main() -> int:
     parser.add_argument("--out", type=Path, default=ROOT / "results" / "robust" / "identify")
     args = parser.parse_args()
     started = time.time()
-    client = connect("local", args.workers)
-    try:
-        results = [scenario_rows(s, args.runs, args.stores, client, args.workers) for s in args.scenarios]
-    finally:
-        close(client)
+    results = [scenario_rows(s, args.runs, args.stores, args.workers) for s in args.scenarios]
     text = markdown(results) + f"\n\n({time.time() - started:.0f} s)\n"
     print(text)
     args.out.parent.mkdir(parents=True, exist_ok=True)
