@@ -11,7 +11,7 @@
    variation per second, which the campaign's are compared with); and the robust law as the
    campaign flies it, with the pitch ratio of the nominal vehicle fitted to its own manoeuvre
    (the vehicle's actuators and sensor noise there, as in a sweep with ``[identify]``), over
-   ``--seeds`` manoeuvres with their own noise.
+   ``--seeds`` manoeuvres with their own noise, with the campaign's gate and without it.
 3. **The pump alone**: the nominal plant in still water with full state, but the vehicle's
    actuators (the copy at half their rates, as in the campaign) and the scenario's start offset:
    the exact law, the robust law, and the robust law without its band's lead, without its
@@ -34,15 +34,16 @@ from pathlib import Path
 import numpy as np
 
 import glider
+from benchmarks.robust_identify import campaign_store
 from glider._io import write_text
 from glider.batch import IDENTIFY_SEED, case_metrics, load_sweep_spec, run_sweep
 from glider.control import RobustGains
+from glider.feasibility import steady_conditions
 from glider.field import Actuators
-from glider.identify import identified_ratio
+from glider.identify import GATE, MAX_MARGIN, identified_ratio, pitch_ratio, ratio_spread
 from glider.loops import LoopSpec
 from glider.observer import SensorModel
 from glider.scenario import load_scenario
-from glider.store import STORE_NAME, open_store
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENARIOS = ("spiral", "sawtooth", "arbitrary")
@@ -99,18 +100,11 @@ def _spec(scenario: str, runs: int, gains: dict, **changes):
 IDENTIFIED = "with the identification manoeuvre (the campaign's [identify]; from its store)"
 
 
-def _campaign_row(scenario: str, runs: int) -> dict | None:
+def _campaign_row(scenario: str, runs: int) -> dict:
     """The robust law's row over the first ``runs`` cases of the campaign as committed (its store
-    under results/robust/<scenario>, written by ``glider sweep``; gitignored): the law with the
-    manoeuvre, beside the variants without it. None (and said so) where there is no such store."""
-    folder = ROOT / "results" / "robust" / scenario
-    if not (folder / STORE_NAME).exists():
-        print(f"(no campaign store in {folder}: run its glider sweep for the row with [identify])")
-        return None
-    data = open_store(folder)
-    loop = [str(v) for v in data["loop"].values].index("bc-robust+obs")
-    if data.sizes["case"] < runs:
-        raise SystemExit(f"{folder}: {data.sizes['case']} cases stored, the ablation needs {runs}")
+    under results/robust/<scenario>, written by ``glider sweep`` and checked to be the campaign of
+    the spec as it is now; gitignored): the law with the manoeuvre, beside the variants without it."""
+    data, loop = campaign_store(scenario, runs)
     m = {k: np.asarray(data[k].values)[:runs, loop]
          for k in ("rms_after_rho_e", "rms_after_z_e", "tv_delta", "tv_m0")}
     return {"scenario": scenario, "variant": IDENTIFIED, "runs": runs,
@@ -123,9 +117,7 @@ def ablation(runs: int) -> list[dict]:
     rows = []
     for scenario in SCENARIOS:
         rows += [_row(_spec(scenario, runs, gains), scenario, name) for name, gains in VARIANTS.items()]
-        identified = _campaign_row(scenario, runs)
-        if identified is not None:
-            rows.append(identified)
+        rows.append(_campaign_row(scenario, runs))
     return rows
 
 
@@ -177,23 +169,36 @@ def nominal_identified(seeds: int) -> list[dict]:
     """The nominal vehicle fitted to its own manoeuvre, ``seeds`` times (the sensors' noise seeded
     as a sweep's case ``k`` of seed 0 would be), and the robust law run with each fitted ratio on
     the nominal plant in still water (ideal actuators, full state and with the observer): the
-    nominal target as the campaign flies the law, the fit's noise included."""
+    nominal target as the campaign flies the law, the fit's noise included. Twice: with the
+    campaign's gate (its ``[identify] gate``; the ratio held at 0 within that many spreads) and
+    without it (every fitted ratio used); and the spreads :func:`glider.identify.ratio_spread`
+    gives each fit beside the spread of the ungated ratios over the seeds."""
     params = glider.load_params()
     rows = []
     for scenario in SCENARIOS:
         exact = case_metrics(None, glider.simulate(scenario, "bc-exact"))["rms_after_rho_e"]
         loaded = load_scenario(scenario)
-        prior = load_sweep_spec(ROOT / "docs" / "robust_campaign" / f"{scenario}.toml").identify
-        ratios = [identified_ratio(params, params, loaded, prior,
-                                   SensorModel.default(seed=k + IDENTIFY_SEED), Actuators.of(params))[0]
-                  for k in range(seeds)]
-        for label in ("bc-robust", "bc-robust+obs"):
-            runs = [case_metrics(None, glider.simulate(scenario, label, robust_gains={"pitch_ratio": r}))
-                    for r in ratios]
-            planar = np.array([m["rms_after_rho_e"] for m in runs])
-            rows.append({"scenario": scenario, "loop": label, "seeds": seeds, "ratios": ratios,
-                         "exact_full_state": exact, "planar": planar.tolist(),
-                         "tv_delta": [m["tv_delta"] for m in runs]})
+        conditions = steady_conditions(loaded)
+        spec = load_sweep_spec(ROOT / "docs" / "robust_campaign" / f"{scenario}.toml")
+        gate = GATE if spec.identify_gate is None else spec.identify_gate
+        gated, free, spreads = [], [], []
+        for k in range(seeds):
+            ratio, found = identified_ratio(params, params, loaded, spec.identify,
+                                            SensorModel.default(seed=k + IDENTIFY_SEED),
+                                            Actuators.of(params), gate=gate)
+            gated.append(ratio)
+            free.append(float(np.clip(pitch_ratio(found.params, params, conditions, MAX_MARGIN), -0.5, 0.5)))
+            spreads.append(ratio_spread(found, params, conditions, MAX_MARGIN))
+        for name, ratios in ((f"gate {gate:g}", gated), ("no gate", free)):
+            for label in ("bc-robust", "bc-robust+obs"):
+                runs = [case_metrics(None, glider.simulate(scenario, label, robust_gains={"pitch_ratio": r}))
+                        for r in ratios]
+                planar = np.array([m["rms_after_rho_e"] for m in runs])
+                rows.append({"scenario": scenario, "loop": label, "gate": name, "seeds": seeds,
+                             "ratios": ratios, "spreads": spreads,
+                             "spread_of_ratios": float(np.std(free, ddof=1)),
+                             "exact_full_state": exact, "planar": planar.tolist(),
+                             "tv_delta": [m["tv_delta"] for m in runs]})
     return rows
 
 
@@ -201,18 +206,25 @@ def _identified_lines(rows: list[dict]) -> list[str]:
     title = (f"## Nominal plant, still water, ideal actuators: the law with the nominal vehicle's own "
              f"fitted ratio ({rows[0]['seeds']} manoeuvres, each with its noise; median / p90 / max)")
     lines = ["", title, "",
-             "| scenario | loop | fitted pitch_ratio: median, p90 of its size | planar RMS t>150 s (m) | "
-             "against the exact law with full state | runs beyond 1.2x | delta command TV median (deg/s) |",
-             "|---|---|---|---:|---:|---:|---:|"]
+             "| scenario | loop | gate | fitted pitch_ratio: median, p90 of its size, held at 0 | "
+             "planar RMS t>150 s (m) | against the exact law with full state | runs beyond 1.2x | "
+             "delta command TV median (deg/s) |",
+             "|---|---|---|---|---:|---:|---:|---:|"]
     for r in rows:
         planar, ratio = np.array(r["planar"]), np.array(r["ratios"])
         q = (np.median(planar), np.percentile(planar, 90), planar.max())
-        lines.append(f"| {r['scenario']} | {r['loop']} | {np.median(ratio):+.4f}, "
-                     f"{np.percentile(np.abs(ratio), 90):.4f} | "
+        lines.append(f"| {r['scenario']} | {r['loop']} | {r['gate']} | {np.median(ratio):+.4f}, "
+                     f"{np.percentile(np.abs(ratio), 90):.4f}, {int((ratio == 0).sum())} | "
                      + " / ".join(f"{v:.4f}" for v in q) + " | "
                      + " / ".join(f"{v / r['exact_full_state']:.2f}x" for v in q) + " | "
                      f"{int((planar > 1.2 * r['exact_full_state']).sum())} of {r['seeds']} | "
                      f"{math.degrees(np.median(r['tv_delta'])):.2f} |")
+    lines += ["", "The fitted ratio's spread from the sensors' noise (glider.identify.ratio_spread, "
+              "median over the manoeuvres) against the standard deviation of the ungated ratios "
+              "over them:", "", "| scenario | ratio_spread (median) | spread of the fitted ratios |",
+              "|---|---:|---:|"]
+    for r in rows[::4]:
+        lines.append(f"| {r['scenario']} | {np.median(r['spreads']):.4f} | {r['spread_of_ratios']:.4f} |")
     return lines
 
 
