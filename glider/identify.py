@@ -427,11 +427,13 @@ def _glides(fitted: Params, params: Params, conditions: list[np.ndarray],
     return glides
 
 
+def _glide_ratios(fitted: Params, glides: list[tuple[float, Trim]]) -> list[float]:
+    return [steady_state(fitted, trim.inputs, allow_outside=True).theta / theta - 1.0
+            for theta, trim in glides]
+
+
 def _ratio(fitted: Params, glides: list[tuple[float, Trim]] | None) -> float:
-    if not glides:
-        return 0.0
-    return float(np.median([steady_state(fitted, trim.inputs, allow_outside=True).theta / theta - 1.0
-                            for theta, trim in glides]))
+    return float(np.median(_glide_ratios(fitted, glides))) if glides else 0.0
 
 
 def _motion_and_pitch(params: Params, u: np.ndarray) -> np.ndarray:
@@ -442,28 +444,28 @@ def _motion_and_pitch(params: Params, u: np.ndarray) -> np.ndarray:
 def _spread(found: Identified, params: Params, glides: list[tuple[float, Trim]]) -> float:
     """The linearised standard deviation of :func:`_ratio` under ``found.noise_covariance``: each
     glide's trim pitch differentiated through its trim equations (implicit function: the trim's
-    motion held while the factors move), central differences of the steady state."""
+    motion held while the factors move), central differences of the steady state; inf where a
+    neighbouring vehicle or input has no steady state, or the trim's inputs do not determine its
+    motion."""
     if not glides:
         return 0.0
     x = found.log_factors
     step_x, step_u = 1e-4, 1e-4 * (params.limits.upper - params.limits.lower) / 2
-    ratios = [steady_state(found.params, trim.inputs, allow_outside=True).theta / theta - 1.0
-              for theta, trim in glides]
-    order = np.argsort(ratios, kind="stable")
+    order = np.argsort(_glide_ratios(found.params, glides), kind="stable")
     gradients = []
     for i in sorted({int(order[(len(order) - 1) // 2]), int(order[len(order) // 2])}):
         theta, u = glides[i][0], glides[i][1].inputs     # the median's one or two glides
-        by_x = np.column_stack([
-            (_motion_and_pitch(_fitted_params(params, x + step_x * e), u)
-             - _motion_and_pitch(_fitted_params(params, x - step_x * e), u)) / (2 * step_x)
-            for e in np.eye(len(x))])
-        by_u = np.column_stack([
-            (_motion_and_pitch(found.params, u + h * e)
-             - _motion_and_pitch(found.params, u - h * e)) / (2 * h)
-            for h, e in zip(step_u, np.eye(3), strict=True)])
         try:
+            by_x = np.column_stack([
+                (_motion_and_pitch(_fitted_params(params, x + step_x * e), u)
+                 - _motion_and_pitch(_fitted_params(params, x - step_x * e), u)) / (2 * step_x)
+                for e in np.eye(len(x))])
+            by_u = np.column_stack([
+                (_motion_and_pitch(found.params, u + h * e)
+                 - _motion_and_pitch(found.params, u - h * e)) / (2 * h)
+                for h, e in zip(step_u, np.eye(3), strict=True)])
             inputs_by_x = -np.linalg.solve(by_u[:3], by_x[:3])
-        except np.linalg.LinAlgError:
+        except (GliderError, np.linalg.LinAlgError):
             return math.inf
         gradients.append((by_x[3] + by_u[3] @ inputs_by_x) / theta)
     gradient = np.mean(gradients, axis=0)
@@ -476,8 +478,9 @@ def ratio_spread(found: Identified, params: Params, conditions: list[np.ndarray]
     """The standard deviation of :func:`pitch_ratio` for ``found``'s vehicle that the sensors'
     noise alone gives (linearised: :attr:`Identified.noise_covariance` carried through the
     median glide's trim pitch, whose trim equations are differentiated by central differences);
-    0 where the ratio is 0 for want of glides or by ``max_margin``; inf where a trim's inputs do
-    not determine its motion (a singular trim).
+    0 where the ratio is 0 for want of glides or by ``max_margin``; inf where the derivative is
+    not defined (a neighbouring vehicle with no steady state at the trim, or a singular trim):
+    :func:`identified_ratio` then keeps the copy's pitch.
 
     Parameters
     ----------
