@@ -214,6 +214,9 @@ def figure(results: list[dict], path: Path) -> None:
 
     fig, axes = plt.subplots(2, len(results), figsize=(4.6 * len(results), 7.2), squeeze=False)
     styles = {VARIANTS[0]: ("tab:gray", "-"), VARIANTS[1]: ("tab:blue", "-"), VARIANTS[2]: ("k", ":")}
+    labels = {VARIANTS[0]: "copy's pitch (no manoeuvre)",
+              VARIANTS[1]: "identified (the campaign: its margin and gate)",
+              VARIANTS[2]: "oracle (the plant's own trim ratio)"}
     for col, res in enumerate(results):
         for row, (key, scale, unit, target) in enumerate((("cdf", 1.0, "m", (0.15, 0.4)),
                                                          ("cdf_depth", 100.0, "cm", (2.0, 20.0)))):
@@ -221,7 +224,7 @@ def figure(results: list[dict], path: Path) -> None:
             for name in VARIANTS:
                 v = np.asarray(res[key][name]) * scale
                 color, line = styles[name]
-                ax.plot(v, np.arange(1, v.size + 1) / v.size, line, color=color, label=name)
+                ax.plot(v, np.arange(1, v.size + 1) / v.size, line, color=color, label=labels[name])
             for t, q in zip(target, (0.5, 0.9), strict=True):
                 ax.plot([t], [q], "v", color="tab:red", ms=7,
                         label="targets (median, p90): pass left of them" if t == target[0] else None)
@@ -231,7 +234,7 @@ def figure(results: list[dict], path: Path) -> None:
             ax.set_ylabel("fraction of feasible runs")
             ax.set_title(f"{res['scenario']}: {what} ({res['feasible']} feasible of {res['runs']})")
             ax.grid(True, which="both", alpha=0.3)
-            if row == 0 and col == 0:
+            if row == 0 and col == min(1, len(results) - 1):   # the sawtooth's empty corner
                 ax.legend(loc="lower right", fontsize=8)
     fig.suptitle("Robust law's pitch reference: the copy's, the identified vehicle's, "
                  "the true plant's (oracle)", fontsize=10 if len(results) == 1 else 12)
