@@ -406,13 +406,13 @@ def pitch_ratio(fitted: Params, params: Params, conditions: list[np.ndarray],
     """
     if max_margin is not None:
         _check_margin(max_margin)
-    return _ratio(fitted, _glides(fitted, params, conditions, max_margin))
+    return _ratio(_glides(fitted, params, conditions, max_margin))
 
 
 def _glides(fitted: Params, params: Params, conditions: list[np.ndarray],
-            max_margin: float | None) -> list[tuple[float, Trim]] | None:
-    """The copy's pitch and the fitted vehicle's trim per condition that is not level; None where
-    a trim fails ``max_margin`` (:func:`pitch_ratio`)."""
+            max_margin: float | None) -> list[tuple[float, Trim, float]] | None:
+    """Per condition that is not level: the copy's pitch, the fitted vehicle's trim and its pitch
+    ratio; None where a trim fails ``max_margin`` (:func:`pitch_ratio`)."""
     glides = []
     for u in conditions:
         theta = steady_state(params, u).theta
@@ -423,17 +423,13 @@ def _glides(fitted: Params, params: Params, conditions: list[np.ndarray],
         if max_margin is not None and (not trim.feasible or trim.margin > max_margin):
             return None
         if not level:
-            glides.append((theta, trim))
+            glides.append((theta, trim,
+                           steady_state(fitted, trim.inputs, allow_outside=True).theta / theta - 1.0))
     return glides
 
 
-def _glide_ratios(fitted: Params, glides: list[tuple[float, Trim]]) -> list[float]:
-    return [steady_state(fitted, trim.inputs, allow_outside=True).theta / theta - 1.0
-            for theta, trim in glides]
-
-
-def _ratio(fitted: Params, glides: list[tuple[float, Trim]] | None) -> float:
-    return float(np.median(_glide_ratios(fitted, glides))) if glides else 0.0
+def _ratio(glides: list[tuple[float, Trim, float]] | None) -> float:
+    return float(np.median([ratio for _, _, ratio in glides])) if glides else 0.0
 
 
 def _motion_and_pitch(params: Params, u: np.ndarray) -> np.ndarray:
@@ -441,7 +437,7 @@ def _motion_and_pitch(params: Params, u: np.ndarray) -> np.ndarray:
     return np.array([s.speed * math.cos(s.glide_angle), s.descent_rate, s.turn_rate, s.theta])
 
 
-def _spread(found: Identified, params: Params, glides: list[tuple[float, Trim]]) -> float:
+def _spread(found: Identified, params: Params, glides: list[tuple[float, Trim, float]]) -> float:
     """The linearised standard deviation of :func:`_ratio` under ``found.noise_covariance``: each
     glide's trim pitch differentiated through its trim equations (implicit function: the trim's
     motion held while the factors move), central differences of the steady state; inf where a
@@ -451,7 +447,7 @@ def _spread(found: Identified, params: Params, glides: list[tuple[float, Trim]])
         return 0.0
     x = found.log_factors
     step_x, step_u = 1e-4, 1e-4 * (params.limits.upper - params.limits.lower) / 2
-    order = np.argsort(_glide_ratios(found.params, glides), kind="stable")
+    order = np.argsort([ratio for _, _, ratio in glides], kind="stable")
     gradients = []
     for i in sorted({int(order[(len(order) - 1) // 2]), int(order[len(order) // 2])}):
         theta, u = glides[i][0], glides[i][1].inputs     # the median's one or two glides
@@ -554,7 +550,7 @@ def identified_ratio(plant: Params, params: Params, scenario: Scenario, prior: f
         raise IdentificationError(f"the identification fit's weighted RMS residual is {found.rms:.2f}, "
                                   f"above {MAX_RMS:g} (1: the sensors' noise): its vehicle is not used")
     glides = _glides(found.params, params, steady_conditions(scenario), max_margin)
-    ratio = _ratio(found.params, glides)
+    ratio = _ratio(glides)
     if gate and ratio and abs(ratio) <= gate * _spread(found, params, glides):
         ratio = 0.0
     return float(np.clip(ratio, -0.5, 0.5)), found
