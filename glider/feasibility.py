@@ -51,7 +51,8 @@ class Trim:
     inputs : ndarray (3,)
         The plant's closest trim, within its limits.
     achieved : ndarray (3,)
-        Its horizontal speed, sink rate and turn rate.
+        Its horizontal speed, sink rate and turn rate; nan where the solver ended on inputs that
+        have no steady state (the trim is then not feasible).
     feasible : bool
         Whether each matches within :data:`TOLERANCE`.
     margin : float
@@ -65,6 +66,11 @@ class Trim:
     achieved: np.ndarray
     feasible: bool
     margin: float
+
+
+NO_STEADY_STATE = 1e3
+"""The scaled residual :func:`closest_trim` gives inputs that have no steady state: a thousand
+tolerances from the target, so the solver moves away from them."""
 
 
 def steady_conditions(scenario: Scenario) -> list[np.ndarray]:
@@ -232,13 +238,15 @@ def closest_trim(plant: Params, params: Params, u_ref: np.ndarray,
         try:
             return (motion(plant, z * scale) - target) / tol
         except (GliderError, ValueError, FloatingPointError):
-            return np.full(3, 1e3)
+            return np.full(3, NO_STEADY_STATE)
 
     start = np.clip(u_ref, lower, upper) / scale
     best = least_squares(residual, start, bounds=(lower / scale, upper / scale), x_scale=1.0,
                          diff_step=1e-4, max_nfev=80)
     inputs = best.x * scale
-    achieved = best.fun * tol + target
+    # the stand-in residual is a miss, not a motion: there is no steady state at the inputs
+    lost = bool(np.all(best.fun == NO_STEADY_STATE))
+    achieved = np.full(3, np.nan) if lost else best.fun * tol + target
     centre = (upper + lower) / 2
     return Trim(np.array(u_ref, dtype=float), target, inputs, achieved,
                 bool(np.all(np.abs(best.fun) <= 1.0)), float(np.max(np.abs(inputs - centre) / scale)))

@@ -366,3 +366,15 @@ def test_a_climb_is_stepped_as_the_mirror_of_a_dive(params):
     climb = fly(params, -SPIRAL, sensors=SensorModel.default(seed=1), actuators=Actuators.of(params))
     assert climb.guarded_at is None
     np.testing.assert_allclose(climb.u[-1], -np.array([0.0625, 0.007, 0.5 - 0.25 * upper[2]]), atol=1e-12)
+
+
+def test_a_trim_the_solver_cannot_reach_reports_no_motion(params):
+    """Started on inputs that have no steady state (a climb with the movable mass centred: the only
+    equilibrium is at 47 deg angle of attack), the trim solver finds no direction to move: the trim
+    is not feasible and what it achieved is nan, not the solver's stand-in residual as a motion."""
+    from glider.feasibility import closest_trim
+
+    trim = closest_trim(params, params, np.array([-0.05, 0.0, 0.0]), target=np.array([0.2, -0.1, 0.0]))
+    assert not trim.feasible and np.all(np.isnan(trim.achieved))
+    reached = closest_trim(params, params, SPIRAL)
+    assert reached.feasible and np.all(np.isfinite(reached.achieved))
