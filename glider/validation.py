@@ -19,12 +19,14 @@ difference, verdict.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import least_squares
 
-from .errors import ParameterError
+from .errors import GliderError, ParameterError
 from .model import SteadyState, steady_state
 from .params import Params
 
@@ -133,17 +135,32 @@ def validate(params: Params) -> list[Check]:
         for key in ("case", "inputs", "values"):
             if key not in row:
                 raise ParameterError(params.source, f"published.{key}", "missing")
-        checks += _checks(params, row, "inputs as printed", row["inputs"], row["values"])
+        with _reading(params, row, "inputs"):
+            checks += _checks(params, row, "inputs as printed", row["inputs"], row["values"])
         if "exact" in row:
             exact_values = {"speed": row["values"]["speed"], **row.get("exact_values", {})}
-            checks += _checks(params, row, "the source's exact equilibrium", row["exact"],
-                              exact_values)
+            with _reading(params, row, "exact"):
+                checks += _checks(params, row, "the source's exact equilibrium", row["exact"],
+                                  exact_values)
         if "inverse" in row:
-            solved = _solve(params, row)
-            names = ", ".join(row["inverse"]["match"])
-            checks += _checks(params, row, f"inputs solved to match {names}", solved,
-                              row["values"])
+            with _reading(params, row, "inverse"):
+                solved = _solve(params, row)
+                names = ", ".join(row["inverse"]["match"])
+                checks += _checks(params, row, f"inputs solved to match {names}", solved,
+                                  row["values"])
     return checks
+
+
+@contextmanager
+def _reading(params: Params, row: dict, key: str) -> Iterator[None]:
+    """A row's reading whose inputs have no steady state (or are not inputs) is an error of the
+    vehicle file, named by the row's case and the reading's key."""
+    try:
+        yield
+    except ParameterError:
+        raise
+    except GliderError as e:
+        raise ParameterError(params.source, f"published.{row['case']}.{key}", str(e)) from e
 
 
 def _fmt(value: float) -> str:

@@ -4,6 +4,8 @@ published steady states, the laws on other vehicles."""
 from __future__ import annotations
 
 import math
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -274,6 +276,28 @@ def test_vehicle_file_errors(tmp_path):
         path.write_text(text.replace(old, new))
         with pytest.raises(glider.ParameterError, match=match):
             glider.load_params(path)
+
+
+def test_a_published_row_without_a_steady_state_names_its_row(tmp_path):
+    """A published row whose inputs (printed, exact or solved for) have no physical steady state,
+    or are neutral, is an error of the file naming the row's case and the reading's key; the
+    command line answers in one line."""
+    text = Path(glider.load_params("rogue").source).read_text()
+    printed, exact = "inputs = { m0 = 0.36, rp1 = 0.0041 }", "exact = { m0 = 0.354, rp1 = 0.0041 }"
+    for old, new, match in [
+        (printed, "inputs = { m0 = 0.36, rp1 = -0.06 }", r"inputs\] .*not physical"),
+        (printed, "inputs = { m0 = 0.0, rp1 = 0.0041 }", r"\[published.glide -30 deg.inputs\] .*m0 must be"),
+        (exact, "exact = { m0 = 0.354, rp1 = -0.06 }", r"\[published.glide -30 deg.exact\] .*not physical"),
+    ]:
+        assert old in text
+        path = tmp_path / "v.toml"
+        path.write_text(text.replace(old, new))
+        with pytest.raises(glider.ParameterError, match=match):
+            validate(glider.load_params(path))
+    proc = subprocess.run([sys.executable, "-m", "glider", "vehicles", "--params", str(path), "--out",
+                           str(tmp_path / "out"), "--no-progress"], capture_output=True, text=True)
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
+    assert proc.stderr.count("\n") == 1 and "published.glide -30 deg.exact" in proc.stderr
 
 
 def test_coefficient_form_gives_the_same_vehicle(tmp_path, rng):
