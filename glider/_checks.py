@@ -85,3 +85,22 @@ def beside(where: str, value: str) -> str:
         return value
     near = os.path.abspath(os.path.join(os.path.dirname(where), value))
     return near if os.path.isfile(near) else value
+
+
+def positive_seconds(value: object, name: str) -> float:
+    """``value`` as a positive, finite number of seconds, or :class:`ArgumentError` naming it.
+
+    Parameters
+    ----------
+    value : object
+        What was given.
+    name : str
+        The argument's name.
+    """
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer,
+                                                                     np.floating)):
+        raise ArgumentError(f"{name} must be a positive, finite number of seconds, got {value!r}")
+    value = float(value)
+    if not (math.isfinite(value) and value > 0):
+        raise ArgumentError(f"{name} must be a positive, finite number of seconds, got {value!r}")
+    return value

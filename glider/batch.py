@@ -49,7 +49,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._checks import beside, check_path, number_problem
+from ._checks import beside, check_path, number_problem, positive_seconds
 from ._data import read_toml
 from ._manifest import manifest, vector
 from .control import RobustGains, resolve_robust_gains
@@ -65,7 +65,6 @@ from .prepare import (
     MAX_PERIODS,
     RunOptions,
     memory_limit,
-    positive_seconds,
     prepare,
     warn_if_made_for_another,
 )

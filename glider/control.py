@@ -16,7 +16,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from ._checks import as_vector
+from ._checks import as_vector, positive_seconds
 from ._data import packaged_toml
 from ._manifest import NamedVector, vector
 from ._native import function
@@ -327,6 +327,58 @@ class RobustGains(NamedVector):
         return self
 
 
+APPLIED_SLACK = 0.01
+"""How far beyond a limit (a fraction of the input's range) an applied input the robust law is
+told of (:meth:`BacksteppingController.applied`) may read: the actuators' sensors."""
+
+MAX_ROBUST_DT = 0.2
+"""The robust law's longest control period (s). Its measurement filter predicts the state one RK4
+step of the nominal model ahead per period, and the stand-in's fastest mode is about 14 1/s at
+full buoyancy and movable mass: RK4 is stable to 2.8 / 14 = 0.2 s. At a period of 1 s the
+prediction leaves the finite numbers within a few periods (missions have the same bound)."""
+
+
+def robust_period(dt: object, gains: RobustGains, name: str = "dt") -> float:
+    """``dt`` as the robust law's control period, or :class:`ArgumentError` naming ``name``: a
+    positive number of seconds, at most :data:`MAX_ROBUST_DT`, and short enough that the
+    disturbance estimator's Euler step is stable (``w_d dt < 2``).
+
+    Parameters
+    ----------
+    dt : object
+        What was given.
+    gains : RobustGains
+        The law's settings (``w_d``).
+    name : str
+        The argument's name in the message.
+    """
+    dt = positive_seconds(dt, name)
+    problem = robust_period_problem(dt, gains)
+    if problem:
+        raise ArgumentError(f"{name} {problem}")
+    return dt
+
+
+def robust_period_problem(dt: float, gains: RobustGains) -> str | None:
+    """Why the positive period ``dt`` (s) is too long for the robust law with ``gains``, or None.
+
+    Parameters
+    ----------
+    dt : float
+        The control period (s).
+    gains : RobustGains
+        The law's settings (``w_d``).
+    """
+    if dt > MAX_ROBUST_DT:
+        return (f"= {dt:g} s is longer than the robust law's longest control period, {MAX_ROBUST_DT:g} s "
+                "(its filter predicts one RK4 step of the vehicle per period; the stand-in's fastest "
+                "mode is about 14 1/s)")
+    if gains.w_d * dt >= 2:
+        return (f"= {dt:g} s is too long for the robust law's disturbance estimator: w_d dt = "
+                f"{gains.w_d * dt:g} must be below 2 (its Euler step; w_d = {gains.w_d:g} 1/s)")
+    return None
+
+
 def _resolve(cls, gains, argument: str, what: str):
     """``cls`` from ``None`` (its defaults), a full set, or a mapping of overrides, validated."""
     if gains is None:
@@ -453,8 +505,9 @@ class BacksteppingController:
         reference : ReferencePoint
             Reference pose [x_d, y_d, z_d (m), theta_d (rad)] and its two time derivatives.
         dt : float, optional
-            Control period (s); the robust law needs it (its filter and estimator), the others
-            are static.
+            Control period (s); the robust law needs it (its filter and estimator; at most
+            :data:`MAX_ROBUST_DT`, :func:`robust_period`), the others are static (checked if
+            given).
 
         Returns
         -------
@@ -463,6 +516,8 @@ class BacksteppingController:
         if not isinstance(reference, ReferencePoint):
             raise ArgumentTypeError("reference must be a glider.ReferencePoint, got "
                                     f"{type(reference).__name__}")
+        if dt is not None and self.law != "robust":
+            positive_seconds(dt, "dt")           # unused by the static laws, but not nonsense
         inputs = dict(x=as_vector(x, 12, "x"), pd=as_vector(reference.pose, 4, "p_d"),
                       dpd=as_vector(reference.pose_dot, 4, "dp_d"),
                       ddpd=as_vector(reference.pose_ddot, 4, "ddp_d"))
@@ -472,8 +527,9 @@ class BacksteppingController:
             out = self.function.evaluate(u_now=self.actuator, **inputs)
             self.actuator = out["u"]
         elif self.law == "robust":
-            if dt is None or not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
-                raise ArgumentError(f"the robust law needs the control period dt > 0, got {dt!r}")
+            if dt is None:
+                raise ArgumentError("dt: the robust law needs the control period (s)")
+            dt = robust_period(dt, self.robust_gains)
             if not hasattr(self, "memory"):
                 self.reset()
             if self._pending is not None:       # the last command was applied as given
@@ -497,14 +553,22 @@ class BacksteppingController:
         Parameters
         ----------
         u : array_like (3,)
-            The applied input [m0 (kg), rp1 (m), delta (rad)].
+            The applied input [m0 (kg), rp1 (m), delta (rad)], finite and within the vehicle's
+            limits (a slack of :data:`APPLIED_SLACK` of each range, for the actuators' readings).
         """
         if self.law != "robust" or self._pending is None:
             return
+        u = as_vector(u, 3, "u")
+        lower, upper = self.params.limits.lower, self.params.limits.upper
+        slack = APPLIED_SLACK * (upper - lower)
+        for name, value, lo, hi, s in zip(self.params.input_names, u, lower, upper, slack, strict=True):
+            if not lo - s <= value <= hi + s:
+                raise ArgumentError(f"u: the applied {name} = {value:g} is outside the vehicle's limits "
+                                    f"[{lo:g}, {hi:g}]")
         seen, zeta, table, _, dt, u_ref = self._pending
         self._pending = None
         self.memory = self._update.evaluate(robust_state=self.memory, x_seen=seen, zeta=zeta,
-                                            F=table, u=as_vector(u, 3, "u"), u_ref=u_ref,
+                                            F=table, u=u, u_ref=u_ref,
                                             dt=dt)["robust_state_next"]
 
     def gains_dict(self) -> dict[str, float]:

@@ -38,7 +38,7 @@ from . import engines
 from ._data import packaged_toml, read_toml
 from ._manifest import PACKAGE_DIR, REBUILD, manifest, vector
 from ._native import function
-from .control import BacksteppingGains, RobustGains, resolve_gains, resolve_robust_gains
+from .control import BacksteppingGains, RobustGains, resolve_gains, resolve_robust_gains, robust_period
 from .errors import ArgumentError, GliderError, ParameterError, StaleLibraryError, SteadyStateError
 from .observer import ObserverGains
 from .outputs import OutputDir
@@ -713,6 +713,8 @@ def export_c(out: str | Path, vehicle: str | Path | Params | None = None, law: s
     if robust_gains is not None and update_function is None:
         raise ArgumentError(f"robust_gains: the {law} law has no such settings (only the robust law)")
     robust = resolve_robust_gains(robust_gains) if update_function else None
+    if robust is not None:
+        robust_period(dt, robust)
     single = bool(float32)
     precision = "f32" if single else "f64"
     q = _rounder(single)

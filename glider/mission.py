@@ -31,9 +31,9 @@ from ._checks import beside, check_path, number_problem, safe_name
 from ._data import packaged_path, packaged_toml, read_toml
 from ._manifest import layout_sizes, loop_variant, vector
 from ._native import function
-from .control import resolve_gains, resolve_robust_gains
+from .control import resolve_gains, resolve_robust_gains, robust_period_problem
 from .engines import _split, rollout
-from .errors import ArgumentError, DataFileError, GliderError, MissionError
+from .errors import ArgumentError, DataFileError, GainError, GliderError, MissionError
 from .field import Current, resolve_actuators
 from .observer import ObserverGains, SensorModel
 from .params import Params, load_params
@@ -501,7 +501,8 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
     run = r.table(data, "run")
     dt = r.number(run, "dt", "run.dt", default=0.05, positive=True)
     if dt > 0.2:
-        r.fail("run.dt", f"must be at most 0.2 s (the plant's fastest mode is about 7 1/s), got {dt}")
+        r.fail("run.dt", f"must be at most 0.2 s (the plant's fastest mode is about 14 1/s at full "
+               f"buoyancy and movable mass: one RK4 step is stable to 0.2 s), got {dt}")
     if dt < 1e-3:
         r.fail("run.dt", f"must be at least 0.001 s (a two-hour mission at 1 kHz takes minutes), got {dt}")
     law = run.get("law", "robust")
@@ -536,6 +537,13 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
         if key not in vector("robust_gains"):
             r.fail(f"run.robust.{key}", f"unknown setting (allowed: {list(vector('robust_gains'))})")
     robust = {key: r.number(robust, key, f"run.robust.{key}", non_negative=True) for key in robust}
+    if law == "robust":
+        try:
+            problem = robust_period_problem(dt, resolve_robust_gains(robust or None))
+        except GainError as exc:
+            r.fail("run.robust", str(exc))
+        if problem:
+            r.fail("run.dt", problem.removeprefix("= "))
 
     guidance = _defaults("guidance")
     table = r.table(data, "guidance")

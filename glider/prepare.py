@@ -16,10 +16,17 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from ._checks import as_vector
+from ._checks import as_vector, positive_seconds
 from ._manifest import configuration, layout_sizes, loop_variant, vector
 from ._native import function
-from .control import BacksteppingGains, Controller, RobustGains, resolve_gains, resolve_robust_gains
+from .control import (
+    BacksteppingGains,
+    Controller,
+    RobustGains,
+    resolve_gains,
+    resolve_robust_gains,
+    robust_period,
+)
 from .errors import ArgumentError, ArgumentTypeError, GliderWarning, ScenarioError, SteadyStateError
 from .field import Actuators, Current, SensorTiming, resolve_actuators, resolve_current
 from .loops import LoopSpec, feedback_suffix, variant_on
@@ -87,25 +94,6 @@ def run_memory(steps: int, every: int, config: str = "paper") -> int:
     per_step = 8 * (1 + 3 + 9)          # t, the copy's input, the noise
     n_out = sum(size for _, size in layout_sizes(configuration(config)["record"]))
     return steps * per_step + -(-steps // every) * 8 * n_out
-
-
-def positive_seconds(value: object, name: str) -> float:
-    """``value`` as a positive, finite number of seconds, or :class:`ArgumentError` naming it.
-
-    Parameters
-    ----------
-    value : object
-        What was given.
-    name : str
-        The argument's name.
-    """
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer,
-                                                                     np.floating)):
-        raise ArgumentError(f"{name} must be a positive, finite number of seconds, got {value!r}")
-    value = float(value)
-    if not (math.isfinite(value) and value > 0):
-        raise ArgumentError(f"{name} must be a positive, finite number of seconds, got {value!r}")
-    return value
 
 
 def _optional(value, cls, name: str, what: str):
@@ -509,6 +497,8 @@ def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions
                             f"{params.configuration} one")
     gains = resolve_gains(o.gains)
     robust_gains = resolve_robust_gains(o.robust_gains)
+    if loop is not None and loop.law == "robust":
+        robust_period(dt, robust_gains)
     pid_gains = o.pid_gains
     if loop is not None and loop.controller == "pid" and pid_gains is None:
         pid_gains = PIDGains.load(loop.pid_gains)

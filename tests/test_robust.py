@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from pathlib import Path
 
 import casadi as ca
 import numpy as np
@@ -15,6 +16,7 @@ from glider import RobustGains
 from glider._manifest import vector
 from glider._native import function
 from glider.control import ReferencePoint
+from glider.errors import MissionError
 from glider.field import Actuators
 from glider.metrics import error_components
 from glider.observer import SensorModel
@@ -704,3 +706,52 @@ def test_saturation_aware_priority_re_solves_the_other_input(params):
     assert not on["flags"][:3].any()
     np.testing.assert_array_equal(on["u"], off["u"])
     np.testing.assert_array_equal(step(near, 2.0, m0_band=0.0)["u"], off["u"])
+
+
+def test_the_robust_law_refuses_a_period_it_cannot_predict_over(params, tmp_path):
+    """The robust law's period is at most MAX_ROBUST_DT (its filter's one RK4 step of the vehicle;
+    at 1 s the state it sees left the finite numbers within a few periods, while its commands,
+    clipped, looked sane) and short enough for the estimator's Euler step (w_d dt < 2): a longer one
+    is an ArgumentError naming dt from the controller, simulate, the export and a mission file; the
+    static laws check a dt given to them; an applied input outside the limits is refused."""
+    from glider.control import MAX_ROBUST_DT
+    from glider.export import export_c
+    from glider.mission import load_mission
+
+    s = glider.steady_state(params, [0.05, 0.005, 0.0])
+    xd = glider.Model(params).rhs(s.x, s.u)
+    ref = ReferencePoint.of(np.r_[s.x[:3], s.x[4]], np.r_[xd[:3], xd[4]], np.zeros(4), u=s.u)
+    x = s.x.copy()
+    x[0] += 2.0
+    x[2] += 0.5
+    ok = glider.BacksteppingController(params, law="robust")
+    for _ in range(50):
+        assert np.all(np.abs(ok.step(x, ref, MAX_ROBUST_DT).seen) < 10)
+    for dt, match in ((1.0, "dt = 1 s is longer than the robust law's longest control period"),
+                      (True, "dt must be a positive"), ("x", "dt must be a positive"),
+                      (None, "dt: the robust law needs the control period")):
+        with pytest.raises(glider.ArgumentError, match=match):
+            glider.BacksteppingController(params, law="robust").step(x, ref, dt)
+    fast = glider.BacksteppingController(params, law="robust", robust_gains={"w_d": 25.0})
+    with pytest.raises(glider.ArgumentError, match=r"w_d dt = 2.5 must be below 2"):
+        fast.step(x, ref, 0.1)
+    assert np.all(np.isfinite(fast.step(x, ref, 0.05).u))
+    for bad in (math.nan, -1.0, "x"):
+        with pytest.raises(glider.ArgumentError, match="dt must be a positive"):
+            glider.BacksteppingController(params, law="exact").step(x, ref, bad)
+    with pytest.raises(glider.ArgumentError, match="dt = 0.25 s is longer"):
+        glider.simulate("spiral", "bc-robust", params=params, dt=0.25, duration=10.0)
+    assert glider.simulate("spiral", "bc-exact", params=params, dt=0.25, duration=10.0).status == "ok"
+    with pytest.raises(glider.ArgumentError, match="dt = 0.5 s is longer"):
+        export_c(tmp_path / "x", law="robust", dt=0.5)
+    text = (Path(glider.__file__).parent / "data" / "missions" / "lake-survey.toml").read_text()
+    assert "dt = 0.05 " in text
+    path = tmp_path / "m.toml"
+    text = text.replace("dt = 0.05 ", "dt = 0.125 ").replace("[run]\n", "[run.robust]\nw_d = 20.0\n\n[run]\n")
+    path.write_text(text)
+    with pytest.raises(MissionError, match=r"\[run.dt\] 0.125 s is too long .* w_d dt = 2.5"):
+        load_mission(path)
+    ok.step(x, ref, 0.02)
+    for u in ([1e10, 0.0, 0.0], [0.05, 1.0, 0.0], [0.0, 0.0, math.nan]):
+        with pytest.raises(glider.ArgumentError, match="u"):
+            ok.applied(u)
