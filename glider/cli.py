@@ -15,9 +15,9 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 import signal
 import sys
+import tempfile
 import traceback
 import warnings
 from collections import namedtuple
@@ -376,8 +376,12 @@ def _cmd_tune(args: argparse.Namespace) -> int:
     above = next(p for p in target.parents if p.exists())  # ends at "." or "/", which exist
     if not above.is_dir():
         raise ArgumentError(f"--write {target} cannot be written: {above} is not a folder")
-    if not os.access(above, os.W_OK):
-        raise ArgumentError(f"--write {target} cannot be written: no permission")
+    try:                                   # a trial file: os.access says yes to root anywhere
+        with tempfile.TemporaryFile(dir=above):
+            pass
+    except OSError as exc:
+        raise ArgumentError(f"--write {target} cannot be written: {exc.strerror or exc} in "
+                            f"{above}") from None
     gains, report = tune_pid(args.scenario, params=load_params(args.params),
                              max_evaluations=args.evaluations, progress=not args.no_progress)
     from .pid import CHANNELS
@@ -490,7 +494,9 @@ def _cmd_report(args: argparse.Namespace) -> int:
     data = open_store(args.store, partial=args.partial)
     folder = Path(args.store)
     folder = folder.parent if folder.name.endswith(".zarr") else folder
-    target = Path(args.out) if args.out else folder / "report"
+    target = folder / "report" if args.out is None else Path(args.out)
+    if args.out is not None and not args.out.strip():
+        raise ArgumentError(f"--out must name a folder, got {args.out!r}")
     store = (folder / STORE_NAME).resolve()
     if target.resolve() == store or store in target.resolve().parents:
         raise ArgumentError(f"--out {target} is inside the campaign store {folder / STORE_NAME}: "

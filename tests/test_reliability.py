@@ -770,6 +770,8 @@ def _spiral(tmp_path, old: str, new: str) -> Path:
     (["tune-pid", "--write", "{tmp}", "--evaluations", "1"], {}, "is a folder: give a TOML file"),
     (["tune-pid", "--write", "{tmp}/a_file/g.toml", "--evaluations", "1"], {"a_file": b""},
      "a_file is not a folder"),
+    (["tune-pid", "--write", "/proc/glider-gains.toml", "--evaluations", "1"], {},
+     "--write /proc/glider-gains.toml cannot be written: .* in /proc"),
     (["steady", "0.05", "0.005", "0", "--params", "{tmp}/vehicle.toml"],
      {"vehicle": ("m_rb   = { value = 4.5,", "m_rb   = { value = -4.5,")},
      "vehicle.toml: [parameters.m_rb] must be positive, got -4.5"),
@@ -999,6 +1001,10 @@ def test_9_report_refuses_to_write_into_the_store(tmp_path, capsys):
         assert cli_main(["report", str(store), "--out", str(target)]) == 2
         assert "is inside the campaign store" in capsys.readouterr().err
     assert not (store / "campaign.zarr" / "sweep.md").exists()
+    for empty in ("", " "):
+        assert cli_main(["report", str(store), "--out", empty]) == 2
+        assert "--out must name a folder" in capsys.readouterr().err
+    assert not (store / "report").exists()
 
 
 def test_9_a_rerun_removes_the_temporaries_a_killed_run_left(tmp_path):
