@@ -331,6 +331,30 @@ APPLIED_SLACK = 0.01
 """How far beyond a limit (a fraction of the input's range) an applied input the robust law is
 told of (:meth:`BacksteppingController.applied`) may read: the actuators' sensors."""
 
+def applied_input(params: Params, u: object, name: str = "u") -> np.ndarray:
+    """``u`` as an input the actuators applied: finite, one value per input of ``params``, and
+    within its limits (a slack of :data:`APPLIED_SLACK` of each range); else
+    :class:`ArgumentError` naming ``name`` and the input.
+
+    Parameters
+    ----------
+    params : Params
+        The vehicle.
+    u : array_like
+        The applied input.
+    name : str
+        The argument's name in the message.
+    """
+    u = as_vector(u, len(params.input_names), name)
+    lower, upper = params.limits.lower, params.limits.upper
+    slack = APPLIED_SLACK * (upper - lower)
+    for key, value, lo, hi, s in zip(params.input_names, u, lower, upper, slack, strict=True):
+        if not lo - s <= value <= hi + s:
+            raise ArgumentError(f"{name}: the applied {key} = {value:g} is outside vehicle "
+                                f"{params.name}'s limits [{lo:g}, {hi:g}]")
+    return u
+
+
 MAX_ROBUST_DT = 0.2
 """The robust law's longest control period (s). Its measurement filter predicts the state one RK4
 step of the nominal model ahead per period, and the stand-in's fastest mode is about 14 1/s at
@@ -558,13 +582,7 @@ class BacksteppingController:
         """
         if self.law != "robust" or self._pending is None:
             return
-        u = as_vector(u, 3, "u")
-        lower, upper = self.params.limits.lower, self.params.limits.upper
-        slack = APPLIED_SLACK * (upper - lower)
-        for name, value, lo, hi, s in zip(self.params.input_names, u, lower, upper, slack, strict=True):
-            if not lo - s <= value <= hi + s:
-                raise ArgumentError(f"u: the applied {name} = {value:g} is outside the vehicle's limits "
-                                    f"[{lo:g}, {hi:g}]")
+        u = applied_input(self.params, u)
         seen, zeta, table, _, dt, u_ref = self._pending
         self._pending = None
         self.memory = self._update.evaluate(robust_state=self.memory, x_seen=seen, zeta=zeta,

@@ -376,7 +376,7 @@ def run_python(setup: RunSetup, progress: bool = False) -> Records:
             steps, reason = k, 1
             break
         if observer is not None:
-            observer.step(y, u, dt)
+            observer._advance(y, u, dt)           # as the C loop: unchecked, divergence reported
         if field_run is not None:
             x = field_run.rk4.evaluate(x=x, u=u, t=k * dt)["x_next"]
         else:

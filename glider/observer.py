@@ -12,10 +12,11 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
-from ._checks import as_vector, number_problem
+from ._checks import as_vector, number_problem, positive_seconds
 from ._data import packaged_toml
 from ._manifest import NamedVector
 from ._native import function
+from .control import applied_input
 from .errors import ArgumentError, ArgumentTypeError, GainError
 from .field import SensorTiming
 from .params import Params, paper_params
@@ -139,6 +140,12 @@ class SensorModel:
         return out
 
 
+MAX_OBSERVER_DT = 0.2
+"""The observer's longest period (s): one RK4 step of the vehicle's velocity dynamics, whose
+fastest mode on the stand-in is about 14 1/s (at full buoyancy and movable mass), is stable to
+2.8 / 14 = 0.2 s (the robust law's filter has the same bound, glider.control.MAX_ROBUST_DT)."""
+
+
 class VelocityObserver:
     """The compiled sliding mode observer, stepped at the control rate.
 
@@ -156,6 +163,7 @@ class VelocityObserver:
         paper_params(params)
         if gains is not None and not isinstance(gains, ObserverGains):
             raise ArgumentTypeError(f"gains must be ObserverGains, got {type(gains).__name__}")
+        self.params = params
         self.gains = (gains or ObserverGains.default()).validate()
         self.step_fn = function("glider_observer_step", p=params, obs_gains=self.gains)
         self.estimate_fn = function("glider_observer_estimate", obs_gains=self.gains)
@@ -218,13 +226,21 @@ class VelocityObserver:
         y : array_like (9,)
             The measurement.
         u : array_like (3,)
-            The applied input.
+            The applied input, within the vehicle's limits
+            (:func:`glider.control.applied_input`).
         dt : float
-            The period (s).
+            The period (s), at most :data:`MAX_OBSERVER_DT`.
         """
-        if isinstance(dt, bool) or not (isinstance(dt, (int, float, np.floating))
-                                        and math.isfinite(dt) and dt > 0):
-            raise ArgumentError(f"dt must be a positive number of seconds, got {dt!r}")
-        y, u = as_vector(y, 9, "y"), as_vector(u, 3, "u")
+        dt = positive_seconds(dt, "dt")
+        if dt > MAX_OBSERVER_DT:
+            raise ArgumentError(f"dt = {dt:g} s is longer than the observer's longest period, "
+                                f"{MAX_OBSERVER_DT:g} s (one RK4 step of the vehicle's velocity, whose "
+                                "fastest mode is about 14 1/s)")
+        self._advance(as_vector(y, 9, "y"), applied_input(self.params, u), dt)
+
+    def _advance(self, y: np.ndarray, u: np.ndarray, dt: float) -> None:
+        """:meth:`step` unchecked: the per-step engine's, which flies what the C loop flies (any
+        period, a user controller's unclipped input) and reports a run that leaves the finite
+        numbers as diverged, as the C loop does."""
         with self._lock:
             self.z_hat = self.step_fn.evaluate(z_hat=self.z_hat, y=y, u=u, h=float(dt))["z_hat_next"]

@@ -127,3 +127,30 @@ def test_bad_observer_gains(params):
         VelocityObserver(params, ObserverGains(0.3, 0.3, -1.0))
     with pytest.raises(ValueError, match="feedback must be one of"):
         glider.simulate("spiral", feedback="kalman")
+
+
+def test_the_observer_refuses_a_period_and_an_input_it_cannot_step(params):
+    """The observer's step is one RK4 step of the vehicle's velocity: a period above
+    MAX_OBSERVER_DT (at 1e6 s its estimate reached 1e42 m/s, at 1 s nan within five periods) and an
+    applied input outside the limits (1e300 kg gave nan) are ArgumentErrors naming them. At the
+    longest period the estimate converges from half the velocity to within 2 cm/s of it (1.3 cm/s
+    below in u: the measurement held over the period lags the glide by 6 cm, twice the boundary
+    layer); at 0.02 s to within 0.1 mm/s."""
+    from glider.observer import MAX_OBSERVER_DT
+
+    s = glider.steady_state(params, [0.05, 0.005, 0.0])
+    y = np.r_[s.x[:6], s.x[9:]]
+    ob = VelocityObserver(params)
+    drift = glider.Model(params).rhs(s.x, s.u)[:3]     # the steady glide, measured each period
+    for dt, within in ((MAX_OBSERVER_DT, 0.02), (0.02, 1e-4)):
+        ob.start(s.x, np.zeros(9), 0.5)                # half the velocity
+        for k in range(1, int(round(40 / dt)) + 1):
+            ob.step(np.r_[s.x[:3] + drift * k * dt, y[3:]], s.u, dt)
+        assert np.max(np.abs(ob.z_hat[3:] - s.x[6:9])) < within
+    for dt, match in ((1e6, "dt = 1e\\+06 s is longer than the observer's longest period"),
+                      (True, "dt must be a positive"), (float("nan"), "dt must be a positive")):
+        with pytest.raises(glider.ArgumentError, match=match):
+            ob.step(y, s.u, dt)
+    for u in ([1e300, 0.0, 0.0], [0.0, 0.05, 0.0], [0.0, 0.0, 2.0]):
+        with pytest.raises(glider.ArgumentError, match="u: the applied .* is outside vehicle default's"):
+            ob.step(y, u, 0.02)
