@@ -45,7 +45,7 @@ def test_pid_and_observer_steps_validate(params):
     obs = VelocityObserver(params)
     with pytest.raises(ValueError, match=r"y must have shape \(9,\)"):
         obs.step(np.zeros(12), np.zeros(3), 0.02)
-    with pytest.raises(ValueError, match="dt must be a positive number"):
+    with pytest.raises(ValueError, match="dt must be a positive, finite number of seconds"):
         obs.step(np.zeros(9), np.zeros(3), -1.0)
 
 
