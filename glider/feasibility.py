@@ -28,7 +28,7 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from ._checks import as_vector
-from .errors import ArgumentTypeError, GliderError, StandStillError
+from .errors import ArgumentError, ArgumentTypeError, GliderError, StandStillError
 from .model import steady_state
 from .params import Params
 from .scenario import Scenario, Sine, load_scenario
@@ -228,7 +228,11 @@ def closest_trim(plant: Params, params: Params, u_ref: np.ndarray,
     target : ndarray (3,), optional
         The motion to hold through the water (default: the copy's at ``u_ref``, still water).
     """
-    target = motion(params, u_ref) if target is None else np.asarray(target, float)
+    for name, value in (("plant", plant), ("params", params)):
+        if not isinstance(value, Params):
+            raise ArgumentTypeError(f"{name} must be glider.Params, got {type(value).__name__}")
+    u_ref = as_vector(u_ref, len(params.input_names), "u_ref")
+    target = motion(params, u_ref) if target is None else as_vector(target, 3, "target")
     lower, upper = plant.limits.lower, plant.limits.upper
     scale = (upper - lower) / 2
     tol = np.maximum(TOLERANCE["relative"] * np.abs(target),
@@ -290,6 +294,10 @@ def feasible(plant: Params, params: Params, scenario: Scenario,
     moving = bool(np.any(np.asarray(current, float)))
     if moving and courses is None:
         courses = condition_courses(scenario, params)
+    elif moving:
+        if not isinstance(courses, dict) or set(courses) != set(range(len(points))):
+            raise ArgumentError(f"courses must be condition_courses(scenario, params): one entry per "
+                                f"steady condition 0..{len(points) - 1}, got {courses!r:.80}")
     trims = []
     for i, u in enumerate(points):
         try:                             # in still water: the copy's own motion

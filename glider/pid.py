@@ -20,7 +20,7 @@ from ._data import packaged_path, packaged_toml, read_toml
 from ._manifest import NamedVector, vector
 from ._native import function
 from .control import BacksteppingGains, ControlOutput, ReferencePoint, resolve_gains
-from .errors import ArgumentError, ArgumentTypeError, GainFileError
+from .errors import ArgumentError, ArgumentTypeError, GainError, GainFileError
 from .params import Params, paper_params
 
 CHANNELS = ("z_e", "xi", "psi_e")
@@ -62,6 +62,23 @@ class PIDGains(NamedVector):
     name: str = "custom"
 
     VECTOR = "pid_gains"
+
+    def __post_init__(self) -> None:
+        """Every gain a finite non-negative number (:class:`GainError` naming it), as in a gain
+        file: the channels' signs are the law's (``glider_pid``), a negative gain would turn one."""
+        for channel in CHANNELS:
+            entry = getattr(self, channel)
+            if not isinstance(entry, PIDChannel):
+                raise ArgumentTypeError(f"PIDGains {channel} must be a PIDChannel, got "
+                                        f"{type(entry).__name__}")
+            for key in ("kp", "ki", "kd"):
+                value = getattr(entry, key)
+                if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)) \
+                        or not math.isfinite(value) or value < 0:
+                    raise GainError(f"PID gain {channel}.{key} must be a finite non-negative number, "
+                                    f"got {value!r}")
+        if not isinstance(self.name, str):
+            raise ArgumentTypeError(f"PIDGains name must be a str, got {type(self.name).__name__}")
 
     def value(self, name: str) -> float:
         """A gain by its manifest name.

@@ -10,7 +10,7 @@ import numpy as np
 from scipy.optimize import minimize
 
 from ._io import write_text
-from .errors import GliderError
+from .errors import ArgumentError, ArgumentTypeError, GliderError
 from .params import Params, load_params
 from .pid import CHANNELS, PIDChannel, PIDGains
 from .simulate import simulate
@@ -48,11 +48,12 @@ def tune_pid(scenario: str = "arbitrary", start: PIDGains | None = None, params:
     scenario : str
         The scenario tuned on.
     start : PIDGains, optional
-        Starting gains (default: the paper's).
+        Starting gains (default: the paper's); a gain below :data:`FLOOR` starts at it (the
+        search is on the gains' logarithms).
     params : Params, optional
         The vehicle.
     max_evaluations : int
-        Runs allowed.
+        Runs allowed (a positive integer).
     progress : bool
         Progress bar.
 
@@ -61,6 +62,13 @@ def tune_pid(scenario: str = "arbitrary", start: PIDGains | None = None, params:
     PIDGains, dict
         The tuned gains and a report (costs before and after, evaluations).
     """
+    if isinstance(max_evaluations, bool) or not isinstance(max_evaluations, (int, np.integer)) \
+            or max_evaluations < 1:
+        raise ArgumentError(f"max_evaluations must be a positive integer, got {max_evaluations!r}")
+    if start is not None and not isinstance(start, PIDGains):
+        raise ArgumentTypeError(f"start must be PIDGains or None, got {type(start).__name__}")
+    if params is not None and not isinstance(params, Params):
+        raise ArgumentTypeError(f"params must be glider.Params or None, got {type(params).__name__}")
     params = params or load_params()
     start = start or PIDGains.load("paper")
     k0 = np.array([[getattr(start, c).kp, getattr(start, c).ki, getattr(start, c).kd]

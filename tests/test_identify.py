@@ -378,3 +378,20 @@ def test_a_trim_the_solver_cannot_reach_reports_no_motion(params):
     assert not trim.feasible and np.all(np.isnan(trim.achieved))
     reached = closest_trim(params, params, SPIRAL)
     assert reached.feasible and np.all(np.isfinite(reached.achieved))
+
+
+def test_the_trim_checks_name_their_arguments(params):
+    """closest_trim and feasible name a target that is not three finite numbers, an input that is
+    not the vehicle's, and courses that are not condition_courses' (a KeyError and SciPy's
+    'Residuals are not finite' before)."""
+    from glider.feasibility import closest_trim, feasible
+
+    for target, match in (([math.nan, 0.1, 0.0], "target must be finite"),
+                          ([0.1, 0.0], r"target must have shape \(3,\)")):
+        with pytest.raises(ArgumentError, match=match):
+            closest_trim(params, params, SPIRAL, target=target)
+    with pytest.raises(ArgumentError, match=r"u_ref must have shape \(3,\)"):
+        closest_trim(params, params, SPIRAL[:2])
+    with pytest.raises(ArgumentError, match="courses must be condition_courses"):
+        feasible(params, params, "spiral", current=(0.01, 0.0), courses={})
+    assert feasible(params, params, "spiral", current=(0.01, 0.0))[0]

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import glider
+from glider.errors import ArgumentTypeError
 from glider.pid import PIDChannel, PIDController, PIDGains
 from tests.oracles import PIDOracle
 
@@ -128,3 +129,29 @@ def test_packaged_gains_and_errors(tmp_path):
     bad.write_text("[pid.mine]\nz_e = { kp = 1, ki = 0, kd = 0 }\n")
     with pytest.raises(glider.GainFileError, match=r"\[pid.mine.xi\] missing"):
         PIDGains.load("mine", bad)
+
+
+def test_gains_built_in_python_are_checked_as_a_gain_file_is():
+    """PIDGains made with its constructor is validated as a gain file's table: a negative gain
+    (which turns the channel's sign: a dive while too deep), a non-finite one, a channel that is
+    not a PIDChannel, a name that is not text, are refused naming them; the tuner's own arguments
+    too."""
+    from glider.tune import tune_pid
+
+    ok = PIDChannel(1.0, 0.0, 0.0)
+    for channel, bad, match in (
+            ("z_e", PIDChannel(-5.0, 0.0, 0.0), r"PID gain z_e.kp must be a finite non-negative"),
+            ("xi", PIDChannel(1.0, math.nan, 0.0), r"PID gain xi.ki must be"),
+            ("psi_e", PIDChannel(1.0, 0.0, True), r"PID gain psi_e.kd must be")):
+        with pytest.raises(glider.GainError, match=match):
+            PIDGains(**{**dict(psi_e=ok, xi=ok, z_e=ok), channel: bad})
+    with pytest.raises(ArgumentTypeError, match="PIDGains xi must be a PIDChannel"):
+        PIDGains(psi_e=ok, xi=(1.0, 0.0, 0.0), z_e=ok)
+    with pytest.raises(ArgumentTypeError, match="PIDGains name must be a str"):
+        PIDGains(psi_e=ok, xi=ok, z_e=ok, name=3)
+    assert PIDGains(psi_e=ok, xi=ok, z_e=PIDChannel(np.float64(5.0), 0, 0)).z_e.kp == 5.0
+    for bad in (0, -5, math.nan, True, 1.5):
+        with pytest.raises(glider.ArgumentError, match="max_evaluations must be a positive integer"):
+            tune_pid("spiral", max_evaluations=bad, progress=False)
+    with pytest.raises(ArgumentTypeError, match="start must be PIDGains"):
+        tune_pid("spiral", start="paper", max_evaluations=1, progress=False)
