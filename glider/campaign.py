@@ -399,6 +399,7 @@ def run_campaign(spec: SweepSpec, store, params: Params | None = None, workers: 
                    inputs if inputs is not None else {"vehicle": params.source}, admit=admit) as out:
         out.start()                     # before the store is written: the earlier run's manifest goes
         campaign = admitted[0]
+        campaign.clear()                # then an earlier store --overwrite replaces, and its report
         execute(campaign.plan, campaign.missing(), campaign.write, workers, client, progress,
                 on_batch)
         out.extra["campaign"] = campaign.finish()

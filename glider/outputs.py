@@ -187,10 +187,17 @@ class OutputDir:
 
     def _clear_previous(self) -> None:
         """Remove the files an earlier run recorded (finished or not), the temporaries a killed
-        one left beside them (``.<name>.<hex>.partial``, :func:`glider._io.atomic_path`), then its
-        records."""
+        one left beside them (``.<name>.<hex>.partial``, :func:`glider._io.atomic_path`). The
+        manifest goes first, the names journaled: a run killed (or refused a file) part-way leaves
+        a journal, which a rerun clears, never a manifest whose files are gone."""
         folders = {self.path}
-        for name in self._listed(RUN_MANIFEST) + self._listed(JOURNAL):
+        names = [n for n in self._listed(RUN_MANIFEST) + self._listed(JOURNAL) if isinstance(n, str)]
+        if names:
+            write_text(self.path / JOURNAL, json.dumps({"command": self.command, "pid": os.getpid(),
+                                                        "started": time.time(), "files": names},
+                                                       indent=1) + "\n")
+        (self.path / RUN_MANIFEST).unlink(missing_ok=True)
+        for name in names:
             if isinstance(name, str):
                 parts = PurePosixPath(name).parts
                 if parts and not PurePosixPath(name).is_absolute() and ".." not in parts:
@@ -200,7 +207,6 @@ class OutputDir:
             for debris in folder.glob(".*.partial"):
                 if TEMPORARY.fullmatch(debris.name) and debris.is_file():
                     debris.unlink(missing_ok=True)
-        (self.path / RUN_MANIFEST).unlink(missing_ok=True)
 
     def _finish(self) -> None:
         written = [f for f in self.files if self.path.joinpath(f).is_file()]

@@ -137,6 +137,32 @@ class CampaignStore:
         self.meta = meta
         self._group = None
         self._done = None
+        self.replaces = False
+        """Whether an earlier store is to be replaced (``overwrite``): :meth:`clear` removes it
+        once the folder's manifest is withdrawn."""
+
+    def clear(self) -> None:
+        """Remove the earlier store this campaign replaces, and the default report folder
+        (``report/``) a ``glider report`` wrote of it: moved out of the way at once, then deleted
+        (an interrupt leaves debris that the next run removes). Called after the folder's
+        manifest is withdrawn (:meth:`glider.outputs.OutputDir.start`), so that a kill part-way
+        never leaves a manifest claiming a store that is gone."""
+        import secrets
+
+        from .outputs import JOURNAL, RUN_MANIFEST
+
+        if not self.replaces:
+            return
+        if self.path.exists():
+            debris = self.folder / f".{STORE_NAME}.{secrets.token_hex(6)}.partial"
+            self.path.rename(debris)
+            shutil.rmtree(debris)
+        report = self.folder / "report"
+        if report.is_dir() and any((report / n).exists() for n in (RUN_MANIFEST, JOURNAL)):
+            debris = self.folder / f".report.{secrets.token_hex(6)}.partial"
+            report.rename(debris)
+            shutil.rmtree(debris)
+        self.replaces = False
 
     @classmethod
     def prepare(cls, folder: str | Path, spec: SweepSpec, params: Params, batch_size: int | None,
@@ -171,17 +197,17 @@ class CampaignStore:
         meta = describe(spec, params, trajectory_every)
         if batch_size is not None:
             batch_size = min(batch_size, spec.runs)   # a batch never holds more than the runs
-        for debris in folder.glob(f".{STORE_NAME}.*.partial"):  # a creation that was interrupted
-            shutil.rmtree(debris, ignore_errors=True)
+        for pattern in (f".{STORE_NAME}.*.partial", ".report.*.partial"):  # interrupted removals
+            for debris in folder.glob(pattern):
+                shutil.rmtree(debris, ignore_errors=True)
         if path.exists():
             record = read_record(path)
-            if overwrite:       # out of the way at once, then deleted (an interrupt leaves debris)
-                import secrets
-
-                debris = folder / f".{STORE_NAME}.{secrets.token_hex(6)}.partial"
-                path.rename(debris)
-                shutil.rmtree(debris)
-            elif not resume:
+            if overwrite:       # removed by clear(), once the folder's manifest is withdrawn
+                store = cls(folder, Plan(spec, params, batch_size or default_batch_size(spec),
+                                         trajectory_every), meta)
+                store.replaces = True
+                return store
+            if not resume:
                 done = int(_done_flags(path).sum())
                 state = "complete" if record.get("complete") else f"{done} of {record['batches']} batches"
                 raise StoreError(f"{folder} already holds a campaign ({state}): --resume to continue "

@@ -346,6 +346,32 @@ def test_a_store_is_not_mixed_with_another_campaign(tmp_path, params):
     assert read_record(folder)["spec"]["seed"] == 12 and store_digest(folder) != before
 
 
+def test_an_overwrite_stopped_part_way_leaves_no_claim_of_the_old_campaign(tmp_path, params,
+                                                                            monkeypatch):
+    """--overwrite withdraws the folder's manifest before the old store goes (it was deleted while
+    the manifest still claimed it complete), and removes the old campaign's default report/, which
+    described it and verified; an overwrite interrupted before its first batch leaves neither."""
+    import glider.campaign as campaign
+
+    spec = dataclasses.replace(SPEC, runs=4, loops=LOOPS[:1])
+    folder = tmp_path / "c"
+    run_campaign(spec, folder, params=params, batch_size=2, progress=False)
+    assert cli_main(["report", str(folder)]) == 0 and (folder / "report" / RUN_MANIFEST).is_file()
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(campaign, "execute", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        run_campaign(dataclasses.replace(spec, seed=12), folder, params=params, overwrite=True,
+                     progress=False)
+    assert not (folder / RUN_MANIFEST).exists() and not (folder / STORE_NAME).exists()
+    assert not (folder / "report").exists() and not list(folder.glob(".*.partial"))
+    monkeypatch.undo()
+    run_campaign(dataclasses.replace(spec, seed=12), folder, params=params, overwrite=True, progress=False)
+    assert read_record(folder)["spec"]["seed"] == 12 and (folder / RUN_MANIFEST).is_file()
+
+
 def test_memory_stays_flat(params):
     """The threads engine keeps a few batches in flight, whatever the campaign's length: the
     cases are made inside the tasks (none in this process) and only metrics come back."""

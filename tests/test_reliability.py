@@ -1022,6 +1022,34 @@ def test_9_a_rerun_removes_the_temporaries_a_killed_run_left(tmp_path):
     assert list(verify(out)["files"]) == ["a.txt"]
 
 
+def test_9_a_rerun_stopped_while_clearing_leaves_no_manifest_without_its_files(tmp_path, monkeypatch):
+    """A rerun into a finished folder that stops while removing the earlier run's files (a file it
+    may not remove; a kill) leaves a journal naming them, not the earlier manifest whose files are
+    partly gone (it was removed last); the next run clears them."""
+    out = tmp_path / "o"
+    with OutputDir(out, ["test"]) as first:
+        for name in ("a.txt", "b.txt"):
+            glider._io.write_text(first.target(name), name)
+    unlink = Path.unlink
+
+    def refuse_b(self, missing_ok=False):
+        if self.name == "b.txt":
+            raise PermissionError(1, "Operation not permitted", str(self))
+        return unlink(self, missing_ok=missing_ok)
+
+    monkeypatch.setattr(Path, "unlink", refuse_b)
+    with pytest.raises(PermissionError), OutputDir(out, ["test"]) as second:
+        second.start()
+    monkeypatch.setattr(Path, "unlink", unlink)
+    assert not (out / RUN_MANIFEST).exists() and not (out / "a.txt").exists()
+    assert json.loads((out / JOURNAL).read_text())["files"] == ["a.txt", "b.txt"]
+    with pytest.raises(glider.GliderError):
+        verify(out)
+    with OutputDir(out, ["test"]) as third:
+        glider._io.write_text(third.target("c.txt"), "c")
+    assert not (out / "b.txt").exists() and list(verify(out)["files"]) == ["c.txt"]
+
+
 # 10. The review of the Python API: a crash, a hang and silent nonsense --------------------------
 
 def test_10_a_record_every_beyond_a_c_integer_is_refused(params):
