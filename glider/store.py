@@ -429,7 +429,10 @@ def open_store(path: str | Path, partial: bool = False):
                          "partially (glider report --partial, open_store(..., partial=True))")
     try:
         data = xr.open_dataset(store, engine="zarr", consolidated=False, chunks=None)
-        for name in ["inputs", *record["metrics"]]:   # small; the trajectory stays lazy
+        # the done flags before the arrays: a sweep still writing marks a batch done after its
+        # cases, so every case read as done is there (read after, a batch finished in between
+        # looked lost, and the message advised --overwrite)
+        for name in ["batch_done", "inputs", *record["metrics"]]:   # small; the trajectory stays lazy
             if name in data:
                 data[name].load()
     except Exception as exc:

@@ -313,6 +313,41 @@ def test_an_interrupted_campaign_is_unfinished_and_resumes(tmp_path, params):
                                   complete.final_planar_error[LOOPS[0]])
 
 
+def test_a_partial_read_while_a_batch_is_marked_done_sees_a_consistent_store(tmp_path, params,
+                                                                               monkeypatch):
+    """A report reading a store a sweep is still writing: a batch whose done flag is set after the
+    reader took the arrays (here, the moment the last array is read) is not taken as done with
+    its cases missing ('damaged ... rerun with --overwrite', which would destroy good results):
+    the flags are read first."""
+    import xarray as xr
+    import zarr
+
+    folder = tmp_path / "c"
+    spec = dataclasses.replace(SPEC, loops=LOOPS[:1])
+    count = []
+
+    def stop(result):
+        count.append(result)
+        if len(count) == 1:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        run_campaign(spec, folder, params=params, batch_size=3, progress=False, on_batch=stop)
+    record = read_record(folder)
+    later = next(b for b in range(record["batches"]) if b != count[0].start // 3)
+    load = xr.DataArray.load
+
+    def load_then_finish(self, **kwargs):
+        out = load(self, **kwargs)
+        if self.name == record["metrics"][-1]:           # the sweep marks a batch done meanwhile
+            zarr.open_group(folder / STORE_NAME, mode="r+")["batch_done"][later] = 1
+        return out
+
+    monkeypatch.setattr(xr.DataArray, "load", load_then_finish)
+    partial = open_store(folder, partial=True)
+    assert done_cases(partial).sum() == 3 and int(partial["batch_done"].sum()) == 1
+
+
 def test_a_store_is_not_mixed_with_another_campaign(tmp_path, params):
     spec = dataclasses.replace(SPEC, runs=4, loops=LOOPS[:1])
     folder = tmp_path / "c"
