@@ -15,6 +15,12 @@ from pathlib import Path
 DEFERRED_SIGNALS = (signal.SIGINT, signal.SIGTERM)
 """Held back while a file is written (:func:`atomic_path`), delivered as soon as it is."""
 
+INTERRUPTS: list[int] = []
+"""The interrupts the command line's handler received in this command (``glider.cli``). An
+interrupt raised where CPython prints and drops exceptions (a weakref callback of importlib, a
+``__del__``) does not unwind the run; an output folder then refuses to be committed
+(:meth:`glider.outputs.OutputDir.__exit__`) when this is not empty."""
+
 
 @contextlib.contextmanager
 def signal_handlers(handler, keep_ignored: bool = False) -> Iterator[None]:

@@ -18,6 +18,7 @@ import math
 import signal
 import sys
 import tempfile
+import threading
 import traceback
 import warnings
 from collections import namedtuple
@@ -25,7 +26,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from ._data import packaged_path
-from ._io import signal_handlers, write_text
+from ._io import INTERRUPTS, signal_handlers, write_text
 from ._start import release_command_start
 from .errors import (
     ArgumentError,
@@ -751,12 +752,37 @@ def build_parser() -> argparse.ArgumentParser:
 _received: list[int] = []
 """The signal that interrupted the last :func:`main` (SIGINT or SIGTERM), for :func:`run`."""
 
+_redelivery: list[threading.Timer] = []
+"""An interrupt :func:`_interrupt` delivers again, cancelled when :func:`main` returns first."""
+
 
 def _interrupt(signum, frame):
     """Ctrl-C and SIGTERM both unwind as a KeyboardInterrupt (atomic files, the journal); the
-    signal is remembered so that the process can end by it (:func:`run`)."""
+    signal is remembered so that the process can end by it (:func:`run`). Where the interrupt
+    lands where CPython prints and drops exceptions (importlib's module-lock weakref callback, a
+    ``__del__``: :func:`_dropping`), it is delivered again a moment later instead; should one be
+    dropped all the same, the output folder is not committed (``glider._io.INTERRUPTS``)."""
     _received[:] = [signum]
+    INTERRUPTS[:] = [signum]
+    if _dropping(frame):
+        again = threading.Timer(0.05, signal.raise_signal, (signum,))
+        again.daemon = True
+        _redelivery[:] = [again]
+        again.start()
+        return
     raise KeyboardInterrupt
+
+
+def _dropping(frame) -> bool:
+    """Whether an exception raised at ``frame`` would be printed and dropped by CPython: it runs
+    inside importlib's module-lock weakref callback or a ``__del__``."""
+    while frame is not None:
+        code = frame.f_code
+        if code.co_name == "__del__" or (code.co_name == "cb"
+                                         and code.co_filename.startswith("<frozen importlib")):
+            return True
+        frame = frame.f_back
+    return False
 
 
 def _interrupted(exc: BaseException) -> bool:
@@ -816,6 +842,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         Arguments (default: ``sys.argv[1:]``).
     """
     _received.clear()
+    INTERRUPTS.clear()
     args = None                         # an interrupt while the arguments are parsed has none
     formatted = warnings.formatwarning
     try:
@@ -849,6 +876,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_FAILURE
     finally:
         warnings.formatwarning = formatted
+        for again in _redelivery:       # main is done: the interrupt has nothing left to stop
+            again.cancel()
+        _redelivery.clear()
 
 
 def _clear_progress_bars() -> None:

@@ -28,7 +28,7 @@ from pathlib import Path, PurePosixPath
 
 from ._checks import safe_name
 from ._data import packaged_path
-from ._io import sha256, write_text
+from ._io import INTERRUPTS, sha256, write_text
 from ._manifest import manifest
 from ._version import __version__
 from .errors import ArgumentError, GliderError, OutputBusyError
@@ -112,6 +112,10 @@ class OutputDir:
 
     def __exit__(self, kind, value, traceback) -> None:
         try:
+            if kind is None and INTERRUPTS:     # an interrupt that was dropped where it rose
+                if not self.files and self._created:
+                    self._withdraw()
+                raise KeyboardInterrupt
             if kind is None:
                 self.start()
                 self._finish()

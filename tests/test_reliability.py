@@ -186,6 +186,38 @@ def test_1_the_process_ends_by_the_signal_that_interrupted_it(tmp_path, signum, 
     assert proc.stderr.strip().splitlines() == [f"glider: interrupted before anything was written to {out}"]
 
 
+@pytest.mark.parametrize("where", ["callback", "dropped"])
+def test_1_an_interrupt_inside_a_dropping_callback_still_stops_the_run(tmp_path, where):
+    """Ctrl-C that lands in importlib's module-lock weakref callback, where CPython prints the
+    KeyboardInterrupt and drops it: the run went on to a finished, verified folder and exit 0 with
+    a traceback on screen. Now the interrupt is delivered again a moment later ("callback"); and
+    should one be dropped all the same ("dropped": raised from a profile hook inside the callback,
+    whose frame the handler cannot see), the folder is not committed: one line, the signal."""
+    out = tmp_path / "out"
+    hook_raises = "os.kill(os.getpid(), signal.SIGINT)" if where == "dropped" else (
+        "cli._interrupt(signal.SIGINT, frame)")
+    (tmp_path / "interrupted.py").write_text(
+        "import os, signal, sys, glider.cli as cli\n"
+        "fired = []\n"
+        "def hook(frame, event, arg):\n"
+        "    if (not fired and event == 'call' and frame.f_code.co_name == 'cb'\n"
+        "            and frame.f_code.co_filename.startswith('<frozen importlib')\n"
+        "            and signal.getsignal(signal.SIGINT) is cli._interrupt):\n"
+        "        fired.append(1)\n"
+        f"        {hook_raises}\n"
+        "sys.setprofile(hook)\n"
+        "sys.argv = ['glider', 'simulate', '--scenario', 'spiral', '--duration', '5',\n"
+        f"            '--out', {str(out)!r}]\n"
+        "cli.run()\n")
+    proc = subprocess.run([sys.executable, "-m", "interrupted"], cwd=tmp_path, capture_output=True,
+                          text=True, preexec_fn=_default_sigint, timeout=120)
+    assert proc.returncode == -signal.SIGINT, proc.stderr
+    assert proc.stderr.strip().splitlines()[-1].startswith("glider: interrupted"), proc.stderr
+    if where == "callback":
+        assert "Exception ignored" not in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
+    assert not (out / RUN_MANIFEST).exists()
+
+
 def test_1_the_interrupt_line_says_whether_the_folder_was_opened(tmp_path, capsys):
     """The one line after an interrupt names the journal only where it exists; before the run
     opened its folder it says that nothing was written (and a sweep's --resume hint needs one)."""
