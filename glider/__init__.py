@@ -35,6 +35,7 @@ from .errors import (
     GliderWarning,
     ParameterError,
     ScenarioError,
+    SharedRunError,
     SingularConfigurationWarning,
     StaleLibraryError,
     SteadyStateError,
@@ -52,7 +53,8 @@ __all__ = [
     "ArgumentError", "BacksteppingController", "BacksteppingGains", "ControlOutput", "Controller",
     "DataFileError", "GainError", "GainFileError", "GliderError", "GliderWarning", "Limits",
     "LoopSpec", "Model", "PIDController", "PIDGains", "ParameterError", "Params", "Reference",
-    "ReferencePoint", "RobustGains", "ScenarioError", "SimulationResult", "SingularConfigurationWarning",
+    "ReferencePoint", "RobustGains", "ScenarioError", "SharedRunError", "SimulationResult",
+    "SingularConfigurationWarning",
     "StaleLibraryError", "SteadyState", "SteadyStateError", "SweepSpecError", "load_params",
     "simulate", "steady_state",
 ]

@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import math
 import os
+import threading
 
 import numpy as np
 
-from .errors import ArgumentError, ArgumentTypeError
+from .errors import ArgumentError, ArgumentTypeError, SharedRunError
 
 
 def check_path(value: object, what: str) -> None:
@@ -104,3 +105,30 @@ def positive_seconds(value: object, name: str) -> float:
     if not (math.isfinite(value) and value > 0):
         raise ArgumentError(f"{name} must be a positive, finite number of seconds, got {value!r}")
     return value
+
+
+class OneRun:
+    """The guard of an object that holds one run's memory: a second thread that enters while a
+    first is inside gets :class:`SharedRunError` at once instead of waiting its turn (taking
+    turns, two runs' memories would mix silently). Runs handed from one thread to another one
+    step at a time are not refused; two runs taking turns on one object from two threads that
+    never overlap are not seen: one instance per run.
+
+    Parameters
+    ----------
+    what : str
+        The object, for the message.
+    """
+
+    def __init__(self, what: str) -> None:
+        self.what = what
+        self._lock = threading.Lock()
+
+    def __enter__(self) -> None:
+        if not self._lock.acquire(blocking=False):
+            raise SharedRunError(f"{self.what} is being stepped by another thread: it holds one run's "
+                                 "memory, and two runs on it would mix; make one instance per run "
+                                 "(or per thread)")
+
+    def __exit__(self, *exc) -> None:
+        self._lock.release()

@@ -16,7 +16,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from ._checks import as_vector, positive_seconds
+from ._checks import OneRun, as_vector, positive_seconds
 from ._data import packaged_toml
 from ._manifest import NamedVector, vector
 from ._native import function
@@ -455,8 +455,9 @@ class BacksteppingController:
     The paper's laws are stateless and safe to share between threads. The vertical-plane law
     remembers the input it last gave (the actuators' position, where its mass matrix is taken),
     and the robust law its disturbance estimate and filtered state: one instance per run;
-    :meth:`reset` starts over (calls are serialised by a lock, but two runs sharing one instance
-    would mix their memories).
+    :meth:`reset` starts over. A second thread that steps such an instance while a first is
+    stepping it gets :class:`~glider.errors.SharedRunError` (two runs on it would mix their
+    memories); two runs taking turns on it without overlapping are not seen.
 
     Parameters
     ----------
@@ -495,6 +496,7 @@ class BacksteppingController:
                                 f"configuration's inputs; vehicle {params.name} has "
                                 f"({', '.join(params.input_names)}): use law {fits or 'none'}")
         self.params, self.law = params, law
+        self._lock = OneRun(f"BacksteppingController (law {law!r})")
         self.gains = resolve_gains(gains)
         if law == "robust":
             self.robust_gains = resolve_robust_gains(robust_gains)
@@ -515,9 +517,11 @@ class BacksteppingController:
         """
         if initial_input is None:
             initial_input = np.clip(0.0, self.params.limits.lower, self.params.limits.upper)
-        self.actuator = as_vector(initial_input, len(self.params.input_names), "initial_input")
-        self.memory = np.zeros(len(vector("robust_state")))
-        self._pending = None
+        actuator = as_vector(initial_input, len(self.params.input_names), "initial_input")
+        with self._lock:
+            self.actuator = actuator
+            self.memory = np.zeros(len(vector("robust_state")))
+            self._pending = None
 
     def step(self, x: np.ndarray, reference: ReferencePoint, dt: float | None = None) -> ControlOutput:
         """Evaluate the law.
@@ -548,20 +552,24 @@ class BacksteppingController:
         if self.law == "vertical":
             if not hasattr(self, "actuator"):
                 self.reset()
-            out = self.function.evaluate(u_now=self.actuator, **inputs)
-            self.actuator = out["u"]
+            with self._lock:
+                out = self.function.evaluate(u_now=self.actuator, **inputs)
+                self.actuator = out["u"]
         elif self.law == "robust":
             if dt is None:
                 raise ArgumentError("dt: the robust law needs the control period (s)")
             dt = robust_period(dt, self.robust_gains)
-            if not hasattr(self, "memory"):
-                self.reset()
-            if self._pending is not None:       # the last command was applied as given
-                self.applied(self._pending[3])
             u_ref = (np.full(3, math.nan) if reference.u is None
                      else as_vector(reference.u, 3, "reference.u"))
-            out = self.function.evaluate(robust_state=self.memory, dt=float(dt), u_ref=u_ref, **inputs)
-            self._pending = (out["x_seen"], out["zeta"], np.array(out["F"]), out["u"], float(dt), u_ref)
+            if not hasattr(self, "memory"):
+                self.reset()
+            with self._lock:
+                if self._pending is not None:       # the last command was applied as given
+                    self._update_memory(self._pending[3])
+                out = self.function.evaluate(robust_state=self.memory, dt=float(dt), u_ref=u_ref,
+                                             **inputs)
+                self._pending = (out["x_seen"], out["zeta"], np.array(out["F"]), out["u"], float(dt),
+                                 u_ref)
         else:
             out = self.function.evaluate(**inputs)
         return ControlOutput(
@@ -580,9 +588,16 @@ class BacksteppingController:
             The applied input [m0 (kg), rp1 (m), delta (rad)], finite and within the vehicle's
             limits (a slack of :data:`APPLIED_SLACK` of each range, for the actuators' readings).
         """
-        if self.law != "robust" or self._pending is None:
+        if self.law != "robust" or getattr(self, "_pending", None) is None:
             return
         u = applied_input(self.params, u)
+        with self._lock:
+            if self._pending is not None:
+                self._update_memory(u)
+
+    def _update_memory(self, u: np.ndarray) -> None:
+        """The robust law's memory after the period its last step began, with ``u`` applied (the
+        caller holds the guard)."""
         seen, zeta, table, _, dt, u_ref = self._pending
         self._pending = None
         self.memory = self._update.evaluate(robust_state=self.memory, x_seen=seen, zeta=zeta,

@@ -108,6 +108,11 @@ class OutputBusyError(GliderError):
     """Another glider run holds the output folder."""
 
 
+class SharedRunError(GliderError, RuntimeError):
+    """An object that holds one run's memory (a PID, the robust or vertical law, the observer)
+    stepped by a second thread while a first is stepping it: their runs would mix."""
+
+
 class StoreError(GliderError):
     """A campaign store that is missing, unfinished, or not the campaign asked for."""
 

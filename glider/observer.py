@@ -7,12 +7,11 @@ measured position (x, y known, z from depth), Euler angles and body rates, and t
 from __future__ import annotations
 
 import math
-import threading
 from dataclasses import dataclass, field, fields
 
 import numpy as np
 
-from ._checks import as_vector, number_problem, positive_seconds
+from ._checks import OneRun, as_vector, number_problem, positive_seconds
 from ._data import packaged_toml
 from ._manifest import NamedVector
 from ._native import function
@@ -168,7 +167,7 @@ class VelocityObserver:
         self.step_fn = function("glider_observer_step", p=params, obs_gains=self.gains)
         self.estimate_fn = function("glider_observer_estimate", obs_gains=self.gains)
         self.start_fn = function("glider_observer_start")
-        self._lock = threading.Lock()
+        self._lock = OneRun("VelocityObserver")
         self.z_hat = np.zeros(6)
 
     def start(self, x: np.ndarray, noise: np.ndarray, init_error: float) -> np.ndarray:
@@ -214,8 +213,7 @@ class VelocityObserver:
         y : array_like (9,)
             The measurement [x y z (m), phi theta psi (rad), w (rad/s)].
         """
-        with self._lock:
-            z_hat = self.z_hat
+        z_hat = self.z_hat                      # one reference, replaced whole by a step
         return self.estimate_fn.evaluate(z_hat=z_hat, y=as_vector(y, 9, "y"))["x_hat"]
 
     def step(self, y: np.ndarray, u: np.ndarray, dt: float) -> None:

@@ -8,19 +8,18 @@ generated; this module holds the gains and the PID's memory between calls.
 from __future__ import annotations
 
 import math
-import threading
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from ._checks import as_vector
+from ._checks import OneRun, as_vector, positive_seconds
 from ._data import packaged_path, packaged_toml, read_toml
 from ._manifest import NamedVector, vector
 from ._native import function
 from .control import BacksteppingGains, ControlOutput, ReferencePoint, resolve_gains
-from .errors import ArgumentError, ArgumentTypeError, GainError, GainFileError
+from .errors import ArgumentTypeError, GainError, GainFileError
 from .params import Params, paper_params
 
 CHANNELS = ("z_e", "xi", "psi_e")
@@ -175,12 +174,13 @@ class PIDController:
         self.error_gains = resolve_gains(error_gains)
         self.function = function("glider_pid", p=params, gains=self.error_gains,
                                  pid_gains=self.gains)
-        self._lock = threading.Lock()
+        self._lock = OneRun(f"PIDController {self.gains.name!r}")
         self.reset()
 
     def reset(self) -> None:
         """Zero the integrators and forget the previous error."""
-        self.state = np.zeros(len(vector("pid_state")))
+        with self._lock:
+            self.state = np.zeros(len(vector("pid_state")))
 
     def step(self, x: np.ndarray, reference: ReferencePoint, dt: float) -> ControlOutput:
         """Advance by one period.
@@ -199,9 +199,7 @@ class PIDController:
         ControlOutput
             Saturated and raw input, the errors and zeta it acted on, flags (saturation).
         """
-        if isinstance(dt, bool) or not (isinstance(dt, (int, float, np.floating))
-                                        and math.isfinite(dt) and dt > 0):
-            raise ArgumentError(f"dt must be a positive number of seconds, got {dt!r}")
+        dt = positive_seconds(dt, "dt")
         x = as_vector(x, 12, "x")
         if not isinstance(reference, ReferencePoint):     # as the backstepping controller checks it
             raise ArgumentTypeError(f"reference must be a glider.ReferencePoint, got "

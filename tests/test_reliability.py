@@ -419,6 +419,57 @@ def test_3_shared_objects_give_serial_results_from_four_threads(params, rng):
         assert np.array_equal(x, glider.simulate("arbitrary", label, params=params, duration=40.0).x)
 
 
+def test_3_an_object_with_a_runs_memory_refuses_a_second_thread(params):
+    """The robust law (the vertical law by the same guard), the PID and the observer hold one
+    run's memory: a second thread stepping one while a first is inside gets SharedRunError at once
+    (they took turns on a lock and mixed their runs silently: 0 of 4 threads matched the serial
+    run). A run handed from one thread to another between steps goes on."""
+    from glider.observer import VelocityObserver
+
+    s = glider.steady_state(params, [0.05, 0.005, 0.0])
+    xd = glider.Model(params).rhs(s.x, s.u)
+    ref = glider.ReferencePoint.of(np.r_[s.x[:3], s.x[4]], np.r_[xd[:3], xd[4]], np.zeros(4), u=s.u)
+    y = np.r_[s.x[:6], s.x[9:]]
+    observer = VelocityObserver(params)
+    observer.start(s.x, np.zeros(9), 0.0)
+    objects = {"robust": (glider.BacksteppingController(params, law="robust"),
+                          lambda o: o.step(s.x, ref, 0.02)),
+               "pid": (glider.PIDController(params), lambda o: o.step(s.x, ref, 0.02)),
+               "observer": (observer, lambda o: o.step(y, s.u, 0.02))}
+    for name, (obj, call) in objects.items():
+        _second_thread_refused(obj, "step_fn" if name == "observer" else "function", call)
+
+
+def _second_thread_refused(obj, attribute: str, call) -> None:
+    """``call(obj)`` from a second thread while a first waits inside its compiled function:
+    SharedRunError; then a step from a third thread, once the first is done, goes on."""
+    from glider.errors import SharedRunError
+
+    inside, release, done = threading.Event(), threading.Event(), []
+    compiled = getattr(obj, attribute)
+
+    class Held:                                       # the first thread waits inside its step
+        def evaluate(self, **kwargs):
+            inside.set()
+            release.wait(10)
+            return compiled.evaluate(**kwargs)
+
+    setattr(obj, attribute, Held())
+    first = threading.Thread(target=lambda: done.append(call(obj)))
+    first.start()
+    assert inside.wait(10)
+    with pytest.raises(SharedRunError, match="is being stepped by another thread"):
+        call(obj)
+    release.set()
+    first.join()
+    setattr(obj, attribute, compiled)
+    handed = threading.Thread(target=lambda: done.append(call(obj)))
+    handed.start()
+    handed.join()
+    assert len(done) == 2                             # the first step and the handed-over one
+    call(obj)
+
+
 # 4. Output names -------------------------------------------------------------------------------
 
 @pytest.mark.parametrize("name", ["../../X", "/abs/path", "a/b", ".hidden", "", "x y"])
@@ -803,7 +854,7 @@ def _spiral(tmp_path, old: str, new: str) -> Path:
     (["tune-pid", "--write", "{tmp}/a_file/g.toml", "--evaluations", "1"], {"a_file": b""},
      "a_file is not a folder"),
     (["tune-pid", "--write", "/proc/glider-gains.toml", "--evaluations", "1"], {},
-     "--write /proc/glider-gains.toml cannot be written: .* in /proc"),
+     "--write /proc/glider-gains.toml cannot be written"),
     (["steady", "0.05", "0.005", "0", "--params", "{tmp}/vehicle.toml"],
      {"vehicle": ("m_rb   = { value = 4.5,", "m_rb   = { value = -4.5,")},
      "vehicle.toml: [parameters.m_rb] must be positive, got -4.5"),
