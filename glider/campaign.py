@@ -28,6 +28,7 @@ import contextlib
 import itertools
 import logging
 import math
+import signal
 import threading
 import uuid
 from collections import OrderedDict
@@ -296,11 +297,33 @@ def connect(scheduler: str, workers: int = 2):
     except ImportError:
         raise ArgumentError(f"--scheduler {scheduler} needs Dask: pip install 'glider[cluster]'") from None
     if scheduler == "local":
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None, silence_logs=logging.ERROR)  # its workers'
-        # warnings while an interrupt stops them are not the command line's one line
-        client = Client(cluster)
-        client.close_cluster = True
+        # Ctrl-C is held while the cluster starts: its processes and threads are made with it
+        # blocked and keep it so (a terminal's Ctrl-C reaches the whole group; each worker
+        # printed its traceback), and the command gets it once the cluster is up, or closes it
+        held = threading.current_thread() is threading.main_thread()
+        if held:
+            previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        client = None
+        try:
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                   dashboard_address=None, silence_logs=logging.ERROR,  # its
+                                   # workers' warnings while an interrupt stops them are not the
+                                   # command line's one line
+                                   preload=["glider._dask_worker"])
+            client = Client(cluster)
+            client.close_cluster = True
+            if held:
+                held = False
+                signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+                signal.getsignal(signal.SIGINT)     # a Ctrl-C held meanwhile is raised here
+        except BaseException:
+            if held:
+                signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+            if client is not None:
+                close(client)
+            elif "cluster" in locals():
+                cluster.close()
+            raise
         return client
     if "://" not in scheduler:
         raise ArgumentError(f"--scheduler must be 'local' or an address like tcp://host:8786, got "

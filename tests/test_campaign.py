@@ -280,6 +280,32 @@ def test_resume_after_the_campaign_process_is_killed(tmp_path, params, capsys):
     assert (folder / "sweep.md").read_text() == (uninterrupted / "sweep.md").read_text()
 
 
+def test_a_terminals_ctrl_c_on_a_dask_sweep_is_one_line(tmp_path):
+    """Ctrl-C from a terminal reaches the whole process group, the LocalCluster's workers too, each
+    of which printed its traceback (some sixty lines) before the command's one line: the workers
+    ignore SIGINT (glider._dask_worker), and the command alone says it was interrupted."""
+    pytest.importorskip("distributed")
+    spec = tmp_path / "s.toml"
+    spec.write_text('scenario = "spiral"\nruns = 400\nseed = 3\ncontrollers = ["bc-simplified"]\n'
+                    'duration = 60.0\n[start_offset_std]\nx = 0.5\n')
+    out = tmp_path / "o"
+    proc = subprocess.Popen([sys.executable, "-m", "glider", "sweep", "--spec", str(spec), "--out",
+                             str(out), "--batch-size", "2", "--scheduler", "local", "--no-progress"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    deadline = time.monotonic() + 120
+    while not (out / STORE_NAME / "batch_done").exists() and time.monotonic() < deadline \
+            and proc.poll() is None:
+        time.sleep(0.1)
+    assert proc.poll() is None, proc.communicate()
+    os.killpg(proc.pid, signal.SIGINT)                   # as a terminal's Ctrl-C: every process
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == -signal.SIGINT, err
+    assert err.strip().splitlines() == [f"glider: interrupted; {out} is incomplete (see {JOURNAL} there); "
+                                        "rerun with --resume to compute only what is missing"], err
+
+
 def test_an_interrupted_campaign_is_unfinished_and_resumes(tmp_path, params):
     folder = tmp_path / "c"
     spec = dataclasses.replace(SPEC, loops=LOOPS[:1])
