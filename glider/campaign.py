@@ -306,10 +306,11 @@ def connect(scheduler: str, workers: int = 2):
         client = None
         try:
             cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                   dashboard_address=None, silence_logs=logging.ERROR,  # its
+                                   dashboard_address=":0", silence_logs=logging.ERROR,  # its
                                    # workers' warnings while an interrupt stops them are not the
                                    # command line's one line
-                                   preload=["glider._dask_worker"])
+                                   preload=["glider._dask_worker"])   # ":0": its HTTP server
+            # on a free port (None still took 8787, and a second sweep warned it was in use)
             client = Client(cluster)
             client.close_cluster = True
             if held:

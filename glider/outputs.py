@@ -103,6 +103,7 @@ class OutputDir:
             raise busy
         self._lock_fd = fd
         try:
+            self._check_not_inside_another()
             if self.admit is not None:
                 self.admit(self.path)
         except BaseException:
@@ -134,6 +135,32 @@ class OutputDir:
             self._clear_previous()
             self._journal()
             self._started = True
+
+    def _check_not_inside_another(self) -> None:
+        """:class:`ArgumentError` if a folder above this one holds a run whose records list a file
+        inside it (``glider vehicles --out V`` writes ``V/rogue/``; a run into ``V/rogue`` would
+        replace its files, and the outer run's rerun delete the inner's)."""
+        here = self.path.resolve()
+        for above in here.parents:
+            for record in (RUN_MANIFEST, JOURNAL):
+                listed = [n for n in _listed_in(above / record) if isinstance(n, str)]
+                inside = [n for n in listed if (above / n).resolve().is_relative_to(here)]
+                if inside:
+                    raise ArgumentError(f"--out {self.path} is inside the output of another run in "
+                                        f"{above} (its {record} lists {inside[0]}): choose another "
+                                        "folder")
+
+    def _check_not_anothers_file(self, name: str) -> None:
+        """:class:`ArgumentError` if a run in a folder inside this one lists ``name`` (the
+        other way round from :meth:`_check_not_inside_another`)."""
+        parts = PurePosixPath(name).parts
+        for depth in range(1, len(parts)):
+            below = self.path.joinpath(*parts[:depth])
+            rest = "/".join(parts[depth:])
+            for record in (RUN_MANIFEST, JOURNAL):
+                if rest in _listed_in(below / record):
+                    raise ArgumentError(f"{self.path / name} is a file of another run, in {below} "
+                                        f"(its {record} lists it): choose another --out")
 
     def _holds(self, fd: int) -> bool:
         """Whether the locked ``fd`` is still the folder's lock file (:meth:`_withdraw` of another
@@ -174,6 +201,7 @@ class OutputDir:
         name = "/".join(parts)
         self.start()
         if name not in self.files:
+            self._check_not_anothers_file(name)
             self.files.append(name)
             self._journal()
         return self.path.joinpath(*parts)
@@ -184,10 +212,7 @@ class OutputDir:
                                                    indent=1) + "\n")
 
     def _listed(self, name: str) -> list[str]:
-        try:
-            return list(json.loads((self.path / name).read_text(encoding="utf-8"))["files"])
-        except (OSError, ValueError, KeyError, TypeError):
-            return []
+        return _listed_in(self.path / name)
 
     def _clear_previous(self) -> None:
         """Remove the files an earlier run recorded (finished or not), the temporaries a killed
@@ -232,6 +257,14 @@ class OutputDir:
             fcntl.flock(self._lock_fd, fcntl.LOCK_UN)
             os.close(self._lock_fd)
             self._lock_fd = None
+
+
+def _listed_in(record: Path) -> list:
+    """The files a run's manifest or journal lists (empty where there is none or it is not one)."""
+    try:
+        return list(json.loads(record.read_text(encoding="utf-8"))["files"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return []
 
 
 def _version(module: str) -> str:

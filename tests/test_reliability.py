@@ -1133,6 +1133,29 @@ def test_9_a_rerun_stopped_while_clearing_leaves_no_manifest_without_its_files(t
     assert not (out / "b.txt").exists() and list(verify(out)["files"]) == ["c.txt"]
 
 
+def test_9_a_run_into_the_files_of_another_run_is_refused(tmp_path):
+    """Output folders may nest (`make run` writes results/ and results/missions/...), but not into
+    each other's files: `glider vehicles --out V` writes V/rogue/..., and a run into V/rogue
+    replaced them (V no longer verified) and V's rerun deleted the inner run's files. A run into
+    a folder that an outer run's records list files in is refused, and so is a file that an inner
+    run's records list; a nested run beside the outer's files is fine."""
+    out = tmp_path / "V"
+    with OutputDir(out, ["outer"]) as outer:
+        glider._io.write_text(outer.target("rogue/metrics.json"), "{}")
+        glider._io.write_text(outer.target("vehicles.md"), "x")
+    with pytest.raises(glider.ArgumentError, match=r"--out .*V/rogue is inside the output of another "
+                                                   r"run in .*V \(its glider-run.json lists rogue/"):
+        with OutputDir(out / "rogue", ["inner"]) as inner:
+            glider._io.write_text(inner.target("metrics.json"), "{}")
+    assert list(verify(out)["files"]) == ["rogue/metrics.json", "vehicles.md"]
+    with OutputDir(out / "missions", ["beside"]) as beside:
+        glider._io.write_text(beside.target("mission.md"), "m")
+    with pytest.raises(glider.ArgumentError, match=r"missions/mission.md is a file of another run"):
+        with OutputDir(out, ["outer"]) as outer:
+            glider._io.write_text(outer.target("missions/mission.md"), "y")
+    assert (out / "missions" / "mission.md").read_text() == "m" and verify(out / "missions")
+
+
 # 10. The review of the Python API: a crash, a hang and silent nonsense --------------------------
 
 def test_10_a_record_every_beyond_a_c_integer_is_refused(params):
