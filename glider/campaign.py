@@ -297,9 +297,9 @@ def connect(scheduler: str, workers: int = 2):
     except ImportError:
         raise ArgumentError(f"--scheduler {scheduler} needs Dask: pip install 'glider[cluster]'") from None
     if scheduler == "local":
-        # Ctrl-C is held while the cluster starts: its processes and threads are made with it
-        # blocked and keep it so (a terminal's Ctrl-C reaches the whole group; each worker
-        # printed its traceback), and the command gets it once the cluster is up, or closes it
+        # A terminal's Ctrl-C reaches the whole process group: the workers ignore it from their
+        # start (the preload; each printed its traceback), and this process holds it while the
+        # cluster starts, then raises it with the cluster closed (it leaked semaphores)
         held = threading.current_thread() is threading.main_thread()
         if held:
             previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
