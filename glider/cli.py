@@ -622,7 +622,7 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--scenario", required=True, help="packaged name or TOML file")
     sim.add_argument("--controller", nargs="+", default=["bc", "pid"],
                      help="bc, pid, or loop labels such as bc-exact+obs (glider.loops)")
-    sim.add_argument("--law", choices=("simplified", "exact"), default=None,
+    sim.add_argument("--law", choices=("simplified", "exact", "robust"), default=None,
                      help="the law of 'bc' (default: simplified)")
     sim.add_argument("--pid-gains", default=None, choices=("paper", "retuned"),
                      help="packaged PID gains of 'pid': paper (default) or retuned")

@@ -755,3 +755,18 @@ def test_the_robust_law_refuses_a_period_it_cannot_predict_over(params, tmp_path
     for u in ([1e10, 0.0, 0.0], [0.05, 1.0, 0.0], [0.0, 0.0, math.nan]):
         with pytest.raises(glider.ArgumentError, match="u"):
             ok.applied(u)
+
+
+def test_the_command_line_flies_the_robust_law_by_law(tmp_path, capsys):
+    """`glider simulate --controller bc --law robust` is the bc-robust loop (the README's
+    law="robust"; --law took only simplified and exact), and refuses a period it cannot run."""
+    from glider.cli import main
+
+    out = tmp_path / "o"
+    assert main(["simulate", "--scenario", "spiral", "--controller", "bc", "--law", "robust",
+                 "--duration", "20", "--out", str(out), "--no-progress"]) == 0
+    assert "| spiral | bc-robust |" in (out / "metrics.md").read_text()
+    capsys.readouterr()
+    assert main(["simulate", "--scenario", "spiral", "--controller", "bc", "--law", "robust",
+                 "--dt", "0.5", "--duration", "20", "--out", str(tmp_path / "p"), "--no-progress"]) == 2
+    assert "dt = 0.5 s is longer than the robust law's longest control period" in capsys.readouterr().err
