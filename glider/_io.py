@@ -74,6 +74,11 @@ def atomic_path(path: Path | str) -> Iterator[Path]:
             with open(tmp, "rb+") as handle:
                 os.fsync(handle.fileno())
         os.replace(tmp, path)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        if exc.filename is None:        # a write's error (a full disk) names no file: name it
+            raise OSError(exc.errno, f"{exc.strerror or exc} (writing {path})") from exc
+        raise
     except BaseException:
         tmp.unlink(missing_ok=True)
         raise

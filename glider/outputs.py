@@ -80,9 +80,14 @@ class OutputDir:
         self._started = False
 
     def __enter__(self) -> OutputDir:
-        if self.path.exists() and not self.path.is_dir():
+        try:
+            exists = self.path.exists()
+        except OSError as exc:                   # a name too long, a loop of links
+            name = str(self.path) if len(str(self.path)) <= 80 else str(self.path)[:77] + "..."
+            raise ArgumentError(f"--out {name} cannot be used: {exc.strerror or exc}") from None
+        if exists and not self.path.is_dir():
             raise ArgumentError(f"--out {self.path} exists and is not a folder")
-        self._created = not self.path.exists()
+        self._created = not exists
         busy = OutputBusyError(f"another glider run is writing to {self.path}; wait for it to "
                                "finish or choose another --out")
         for _ in range(5):              # again if the lock file was withdrawn while we opened it

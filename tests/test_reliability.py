@@ -1156,6 +1156,27 @@ def test_9_a_run_into_the_files_of_another_run_is_refused(tmp_path):
     assert (out / "missions" / "mission.md").read_text() == "m" and verify(out / "missions")
 
 
+def test_9_a_name_too_long_and_a_full_disk_are_named(tmp_path, capsys, monkeypatch):
+    """--out with a 300-character component is a usage error naming --out (it was a raw
+    '[Errno 36]' and exit 1); a write that fails without naming its file (a full disk) says
+    which file it was writing."""
+    import errno
+
+    long_name = str(tmp_path / ("a" * 300))
+    assert cli_main(["simulate", "--scenario", "spiral", "--duration", "5", "--out", long_name,
+                     "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("glider: error: --out ") and "cannot be used: File name too long" in err
+
+    def full(self, text, encoding=None):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(Path, "write_text", full)
+    with pytest.raises(OSError, match=r"No space left on device \(writing .*x.txt\)"):
+        glider._io.write_text(tmp_path / "x.txt", "x")
+    assert not list(tmp_path.glob(".x.txt.*"))
+
+
 # 10. The review of the Python API: a crash, a hang and silent nonsense --------------------------
 
 def test_10_a_record_every_beyond_a_c_integer_is_refused(params):
