@@ -77,7 +77,7 @@ def atomic_path(path: Path | str) -> Iterator[Path]:
     except OSError as exc:
         tmp.unlink(missing_ok=True)
         if exc.filename is None:        # a write's error (a full disk) names no file: name it
-            raise OSError(exc.errno, f"{exc.strerror or exc} (writing {path})") from exc
+            exc.filename = str(path)
         raise
     except BaseException:
         tmp.unlink(missing_ok=True)

@@ -38,7 +38,7 @@ def test_simulate_rejects_bad_arguments(kwargs, error, match):
 def test_pid_and_observer_steps_validate(params):
     pid = PIDController(params)
     ref = glider.ReferencePoint.of(np.zeros(4), np.zeros(4), np.zeros(4))
-    with pytest.raises(ValueError, match="dt must be a positive number"):
+    with pytest.raises(ValueError, match="dt must be a positive, finite number of seconds"):
         pid.step(np.zeros(12), ref, 0.0)
     with pytest.raises(ValueError, match=r"x must have shape \(12,\)"):
         pid.step(np.zeros(3), ref, 0.02)

@@ -1172,7 +1172,7 @@ def test_9_a_name_too_long_and_a_full_disk_are_named(tmp_path, capsys, monkeypat
         raise OSError(errno.ENOSPC, "No space left on device")
 
     monkeypatch.setattr(Path, "write_text", full)
-    with pytest.raises(OSError, match=r"No space left on device \(writing .*x.txt\)"):
+    with pytest.raises(OSError, match=r"No space left on device: '.*x.txt'"):
         glider._io.write_text(tmp_path / "x.txt", "x")
     assert not list(tmp_path.glob(".x.txt.*"))
 
