@@ -306,18 +306,25 @@ def test_a_terminals_ctrl_c_on_a_dask_sweep_is_one_line(tmp_path):
                                         "rerun with --resume to compute only what is missing"], err
 
 
-def test_an_interrupted_campaign_is_unfinished_and_resumes(tmp_path, params):
-    folder = tmp_path / "c"
+def _interrupted_campaign(folder: Path, params, batches: int):
+    """A one-loop campaign in batches of 3, interrupted after ``batches`` batches: its spec and
+    the batches stored."""
     spec = dataclasses.replace(SPEC, loops=LOOPS[:1])
     count = []
 
     def stop(result):
         count.append(result)
-        if len(count) == 2:
+        if len(count) == batches:
             raise KeyboardInterrupt
 
     with pytest.raises(KeyboardInterrupt):
         run_campaign(spec, folder, params=params, batch_size=3, progress=False, on_batch=stop)
+    return spec, count
+
+
+def test_an_interrupted_campaign_is_unfinished_and_resumes(tmp_path, params):
+    folder = tmp_path / "c"
+    spec, count = _interrupted_campaign(folder, params, 2)
     assert read_record(folder)["complete"] is False and (folder / JOURNAL).is_file()
     partial = open_store(folder, partial=True)
     assert int(partial["batch_done"].sum()) == 2
@@ -349,16 +356,7 @@ def test_a_partial_read_while_a_batch_is_marked_done_sees_a_consistent_store(tmp
     import zarr
 
     folder = tmp_path / "c"
-    spec = dataclasses.replace(SPEC, loops=LOOPS[:1])
-    count = []
-
-    def stop(result):
-        count.append(result)
-        if len(count) == 1:
-            raise KeyboardInterrupt
-
-    with pytest.raises(KeyboardInterrupt):
-        run_campaign(spec, folder, params=params, batch_size=3, progress=False, on_batch=stop)
+    _, count = _interrupted_campaign(folder, params, 1)
     record = read_record(folder)
     later = next(b for b in range(record["batches"]) if b != count[0].start // 3)
     load = xr.DataArray.load
