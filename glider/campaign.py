@@ -318,12 +318,14 @@ def connect(scheduler: str, workers: int = 2):
                 signal.pthread_sigmask(signal.SIG_SETMASK, previous)
                 signal.getsignal(signal.SIGINT)     # a Ctrl-C held meanwhile is raised here
         except BaseException:
-            if held:
-                signal.pthread_sigmask(signal.SIG_SETMASK, previous)
-            if client is not None:
-                close(client)
-            elif "cluster" in locals():
-                cluster.close()
+            try:                            # closed first: a Ctrl-C held meanwhile comes after
+                if client is not None:
+                    close(client)
+                elif "cluster" in locals():
+                    cluster.close()
+            finally:
+                if held:
+                    signal.pthread_sigmask(signal.SIG_SETMASK, previous)
             raise
         return client
     if "://" not in scheduler:

@@ -764,13 +764,20 @@ def _interrupt(signum, frame):
     dropped all the same, the output folder is not committed (``glider._io.INTERRUPTS``)."""
     _received[:] = [signum]
     INTERRUPTS[:] = [signum]
-    if _dropping(frame):
-        again = threading.Timer(0.05, signal.raise_signal, (signum,))
+    if _dropping(frame):                # to the main thread: it may be blocked in a wait
+        again = threading.Timer(0.05, signal.pthread_kill, (threading.main_thread().ident, signum))
         again.daemon = True
         _redelivery[:] = [again]
         again.start()
         return
     raise KeyboardInterrupt
+
+
+def _cancel_redelivery() -> None:
+    """Cancel an interrupt :func:`_interrupt` was to deliver again (main handles it itself)."""
+    for again in _redelivery:
+        again.cancel()
+    _redelivery.clear()
 
 
 def _dropping(frame) -> bool:
@@ -852,7 +859,13 @@ def main(argv: Sequence[str] | None = None) -> int:
                                                         lambda: bool(getattr(args, "debug", False)))
             args = build_parser().parse_args(argv)
             args.command = _command(argv)
-            return args.func(args)
+            try:
+                status = args.func(args)
+            finally:
+                _cancel_redelivery()        # with our handler still in place
+            if _received:                   # an interrupt dropped where it rose, not re-sent yet
+                raise KeyboardInterrupt
+            return status
     except KeyboardInterrupt:
         if getattr(args, "debug", False):
             raise
@@ -876,9 +889,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_FAILURE
     finally:
         warnings.formatwarning = formatted
-        for again in _redelivery:       # main is done: the interrupt has nothing left to stop
-            again.cancel()
-        _redelivery.clear()
+        _cancel_redelivery()
+        INTERRUPTS.clear()              # for the next output folder, of this process's API too
 
 
 def _clear_progress_bars() -> None:

@@ -28,6 +28,7 @@ so a campaign killed at any moment resumes by recomputing exactly the batches no
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import hashlib
 import json
@@ -142,14 +143,12 @@ class CampaignStore:
         once the folder's manifest is withdrawn."""
 
     def clear(self) -> None:
-        """Remove the earlier store this campaign replaces, and the default report folder
-        (``report/``) a ``glider report`` wrote of it: moved out of the way at once, then deleted
-        (an interrupt leaves debris that the next run removes). Called after the folder's
-        manifest is withdrawn (:meth:`glider.outputs.OutputDir.start`), so that a kill part-way
-        never leaves a manifest claiming a store that is gone."""
+        """Remove the earlier store this campaign replaces (moved out of the way at once, then
+        deleted: an interrupt leaves debris that the next run removes), and the report of it that
+        ``glider report`` wrote into the default ``report/`` (:func:`_remove_report_of`). Called
+        after the folder's manifest is withdrawn (:meth:`glider.outputs.OutputDir.start`), so
+        that a kill part-way never leaves a manifest claiming a store that is gone."""
         import secrets
-
-        from .outputs import JOURNAL, RUN_MANIFEST
 
         if not self.replaces:
             return
@@ -157,11 +156,7 @@ class CampaignStore:
             debris = self.folder / f".{STORE_NAME}.{secrets.token_hex(6)}.partial"
             self.path.rename(debris)
             shutil.rmtree(debris)
-        report = self.folder / "report"
-        if report.is_dir() and any((report / n).exists() for n in (RUN_MANIFEST, JOURNAL)):
-            debris = self.folder / f".report.{secrets.token_hex(6)}.partial"
-            report.rename(debris)
-            shutil.rmtree(debris)
+        _remove_report_of(self.folder / "report", self.path)
         self.replaces = False
 
     @classmethod
@@ -197,9 +192,8 @@ class CampaignStore:
         meta = describe(spec, params, trajectory_every)
         if batch_size is not None:
             batch_size = min(batch_size, spec.runs)   # a batch never holds more than the runs
-        for pattern in (f".{STORE_NAME}.*.partial", ".report.*.partial"):  # interrupted removals
-            for debris in folder.glob(pattern):
-                shutil.rmtree(debris, ignore_errors=True)
+        for debris in folder.glob(f".{STORE_NAME}.*.partial"):  # a removal that was interrupted
+            shutil.rmtree(debris, ignore_errors=True)
         if path.exists():
             record = read_record(path)
             if overwrite:       # removed by clear(), once the folder's manifest is withdrawn
@@ -381,6 +375,35 @@ def store_digest(path: str | Path) -> str:
             else:
                 digest.update(np.ascontiguousarray(values).tobytes())
     return digest.hexdigest()
+
+
+def _remove_report_of(report: Path, store: Path) -> None:
+    """Remove the report ``glider report`` wrote of ``store`` into the folder ``report``: the files
+    its manifest lists, then its records; the folder too if nothing else is left in it. A folder
+    of anything else (another store's report, another command's output, a user's notes) is left
+    as it is."""
+    from .outputs import JOURNAL, LOCK, RUN_MANIFEST, _listed_in
+
+    try:
+        record = json.loads((report / RUN_MANIFEST).read_text(encoding="utf-8"))
+        named = Path(record["campaign"]["store"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return
+    # the path as `glider report` was given it, from wherever it ran: this store if it resolves
+    # to it, or ends in this campaign's folder and store names
+    same = named.resolve() == store.resolve() or (named.name == STORE_NAME
+                                                  and named.parent.name == store.parent.name)
+    if not same:
+        return
+    for name in _listed_in(report / RUN_MANIFEST):
+        parts = Path(name).parts if isinstance(name, str) else ()
+        if parts and not Path(name).is_absolute() and ".." not in parts:
+            report.joinpath(*parts).unlink(missing_ok=True)
+    for name in (RUN_MANIFEST, JOURNAL, LOCK):
+        (report / name).unlink(missing_ok=True)
+    for folder in sorted((p for p in report.rglob("*") if p.is_dir()), reverse=True) + [report]:
+        with contextlib.suppress(OSError):
+            folder.rmdir()
 
 
 def open_store(path: str | Path, partial: bool = False):

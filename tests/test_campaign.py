@@ -408,14 +408,20 @@ def test_a_store_is_not_mixed_with_another_campaign(tmp_path, params):
 def test_an_overwrite_stopped_part_way_leaves_no_claim_of_the_old_campaign(tmp_path, params,
                                                                             monkeypatch):
     """--overwrite withdraws the folder's manifest before the old store goes (it was deleted while
-    the manifest still claimed it complete), and removes the old campaign's default report/, which
-    described it and verified; an overwrite interrupted before its first batch leaves neither."""
+    the manifest still claimed it complete), and removes the old campaign's report in the default
+    report/ (it described the old store and verified), the files its manifest lists and no
+    others; an overwrite interrupted before its first batch leaves neither store nor manifest."""
     import glider.campaign as campaign
 
     spec = dataclasses.replace(SPEC, runs=4, loops=LOOPS[:1])
     folder = tmp_path / "c"
     run_campaign(spec, folder, params=params, batch_size=2, progress=False)
     assert cli_main(["report", str(folder)]) == 0 and (folder / "report" / RUN_MANIFEST).is_file()
+    (folder / "report" / "my-notes.txt").write_text("kept")         # not the report's: stays
+    other = tmp_path / "other"
+    run_campaign(spec, other, params=params, batch_size=2, progress=False)
+    assert cli_main(["report", str(other), "--out", str(other / "report")]) == 0
+    (other / "report").rename(folder / "elsewhere")                  # not in report/: stays
 
     def interrupted(*args, **kwargs):
         raise KeyboardInterrupt
@@ -425,7 +431,8 @@ def test_an_overwrite_stopped_part_way_leaves_no_claim_of_the_old_campaign(tmp_p
         run_campaign(dataclasses.replace(spec, seed=12), folder, params=params, overwrite=True,
                      progress=False)
     assert not (folder / RUN_MANIFEST).exists() and not (folder / STORE_NAME).exists()
-    assert not (folder / "report").exists() and not list(folder.glob(".*.partial"))
+    assert [p.name for p in (folder / "report").iterdir()] == ["my-notes.txt"]
+    assert not list(folder.glob(".*.partial")) and (folder / "elsewhere" / RUN_MANIFEST).is_file()
     monkeypatch.undo()
     run_campaign(dataclasses.replace(spec, seed=12), folder, params=params, overwrite=True, progress=False)
     assert read_record(folder)["spec"]["seed"] == 12 and (folder / RUN_MANIFEST).is_file()

@@ -218,6 +218,40 @@ def test_1_an_interrupt_inside_a_dropping_callback_still_stops_the_run(tmp_path,
     assert not (out / RUN_MANIFEST).exists()
 
 
+def test_1_an_interrupt_dropped_at_a_commands_end_is_not_lost(tmp_path, capsys, monkeypatch):
+    """An interrupt dropped in a __del__ as a command ends (no output folder left to refuse its
+    commit) makes main answer 'interrupted', not 0; and main leaves nothing behind for the
+    process's next output folder (glider._io.INTERRUPTS stayed set, and every later API run's
+    folder was left uncommitted)."""
+    import glider.cli as cli
+    from glider._io import INTERRUPTS
+
+    class Late:
+        def __del__(self):
+            cli._interrupt(signal.SIGINT, sys._getframe())
+
+    def steady(args):
+        Late()                                            # dropped: __del__ runs, returns
+        return 0
+
+    monkeypatch.setattr(cli, "_cmd_steady", steady)
+    parser = cli.build_parser
+    monkeypatch.setattr(cli, "build_parser", lambda: _with_func(parser(), "steady", steady))
+    assert cli.main(["steady", "0.05", "0.005", "0.5"]) == cli.EXIT_INTERRUPTED
+    assert capsys.readouterr().err == "glider: interrupted\n"
+    assert not INTERRUPTS and not cli._redelivery
+    with OutputDir(tmp_path / "api", ["api"]) as out:
+        glider._io.write_text(out.target("x.txt"), "x")
+    assert list(verify(tmp_path / "api")["files"]) == ["x.txt"]
+
+
+def _with_func(parser, command: str, func):
+    """``parser`` with the subcommand ``command`` running ``func``."""
+    for action in parser._subparsers._group_actions:
+        action.choices[command].set_defaults(func=func)
+    return parser
+
+
 def test_1_the_interrupt_line_says_whether_the_folder_was_opened(tmp_path, capsys):
     """The one line after an interrupt names the journal only where it exists; before the run
     opened its folder it says that nothing was written (and a sweep's --resume hint needs one)."""
