@@ -148,7 +148,8 @@ fastest mode on the stand-in is about 14 1/s (at full buoyancy and movable mass)
 class VelocityObserver:
     """The compiled sliding mode observer, stepped at the control rate.
 
-    It has memory (the estimate): one instance per run. Calls are serialised by a lock.
+    It has memory (the estimate): one instance per run. A second thread that steps it while a
+    first is gets :class:`~glider.errors.SharedRunError`; :meth:`estimate` only reads.
 
     Parameters
     ----------

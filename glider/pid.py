@@ -153,8 +153,9 @@ class PIDController:
 
     It acts on the backstepping errors z_e, xi and psi_e, so the backstepping gains ``c``, ``eps``
     and ``l`` define two of its inputs. It has memory (integrals, previous errors): one instance
-    per run; :meth:`reset` starts over. Calls are serialised by a lock, but interleaving two runs
-    on one instance mixes their memories: use one instance per thread.
+    per run; :meth:`reset` starts over. A second thread that steps it while a first is gets
+    :class:`~glider.errors.SharedRunError`; two runs taking turns on one instance without
+    overlapping would mix their memories unseen: one instance per run.
 
     Parameters
     ----------
