@@ -331,6 +331,7 @@ APPLIED_SLACK = 0.01
 """How far beyond a limit (a fraction of the input's range) an applied input the robust law is
 told of (:meth:`BacksteppingController.applied`) may read: the actuators' sensors."""
 
+
 def applied_input(params: Params, u: object, name: str = "u") -> np.ndarray:
     """``u`` as an input the actuators applied: finite, one value per input of ``params``, and
     within its limits (a slack of :data:`APPLIED_SLACK` of each range); else
