@@ -33,7 +33,7 @@ from ._manifest import layout_sizes, loop_variant, vector
 from ._native import function
 from .control import resolve_gains, resolve_robust_gains, robust_period_problem
 from .engines import _split, rollout
-from .errors import ArgumentError, DataFileError, GainError, GliderError, MissionError
+from .errors import ArgumentError, ArgumentTypeError, DataFileError, GainError, GliderError, MissionError
 from .field import Current, resolve_actuators
 from .observer import ObserverGains, SensorModel
 from .params import Params, load_params
@@ -423,26 +423,14 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
     raw = data.get("waypoints")
     if not isinstance(raw, list) or not raw:
         r.fail("waypoints", "must be a non-empty list of [[waypoints]] tables")
-    if len(raw) > MAX_WAYPOINTS:
-        r.fail("waypoints", f"has {len(raw)} waypoints; at most {MAX_WAYPOINTS}")
+    if len(raw) > MAX_WAYPOINTS:                     # before reading a long list
+        _cross_check_count(len(raw), r)
     waypoints = tuple(r.point(w, f"waypoints[{i}]", origin, has_frame) for i, w in enumerate(raw))
     capture = r.number(data, "capture_radius", "capture_radius", default=20.0, positive=True)
-    for where, point in (("start", start), *((f"waypoints[{k}]", w) for k, w in enumerate(waypoints))):
-        if math.hypot(*point) > MAX_RANGE:
-            r.fail(where, f"is {math.hypot(*point) / 1e3:.1f} km from the frame's origin; at most "
-                   f"{MAX_RANGE / 1e3:g} km (the local frame is a tangent plane)")
-    for k in range(1, len(waypoints)):
-        leg = math.dist(waypoints[k - 1], waypoints[k])
-        if leg <= capture:
-            r.fail(f"waypoints[{k}]", f"is {leg:.1f} m from waypoints[{k - 1}], within the capture "
-                   f"radius ({capture:g} m): capturing one would capture the other")
 
     yo = r.table(data, "yo", required=True)
     min_depth = r.number(yo, "min_depth", "yo.min_depth", positive=True)
     max_depth = r.number(yo, "max_depth", "yo.max_depth", positive=True)
-    if max_depth <= min_depth + 1.0:
-        r.fail("yo.max_depth", f"must be more than 1 m below yo.min_depth ({min_depth} m), got "
-               f"{max_depth}")
 
     surf = r.table(data, "surfacing", required=True)
     every_yos = surf.get("every_yos", 0)
@@ -454,40 +442,18 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
     at_waypoints = surf.get("at_waypoints", False)
     if not isinstance(at_waypoints, bool):
         r.fail("surfacing.at_waypoints", f"must be true or false, got {at_waypoints!r}")
-    if not (every_yos or every_seconds or at_waypoints):
-        r.fail("surfacing", "needs a surfacing rule: every_yos, every_seconds or at_waypoints")
     gps_wait = r.number(surf, "gps_wait", "surfacing.gps_wait", default=120.0, positive=True)
     gps_interval = r.number(surf, "gps_interval", "surfacing.gps_interval", default=10.0,
                             positive=True)
-    if 0 < every_seconds < gps_wait:
-        r.fail("surfacing.every_seconds", f"must be 0 (none) or at least surfacing.gps_wait "
-               f"({gps_wait:g} s): a shorter segment measures less than the wait's own fix noise, "
-               f"got {every_seconds:g}")
-    if 0 < check_dive < gps_wait:
-        r.fail("surfacing.check_dive", f"must be 0 (none) or at least surfacing.gps_wait ({gps_wait:g} s): "
-               f"a shorter dive measures less than the wait's own fix noise, got {check_dive:g}")
     deploy_wait = r.number(surf, "deploy_wait", "surfacing.deploy_wait", default=gps_wait,
                            positive=True)
-    for key, wait in (("gps_wait", gps_wait), ("deploy_wait", deploy_wait)):
-        if abs(wait / gps_interval - round(wait / gps_interval)) > 1e-9:
-            r.fail(f"surfacing.{key}", f"must be a whole number of gps_interval ({gps_interval:g} s), "
-                   f"got {wait:g} s")
     gps_noise = r.number(surf, "gps_noise", "surfacing.gps_noise", default=3.0, non_negative=True)
     surface_depth = r.number(surf, "surface_depth", "surfacing.surface_depth", default=0.5,
                              positive=True)
-    if surface_depth >= min_depth:
-        r.fail("surfacing.surface_depth", f"must be shallower than yo.min_depth ({min_depth} m), got "
-               f"{surface_depth}")
 
     limits = r.table(data, "limits", required=True)
     abort_depth = r.number(limits, "max_depth", "limits.max_depth", positive=True)
-    if abort_depth <= max_depth + 0.5:
-        r.fail("limits.max_depth", f"must be more than 0.5 m below yo.max_depth ({max_depth} m), "
-               f"got {abort_depth}")
     max_time = r.number(limits, "max_time", "limits.max_time", positive=True)
-    if deploy_wait >= max_time:
-        r.fail("surfacing.deploy_wait", f"must be shorter than limits.max_time ({max_time:g} s), got "
-               f"{deploy_wait:g} s")
 
     current = Current()
     if "current" in data:
@@ -500,36 +466,13 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
 
     run = r.table(data, "run")
     dt = r.number(run, "dt", "run.dt", default=0.05, positive=True)
-    if dt > 0.2:
-        r.fail("run.dt", f"must be at most 0.2 s (the plant's fastest mode is about 14 1/s at full "
-               f"buoyancy and movable mass: one RK4 step is stable to 0.2 s), got {dt}")
-    if dt < 1e-3:
-        r.fail("run.dt", f"must be at least 0.001 s (a two-hour mission at 1 kHz takes minutes), got {dt}")
     law = run.get("law", "robust")
-    if law not in LAWS:
-        r.fail("run.law", f"must be one of {sorted(LAWS)}, got {law!r}")
     actuators = run.get("actuators", "ideal")
-    if actuators not in ("ideal", "vehicle"):
-        r.fail("run.actuators", f"must be 'ideal' or 'vehicle', got {actuators!r}")
     seed = run.get("seed", 0)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         r.fail("run.seed", f"must be a whole number >= 0, got {seed!r}")
     record_period = r.number(run, "record_period", "run.record_period", default=1.0, positive=True)
-    if record_period < dt:
-        r.fail("run.record_period", f"must be at least run.dt ({dt:g} s), got {record_period:g}")
-    if gps_interval < dt:
-        r.fail("surfacing.gps_interval", f"must be at least run.dt ({dt:g} s), got {gps_interval:g}")
-    if abs(record_period / dt - round(record_period / dt)) > 1e-9:
-        r.fail("run.record_period", f"must be a whole number of run.dt ({dt:g} s), got {record_period:g}")
-    if record_period > gps_interval / 2:
-        r.fail("run.record_period", f"must not exceed half of surfacing.gps_interval "
-               f"({gps_interval:g} s), or fixes would be lost between records")
-    if abs(gps_interval / dt - round(gps_interval / dt)) > 1e-9:
-        r.fail("surfacing.gps_interval", f"must be a whole number of run.dt ({dt:g} s)")
     init_error = r.number(run, "observer_init_error", "run.observer_init_error", default=0.5)
-    if not -1 <= init_error <= 1:      # the observer starts from (1 - e) times the true velocity
-        r.fail("run.observer_init_error", f"must be within [-1, 1] (a fraction of the velocity), "
-               f"got {init_error:g}")
     robust = run.get("robust", {})
     if not isinstance(robust, dict):
         r.fail("run.robust", "must be a table of the robust law's settings")
@@ -537,22 +480,12 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
         if key not in vector("robust_gains"):
             r.fail(f"run.robust.{key}", f"unknown setting (allowed: {list(vector('robust_gains'))})")
     robust = {key: r.number(robust, key, f"run.robust.{key}", non_negative=True) for key in robust}
-    if law == "robust":
-        try:
-            problem = robust_period_problem(dt, resolve_robust_gains(robust or None))
-        except GainError as exc:
-            r.fail("run.robust", str(exc))
-        if problem:
-            r.fail("run.dt", problem.removeprefix("= "))
 
     guidance = _defaults("guidance")
     table = r.table(data, "guidance")
     for key in table:
         guidance[key] = r.number(table, key, f"guidance.{key}",
                                  non_negative=key not in ("m0", "rp1"))
-    if guidance["m0"] <= 0 or guidance["rp1"] <= 0:
-        r.fail("guidance", "m0 and rp1 are a dive's setting: both must be positive (a climb uses "
-               "their opposites)")
     navigation = _defaults("navigation")
     navigation["gps_sigma"] = gps_noise if gps_noise > 0 else 0.1
     table = r.table(data, "navigation")
@@ -583,7 +516,7 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
         if not isinstance(value, str) or not value.strip():
             r.fail(f"metadata.{key}", f"must be a non-empty string (global attributes are strings), "
                    f"got {value!r}")
-    return Mission(
+    m = Mission(
         name=data["name"], description=data.get("description", ""), waypoints=waypoints,
         start=start, origin=origin, capture_radius=capture, min_depth=min_depth,
         max_depth=max_depth, every_yos=every_yos, every_seconds=every_seconds,
@@ -595,6 +528,145 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
         guidance=guidance, prior_current=prior_current,
         navigation=navigation, vehicle=vehicle_name, platform=platform,
         start_time=start_time, source=str(path), metadata=dict(metadata))
+    _cross_check(m, r)
+    return m
+
+
+FILE_KEYS = {
+    "capture_radius": "capture_radius", "min_depth": "yo.min_depth", "max_depth": "yo.max_depth",
+    "every_yos": "surfacing.every_yos", "every_seconds": "surfacing.every_seconds",
+    "check_dive": "surfacing.check_dive", "gps_wait": "surfacing.gps_wait",
+    "gps_interval": "surfacing.gps_interval", "deploy_wait": "surfacing.deploy_wait",
+    "gps_noise": "surfacing.gps_noise", "surface_depth": "surfacing.surface_depth",
+    "abort_depth": "limits.max_depth", "max_time": "limits.max_time", "dt": "run.dt",
+    "seed": "run.seed", "record_period": "run.record_period",
+    "observer_init_error": "run.observer_init_error"}
+"""A :class:`Mission`'s numeric fields and the keys of a mission file that give them."""
+
+
+def check_mission(mission: object) -> Mission:
+    """``mission`` if it is a :class:`Mission` whose settings hold together, as a file's must
+    (:func:`parse_mission`), else :class:`MissionError` naming the key (of ``mission.source``): a
+    Mission made or changed in Python (``dataclasses.replace``, :func:`with_rules`) is checked as
+    a file is before it is flown. 17 waypoints had flown the 17th to (0, 0), the generated loop
+    having 16 slots.
+
+    Parameters
+    ----------
+    mission : object
+        What the caller gave.
+    """
+    if not isinstance(mission, Mission):
+        raise ArgumentTypeError(f"mission must be a glider.mission.Mission, a packaged name or a file, "
+                                f"got {type(mission).__name__}")
+    r = _Reader(mission.source)
+    for field_name, key in FILE_KEYS.items():
+        value = getattr(mission, field_name)
+        if field_name in ("every_yos", "seed"):
+            if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+                r.fail(key, f"must be a whole number >= 0, got {value!r}")
+        elif isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            r.fail(key, f"must be a finite number, got {value!r}")
+    points = (mission.start, *mission.waypoints) if isinstance(mission.waypoints, tuple) else ()
+    for point in points:
+        if (not isinstance(point, tuple) or len(point) != 2
+                or not all(isinstance(v, (int, float)) and math.isfinite(v) for v in point)):
+            r.fail("waypoints", f"every point (and the start) must be a (north, east) pair of finite "
+                   f"numbers (m), got {point!r}")
+    if not isinstance(mission.current, Current):
+        r.fail("current", f"must be a glider.field.Current, got {type(mission.current).__name__}")
+    _cross_check(mission, r)
+    return mission
+
+
+MAX_PRIOR_CURRENT = 2.0
+"""The largest prior current a mission accepts (m/s per axis): a glider flies at 0.2-0.5 m/s."""
+
+
+def _cross_check_count(n: int, r: _Reader) -> None:
+    r.fail("waypoints", f"has {n} waypoints; at most {MAX_WAYPOINTS} (the generated loop's slots)")
+
+
+def _cross_check(m: Mission, r: _Reader) -> None:
+    """The settings of a mission that must hold together; :class:`MissionError` naming the key."""
+    if not isinstance(m.waypoints, tuple) or not m.waypoints:
+        r.fail("waypoints", "must be a non-empty list of [[waypoints]] tables")
+    if len(m.waypoints) > MAX_WAYPOINTS:
+        _cross_check_count(len(m.waypoints), r)
+    for where, point in (("start", m.start), *((f"waypoints[{k}]", w) for k, w in enumerate(m.waypoints))):
+        if math.hypot(*point) > MAX_RANGE:
+            r.fail(where, f"is {math.hypot(*point) / 1e3:.1f} km from the frame's origin; at most "
+                   f"{MAX_RANGE / 1e3:g} km (the local frame is a tangent plane)")
+    for k in range(1, len(m.waypoints)):
+        leg = math.dist(m.waypoints[k - 1], m.waypoints[k])
+        if leg <= m.capture_radius:
+            r.fail(f"waypoints[{k}]", f"is {leg:.1f} m from waypoints[{k - 1}], within the capture "
+                   f"radius ({m.capture_radius:g} m): capturing one would capture the other")
+    if m.max_depth <= m.min_depth + 1.0:
+        r.fail("yo.max_depth", f"must be more than 1 m below yo.min_depth ({m.min_depth} m), got "
+               f"{m.max_depth}")
+    if not (m.every_yos or m.every_seconds or m.at_waypoints):
+        r.fail("surfacing", "needs a surfacing rule: every_yos, every_seconds or at_waypoints")
+    if 0 < m.every_seconds < m.gps_wait:
+        r.fail("surfacing.every_seconds", f"must be 0 (none) or at least surfacing.gps_wait "
+               f"({m.gps_wait:g} s): a shorter segment measures less than the wait's own fix noise, "
+               f"got {m.every_seconds:g}")
+    if 0 < m.check_dive < m.gps_wait:
+        r.fail("surfacing.check_dive", f"must be 0 (none) or at least surfacing.gps_wait "
+               f"({m.gps_wait:g} s): a shorter dive measures less than the wait's own fix noise, "
+               f"got {m.check_dive:g}")
+    for key, wait in (("gps_wait", m.gps_wait), ("deploy_wait", m.deploy_wait)):
+        if abs(wait / m.gps_interval - round(wait / m.gps_interval)) > 1e-9:
+            r.fail(f"surfacing.{key}", f"must be a whole number of gps_interval ({m.gps_interval:g} s), "
+                   f"got {wait:g} s")
+    if m.surface_depth >= m.min_depth:
+        r.fail("surfacing.surface_depth", f"must be shallower than yo.min_depth ({m.min_depth} m), got "
+               f"{m.surface_depth}")
+    if m.abort_depth <= m.max_depth + 0.5:
+        r.fail("limits.max_depth", f"must be more than 0.5 m below yo.max_depth ({m.max_depth} m), "
+               f"got {m.abort_depth}")
+    if not m.max_time > 0:
+        r.fail("limits.max_time", f"must be positive, got {m.max_time}")
+    if m.deploy_wait >= m.max_time:
+        r.fail("surfacing.deploy_wait", f"must be shorter than limits.max_time ({m.max_time:g} s), got "
+               f"{m.deploy_wait:g} s")
+    if m.dt > 0.2:
+        r.fail("run.dt", f"must be at most 0.2 s (the plant's fastest mode is about 14 1/s at full "
+               f"buoyancy and movable mass: one RK4 step is stable to 0.2 s), got {m.dt}")
+    if m.dt < 1e-3:
+        r.fail("run.dt", f"must be at least 0.001 s (a two-hour mission at 1 kHz takes minutes), got {m.dt}")
+    if not isinstance(m.law, str) or m.law not in LAWS:
+        r.fail("run.law", f"must be one of {sorted(LAWS)}, got {m.law!r}")
+    if not isinstance(m.actuators, str) or m.actuators not in ("ideal", "vehicle"):
+        r.fail("run.actuators", f"must be 'ideal' or 'vehicle', got {m.actuators!r}")
+    if m.record_period < m.dt:
+        r.fail("run.record_period", f"must be at least run.dt ({m.dt:g} s), got {m.record_period:g}")
+    if m.gps_interval < m.dt:
+        r.fail("surfacing.gps_interval", f"must be at least run.dt ({m.dt:g} s), got {m.gps_interval:g}")
+    if abs(m.record_period / m.dt - round(m.record_period / m.dt)) > 1e-9:
+        r.fail("run.record_period", f"must be a whole number of run.dt ({m.dt:g} s), got "
+               f"{m.record_period:g}")
+    if m.record_period > m.gps_interval / 2:
+        r.fail("run.record_period", f"must not exceed half of surfacing.gps_interval "
+               f"({m.gps_interval:g} s), or fixes would be lost between records")
+    if abs(m.gps_interval / m.dt - round(m.gps_interval / m.dt)) > 1e-9:
+        r.fail("surfacing.gps_interval", f"must be a whole number of run.dt ({m.dt:g} s)")
+    if not -1 <= m.observer_init_error <= 1:      # the observer starts from (1 - e) times the velocity
+        r.fail("run.observer_init_error", f"must be within [-1, 1] (a fraction of the velocity), "
+               f"got {m.observer_init_error:g}")
+    if m.law == "robust":
+        try:
+            problem = robust_period_problem(m.dt, resolve_robust_gains(m.robust or None))
+        except GainError as exc:
+            r.fail("run.robust", str(exc))
+        if problem:
+            r.fail("run.dt", problem.removeprefix("= "))
+    if m.guidance["m0"] <= 0 or m.guidance["rp1"] <= 0:
+        r.fail("guidance", "m0 and rp1 are a dive's setting: both must be positive (a climb uses "
+               "their opposites)")
+    if m.prior_current is not None and any(abs(v) > MAX_PRIOR_CURRENT for v in m.prior_current):
+        r.fail("navigation.prior_current", f"must be within +-{MAX_PRIOR_CURRENT:g} m/s per axis (a "
+               f"glider flies at 0.2-0.5 m/s), got {list(m.prior_current)!r}")
 
 
 def packaged_missions() -> list[str]:
@@ -701,9 +773,16 @@ def prepare_mission(mission: Mission | str | Path, params: Params | None = None,
     observer_gains : ObserverGains, optional
         The velocity observer's gains (default: packaged; dead reckoning is switched on).
     """
-    m = mission if isinstance(mission, Mission) else load_mission(mission)
+    m = check_mission(mission if isinstance(mission, Mission) else load_mission(mission))
     if current is not None:
+        if not isinstance(current, Current):
+            raise ArgumentTypeError(f"current must be a glider.field.Current, got {type(current).__name__}")
         m = replace(m, current=current)
+    if params is not None and not isinstance(params, Params):
+        raise ArgumentTypeError(f"params must be glider.Params, got {type(params).__name__}")
+    if sensors is not None and not isinstance(sensors, SensorModel):
+        raise ArgumentTypeError(f"sensors must be a glider.observer.SensorModel, got "
+                                f"{type(sensors).__name__}")
     p = params or load_params(m.vehicle or None)
     if p.configuration != "paper":
         raise ArgumentError(f"missions fly the paper configuration's loops; vehicle {p.name} is "
@@ -1089,7 +1168,11 @@ def with_rules(mission: Mission, spec: str) -> Mission:
             raise ArgumentError(f"surfacing rule {part!r} must be a positive, finite number")
     if not any(rules.values()):
         raise ArgumentError(f"{spec!r} names no surfacing rule")
-    return replace(mission, **rules)
+    base = check_mission(mission)
+    try:
+        return check_mission(replace(base, **rules))
+    except MissionError as exc:                     # the rule, not the file, is what was given
+        raise ArgumentError(f"surfacing rules {spec!r}: {exc.problem} ({exc.key})") from None
 
 
 def rules_table(results: dict[str, MissionResult]) -> str:

@@ -14,8 +14,10 @@ from functools import lru_cache
 
 import numpy as np
 
+from ._checks import positive_seconds
 from ._native import function
 from .control import ReferencePoint
+from .errors import ArgumentError, ArgumentTypeError
 from .model import RK4Plant, steady_state
 from .params import Params
 from .scenario import Scenario
@@ -78,6 +80,12 @@ def copy_start(params: Params, u0: tuple[float, float, float]) -> np.ndarray:
     return x
 
 
+MAX_COPY_STEP = 0.2
+"""The longest RK4 step (s) :func:`virtual_copy` takes: the stand-in's fastest mode is about
+14 1/s at full buoyancy and movable mass, and RK4 is stable to 2.8 / 14 s (at a period of 5 s the
+copy's pitch reached 516 rad with its status "ok")."""
+
+
 def virtual_copy(scenario: Scenario, params: Params, dt: float = 0.02, substeps: int = 1) -> Reference:
     """Fly the virtual copy over the scenario with RK4 (``substeps`` per step of ``dt`` s).
 
@@ -90,8 +98,22 @@ def virtual_copy(scenario: Scenario, params: Params, dt: float = 0.02, substeps:
     dt : float
         Sample and hold period (s).
     substeps : int
-        RK4 steps per period.
+        RK4 steps per period; ``dt / substeps`` at most :data:`MAX_COPY_STEP`.
     """
+    if not isinstance(scenario, Scenario):
+        raise ArgumentTypeError(f"scenario must be a glider Scenario, got {type(scenario).__name__}")
+    if not isinstance(params, Params):
+        raise ArgumentTypeError(f"params must be glider.Params, got {type(params).__name__}")
+    dt = positive_seconds(dt, "dt")
+    if isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer)) \
+            or not 1 <= substeps <= 10_000:
+        raise ArgumentError(f"substeps must be an integer from 1 to 10000, got {substeps!r}")
+    if dt / substeps > MAX_COPY_STEP:
+        raise ArgumentError(f"dt / substeps = {dt / substeps:g} s is longer than an RK4 step of the "
+                            f"vehicle can be ({MAX_COPY_STEP:g} s: its fastest mode is about 14 1/s); "
+                            "raise substeps")
+    if not scenario.duration / dt < 1e8:
+        raise ArgumentError(f"a {scenario.duration:g} s copy at dt = {dt:g} s is more than 1e8 samples")
     plant, pose = RK4Plant(params, dt, substeps), function("glider_pose", p=params)
     n = int(round(scenario.duration / dt)) + 1
     t = np.arange(n) * dt

@@ -147,8 +147,14 @@ class Scenario:
         t : array_like
             Times (s).
         """
-        t = np.asarray(t, dtype=float)
+        t = np.asarray(t, dtype=float).ravel()
+        if not self.segments:
+            raise ArgumentError(f"scenario {self.name!r} has no input segments")
         starts = np.array([s.start for s in self.segments])
+        early = ~(t >= starts[0])                       # nan too
+        if early.any():
+            raise ArgumentError(f"t = {t[early][0]:g} s is not within scenario {self.name!r}'s "
+                                f"schedule, which starts at {starts[0]:g} s")
         which = np.searchsorted(starts, t, side="right") - 1
         out = np.empty((t.size, len(self.input_names)))
         for i, segment in enumerate(self.segments):

@@ -398,12 +398,18 @@ def test_a_capture_is_confirmed_where_the_glider_surfaced(distance, confirmed):
 
 
 @pytest.mark.parametrize("already", [False, True])
-def test_a_wait_confirms_one_capture(already):
+def test_a_wait_confirms_one_capture(already, monkeypatch):
     """Two waypoints 2 m apart, the filter at the second with a small covariance, a fix due: the
     fix confirms the target (the second waypoint, the first being done) unless this wait has
-    already confirmed one."""
+    already confirmed one. A file (and check_mission) refuses waypoints within the capture
+    radius; the generated step is tested on them all the same."""
+    import glider.mission
+
     m = replace(short(waypoints=[{"north": 150.0, "east": 0.0}, {"north": 250.0, "east": 0.0}]),
                 gps_wait=120.0, waypoints=((150.0, 0.0), (152.0, 0.0)))   # a file may not say so
+    with pytest.raises(MissionError, match="within the capture radius"):
+        prepare_mission(m)
+    monkeypatch.setattr(glider.mission, "check_mission", lambda mission: mission)
     setup = prepare_mission(m)
     t = 10000 * m.dt
     s, at, block, names = _wait_state(
@@ -841,3 +847,40 @@ def test_a_glider_deployed_inside_the_first_waypoints_circle_has_reached_it():
     assert first["reached"] and first["t"] <= m.record_period and first["true_distance"] < 1.0
     assert second["reached"], r.waypoint_table()
     assert r.fixes["t"][0] == 0.0 and len(r.fixes["t"]) == int(r.last("fixes"))
+
+
+def test_a_mission_made_in_python_is_checked_as_a_file_is():
+    """prepare_mission, run_mission and with_rules check a Mission built or changed in Python
+    (dataclasses.replace) as parse_mission checks a file, naming the key: 17 waypoints had flown
+    the 17th to (0, 0) (the generated loop has 16 slots); a GPS wait that is not a whole number of
+    fix intervals, a record period above half of it, an unknown law, a non-finite time limit, no
+    waypoints and a surfacing rule shorter than the wait had run or been raw errors; a prior
+    current is at most 2 m/s."""
+    from glider.mission import check_mission, with_rules
+
+    m = short()
+    assert check_mission(m) is m
+    many = tuple((150.0 + 30.0 * k, 0.0) for k in range(17))
+    for changes, match in [
+            (dict(waypoints=many), r"\[waypoints\] has 17 waypoints; at most 16"),
+            (dict(waypoints=()), r"\[waypoints\] must be a non-empty list"),
+            (dict(gps_wait=15.0), r"\[surfacing.gps_wait\] must be a whole number of gps_interval"),
+            (dict(record_period=20.0, gps_interval=30.0, gps_wait=30.0, deploy_wait=30.0),
+             r"\[run.record_period\] must not exceed half"),
+            (dict(law="pid"), r"\[run.law\] must be one of"),
+            (dict(law=["robust"]), r"\[run.law\] must be one of"),
+            (dict(max_time=float("nan")), r"\[limits.max_time\] must be a finite number"),
+            (dict(waypoints=((150.0, float("inf")),)), r"\[waypoints\] every point"),
+            (dict(prior_current=(1000.0, 0.0)), r"\[navigation.prior_current\] must be within"),
+            (dict(current=(0.1, 0.0, 0.0)), r"\[current\] must be a glider.field.Current")]:
+        bad = replace(m, **changes)
+        with pytest.raises(MissionError, match=match):
+            prepare_mission(bad)
+    with pytest.raises(glider.ArgumentError, match=r"surfacing rules 'every_seconds=10': must be 0 "
+                                                   r"\(none\) or at least surfacing.gps_wait"):
+        with_rules(m, "every_seconds=10")
+    assert with_rules(m, "every_seconds=60").every_seconds == 60.0
+    with pytest.raises(glider.errors.ArgumentTypeError, match="mission must be a glider.mission.Mission"):
+        with_rules("lake-survey", "at_waypoints")
+    with pytest.raises(MissionError, match=r"\[navigation.prior_current\] must be within"):
+        short(navigation={"prior_current": [3.0, 0.0]})
