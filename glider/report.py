@@ -26,6 +26,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ._io import write_text
+from .errors import ArgumentError
 from .loops import LoopSpec
 from .plots import save_figure
 from .store import ATTRIBUTE, done_cases
@@ -70,6 +71,28 @@ def _style(label: str) -> dict:
             "linestyle": style.get("linestyle", "-")}
 
 
+def case_mask(data, mask: object, name: str) -> np.ndarray:
+    """``mask`` as one bool per case of the store ``data``, or :class:`ArgumentError` naming
+    ``name``: indices, numbers and text are refused (cast to bool, case indices had dropped case 0
+    and ``"yes"`` had counted every case).
+
+    Parameters
+    ----------
+    data : xarray.Dataset
+        From :func:`glider.store.open_store`.
+    mask : array_like of bool
+        One value per case.
+    name : str
+        The argument's name.
+    """
+    array = np.asarray(mask)
+    runs = int(data.sizes["case"])
+    if array.dtype != bool or array.shape != (runs,):
+        raise ArgumentError(f"{name} must be one bool per case ({runs}), got "
+                            f"{array.dtype.name} of shape {array.shape}")
+    return array
+
+
 def percentiles(data, cases: np.ndarray | None = None) -> list[dict]:
     """Per metric and loop: stored runs, diverged runs, percentiles and max of the others.
 
@@ -80,7 +103,7 @@ def percentiles(data, cases: np.ndarray | None = None) -> list[dict]:
     cases : ndarray of bool or None
         Only these cases (e.g. the feasible ones, :func:`glider.feasibility.campaign_feasibility`).
     """
-    done = done_cases(data) if cases is None else done_cases(data) & np.asarray(cases, bool)
+    done = done_cases(data) if cases is None else done_cases(data) & case_mask(data, cases, "cases")
     rows = []
     for key in metric_names(data):
         for j, label in enumerate(data["loop"].values.tolist()):
@@ -379,7 +402,7 @@ def write_report(data, out, prefix: str = "sweep", feasible: np.ndarray | None =
     parts = [f"# {_title(data)}", "", "## Percentiles", "", percentile_table(data, rows=every)]
     numbers = {"campaign": _record(data), "percentiles": every}
     if feasible is not None:
-        feasible = np.asarray(feasible, bool)
+        feasible = case_mask(data, feasible, "feasible")
         done = done_cases(data)
         apart = {"feasible": percentiles(data, feasible), "infeasible": percentiles(data, ~feasible)}
         parts += ["## Feasible and infeasible plants", "",

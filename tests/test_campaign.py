@@ -586,3 +586,21 @@ def test_sensor_seeds_are_distinct_across_seeds_and_kept_below_the_stride():
     drawn = np.random.default_rng(case_seed(0, 0)).standard_normal(4)
     assert not np.array_equal(np.random.default_rng(sensor_seed(0, 0)).standard_normal(4), drawn)
     assert np.array_equal(np.random.default_rng(0).standard_normal(4), drawn)
+
+
+def test_a_case_mask_must_be_one_bool_per_case(tmp_path, params):
+    """percentiles' cases and write_report's feasible are one bool per case: case indices had
+    been cast to bool (dropping case 0) and "yes" or nan counted every case as feasible."""
+    from glider.report import percentiles, write_report
+
+    spec = dataclasses.replace(SPEC, runs=4, loops=LOOPS[:1])
+    run_campaign(spec, tmp_path / "c", params=params, batch_size=2, progress=False)
+    data = open_store(tmp_path / "c")
+    for bad in (np.arange(4), ["yes"] * 4, [math.nan] * 4, np.ones(3, bool)):
+        with pytest.raises(glider.ArgumentError, match="cases must be one bool per case"):
+            percentiles(data, bad)
+    with pytest.raises(glider.ArgumentError, match="feasible must be one bool per case"):
+        with OutputDir(tmp_path / "r", ["test"]) as out:
+            write_report(data, out, feasible="yes")
+    some = np.array([True, False, True, True])
+    assert percentiles(data, some)[0]["runs"] == 3
