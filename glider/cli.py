@@ -333,7 +333,11 @@ def _cmd_vehicles(args: argparse.Namespace) -> int:
     published = [v for v in vehicles if v.published]
     with OutputDir(args.out, args.command, {v.name: v.source for v in vehicles}) as out:
         checks = [c for v in published for c in validate(v)]
-        text = ["# Published steady states against the model", "", compact_table(checks), ""]
+        table = compact_table(checks) if checks else (
+            f"No published steady states: {', '.join(v.name for v in vehicles)} "
+            f"{'has' if len(vehicles) == 1 else 'have'} no [[published]] rows (their format: "
+            "glider/data/vehicles/rogue.toml, README \"Real gliders\").")
+        text = ["# Published steady states against the model", "", table, ""]
         text += [f"- {line}" for v in published for line in notes(v)]
         write_text(out.target("vehicles.md"), "\n".join(text) + "\n")
         results = []
@@ -343,7 +347,7 @@ def _cmd_vehicles(args: argparse.Namespace) -> int:
                 continue
             results += run_experiment(out, scenarios=scenarios, loops=default_loops(v), params=v,
                                       progress=not args.no_progress, prefix=f"{v.name}/")
-    print(compact_table(checks))
+    print(table)
     for r in results:
         m = r.metrics
         print(f"{r.scenario} / {r.controller}: z_e RMS after 150 s {100 * m['rms_after']['z_e']:.3f} cm, "

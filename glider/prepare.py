@@ -16,7 +16,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from ._checks import as_vector, positive_seconds
+from ._checks import as_vector, beside, positive_seconds
 from ._manifest import configuration, layout_sizes, loop_variant, vector
 from ._native import function
 from .control import (
@@ -363,6 +363,13 @@ def warn_if_made_for_another(scen: Scenario, params: Params, stacklevel: int = 2
     stacklevel : int
         As :func:`warnings.warn`'s, counted from the caller of this function.
     """
+    made_for = beside(scen.source, scen.vehicle) if scen.vehicle else ""
+    if made_for.endswith(".toml") or os.sep in made_for:     # a vehicle file: the same file?
+        try:
+            if os.path.samefile(made_for, params.source):
+                return
+        except OSError:
+            pass
     if scen.vehicle and scen.vehicle != params.name:
         warnings.warn(f"{scen.source}: vehicle: scenario {scen.name} is made for vehicle "
                       f"{scen.vehicle}, flown on {params.name}", GliderWarning,

@@ -331,3 +331,31 @@ def test_cli_steady_takes_the_vehicles_inputs(capsys):
     assert main(["steady", "--vehicle", "rogue", "0.354", "0.0041"]) == 0
     assert main(["steady", "--vehicle", "rogue", "0.354"]) == 2
     assert "needs 2 inputs (m0, rp1), got 1" in capsys.readouterr().err
+
+
+def test_a_vehicle_without_published_rows_says_so(tmp_path, capsys):
+    """`glider vehicles default` (no [[published]] rows) says there is nothing to compare, where it
+    wrote a table whose header had five columns over a four-column rule and no rows."""
+    from glider.cli import main
+
+    assert main(["vehicles", "default", "--out", str(tmp_path / "v"), "--no-progress"]) == 0
+    text = (tmp_path / "v" / "vehicles.md").read_text()
+    assert "No published steady states: default has no [[published]] rows" in text and "|" not in text
+    assert "No published steady states" in capsys.readouterr().out
+
+
+def test_a_scenario_made_for_a_vehicle_file_does_not_warn_on_that_file(tmp_path):
+    """A scenario whose `vehicle` is a file beside it, flown on that file, does not warn (it said
+    'made for vehicle myfish.toml, flown on myfish'); flown on another vehicle it does."""
+    import warnings
+
+    vehicle = tmp_path / "myfish.toml"
+    vehicle.write_text(Path(glider.load_params().source).read_text())
+    text = (Path(glider.__file__).parent / "data" / "scenarios" / "spiral.toml").read_text()
+    scenario = tmp_path / "s.toml"
+    scenario.write_text('vehicle = "myfish.toml"\n' + text)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        glider.simulate(str(scenario), "bc", params=glider.load_params(vehicle), duration=2.0)
+    with pytest.warns(glider.GliderWarning, match="made for vehicle myfish.toml, flown on default"):
+        glider.simulate(str(scenario), "bc", duration=2.0)
