@@ -41,7 +41,7 @@ from ._native import function
 from .control import BacksteppingGains, RobustGains, resolve_gains, resolve_robust_gains, robust_period
 from .errors import ArgumentError, GliderError, ParameterError, StaleLibraryError, SteadyStateError
 from .observer import ObserverGains
-from .outputs import OutputDir
+from .outputs import RUN_MANIFEST, OutputDir
 from .params import Params, load_params
 from .pid import PIDGains
 
@@ -1023,6 +1023,18 @@ class HostLibrary:
         return out
 
 
+def _exported_vehicle(library: HostLibrary) -> str | None:
+    """The vehicle file the export folder's manifest records (``glider-run.json``, inputs), if
+    the library is an export folder's build and the file is still there."""
+    folder = library.path.parent.parent.parent         # <export>/build/host/libglider_robot.so
+    try:
+        record = json.loads((folder / RUN_MANIFEST).read_text(encoding="utf-8"))
+        path = record["inputs"]["vehicle"]["path"]
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+    return path if isinstance(path, str) and Path(path).is_file() else None
+
+
 def run_in_loop(library: HostLibrary, scenario: str, params: Params | None = None,
                 controller: str = "bc", duration: float | None = None, current=None,
                 actuators=None, position_offset: float = 0.0,
@@ -1044,7 +1056,8 @@ def run_in_loop(library: HostLibrary, scenario: str, params: Params | None = Non
     scenario : str
         A scenario (name or file).
     params : Params, optional
-        The vehicle (default: the stand-in; it must be the export's).
+        The vehicle (default: the one the export folder's manifest records, else the stand-in;
+        it must be the export's).
     controller : {"bc", "pid"}
         Backstepping or the PID baseline.
     duration : float, optional
@@ -1078,6 +1091,9 @@ def run_in_loop(library: HostLibrary, scenario: str, params: Params | None = Non
         raise ArgumentError(f"position_offset must be a finite number of metres, got {position_offset!r}")
     loop = LoopSpec("bc", library.law, "observer") if controller == "bc" else LoopSpec(
         "pid", None, "observer")
+    recorded = _exported_vehicle(library)
+    if params is None and recorded is not None:     # the export's own vehicle, as its manifest says
+        params = load_params(recorded)
     options = RunOptions(params=params, duration=duration, current=current, actuators=actuators)
     setup = prepare(scenario, loop, options)
     single = library.dtype == np.float32
@@ -1086,7 +1102,9 @@ def run_in_loop(library: HostLibrary, scenario: str, params: Params | None = Non
     exported = np.array(library.vehicle.p[:], dtype=np.float64)
     if not np.array_equal(exported, _rounder(library.dtype == np.float32)(setup.params.array())):
         raise ArgumentError(f"params: {library.path} was exported for another vehicle than "
-                            f"{setup.params.name}")
+                            f"{setup.params.name}" + (f" (its manifest names {recorded}: pass "
+                                                      f"params=load_params({str(recorded)!r}))"
+                                                      if recorded else ""))
     conditions = setup.conditions
     if not conditions.timing.is_default:
         raise ArgumentError(f"scenario {scenario}: run_in_loop does not model sensor timing "

@@ -688,3 +688,20 @@ def test_names_and_values_that_c_cannot_hold_are_kept_out(tmp_path):
     with pytest.raises(ArgumentError, match="dt must be at least 0.001 s"):
         export_c(tmp_path / "d", law="exact", dt=1e-4)
     assert not (tmp_path / "f").exists() and not (tmp_path / "d").exists()
+
+
+def test_the_loop_flies_an_export_of_a_users_vehicle_without_being_told(tmp_path):
+    """run_in_loop of a library exported for a user's vehicle file takes that vehicle from the
+    export folder's manifest (it refused with 'exported for another vehicle than default'); given
+    another vehicle it says which one the export was made for."""
+    text = Path(glider.load_params().source).read_text()
+    assert "m3     = { value = 8.5," in text
+    vehicle = tmp_path / "myfish.toml"
+    vehicle.write_text(text.replace("m3     = { value = 8.5,", "m3     = { value = 8.7,"))
+    export_c(tmp_path / "robot", vehicle=str(vehicle), law="exact")
+    library = HostLibrary(tmp_path / "robot")
+    run = run_in_loop(library, "spiral", duration=10.0)
+    assert np.all(run["status"] == 0) and np.all(np.isfinite(run["x"]))
+    with pytest.raises(ArgumentError, match=r"exported for another vehicle than default \(its manifest "
+                                            r"names .*myfish.toml: pass params=load_params"):
+        run_in_loop(library, "spiral", params=glider.load_params(), duration=5.0)
