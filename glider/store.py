@@ -210,9 +210,13 @@ class CampaignStore:
                 for key in UNCHANGING:
                     if record.get(key) != meta[key]:
                         where, was, now = _difference(record.get(key), meta[key], key)
+                        hint = ""
+                        if key == "vehicle":          # most often: --vehicle not given again
+                            hint = (f"; the campaign flies vehicle {record[key].get('name')!r}: "
+                                    "resume with the same --vehicle")
                         raise StoreError(f"{folder} holds another campaign: its {where} is "
-                                         f"{_short(was)}, asked {_short(now)} (--overwrite to "
-                                         "replace it)")
+                                         f"{_short(was)}, asked {_short(now)}{hint} (--overwrite "
+                                         "replaces it)")
                 if batch_size is not None and batch_size != record["batch_size"]:
                     raise StoreError(f"{folder} is stored in batches of {record['batch_size']} cases, "
                                      f"asked {batch_size}: resume without --batch-size")

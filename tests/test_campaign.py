@@ -382,7 +382,8 @@ def test_a_store_is_not_mixed_with_another_campaign(tmp_path, params):
     with pytest.raises(StoreError, match=r"its spec\.seed is 11, asked 12"):
         run_campaign(dataclasses.replace(spec, seed=12), folder, params=params, resume=True,
                      progress=False)
-    with pytest.raises(StoreError, match=r"its vehicle\.values\.m1 is"):
+    with pytest.raises(StoreError, match=r"its vehicle\.values\.m1 is .*; the campaign flies vehicle "
+                                         r"'default': resume with the same --vehicle"):
         run_campaign(spec, folder, params=params.replace(m1=params.m1 * 1.01), resume=True,
                      progress=False)
     with pytest.raises(StoreError, match="batches of 2 cases"):
