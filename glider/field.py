@@ -26,7 +26,7 @@ import numpy as np
 
 from ._checks import number_problem
 from ._manifest import NamedVector, vector
-from .errors import ArgumentError, DataFileError
+from .errors import ArgumentError, ArgumentTypeError, DataFileError
 
 PROFILE_KNOTS = 16
 """The most knots a depth profile may have (the generated code's fixed size)."""
@@ -169,6 +169,14 @@ class Current(NamedVector):
             raise DataFileError(where, "current", str(exc)) from None
 
 
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except (TypeError, ValueError):
+        return False
+    return True
+
+
 def read_profile_csv(path: str | Path) -> tuple[tuple[float, float, float], ...]:
     """A depth profile from a CSV file with a header naming ``depth``, ``east`` and ``north``
     (m, m/s, m/s; other columns ignored).
@@ -178,16 +186,33 @@ def read_profile_csv(path: str | Path) -> tuple[tuple[float, float, float], ...]
     path : str or Path
         The file.
     """
+    if isinstance(path, bytes) or not isinstance(path, (str, os.PathLike)):
+        raise ArgumentTypeError(f"path must be a CSV file's path, got {type(path).__name__}")
     path = Path(path)
     try:
         with open(path, newline="", encoding="utf-8-sig") as handle:   # a BOM too, as spreadsheets write
-            rows = list(csv.DictReader(handle))
+            reader = csv.DictReader(handle)
+            header = reader.fieldnames or []
+            names = [str(n).strip().lower() for n in header]   # " East", "Depth": as meant
+            reader.fieldnames = names
+            rows = list(reader)
     except OSError as exc:
         raise DataFileError(path, "file", f"cannot be read: {exc.strerror or exc}") from None
     except UnicodeDecodeError as exc:
         raise DataFileError(path, "file", f"is not UTF-8 text (byte {exc.start})") from None
     except csv.Error as exc:
         raise DataFileError(path, "file", f"is not CSV: {exc}") from None
+    wanted = ("depth", "east", "north")
+    if header and all(_is_number(n) for n in header):
+        raise DataFileError(path, "row 1", f"is not a header: the first row must name the columns "
+                            f"depth, east, north (m, m/s, m/s), got {','.join(header)}")
+    twice = sorted({n for n in names if n in wanted and names.count(n) > 1})
+    if twice:
+        raise DataFileError(path, "row 1", f"the header names {twice[0]!r} twice")
+    absent = [n for n in wanted if n not in names]
+    if header and absent:
+        raise DataFileError(path, "row 1", f"the header must name depth, east and north; it lacks "
+                            f"{', '.join(absent)} (got {','.join(header)})")
     if not rows:
         raise DataFileError(path, "file", "has no rows under a header naming depth, east, north")
     out = []

@@ -207,7 +207,8 @@ def test_scenario_current_and_csv_profile(tmp_path, params):
     assert r.settings["variant"] == "bc_exact_state_field"
     assert r["water.water_east"][0] == pytest.approx(0.05, abs=1e-3)
     csv.write_text("depth,east\n0,1\n")
-    with pytest.raises(glider.ScenarioError, match=r"adcp.csv: \[row 2\] needs numbers"):
+    with pytest.raises(glider.ScenarioError, match=r"adcp.csv: \[row 1\] the header must name depth, "
+                                                   r"east and north; it lacks north"):
         glider.scenario.load_scenario(path)
     path.write_text(path.read_text().replace("uniform", "steady"))
     with pytest.raises(glider.ScenarioError, match=r"s.toml: \[current.steady\] unknown key"):
@@ -318,3 +319,23 @@ def test_a_profile_csv_with_a_byte_order_mark_reads(tmp_path):
     (tmp_path / "plain.csv").write_text(text, encoding="utf-8")
     (tmp_path / "bom.csv").write_text(text, encoding="utf-8-sig")
     assert read_profile_csv(tmp_path / "bom.csv") == read_profile_csv(tmp_path / "plain.csv")
+
+
+def test_a_profile_csvs_header_is_read_as_meant(tmp_path):
+    """A profile CSV without a header row, with a column named twice, or lacking one, is an
+    error at row 1 saying so (they were '[row 2] needs numbers', or the last of two depth columns
+    taken silently); 'Depth' and ' East ' name their columns."""
+    from glider.errors import ArgumentTypeError
+    from glider.field import read_profile_csv
+
+    cases = {"nh.csv": ("5,0.1,0\n10,0.2,0\n", r"\[row 1\] is not a header"),
+             "dup.csv": ("depth,east,north,depth\n5,0.1,0,3\n", r"\[row 1\] the header names 'depth' twice"),
+             "lack.csv": ("depth,east\n5,0.1\n", r"\[row 1\] the header must name .* lacks north")}
+    for name, (text, match) in cases.items():
+        (tmp_path / name).write_text(text)
+        with pytest.raises(glider.DataFileError, match=match):
+            read_profile_csv(tmp_path / name)
+    (tmp_path / "caps.csv").write_text("Depth, East ,north\n5,0.1,0\n10,0.2,0\n")
+    assert read_profile_csv(tmp_path / "caps.csv") == ((5.0, 0.1, 0.0), (10.0, 0.2, 0.0))
+    with pytest.raises(ArgumentTypeError, match="path must be a CSV file's path"):
+        read_profile_csv(5)

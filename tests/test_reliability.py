@@ -544,7 +544,7 @@ def test_4_nothing_is_written_outside_the_output_folder(tmp_path):
     (["simulate", "--scenario", "spiral", "--current", "0,0", "--out", "{tmp}/o"],
      "must be three numbers N,E,D"),
     (["simulate", "--scenario", "spiral", "--current-profile", "{tmp}/bad.toml", "--out", "{tmp}/o"],
-     "bad.toml: [file] has no rows"),
+     "bad.toml: [row 1] the header must name depth, east and north"),
     (["simulate", "--scenario", "spiral", "--actuators", "fast", "--out", "{tmp}/o"],
      "invalid choice"),
 ])
