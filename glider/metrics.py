@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._checks import number_problem
+from .errors import ArgumentError
+
 TRANSIENT = 150.0
 """s; "after the transient" means t > TRANSIENT."""
 COMPONENTS = ("x_e", "y_e", "z_e", "theta_e", "rho_e")
@@ -16,6 +19,14 @@ def _rms(a: np.ndarray) -> float:
 
 def _mean(a: np.ndarray) -> float:
     return float(np.mean(a)) if a.size else float("nan")
+
+
+def _transient(value: object) -> float:
+    """``value`` as a transient (s): a finite number, or :class:`ArgumentError`."""
+    problem = number_problem(value, non_negative=True)
+    if problem:
+        raise ArgumentError(f"transient {problem}")
+    return float(value)
 
 
 def error_components(result) -> np.ndarray:
@@ -50,6 +61,7 @@ def tracking_summary(result, transient: float = TRANSIENT) -> dict[str, float]:
         no such samples. The same numbers, bitwise, as from :func:`error_components`, computed
         on the samples they need only (the records are in time order).
     """
+    transient = _transient(transient)
     nan = float("nan")
     if result.t.size == 0:
         return {"final_rho_e": nan, "rms_after_rho_e": nan, "rms_after_z_e": nan}
@@ -83,6 +95,7 @@ def compute_metrics(result, transient: float = TRANSIENT) -> dict:
     - ``total_variation_per_s``: sum of |u_k+1 - u_k| per second of run, per input (chattering).
     - ``velocity_error`` (observer runs): see :func:`velocity_error_metrics`.
     """
+    transient = _transient(transient)
     comps = error_components(result)
     inputs = result.input_names
     saturated = np.column_stack([result.signal("flags", f"saturated_{name}") != 0
@@ -117,8 +130,13 @@ def total_variation_per_s(t: np.ndarray, u: np.ndarray) -> np.ndarray:
     u : ndarray (N, m)
         The input, sampled at ``t``.
     """
+    t, u = np.asarray(t, dtype=float), np.asarray(u, dtype=float)
+    if t.ndim != 1 or u.ndim != 2 or u.shape[0] != t.size:
+        raise ArgumentError(f"t must be (N,) and u (N, m) with the same N, got {t.shape} and {u.shape}")
     if t.size < 2:
         return np.full(u.shape[1], float("nan"))
+    if not np.all(np.diff(t) > 0):
+        raise ArgumentError("t must increase")
     return np.abs(np.diff(u, axis=0)).sum(axis=0) / float(t[-1] - t[0])
 
 

@@ -136,3 +136,22 @@ def test_sweep_is_seeded_and_matches_single_runs(tmp_path, params):
     assert "bc-exact+dr" in table and "median" in table
     figure = save_figure(a.figure(), tmp_path / "sweep.png")
     assert figure.stat().st_size > 5000
+
+
+def test_the_metrics_name_a_bad_transient_and_a_bad_time_axis(params):
+    """tracking_summary and compute_metrics refuse a transient that is not a number (they gave
+    nan, or numpy's UFuncTypeError); total_variation_per_s refuses a time axis of another length
+    (it gave 0) or one that does not increase (a negative variation)."""
+    from glider.metrics import compute_metrics, total_variation_per_s, tracking_summary
+
+    r = glider.simulate("spiral", params=params, duration=10.0)
+    for bad in ("x", float("nan"), -1.0):
+        with pytest.raises(glider.ArgumentError, match="transient must be"):
+            tracking_summary(r, bad)
+        with pytest.raises(glider.ArgumentError, match="transient must be"):
+            compute_metrics(r, bad)
+    with pytest.raises(glider.ArgumentError, match=r"t must be \(N,\) and u \(N, m\) with the same N"):
+        total_variation_per_s(np.arange(3.0), np.zeros((5, 2)))
+    with pytest.raises(glider.ArgumentError, match="t must increase"):
+        total_variation_per_s(np.array([2.0, 1.0, 0.0]), np.zeros((3, 2)))
+    assert np.all(total_variation_per_s(np.arange(3.0), np.array([[0.0], [1.0], [3.0]])) == 1.5)
