@@ -28,6 +28,13 @@ from ._checks import number_problem
 from ._manifest import NamedVector, vector
 from .errors import ArgumentError, ArgumentTypeError, DataFileError
 
+MIN_KNOT_SPACING = 0.01
+"""m: the closest two depths of a current profile may be (1e-14 m apart, the hinges' slopes had
+rounded a 0.1 m/s step to 0.0625)."""
+
+MIN_TIDE_PERIOD = 1.0
+"""s: the shortest tide period (1e-320 s had made the current's frequency inf)."""
+
 PROFILE_KNOTS = 16
 """The most knots a depth profile may have (the generated code's fixed size)."""
 MAX_LATENCY = 4
@@ -65,6 +72,13 @@ class Current(NamedVector):
     VECTOR = "current"
 
     def __post_init__(self) -> None:
+        for name in ("uniform", "tide", "profile"):
+            value = getattr(self, name)
+            if isinstance(value, (str, bytes)) or not isinstance(value, (Sequence, np.ndarray)):
+                raise ArgumentError(f"current {name} must be a sequence, got {type(value).__name__}")
+        if any(isinstance(r, (str, bytes)) or not isinstance(r, (Sequence, np.ndarray))
+               for r in self.profile):
+            raise ArgumentError("current profile rows must be (depth, east, north)")
         if len(self.uniform) != 3:
             raise ArgumentError("current uniform must be (north, east, down)")
         object.__setattr__(self, "uniform", tuple(_number(v, "current uniform") for v in self.uniform))
@@ -75,6 +89,9 @@ class Current(NamedVector):
                                           _number(period, "tide period", positive=True),
                                           _number(phase, "tide phase"),
                                           _number(direction, "tide direction")))
+        if self.tide[1] < MIN_TIDE_PERIOD:
+            raise ArgumentError(f"current tide period must be at least {MIN_TIDE_PERIOD:g} s, got "
+                                f"{self.tide[1]:g}")
         rows = tuple(tuple(_number(v, "current profile") for v in row) for row in self.profile)
         if any(len(r) != 3 for r in rows):
             raise ArgumentError("current profile rows must be (depth, east, north)")
@@ -83,6 +100,10 @@ class Current(NamedVector):
                                 "(resample it)")
         if any(b[0] <= a[0] for a, b in zip(rows, rows[1:], strict=False)):
             raise ArgumentError("current profile depths must increase")
+        if any(b[0] - a[0] < MIN_KNOT_SPACING for a, b in zip(rows, rows[1:], strict=False)):
+            raise ArgumentError(f"current profile depths must be at least {MIN_KNOT_SPACING:g} m apart "
+                                "(the profile is a sum of hinges, whose slopes closer knots would "
+                                "round away)")
         if rows and rows[0][0] < 0:
             raise ArgumentError(f"current profile depths must be at least 0 m (positive down), got "
                                 f"{rows[0][0]:g}")
@@ -160,6 +181,10 @@ class Current(NamedVector):
             if "profile_csv" in table:
                 base = Path(where).parent if where != "<memory>" else Path(".")
                 profile = read_profile_csv(base / table["profile_csv"])
+            for key in ("amplitude", "period", "phase", "direction"):
+                problem = number_problem(tide.get(key, 1.0))
+                if problem:                   # before radians(): true is not 1 degree
+                    raise DataFileError(where, f"current.tide.{key}", problem)
             return cls(tuple(table.get("uniform", (0.0, 0.0, 0.0))),
                        (tide.get("amplitude", 0.0), tide.get("period", 1.0),
                         math.radians(tide.get("phase", 0.0)),

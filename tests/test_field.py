@@ -339,3 +339,26 @@ def test_a_profile_csvs_header_is_read_as_meant(tmp_path):
     assert read_profile_csv(tmp_path / "caps.csv") == ((5.0, 0.1, 0.0), (10.0, 0.2, 0.0))
     with pytest.raises(ArgumentTypeError, match="path must be a CSV file's path"):
         read_profile_csv(5)
+
+
+def test_a_current_refuses_what_it_cannot_mean():
+    """A current's parts must be sequences (5 was a raw TypeError), its profile's knots at least
+    MIN_KNOT_SPACING apart (1e-14 m apart, the hinges rounded a 0.1 m/s step to 0.0625) and its
+    tide's period at least MIN_TIDE_PERIOD (1e-320 s made the frequency inf); a table's tide
+    phase of true is refused by key (it was read as 1 degree)."""
+    from glider.field import MIN_KNOT_SPACING
+
+    for kw, match in ((dict(uniform=5), "current uniform must be a sequence"),
+                      (dict(tide=5), "current tide must be a sequence"),
+                      (dict(profile=[1, 2, 3]), "current profile rows must be"),
+                      (dict(profile=((0, 0, 0), (1e-14, 0.1, 0))), "at least 0.01 m apart"),
+                      (dict(tide=(0.1, 1e-320, 0, 0)), "tide period must be at least 1 s")):
+        with pytest.raises(glider.ArgumentError, match=match):
+            Current(**kw)
+    from glider._native import function
+
+    near = Current(profile=((0.0, 0.0, 0.0), (MIN_KNOT_SPACING, 0.1, 0.0)))
+    water = function("glider_water", current=near.array()).evaluate(depth=50.0, t=0.0)["water"]
+    assert water[1] == pytest.approx(0.1, abs=1e-12) and water[0] == 0.0   # east, below the step
+    with pytest.raises(glider.DataFileError, match=r"\[current.tide.phase\] must be a number, got True"):
+        Current.from_table({"tide": {"amplitude": 0.02, "period": 600.0, "phase": True}}, "x.toml")
