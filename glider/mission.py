@@ -33,8 +33,16 @@ from ._manifest import layout_sizes, loop_variant, vector
 from ._native import function
 from .control import resolve_gains, resolve_robust_gains, robust_period_problem
 from .engines import _split, rollout
-from .errors import ArgumentError, ArgumentTypeError, DataFileError, GainError, GliderError, MissionError
-from .field import Current, resolve_actuators
+from .errors import (
+    ArgumentError,
+    ArgumentTypeError,
+    DataFileError,
+    GainError,
+    GliderError,
+    MissionError,
+    UnknownNameError,
+)
+from .field import Current, resolve_actuators, resolve_current
 from .observer import ObserverGains, SensorModel
 from .params import Params, load_params
 from .prepare import MEMORY_LIMIT_ENV, first_glide, memory_limit
@@ -774,10 +782,8 @@ def prepare_mission(mission: Mission | str | Path, params: Params | None = None,
         The velocity observer's gains (default: packaged; dead reckoning is switched on).
     """
     m = check_mission(mission if isinstance(mission, Mission) else load_mission(mission))
-    if current is not None:
-        if not isinstance(current, Current):
-            raise ArgumentTypeError(f"current must be a glider.field.Current, got {type(current).__name__}")
-        m = replace(m, current=current)
+    if current is not None:                     # as simulate takes it: a Current, (n, e, d), a table
+        m = replace(m, current=resolve_current(current))
     if params is not None and not isinstance(params, Params):
         raise ArgumentTypeError(f"params must be glider.Params, got {type(params).__name__}")
     if sensors is not None and not isinstance(sensors, SensorModel):
@@ -921,11 +927,18 @@ class MissionResult:
         name : str
             The column.
         """
+        if not isinstance(block, str) or block not in self.kinds:
+            raise UnknownNameError(f"no record block {block!r} (have: {sorted(self.kinds)})")
         names = vector(self.kinds[block])
+        if name not in names:
+            raise UnknownNameError(f"block {block!r} has no column {name!r} (columns: {list(names)})")
         return self.blocks[block][:, names.index(name)]
 
     def __getitem__(self, key: str) -> np.ndarray:
         """``result["mission.phase"]``: :meth:`signal` by a dotted name."""
+        if not isinstance(key, str):
+            raise ArgumentTypeError(f"a mission result is indexed by a 'block.column' name, got "
+                                    f"{type(key).__name__} {key!r}")
         block, _, name = key.partition(".")
         return self.signal(block, name)
 
@@ -937,7 +950,10 @@ class MissionResult:
         name : str
             A name of the ``mission_state`` vector.
         """
-        return float(self.final["mission_state"][vector("mission_state").index(name)])
+        names = vector("mission_state")
+        if name not in names:
+            raise UnknownNameError(f"the mission state has no {name!r} (names: {list(names)})")
+        return float(self.final["mission_state"][names.index(name)])
 
     @property
     def status(self) -> str:

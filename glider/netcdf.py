@@ -30,9 +30,10 @@ from pathlib import Path
 
 import numpy as np
 
+from ._checks import check_path
 from ._io import atomic_path
 from ._version import __version__
-from .errors import MissingExtraError
+from .errors import ArgumentError, ArgumentTypeError, MissingExtraError
 from .mission import PHASES, MissionResult, geodetic_from_local
 
 QC_VALUES = np.arange(10, dtype=np.int8)
@@ -106,6 +107,11 @@ def mission_dataset(result: MissionResult):
         A flown mission.
     """
     xr = xarray_module()
+    if not isinstance(result, MissionResult):
+        raise ArgumentTypeError(f"result must be a glider.mission.MissionResult (a flown mission), got "
+                                f"{type(result).__name__}")
+    if result.t.size == 0:
+        raise ArgumentError("result: the mission has no records to write")
     m = result.mission
     epoch = m.epoch
     origin = m.origin
@@ -473,6 +479,7 @@ def write_netcdf(result: MissionResult, path: Path | str) -> Path:
     path : str or Path
         The file.
     """
+    check_path(path, "path")
     ds = mission_dataset(result)
     engine = _engine()
     encoding = {"time": {"_FillValue": None}, "profile": {"_FillValue": None},

@@ -40,8 +40,9 @@ from pathlib import Path
 
 import numpy as np
 
+from ._checks import check_path
 from .batch import DESCRIPTIONS, TRAJECTORY_SIGNALS, BatchResult, SweepSpec, library_version
-from .errors import StoreError
+from .errors import ArgumentTypeError, StoreError
 from .loops import LoopSpec
 from .params import Params
 
@@ -97,6 +98,7 @@ def describe(spec: SweepSpec, params: Params, trajectory_every: float | None) ->
 
 
 def _store_path(path: str | Path) -> Path:
+    check_path(path, "store")
     path = Path(path)
     return path if path.name.endswith(".zarr") else path / STORE_NAME
 
@@ -364,7 +366,20 @@ def store_digest(path: str | Path) -> str:
     """
     import zarr
 
-    group = zarr.open_group(_store_path(path), mode="r")
+    store = _store_path(path)
+    if not (store / "zarr.json").is_file():
+        raise StoreError(f"{path} holds no campaign store ({STORE_NAME})")
+    try:
+        return _digest(zarr.open_group(store, mode="r"))
+    except StoreError:
+        raise
+    except Exception as exc:                 # zarr's errors for a missing or garbled chunk
+        raise StoreError(f"{store} is damaged: {type(exc).__name__}: {exc} (rerun the sweep with "
+                         "--overwrite)") from None
+
+
+def _digest(group) -> str:
+    """:func:`store_digest` of an open zarr group."""
     digest = hashlib.sha256()
     for name in sorted(group.array_keys()):
         if name in ("batch", "batch_done"):
@@ -508,6 +523,9 @@ def done_cases(data) -> np.ndarray:
     data : xarray.Dataset
         From :func:`open_store`.
     """
+    if not hasattr(data, "attrs") or ATTRIBUTE not in data.attrs or "batch_done" not in data:
+        raise ArgumentTypeError(f"data must be a campaign store from open_store, got "
+                                f"{type(data).__name__}")
     record = data.attrs[ATTRIBUTE]
     flags = np.asarray(data["batch_done"].values) != 0
     return np.repeat(flags, record["batch_size"])[:record["runs"]]

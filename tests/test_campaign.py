@@ -605,3 +605,17 @@ def test_a_case_mask_must_be_one_bool_per_case(tmp_path, params):
             write_report(data, out, feasible="yes")
     some = np.array([True, False, True, True])
     assert percentiles(data, some)[0]["runs"] == 3
+
+
+def test_the_store_functions_name_what_they_were_given(tmp_path):
+    """store_digest of a folder without a store is a StoreError (FileNotFoundError), open_store of
+    a number names the argument (TypeError), done_cases of a path names what it needs
+    (AttributeError)."""
+    from glider.errors import ArgumentTypeError
+
+    with pytest.raises(StoreError, match="holds no campaign store"):
+        store_digest(tmp_path)
+    with pytest.raises(ArgumentTypeError, match="store must be a name or a file path"):
+        open_store(5)
+    with pytest.raises(ArgumentTypeError, match="data must be a campaign store from open_store"):
+        done_cases(str(tmp_path))

@@ -884,3 +884,24 @@ def test_a_mission_made_in_python_is_checked_as_a_file_is():
         with_rules("lake-survey", "at_waypoints")
     with pytest.raises(MissionError, match=r"\[navigation.prior_current\] must be within"):
         short(navigation={"prior_current": [3.0, 0.0]})
+
+
+def test_a_flown_missions_api_names_what_it_lacks(tmp_path, flown):
+    """MissionResult's signal, [] and last raise UnknownNameError for an unknown block, column or
+    state (KeyError, 'tuple.index' and AttributeError before), as SimulationResult does;
+    write_netcdf names a result that is not a flown mission; prepare_mission takes a current as
+    simulate does (a tuple had been an AttributeError)."""
+    pytest.importorskip("xarray")
+    from glider.errors import ArgumentTypeError, UnknownNameError
+    from glider.netcdf import write_netcdf
+
+    for bad in (lambda: flown.signal("missio", "phase"), lambda: flown.signal("mission", "nope"),
+                lambda: flown["mission.nope"], lambda: flown.last("nope")):
+        with pytest.raises(UnknownNameError):
+            bad()
+    with pytest.raises(ArgumentTypeError, match="indexed by a 'block.column' name"):
+        flown[0]
+    with pytest.raises(ArgumentTypeError, match="result must be a glider.mission.MissionResult"):
+        write_netcdf(glider.simulate("spiral", duration=2.0), tmp_path / "x.nc")
+    setup = prepare_mission(short(), current=(0.1, 0.0, 0.0))
+    assert setup.mission.current == Current((0.1, 0.0, 0.0))
