@@ -59,8 +59,12 @@ class LoopSpec:
         if self.controller == "bc":
             if self.law not in LAWS:
                 raise ArgumentError(f"law must be one of {list(LAWS)}, got {self.law!r}")
-            object.__setattr__(self, "pid_gains", None)
+            if self.pid_gains is not None:
+                raise ArgumentError(f"pid_gains {self.pid_gains!r} is for the PID; a backstepping loop "
+                                    "has none")
         else:
+            if self.law not in (None, "simplified"):          # None, or the default left as it is
+                raise ArgumentError(f"law {self.law!r} is for backstepping; a PID loop has none")
             gains = self.pid_gains or "paper"
             if gains not in PID_GAIN_SETS:
                 raise ArgumentError(f"pid_gains must be one of {PID_GAIN_SETS}, got {gains!r}")

@@ -44,6 +44,12 @@ class Sine:
     phase: float = 0.0
     offset: float = 0.0
 
+    def __post_init__(self) -> None:
+        for name in ("amplitude", "period", "phase", "offset"):
+            problem = number_problem(getattr(self, name), positive=name == "period")
+            if problem:
+                raise ArgumentError(f"Sine {name} {problem}")
+
     def __call__(self, t: float) -> float:
         """The value at time ``t``.
 

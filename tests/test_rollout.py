@@ -155,3 +155,21 @@ def test_the_metrics_name_a_bad_transient_and_a_bad_time_axis(params):
     with pytest.raises(glider.ArgumentError, match="t must increase"):
         total_variation_per_s(np.array([2.0, 1.0, 0.0]), np.zeros((3, 2)))
     assert np.all(total_variation_per_s(np.arange(3.0), np.array([[0.0], [1.0], [3.0]])) == 1.5)
+
+
+def test_a_loop_and_a_sine_refuse_contradictions():
+    """LoopSpec refuses a law given to the PID and PID gains given to backstepping (they were
+    dropped silently); a Sine refuses a period that is not positive (0 was a ZeroDivisionError
+    when evaluated, -5 accepted)."""
+    from glider.loops import LoopSpec
+    from glider.scenario import Sine
+
+    with pytest.raises(glider.ArgumentError, match="law 'exact' is for backstepping"):
+        LoopSpec("pid", law="exact")
+    with pytest.raises(glider.ArgumentError, match="pid_gains 'retuned' is for the PID"):
+        LoopSpec("bc", pid_gains="retuned")
+    assert LoopSpec("pid").law is None and LoopSpec("pid").pid_gains == "paper"
+    for period in (0, -5.0, float("nan")):
+        with pytest.raises(glider.ArgumentError, match="Sine period must be"):
+            Sine(1.0, period)
+    assert Sine(1.0, 4.0)(1.0) == pytest.approx(1.0)
