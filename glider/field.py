@@ -28,9 +28,9 @@ from ._checks import number_problem
 from ._manifest import NamedVector, vector
 from .errors import ArgumentError, ArgumentTypeError, DataFileError
 
-MIN_KNOT_SPACING = 0.01
+MIN_KNOT_SPACING = 1e-4
 """m: the closest two depths of a current profile may be (1e-14 m apart, the hinges' slopes had
-rounded a 0.1 m/s step to 0.0625)."""
+rounded a 0.1 m/s step to 0.0625; 0.1 mm apart it keeps its value to about 1e-11 m/s)."""
 
 MIN_TIDE_PERIOD = 1.0
 """s: the shortest tide period (1e-320 s had made the current's frequency inf)."""

@@ -351,7 +351,7 @@ def test_a_current_refuses_what_it_cannot_mean():
     for kw, match in ((dict(uniform=5), "current uniform must be a sequence"),
                       (dict(tide=5), "current tide must be a sequence"),
                       (dict(profile=[1, 2, 3]), "current profile rows must be"),
-                      (dict(profile=((0, 0, 0), (1e-14, 0.1, 0))), "at least 0.01 m apart"),
+                      (dict(profile=((0, 0, 0), (1e-14, 0.1, 0))), "at least 0.0001 m apart"),
                       (dict(tide=(0.1, 1e-320, 0, 0)), "tide period must be at least 1 s")):
         with pytest.raises(glider.ArgumentError, match=match):
             Current(**kw)
@@ -359,6 +359,6 @@ def test_a_current_refuses_what_it_cannot_mean():
 
     near = Current(profile=((0.0, 0.0, 0.0), (MIN_KNOT_SPACING, 0.1, 0.0)))
     water = function("glider_water", current=near.array()).evaluate(depth=50.0, t=0.0)["water"]
-    assert water[1] == pytest.approx(0.1, abs=1e-12) and water[0] == 0.0   # east, below the step
+    assert water[1] == pytest.approx(0.1, abs=1e-10) and water[0] == 0.0   # east, below the step
     with pytest.raises(glider.DataFileError, match=r"\[current.tide.phase\] must be a number, got True"):
         Current.from_table({"tide": {"amplitude": 0.02, "period": 600.0, "phase": True}}, "x.toml")
