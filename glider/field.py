@@ -282,13 +282,21 @@ class Actuators:
     tau: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
     def __post_init__(self) -> None:
+        for name in ("rate", "tau"):
+            value = getattr(self, name)
+            if isinstance(value, (str, bytes)) or not isinstance(value, (Sequence, np.ndarray)):
+                raise ArgumentError(f"actuator {name} must be a sequence of three (m0, rp1, delta), got "
+                                    f"{type(value).__name__}")
         if len(self.rate) != 3 or len(self.tau) != 3:
             raise ArgumentError("actuators need a rate and a tau for each of m0, rp1, delta")
         for r in self.rate:
-            if isinstance(r, bool) or not isinstance(r, (int, float)) or not r > 0:
+            if isinstance(r, (bool, np.bool_)) or not isinstance(r, (int, float, np.integer, np.floating)):
+                raise ArgumentError(f"actuator rates must be numbers (inf: none), got {r!r}")
+            if not r > 0:
                 raise ArgumentError(f"actuator rates must be positive (inf: none), got {r!r}")
-        for t in self.tau:
-            _number(t, "actuator tau", non_negative=True)
+        object.__setattr__(self, "rate", tuple(float(r) for r in self.rate))   # NumPy's as floats
+        object.__setattr__(self, "tau", tuple(_number(t, "actuator tau", non_negative=True)
+                                              for t in self.tau))
 
     @classmethod
     def ideal(cls) -> Actuators:
@@ -304,6 +312,8 @@ class Actuators:
         params : Params
             The vehicle.
         """
+        if not hasattr(params, "actuators") or not hasattr(params, "name"):
+            raise ArgumentTypeError(f"params must be glider.Params, got {type(params).__name__}")
         if params.actuators is None:
             raise ArgumentError(f"vehicle {params.name} has no [actuators] table")
         return cls(tuple(r for r, _ in params.actuators), tuple(t for _, t in params.actuators))
@@ -317,6 +327,9 @@ class Actuators:
         fraction : float
             The rate limits' factor.
         """
+        problem = number_problem(fraction, positive=True)
+        if problem:
+            raise ArgumentError(f"fraction {problem}")
         return Actuators(tuple(r * fraction for r in self.rate), self.tau)
 
     @property
@@ -361,12 +374,17 @@ class SensorTiming:
     quantum: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
+        for name in ("rate", "latency", "quantum"):
+            if not isinstance(getattr(self, name), Mapping):
+                raise ArgumentError(f"sensor timing {name} must be a mapping of sensor to value, got "
+                                    f"{type(getattr(self, name)).__name__}")
         for table in (self.rate, self.latency, self.quantum):
             for key in table:
                 if key not in SENSORS:
                     raise ArgumentError(f"unknown sensor {key!r} (sensors: {list(SENSORS)})")
         for key, value in self.latency.items():
-            if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= MAX_LATENCY:
+            if isinstance(value, bool) or not isinstance(value, (int, np.integer)) \
+                    or not 0 <= value <= MAX_LATENCY:
                 raise ArgumentError(f"latency of {key} must be an integer 0..{MAX_LATENCY} samples")
         for key, value in self.quantum.items():
             _number(value, f"quantum of {key}", non_negative=True)
@@ -388,12 +406,18 @@ class SensorTiming:
         dt : float
             Control period (s); each rate must divide 1/dt.
         """
+        problem = number_problem(dt, positive=True)
+        if problem:
+            raise ArgumentError(f"dt {problem}")
         values = {}
         for sensor in SENSORS:
             rate = self.rate.get(sensor)
             every = 1.0
             if rate is not None:
                 every = 1.0 / (rate * dt)
+                if not math.isfinite(every):
+                    raise ArgumentError(f"the {sensor} sensor's rate {rate:g} Hz at dt = {dt:g} s is "
+                                        "not a whole number of control periods")
                 if abs(every - round(every)) > 1e-9 or round(every) < 1:
                     raise ArgumentError(f"the {sensor} sensor's rate {rate:g} Hz is not the control "
                                         f"rate {1 / dt:g} Hz divided by a whole number")
@@ -415,6 +439,9 @@ class SensorTiming:
         where : str
             The file, for messages.
         """
+        if not isinstance(table, Mapping):
+            raise DataFileError(where, "sensor_timing", f"must be a table of sensors, got "
+                                f"{type(table).__name__}")
         rate, latency, quantum = {}, {}, {}
         for sensor, entry in table.items():
             key = f"sensor_timing.{sensor}"

@@ -362,3 +362,29 @@ def test_a_current_refuses_what_it_cannot_mean():
     assert water[1] == pytest.approx(0.1, abs=1e-10) and water[0] == 0.0   # east, below the step
     with pytest.raises(glider.DataFileError, match=r"\[current.tide.phase\] must be a number, got True"):
         Current.from_table({"tide": {"amplitude": 0.02, "period": 600.0, "phase": True}}, "x.toml")
+
+
+def test_actuators_and_sensor_timing_name_what_they_cannot_take(params):
+    """Actuators and SensorTiming refuse, by name, what had been raw errors: a rate that is not a
+    sequence (TypeError), Actuators.of(None) (AttributeError), slower(0) ('rates ... got nan'),
+    SensorTiming.array(0) (ZeroDivisionError), a rate so low its period is not finite
+    (OverflowError), a table that is not one (AttributeError); NumPy scalars are numbers (a
+    float32 rate had been refused as 'must be positive ... got 1.0')."""
+    from glider.field import SensorTiming
+
+    with pytest.raises(glider.ArgumentError, match="actuator rate must be a sequence"):
+        Actuators(rate=5)
+    with pytest.raises(glider.errors.ArgumentTypeError, match="params must be glider.Params"):
+        Actuators.of(None)
+    with pytest.raises(glider.ArgumentError, match="fraction must be positive"):
+        Actuators.of(params).slower(0)
+    assert Actuators(rate=(np.float32(1.0), 1, 1)).rate == (1.0, 1.0, 1.0)
+    timing = SensorTiming(rate={"depth": 10.0})
+    for dt, match in ((0, "dt must be positive"), (math.nan, "dt must be finite")):
+        with pytest.raises(glider.ArgumentError, match=match):
+            timing.array(dt)
+    with pytest.raises(glider.ArgumentError, match="not a whole number of control periods"):
+        SensorTiming(rate={"depth": 1e-320}).array(0.02)
+    with pytest.raises(glider.DataFileError, match=r"\[sensor_timing\] must be a table of sensors"):
+        SensorTiming.from_table(None)
+    assert SensorTiming(latency={"depth": np.int64(2)}).array(0.02)[5] == 2.0
