@@ -583,6 +583,13 @@ def check_mission(mission: object) -> Mission:
                    f"numbers (m), got {point!r}")
     if not isinstance(mission.current, Current):
         r.fail("current", f"must be a glider.field.Current, got {type(mission.current).__name__}")
+    if not isinstance(mission.metadata, dict):
+        r.fail("metadata", f"must be a mapping of attribute to text, got {type(mission.metadata).__name__}")
+    for key, value in mission.metadata.items():
+        if key in NETCDF_COMPUTED:
+            r.fail(f"metadata.{key}", "is written from the run and cannot be set")
+        if not isinstance(key, str) or not isinstance(value, str):
+            r.fail(f"metadata.{key}", f"must be text, got {value!r}")
     _cross_check(mission, r)
     return mission
 

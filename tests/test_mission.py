@@ -872,7 +872,8 @@ def test_a_mission_made_in_python_is_checked_as_a_file_is():
             (dict(max_time=float("nan")), r"\[limits.max_time\] must be a finite number"),
             (dict(waypoints=((150.0, float("inf")),)), r"\[waypoints\] every point"),
             (dict(prior_current=(1000.0, 0.0)), r"\[navigation.prior_current\] must be within"),
-            (dict(current=(0.1, 0.0, 0.0)), r"\[current\] must be a glider.field.Current")]:
+            (dict(current=(0.1, 0.0, 0.0)), r"\[current\] must be a glider.field.Current"),
+            (dict(metadata={"Conventions": "bogus"}), r"\[metadata.Conventions\] is written from the run")]:
         bad = replace(m, **changes)
         with pytest.raises(MissionError, match=match):
             prepare_mission(bad)
