@@ -88,6 +88,43 @@ def beside(where: str, value: str) -> str:
     return near if os.path.isfile(near) else value
 
 
+def real_number(value: object, name: str, positive: bool = False, non_negative: bool = False) -> float:
+    """``value`` as a float, or :class:`ArgumentError` ``"<name> <problem>"``
+    (:func:`number_problem`).
+
+    Parameters
+    ----------
+    value : object
+        What was given.
+    name : str
+        What it is, for the message.
+    positive, non_negative : bool
+        As :func:`number_problem`.
+    """
+    problem = number_problem(value, positive, non_negative)
+    if problem:
+        raise ArgumentError(f"{name} {problem}")
+    return float(value)
+
+
+def optional_instance(value: object, cls: type, name: str, what: str) -> object:
+    """``value`` if it is None or a ``cls``, else :class:`ArgumentTypeError`
+    ``"<name> must be <what>, got <type>"``.
+
+    Parameters
+    ----------
+    value : object
+        What was given.
+    cls : type
+        The class it must be.
+    name, what : str
+        The argument's name and what it must be, for the message.
+    """
+    if value is not None and not isinstance(value, cls):
+        raise ArgumentTypeError(f"{name} must be {what}, got {type(value).__name__}")
+    return value
+
+
 def positive_seconds(value: object, name: str) -> float:
     """``value`` as a positive, finite number of seconds, or :class:`ArgumentError` naming it.
 

@@ -74,13 +74,10 @@ def atomic_path(path: Path | str) -> Iterator[Path]:
             with open(tmp, "rb+") as handle:
                 os.fsync(handle.fileno())
         os.replace(tmp, path)
-    except OSError as exc:
+    except BaseException as exc:
         tmp.unlink(missing_ok=True)
-        if exc.filename is None:        # a write's error (a full disk) names no file: name it
-            exc.filename = str(path)
-        raise
-    except BaseException:
-        tmp.unlink(missing_ok=True)
+        if isinstance(exc, OSError) and exc.filename is None:   # a write's error (a full disk)
+            exc.filename = str(path)                              # names no file: name it
         raise
 
 

@@ -66,6 +66,7 @@ from .prepare import (
     RunOptions,
     memory_limit,
     prepare,
+    scenario_glide,
     warn_if_made_for_another,
 )
 from .results import SimulationResult
@@ -423,8 +424,6 @@ def nominal_start(params: Params, scenario: Scenario) -> np.ndarray:
     scenario : Scenario
         The loaded scenario.
     """
-    from .prepare import scenario_glide
-
     return scenario_glide(params, scenario, scenario.inputs(0.0)) + scenario.start_offset
 
 

@@ -303,7 +303,7 @@ def connect(scheduler: str, workers: int = 2):
         held = threading.current_thread() is threading.main_thread()
         if held:
             previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-        client = None
+        client = cluster = None
         try:
             cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                    dashboard_address=":0", silence_logs=logging.ERROR,  # its
@@ -321,7 +321,7 @@ def connect(scheduler: str, workers: int = 2):
             try:                            # closed first: a Ctrl-C held meanwhile comes after
                 if client is not None:
                     close(client)
-                elif "cluster" in locals():
+                elif cluster is not None:
                     cluster.close()
             finally:
                 if held:

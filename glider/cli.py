@@ -492,7 +492,6 @@ def _law_help() -> str:
 def _cmd_report(args: argparse.Namespace) -> int:
     from pathlib import Path
 
-    from .errors import StoreError
     from .report import write_report
     from .store import STORE_NAME, open_store, store_digest
 
@@ -514,8 +513,7 @@ def _cmd_report(args: argparse.Namespace) -> int:
         raise StoreError(f"{folder / STORE_NAME} is damaged: its results differ from the digest its "
                          "record holds (a chunk file lost or changed); rerun the sweep with --overwrite")
     with OutputDir(target, args.command, {}) as out:
-        out.extra["campaign"] = {"store": str(folder / STORE_NAME),
-                                 "digest": data.attrs["glider_campaign"].get("digest")}
+        out.extra["campaign"] = {"store": str(folder / STORE_NAME), "digest": recorded}
         feasible = None
         if args.feasibility:
             from .feasibility import campaign_feasibility

@@ -21,6 +21,7 @@ from ._data import packaged_toml
 from ._manifest import NamedVector, vector
 from ._native import function
 from .errors import ArgumentError, ArgumentTypeError, GainError
+from .model import MAX_RK4_STEP
 from .params import Params
 
 LAWS = {"simplified": "glider_controller", "exact": "glider_controller_exact",
@@ -356,11 +357,10 @@ def applied_input(params: Params, u: object, name: str = "u") -> np.ndarray:
     return u
 
 
-MAX_ROBUST_DT = 0.2
-"""The robust law's longest control period (s). Its measurement filter predicts the state one RK4
-step of the nominal model ahead per period, and the stand-in's fastest mode is about 14 1/s at
-full buoyancy and movable mass: RK4 is stable to 2.8 / 14 = 0.2 s. At a period of 1 s the
-prediction leaves the finite numbers within a few periods (missions have the same bound)."""
+MAX_ROBUST_DT = MAX_RK4_STEP
+"""The robust law's longest control period (s): its measurement filter predicts the state one
+RK4 step of the nominal model ahead per period (:data:`glider.model.MAX_RK4_STEP`). At a period
+of 1 s the prediction leaves the finite numbers within a few periods."""
 
 
 def robust_period(dt: object, gains: RobustGains, name: str = "dt") -> float:
@@ -380,7 +380,7 @@ def robust_period(dt: object, gains: RobustGains, name: str = "dt") -> float:
     dt = positive_seconds(dt, name)
     problem = robust_period_problem(dt, gains)
     if problem:
-        raise ArgumentError(f"{name} {problem}")
+        raise ArgumentError(f"{name} = {problem}")
     return dt
 
 
@@ -395,11 +395,11 @@ def robust_period_problem(dt: float, gains: RobustGains) -> str | None:
         The law's settings (``w_d``).
     """
     if dt > MAX_ROBUST_DT:
-        return (f"= {dt:g} s is longer than the robust law's longest control period, {MAX_ROBUST_DT:g} s "
+        return (f"{dt:g} s is longer than the robust law's longest control period, {MAX_ROBUST_DT:g} s "
                 "(its filter predicts one RK4 step of the vehicle per period; the stand-in's fastest "
                 "mode is about 14 1/s)")
     if gains.w_d * dt >= 2:
-        return (f"= {dt:g} s is too long for the robust law's disturbance estimator: w_d dt = "
+        return (f"{dt:g} s is too long for the robust law's disturbance estimator: w_d dt = "
                 f"{gains.w_d * dt:g} must be below 2 (its Euler step; w_d = {gains.w_d:g} 1/s)")
     return None
 

@@ -41,7 +41,7 @@ from ._native import function
 from .control import BacksteppingGains, RobustGains, resolve_gains, resolve_robust_gains, robust_period
 from .errors import ArgumentError, GliderError, ParameterError, StaleLibraryError, SteadyStateError
 from .observer import ObserverGains
-from .outputs import RUN_MANIFEST, OutputDir
+from .outputs import RUN_MANIFEST, OutputDir, read_run_record
 from .params import Params, load_params
 from .pid import PIDGains
 
@@ -1028,9 +1028,8 @@ def _exported_vehicle(library: HostLibrary) -> str | None:
     the library is an export folder's build and the file is still there."""
     folder = library.path.parent.parent.parent         # <export>/build/host/libglider_robot.so
     try:
-        record = json.loads((folder / RUN_MANIFEST).read_text(encoding="utf-8"))
-        path = record["inputs"]["vehicle"]["path"]
-    except (OSError, ValueError, KeyError, TypeError):
+        path = (read_run_record(folder / RUN_MANIFEST) or {})["inputs"]["vehicle"]["path"]
+    except (KeyError, TypeError):
         return None
     return path if isinstance(path, str) and Path(path).is_file() else None
 
@@ -1095,12 +1094,12 @@ def run_in_loop(library: HostLibrary, scenario: str, params: Params | None = Non
     if params is None and recorded is not None:     # the export's own vehicle, as its manifest says
         params = load_params(recorded)
     options = RunOptions(params=params, duration=duration, current=current, actuators=actuators)
-    setup = prepare(scenario, loop, options)
     single = library.dtype == np.float32
-    if float(_rounder(single)([setup.dt])[0]) != float(library.vehicle.dt):   # flown at the export's
-        setup = prepare(scenario, loop, replace(options, dt=float(library.vehicle.dt)))
+    if float(_rounder(single)([options.dt])[0]) != float(library.vehicle.dt):   # flown at the export's
+        options = replace(options, dt=float(library.vehicle.dt))
+    setup = prepare(scenario, loop, options)
     exported = np.array(library.vehicle.p[:], dtype=np.float64)
-    if not np.array_equal(exported, _rounder(library.dtype == np.float32)(setup.params.array())):
+    if not np.array_equal(exported, _rounder(single)(setup.params.array())):
         raise ArgumentError(f"params: {library.path} was exported for another vehicle than "
                             f"{setup.params.name}" + (f" (its manifest names {recorded}: pass "
                                                       f"params=load_params({str(recorded)!r}))"

@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from ._checks import number_problem
+from ._checks import real_number as _number
 from ._manifest import NamedVector, vector
 from .errors import ArgumentError, ArgumentTypeError, DataFileError
 
@@ -40,13 +41,6 @@ PROFILE_KNOTS = 16
 MAX_LATENCY = 4
 """The longest latency a sensor may have, in its own samples."""
 SENSORS = ("position", "depth", "attitude", "rate")
-
-
-def _number(value: object, name: str, positive: bool = False, non_negative: bool = False) -> float:
-    problem = number_problem(value, positive, non_negative)
-    if problem:
-        raise ArgumentError(f"{name} {problem}")
-    return float(value)
 
 
 @dataclass(frozen=True)
@@ -327,9 +321,7 @@ class Actuators:
         fraction : float
             The rate limits' factor.
         """
-        problem = number_problem(fraction, positive=True)
-        if problem:
-            raise ArgumentError(f"fraction {problem}")
+        _number(fraction, "fraction", positive=True)
         return Actuators(tuple(r * fraction for r in self.rate), self.tau)
 
     @property

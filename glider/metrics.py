@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._checks import number_problem
+from ._checks import real_number
 from .errors import ArgumentError
 
 TRANSIENT = 150.0
@@ -19,14 +19,6 @@ def _rms(a: np.ndarray) -> float:
 
 def _mean(a: np.ndarray) -> float:
     return float(np.mean(a)) if a.size else float("nan")
-
-
-def _transient(value: object) -> float:
-    """``value`` as a transient (s): a finite number, or :class:`ArgumentError`."""
-    problem = number_problem(value, non_negative=True)
-    if problem:
-        raise ArgumentError(f"transient {problem}")
-    return float(value)
 
 
 def error_components(result) -> np.ndarray:
@@ -61,7 +53,7 @@ def tracking_summary(result, transient: float = TRANSIENT) -> dict[str, float]:
         no such samples. The same numbers, bitwise, as from :func:`error_components`, computed
         on the samples they need only (the records are in time order).
     """
-    transient = _transient(transient)
+    transient = real_number(transient, "transient", non_negative=True)
     nan = float("nan")
     if result.t.size == 0:
         return {"final_rho_e": nan, "rms_after_rho_e": nan, "rms_after_z_e": nan}
@@ -95,7 +87,7 @@ def compute_metrics(result, transient: float = TRANSIENT) -> dict:
     - ``total_variation_per_s``: sum of |u_k+1 - u_k| per second of run, per input (chattering).
     - ``velocity_error`` (observer runs): see :func:`velocity_error_metrics`.
     """
-    transient = _transient(transient)
+    transient = real_number(transient, "transient", non_negative=True)
     comps = error_components(result)
     inputs = result.input_names
     saturated = np.column_stack([result.signal("flags", f"saturated_{name}") != 0

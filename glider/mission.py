@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._checks import beside, check_path, number_problem, safe_name
+from ._checks import beside, check_path, number_problem, optional_instance, safe_name
 from ._data import packaged_path, packaged_toml, read_toml
 from ._manifest import layout_sizes, loop_variant, vector
 from ._native import function
@@ -43,15 +43,16 @@ from .errors import (
     UnknownNameError,
 )
 from .field import Current, resolve_actuators, resolve_current
+from .model import MAX_RK4_STEP
 from .observer import ObserverGains, SensorModel
 from .params import Params, load_params
 from .prepare import MEMORY_LIMIT_ENV, first_glide, memory_limit
 
 MAX_WAYPOINTS = 16
+"""The most waypoints a mission may have (the generated code's fixed size)."""
 MAX_RANGE = 20e3
 """The farthest a mission's start or waypoint may be from the frame's origin (m): the local frame
 is a tangent plane (about 0.2 m off the ellipsoid's distances at 20 km)."""
-"""The most waypoints a mission may have (the generated code's fixed size)."""
 PHASES = {1: "ascent", 2: "descent", 3: "surfacing"}
 """The mission's phases by their OceanGliders (OG1) PHASE number."""
 STATUS = {0: "running", 1: "complete", 2: "aborted: depth limit", 3: "aborted: time limit"}
@@ -515,15 +516,6 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
                                        non_negative=key == "shear_sigma",
                                        positive=key != "shear_sigma")
     metadata = r.table(data, "metadata")
-    for key, value in metadata.items():
-        if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", key):
-            r.fail(f"metadata.{key}", "is not a NetCDF attribute name (a letter, then letters, digits "
-                   "or underscores)")
-        if key in NETCDF_COMPUTED:
-            r.fail(f"metadata.{key}", "is written from the run and cannot be set")
-        if not isinstance(value, str) or not value.strip():
-            r.fail(f"metadata.{key}", f"must be a non-empty string (global attributes are strings), "
-                   f"got {value!r}")
     m = Mission(
         name=data["name"], description=data.get("description", ""), waypoints=waypoints,
         start=start, origin=origin, capture_radius=capture, min_depth=min_depth,
@@ -585,11 +577,6 @@ def check_mission(mission: object) -> Mission:
         r.fail("current", f"must be a glider.field.Current, got {type(mission.current).__name__}")
     if not isinstance(mission.metadata, dict):
         r.fail("metadata", f"must be a mapping of attribute to text, got {type(mission.metadata).__name__}")
-    for key, value in mission.metadata.items():
-        if key in NETCDF_COMPUTED:
-            r.fail(f"metadata.{key}", "is written from the run and cannot be set")
-        if not isinstance(key, str) or not isinstance(value, str):
-            r.fail(f"metadata.{key}", f"must be text, got {value!r}")
     _cross_check(mission, r)
     return mission
 
@@ -645,9 +632,10 @@ def _cross_check(m: Mission, r: _Reader) -> None:
     if m.deploy_wait >= m.max_time:
         r.fail("surfacing.deploy_wait", f"must be shorter than limits.max_time ({m.max_time:g} s), got "
                f"{m.deploy_wait:g} s")
-    if m.dt > 0.2:
-        r.fail("run.dt", f"must be at most 0.2 s (the plant's fastest mode is about 14 1/s at full "
-               f"buoyancy and movable mass: one RK4 step is stable to 0.2 s), got {m.dt}")
+    if m.dt > MAX_RK4_STEP:
+        r.fail("run.dt", f"must be at most {MAX_RK4_STEP:g} s (the plant's fastest mode is about 14 1/s "
+               f"at full buoyancy and movable mass: one RK4 step is stable to {MAX_RK4_STEP:g} s), "
+               f"got {m.dt}")
     if m.dt < 1e-3:
         r.fail("run.dt", f"must be at least 0.001 s (a two-hour mission at 1 kHz takes minutes), got {m.dt}")
     if not isinstance(m.law, str) or m.law not in LAWS:
@@ -675,10 +663,19 @@ def _cross_check(m: Mission, r: _Reader) -> None:
         except GainError as exc:
             r.fail("run.robust", str(exc))
         if problem:
-            r.fail("run.dt", problem.removeprefix("= "))
+            r.fail("run.dt", problem)
     if m.guidance["m0"] <= 0 or m.guidance["rp1"] <= 0:
         r.fail("guidance", "m0 and rp1 are a dive's setting: both must be positive (a climb uses "
                "their opposites)")
+    for key, value in m.metadata.items():
+        if not isinstance(key, str) or not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", key):
+            r.fail(f"metadata.{key}", "is not a NetCDF attribute name (a letter, then letters, digits "
+                   "or underscores)")
+        if key in NETCDF_COMPUTED:
+            r.fail(f"metadata.{key}", "is written from the run and cannot be set")
+        if not isinstance(value, str) or not value.strip():
+            r.fail(f"metadata.{key}", f"must be a non-empty string (global attributes are strings), "
+                   f"got {value!r}")
     if m.prior_current is not None and any(abs(v) > MAX_PRIOR_CURRENT for v in m.prior_current):
         r.fail("navigation.prior_current", f"must be within +-{MAX_PRIOR_CURRENT:g} m/s per axis (a "
                f"glider flies at 0.2-0.5 m/s), got {list(m.prior_current)!r}")
@@ -788,14 +785,11 @@ def prepare_mission(mission: Mission | str | Path, params: Params | None = None,
     observer_gains : ObserverGains, optional
         The velocity observer's gains (default: packaged; dead reckoning is switched on).
     """
-    m = check_mission(mission if isinstance(mission, Mission) else load_mission(mission))
+    m = check_mission(mission) if isinstance(mission, Mission) else load_mission(mission)
     if current is not None:                     # as simulate takes it: a Current, (n, e, d), a table
         m = replace(m, current=resolve_current(current))
-    if params is not None and not isinstance(params, Params):
-        raise ArgumentTypeError(f"params must be glider.Params, got {type(params).__name__}")
-    if sensors is not None and not isinstance(sensors, SensorModel):
-        raise ArgumentTypeError(f"sensors must be a glider.observer.SensorModel, got "
-                                f"{type(sensors).__name__}")
+    optional_instance(params, Params, "params", "glider.Params")
+    optional_instance(sensors, SensorModel, "sensors", "a glider.observer.SensorModel")
     p = params or load_params(m.vehicle or None)
     if p.configuration != "paper":
         raise ArgumentError(f"missions fly the paper configuration's loops; vehicle {p.name} is "

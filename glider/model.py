@@ -24,6 +24,17 @@ from .errors import (
 )
 from .params import Params
 
+MAX_SUBSTEPS = 10_000
+"""More integration steps per control period than any run or virtual copy may take (a 50 Hz
+period cut into 2 microsecond steps)."""
+
+MAX_RK4_STEP = 0.2
+"""The longest RK4 step (s) of the vehicle's dynamics the package takes or lets a caller take:
+the stand-in's fastest mode is about 14 1/s at full buoyancy and movable mass (3.8 1/s on the
+spiral's trim), and RK4 is stable to 2.8 / 14 = 0.2 s. The robust law's prediction
+(:data:`glider.control.MAX_ROBUST_DT`), the observer (:data:`glider.observer.MAX_OBSERVER_DT`),
+the virtual copy (:data:`glider.reference.MAX_COPY_STEP`) and a mission's ``run.dt`` use it."""
+
 N_STATE = 12
 SINGULAR_COS = 1e-6
 """|cos(theta)| below this is flagged: the Euler-angle rates of Eq. 2 are singular at +/-90 deg."""

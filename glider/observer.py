@@ -11,13 +11,14 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
-from ._checks import OneRun, as_vector, number_problem, positive_seconds
+from ._checks import OneRun, as_vector, number_problem, optional_instance, positive_seconds
 from ._data import packaged_toml
 from ._manifest import NamedVector
 from ._native import function
 from .control import applied_input
-from .errors import ArgumentError, ArgumentTypeError, GainError
+from .errors import ArgumentError, GainError
 from .field import SensorTiming
+from .model import MAX_RK4_STEP
 from .params import Params, paper_params
 
 
@@ -139,10 +140,9 @@ class SensorModel:
         return out
 
 
-MAX_OBSERVER_DT = 0.2
-"""The observer's longest period (s): one RK4 step of the vehicle's velocity dynamics, whose
-fastest mode on the stand-in is about 14 1/s (at full buoyancy and movable mass), is stable to
-2.8 / 14 = 0.2 s (the robust law's filter has the same bound, glider.control.MAX_ROBUST_DT)."""
+MAX_OBSERVER_DT = MAX_RK4_STEP
+"""The observer's longest period (s): one RK4 step of the vehicle's velocity dynamics
+(:data:`glider.model.MAX_RK4_STEP`)."""
 
 
 class VelocityObserver:
@@ -161,8 +161,7 @@ class VelocityObserver:
 
     def __init__(self, params: Params, gains: ObserverGains | None = None) -> None:
         paper_params(params)
-        if gains is not None and not isinstance(gains, ObserverGains):
-            raise ArgumentTypeError(f"gains must be ObserverGains, got {type(gains).__name__}")
+        optional_instance(gains, ObserverGains, "gains", "ObserverGains")
         self.params = params
         self.gains = (gains or ObserverGains.default()).validate()
         self.step_fn = function("glider_observer_step", p=params, obs_gains=self.gains)

@@ -118,15 +118,13 @@ class OutputDir:
 
     def __exit__(self, kind, value, traceback) -> None:
         try:
-            if kind is None and INTERRUPTS:     # an interrupt that was dropped where it rose
-                if not self.files and self._created:
-                    self._withdraw()
-                raise KeyboardInterrupt
-            if kind is None:
+            if kind is None and not INTERRUPTS:  # (an interrupt dropped where it rose: not done)
                 self.start()
                 self._finish()
             elif not self.files and self._created:
                 self._withdraw()
+            if kind is None and INTERRUPTS:
+                raise KeyboardInterrupt
         finally:
             self._release()
 
@@ -211,9 +209,11 @@ class OutputDir:
             self._journal()
         return self.path.joinpath(*parts)
 
-    def _journal(self) -> None:
+    def _journal(self, files: list[str] | None = None) -> None:
+        """The journal: this run's files (or ``files``, the names a rerun is clearing)."""
         write_text(self.path / JOURNAL, json.dumps({"command": self.command, "pid": os.getpid(),
-                                                    "started": time.time(), "files": self.files},
+                                                    "started": time.time(),
+                                                    "files": self.files if files is None else files},
                                                    indent=1) + "\n")
 
     def _listed(self, name: str) -> list[str]:
@@ -224,19 +224,11 @@ class OutputDir:
         one left beside them (``.<name>.<hex>.partial``, :func:`glider._io.atomic_path`). The
         manifest goes first, the names journaled: a run killed (or refused a file) part-way leaves
         a journal, which a rerun clears, never a manifest whose files are gone."""
-        folders = {self.path}
         names = [n for n in self._listed(RUN_MANIFEST) + self._listed(JOURNAL) if isinstance(n, str)]
         if names:
-            write_text(self.path / JOURNAL, json.dumps({"command": self.command, "pid": os.getpid(),
-                                                        "started": time.time(), "files": names},
-                                                       indent=1) + "\n")
+            self._journal(names)
         (self.path / RUN_MANIFEST).unlink(missing_ok=True)
-        for name in names:
-            if isinstance(name, str):
-                parts = PurePosixPath(name).parts
-                if parts and not PurePosixPath(name).is_absolute() and ".." not in parts:
-                    self.path.joinpath(*parts).unlink(missing_ok=True)
-                    folders.add(self.path.joinpath(*parts).parent)
+        folders = {self.path, *remove_listed(self.path, names)}
         for folder in folders:
             for debris in folder.glob(".*.partial"):
                 if TEMPORARY.fullmatch(debris.name) and debris.is_file():
@@ -264,12 +256,47 @@ class OutputDir:
             self._lock_fd = None
 
 
+def read_run_record(record: Path) -> dict | None:
+    """A run's manifest or journal as a dict (None where there is none or it is not one).
+
+    Parameters
+    ----------
+    record : Path
+        The file (``glider-run.json``, ``glider-run.incomplete``).
+    """
+    try:
+        data = json.loads(record.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    return data if isinstance(data, dict) else None
+
+
 def _listed_in(record: Path) -> list:
     """The files a run's manifest or journal lists (empty where there is none or it is not one)."""
     try:
-        return list(json.loads(record.read_text(encoding="utf-8"))["files"])
-    except (OSError, ValueError, KeyError, TypeError):
+        return list((read_run_record(record) or {})["files"])
+    except (KeyError, TypeError):
         return []
+
+
+def remove_listed(folder: Path, names: list) -> set[Path]:
+    """Remove the files ``names`` (a record's, relative to ``folder``; absolute paths and ``..``
+    are skipped) and return the folders they were in.
+
+    Parameters
+    ----------
+    folder : Path
+        The run's folder.
+    names : list
+        What its record lists.
+    """
+    folders = set()
+    for name in names:
+        parts = PurePosixPath(name).parts if isinstance(name, str) else ()
+        if parts and not PurePosixPath(name).is_absolute() and ".." not in parts:
+            folder.joinpath(*parts).unlink(missing_ok=True)
+            folders.add(folder.joinpath(*parts).parent)
+    return folders
 
 
 def _version(module: str) -> str:

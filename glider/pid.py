@@ -7,14 +7,13 @@ generated; this module holds the gains and the PID's memory between calls.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from ._checks import OneRun, as_vector, positive_seconds
+from ._checks import OneRun, as_vector, number_problem, positive_seconds
 from ._data import packaged_path, packaged_toml, read_toml
 from ._manifest import NamedVector, vector
 from ._native import function
@@ -72,8 +71,7 @@ class PIDGains(NamedVector):
                                         f"{type(entry).__name__}")
             for key in ("kp", "ki", "kd"):
                 value = getattr(entry, key)
-                if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)) \
-                        or not math.isfinite(value) or value < 0:
+                if number_problem(value, non_negative=True):
                     raise GainError(f"PID gain {channel}.{key} must be a finite non-negative number, "
                                     f"got {value!r}")
         if not isinstance(self.name, str):
@@ -115,8 +113,7 @@ class PIDGains(NamedVector):
             values = {}
             for key in ("kp", "ki", "kd"):
                 value = entry.get(key)
-                if isinstance(value, bool) or not isinstance(value, (int, float)) \
-                        or not math.isfinite(value) or value < 0:
+                if number_problem(value, non_negative=True):
                     raise GainFileError(where, f"pid.{name}.{channel}.{key}",
                                         f"must be a finite non-negative number, got {value!r}")
                 values[key] = float(value)

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from ._checks import as_vector, beside, positive_seconds
+from ._checks import optional_instance as _optional
 from ._manifest import configuration, layout_sizes, loop_variant, vector
 from ._native import function
 from .control import (
@@ -27,9 +28,10 @@ from .control import (
     resolve_robust_gains,
     robust_period,
 )
-from .errors import ArgumentError, ArgumentTypeError, GliderWarning, ScenarioError, SteadyStateError
+from .errors import ArgumentError, GliderWarning, ScenarioError, SteadyStateError
 from .field import Actuators, Current, SensorTiming, resolve_actuators, resolve_current
 from .loops import LoopSpec, feedback_suffix, variant_on
+from .model import MAX_SUBSTEPS
 from .observer import ObserverGains, SensorModel
 from .params import Params, load_params
 from .pid import PIDGains
@@ -47,9 +49,6 @@ refused before anything is allocated."""
 MAX_PERIODS = 1e12
 """More control periods than any run may have (checked before the memory a run needs, whose
 count of periods must be an integer)."""
-MAX_SUBSTEPS = 10_000
-"""More integration steps per control period than any run may take (a 50 Hz period cut into
-2 microsecond steps)."""
 
 
 def check_every(every: object) -> int:
@@ -94,12 +93,6 @@ def run_memory(steps: int, every: int, config: str = "paper") -> int:
     per_step = 8 * (1 + 3 + 9)          # t, the copy's input, the noise
     n_out = sum(size for _, size in layout_sizes(configuration(config)["record"]))
     return steps * per_step + -(-steps // every) * 8 * n_out
-
-
-def _optional(value, cls, name: str, what: str):
-    if value is not None and not isinstance(value, cls):
-        raise ArgumentTypeError(f"{name} must be {what}, got {type(value).__name__}")
-    return value
 
 
 @dataclass(frozen=True)

@@ -18,7 +18,7 @@ from ._checks import positive_seconds
 from ._native import function
 from .control import ReferencePoint
 from .errors import ArgumentError, ArgumentTypeError
-from .model import RK4Plant, steady_state
+from .model import MAX_RK4_STEP, MAX_SUBSTEPS, RK4Plant, steady_state
 from .params import Params
 from .scenario import Scenario
 
@@ -80,10 +80,9 @@ def copy_start(params: Params, u0: tuple[float, float, float]) -> np.ndarray:
     return x
 
 
-MAX_COPY_STEP = 0.2
-"""The longest RK4 step (s) :func:`virtual_copy` takes: the stand-in's fastest mode is about
-14 1/s at full buoyancy and movable mass, and RK4 is stable to 2.8 / 14 s (at a period of 5 s the
-copy's pitch reached 516 rad with its status "ok")."""
+MAX_COPY_STEP = MAX_RK4_STEP
+"""The longest RK4 step (s) :func:`virtual_copy` takes (:data:`glider.model.MAX_RK4_STEP`; at a
+period of 5 s the copy's pitch reached 516 rad with its status "ok")."""
 
 
 def virtual_copy(scenario: Scenario, params: Params, dt: float = 0.02, substeps: int = 1) -> Reference:
@@ -106,8 +105,8 @@ def virtual_copy(scenario: Scenario, params: Params, dt: float = 0.02, substeps:
         raise ArgumentTypeError(f"params must be glider.Params, got {type(params).__name__}")
     dt = positive_seconds(dt, "dt")
     if isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer)) \
-            or not 1 <= substeps <= 10_000:
-        raise ArgumentError(f"substeps must be an integer from 1 to 10000, got {substeps!r}")
+            or not 1 <= substeps <= MAX_SUBSTEPS:
+        raise ArgumentError(f"substeps must be an integer from 1 to {MAX_SUBSTEPS}, got {substeps!r}")
     if dt / substeps > MAX_COPY_STEP:
         raise ArgumentError(f"dt / substeps = {dt / substeps:g} s is longer than an RK4 step of the "
                             f"vehicle can be ({MAX_COPY_STEP:g} s: its fastest mode is about 14 1/s); "

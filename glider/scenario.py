@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._checks import check_path, number_problem, safe_name
+from ._checks import check_path, number_problem, real_number, safe_name
 from ._data import packaged_path, packaged_toml, read_toml
 from ._manifest import manifest, vector
 from .errors import ArgumentError, DataFileError, ScenarioError
@@ -46,9 +46,7 @@ class Sine:
 
     def __post_init__(self) -> None:
         for name in ("amplitude", "period", "phase", "offset"):
-            problem = number_problem(getattr(self, name), positive=name == "period")
-            if problem:
-                raise ArgumentError(f"Sine {name} {problem}")
+            real_number(getattr(self, name), f"Sine {name}", positive=name == "period")
 
     def __call__(self, t: float) -> float:
         """The value at time ``t``.

@@ -196,14 +196,12 @@ class CampaignStore:
             batch_size = min(batch_size, spec.runs)   # a batch never holds more than the runs
         for debris in folder.glob(f".{STORE_NAME}.*.partial"):  # a removal that was interrupted
             shutil.rmtree(debris, ignore_errors=True)
+        replaces = False
         if path.exists():
             record = read_record(path)
             if overwrite:       # removed by clear(), once the folder's manifest is withdrawn
-                store = cls(folder, Plan(spec, params, batch_size or default_batch_size(spec),
-                                         trajectory_every), meta)
-                store.replaces = True
-                return store
-            if not resume:
+                replaces = True
+            elif not resume:
                 done = int(_done_flags(path).sum())
                 state = "complete" if record.get("complete") else f"{done} of {record['batches']} batches"
                 raise StoreError(f"{folder} already holds a campaign ({state}): --resume to continue "
@@ -228,8 +226,10 @@ class CampaignStore:
                 store = cls(folder, Plan(spec, params, record["batch_size"], trajectory_every), meta)
                 store._open()
                 return store
-        return cls(folder, Plan(spec, params, batch_size or default_batch_size(spec),
-                                trajectory_every), meta)
+        store = cls(folder, Plan(spec, params, batch_size or default_batch_size(spec),
+                                 trajectory_every), meta)
+        store.replaces = replaces
+        return store
 
     def _open(self) -> None:
         import zarr
@@ -401,12 +401,12 @@ def _remove_report_of(report: Path, store: Path) -> None:
     its manifest lists, then its records; the folder too if nothing else is left in it. A folder
     of anything else (another store's report, another command's output, a user's notes) is left
     as it is."""
-    from .outputs import JOURNAL, LOCK, RUN_MANIFEST, _listed_in
+    from .outputs import JOURNAL, LOCK, RUN_MANIFEST, read_run_record, remove_listed
 
+    record = read_run_record(report / RUN_MANIFEST) or {}
     try:
-        record = json.loads((report / RUN_MANIFEST).read_text(encoding="utf-8"))
         named = Path(record["campaign"]["store"])
-    except (OSError, ValueError, KeyError, TypeError):
+    except (KeyError, TypeError):
         return
     # the path as `glider report` was given it, from wherever it ran: this store if it resolves
     # to it, or ends in this campaign's folder and store names
@@ -414,10 +414,8 @@ def _remove_report_of(report: Path, store: Path) -> None:
                                                   and named.parent.name == store.parent.name)
     if not same:
         return
-    for name in _listed_in(report / RUN_MANIFEST):
-        parts = Path(name).parts if isinstance(name, str) else ()
-        if parts and not Path(name).is_absolute() and ".." not in parts:
-            report.joinpath(*parts).unlink(missing_ok=True)
+    files = record.get("files", {})
+    remove_listed(report, list(files) if isinstance(files, (dict, list)) else [])
     for name in (RUN_MANIFEST, JOURNAL, LOCK):
         (report / name).unlink(missing_ok=True)
     for folder in sorted((p for p in report.rglob("*") if p.is_dir()), reverse=True) + [report]:

@@ -9,8 +9,9 @@ from pathlib import Path
 import numpy as np
 from scipy.optimize import minimize
 
+from ._checks import optional_instance
 from ._io import write_text
-from .errors import ArgumentError, ArgumentTypeError, GliderError
+from .errors import ArgumentError, GliderError
 from .params import Params, load_params
 from .pid import CHANNELS, PIDChannel, PIDGains
 from .simulate import simulate
@@ -65,10 +66,8 @@ def tune_pid(scenario: str = "arbitrary", start: PIDGains | None = None, params:
     if isinstance(max_evaluations, bool) or not isinstance(max_evaluations, (int, np.integer)) \
             or max_evaluations < 1:
         raise ArgumentError(f"max_evaluations must be a positive integer, got {max_evaluations!r}")
-    if start is not None and not isinstance(start, PIDGains):
-        raise ArgumentTypeError(f"start must be PIDGains or None, got {type(start).__name__}")
-    if params is not None and not isinstance(params, Params):
-        raise ArgumentTypeError(f"params must be glider.Params or None, got {type(params).__name__}")
+    optional_instance(start, PIDGains, "start", "PIDGains or None")
+    optional_instance(params, Params, "params", "glider.Params or None")
     params = params or load_params()
     start = start or PIDGains.load("paper")
     k0 = np.array([[getattr(start, c).kp, getattr(start, c).ki, getattr(start, c).kd]
