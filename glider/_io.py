@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
+import json
+import math
 import os
 import secrets
 import signal
@@ -87,6 +89,34 @@ def write_text(path: Path | str, text: str) -> Path:
     with atomic_path(path) as tmp:
         tmp.write_text(text, encoding="utf-8")
     return path
+
+
+def strict_json(value):
+    """``value`` with every non-finite float (NaN, inf; NumPy's included) replaced by None, and
+    NumPy scalars and arrays by Python numbers and lists: what JSON can carry (JSON has no NaN)."""
+    if isinstance(value, dict):
+        return {k: strict_json(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [strict_json(v) for v in value]
+    if hasattr(value, "tolist") and not isinstance(value, (str, bytes)):   # NumPy scalar or array
+        return strict_json(value.tolist())
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def json_text(value, **options) -> str:
+    """``value`` as strict JSON (no NaN or Infinity: null instead; :func:`strict_json`), one
+    line per item (``indent=1`` unless given), ending in a newline.
+
+    Parameters
+    ----------
+    value
+        Numbers, strings, lists and dicts (NumPy scalars and arrays too).
+    **options
+        Passed to :func:`json.dumps` (``indent``, ``sort_keys``).
+    """
+    return json.dumps(strict_json(value), allow_nan=False, **{"indent": 1, **options}) + "\n"
 
 
 def sha256(path: Path | str) -> str:

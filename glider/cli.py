@@ -13,7 +13,6 @@ traceback as well, with the same exit status. ``--out`` is checked and locked be
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import signal
 import sys
@@ -26,7 +25,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from ._data import packaged_path
-from ._io import INTERRUPTS, signal_handlers, write_text
+from ._io import INTERRUPTS, json_text, signal_handlers, write_text
 from ._start import release_command_start
 from .errors import (
     ArgumentError,
@@ -191,7 +190,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
             save_run(result, out.target(f"runs/{result.scenario}_{result.controller}.npz"))
             results.append(result)
         rows = metrics_rows(results)
-        write_text(out.target("metrics.json"), json.dumps(rows, indent=1) + "\n")
+        write_text(out.target("metrics.json"), json_text(rows))
         write_text(out.target("metrics.md"), markdown_table(rows) + "\n")
         figure = save_figure(scenario_figure(results), out.target(f"{results[0].scenario}.png"))
     print(markdown_table(rows))
@@ -309,9 +308,8 @@ def _cmd_mission(args: argparse.Namespace) -> int:
 
             written.append(write_netcdf(result, out.target("mission.nc")))
         written.insert(0, save_figure(mission_figure(result), out.target("mission.png")))
-        write_text(out.target("mission.json"), json.dumps(
-            {"summary": result.summary, "segments": result.segments, "waypoints": result.waypoints},
-            indent=1, default=float) + "\n")
+        write_text(out.target("mission.json"), json_text(
+            {"summary": result.summary, "segments": result.segments, "waypoints": result.waypoints}))
         write_text(out.target("mission.md"), "\n".join(text))
     print("\n".join(text[4:]))
     print(f"wrote {', '.join(str(p) for p in written)} and mission.md, mission.json in {out.path}/")
@@ -391,7 +389,7 @@ def _cmd_tune(args: argparse.Namespace) -> int:
                              max_evaluations=args.evaluations, progress=not args.no_progress)
     from .pid import CHANNELS
 
-    print(json.dumps({**report, "gains": {c: vars(getattr(gains, c)) for c in CHANNELS}}, indent=1))
+    print(json_text({**report, "gains": {c: vars(getattr(gains, c)) for c in CHANNELS}}), end="")
     try:                                # the gains are printed above: not lost if this fails
         path = write_gains(gains, report, args.write)
     except OSError as exc:

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from ._checks import check_path
-from ._io import atomic_path, write_text
+from ._io import atomic_path, json_text, write_text
 from ._manifest import manifest, vector
 from .engines import record_kinds
 from .errors import ArgumentError, RunFileError
@@ -305,7 +305,7 @@ def run_experiment(out: Path | str | OutputDir, scenarios: Sequence[str] | None 
             save_figure(observer_figure(observed), out.target(f"{prefix}{scenario}_observer.png"))
     rows = metrics_rows(results)
     write_text(out.target(f"{prefix}metrics.md"), markdown_table(rows) + "\n")
-    write_text(out.target(f"{prefix}metrics.json"), json.dumps(rows, indent=1) + "\n")
+    write_text(out.target(f"{prefix}metrics.json"), json_text(rows))
     return results
 
 
@@ -364,7 +364,7 @@ def run_field(out: OutputDir, params: Params | None = None, scenarios: Sequence[
     if bar is not None:
         bar.close()
     write_text(out.target("field.md"), field_table(rows) + "\n")
-    write_text(out.target("field.json"), json.dumps(rows, indent=1) + "\n")
+    write_text(out.target("field.json"), json_text(rows))
     save_figure(field_figure(rows), out.target("field.png"))
     if spiral:
         save_figure(scenario_figure(spiral, "Spiral in the field: 5 cm/s cross current, actuator "

@@ -17,7 +17,6 @@ Every function reads the metrics the store holds (one variable per key of
 
 from __future__ import annotations
 
-import json
 import math
 import textwrap
 from pathlib import Path
@@ -25,7 +24,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from ._io import write_text
+from ._io import json_text, write_text
 from .errors import ArgumentError
 from .loops import LoopSpec
 from .plots import save_figure
@@ -364,17 +363,6 @@ def sensitivity_figure(data, rows: list[dict] | None = None) -> Figure | None:
     return fig
 
 
-def _strict(value):
-    """JSON without NaN: non-finite numbers become null."""
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    if isinstance(value, dict):
-        return {k: _strict(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_strict(v) for v in value]
-    return value
-
-
 def write_report(data, out, prefix: str = "sweep", feasible: np.ndarray | None = None) -> list[Path]:
     """Write ``<prefix>.md`` (percentile and sensitivity tables), ``<prefix>.json`` (the same
     numbers), ``<prefix>_cdf.png`` and ``<prefix>_sensitivity.png`` into an output folder.
@@ -417,7 +405,7 @@ def write_report(data, out, prefix: str = "sweep", feasible: np.ndarray | None =
     numbers["sensitivity"] = sens
     text = "\n".join(parts)
     files = [write_text(out.target(f"{prefix}.md"), text),
-             write_text(out.target(f"{prefix}.json"), json.dumps(_strict(numbers), indent=1) + "\n"),
+             write_text(out.target(f"{prefix}.json"), json_text(numbers)),
              save_figure(cdf_figure(data), out.target(f"{prefix}_cdf.png"))]
     figure = sensitivity_figure(data, sens)
     if figure is not None:

@@ -69,6 +69,13 @@ def _wait_for_journal(out: Path, proc: subprocess.Popen, timeout: float) -> None
         time.sleep(0.05)
 
 
+def _strict_json(path: Path):
+    """The file's JSON, refusing NaN and Infinity (which Python writes but JSON has not)."""
+    def refuse(constant):
+        raise AssertionError(f"{path} has {constant}, which is not JSON")
+    return json.loads(path.read_text(), parse_constant=refuse)
+
+
 def _complete_files(folder: Path) -> list[Path]:
     """Every final-named file in the folder, checked to be whole (npz loads, PNG ends in IEND)."""
     files = [p for p in folder.rglob("*") if p.is_file() and not p.name.startswith(".")]
@@ -79,7 +86,7 @@ def _complete_files(folder: Path) -> list[Path]:
             data = path.read_bytes()
             assert data.startswith(b"\x89PNG") and data.endswith(b"IEND\xaeB`\x82"), path
         elif path.suffix == ".json":
-            json.loads(path.read_text())
+            _strict_json(path)
     return files
 
 
@@ -402,6 +409,8 @@ def test_2_runs_that_diverge_early_still_give_every_output(tmp_path, capsys, old
     data = verify(out)
     assert {"metrics.md", "spiral.png", "spiral_observer.png"} <= set(data["files"])
     assert "(diverged)" in (out / "metrics.md").read_text()
+    rows = _strict_json(out / "metrics.json")             # a diverged run's errors are null, not NaN
+    assert any(value is None for row in rows for value in row.values())
     assert cli_main(["run", "--params", str(vehicle), "--scenario", "spiral", "--out", str(out),
                      "--no-progress", "--allow-diverged"]) == 0
 
