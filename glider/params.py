@@ -341,6 +341,14 @@ def _published(path: Path, rows: object, inputs: tuple[str, ...]) -> list[dict]:
                 isinstance(q, str) and q in row["values"] for q in listed):
             raise ParameterError(path, f"{at}.inconsistent",
                                  "must be a list of the row's values (names in its `values`)")
+        tolerance = row.get("tolerance", {})
+        for key in ("values", "exact_values"):
+            for quantity in row.get(key, {}):
+                if quantity not in listed and quantity not in tolerance \
+                        and f"{quantity}_rel" not in tolerance:     # judged against nan: never ok
+                    raise ParameterError(path, f"{at}.tolerance.{quantity}", "missing: every value "
+                                         f"the row's readings judge needs one ({quantity} absolute, "
+                                         f"or {quantity}_rel), or the value listed as inconsistent")
         if "inverse" in row:
             inverse = row["inverse"]
             if (not isinstance(inverse, dict) or set(inverse) != {"solve", "match"}

@@ -980,12 +980,14 @@ def test_9_tune_pid_writes_only_a_regular_file_and_fails_loudly(tmp_path, capsys
     ('m0  = { min', 'm0  = { mx = 0.05, min', r"\[limits.m0.mx\] unknown key"),
     ('inconsistent = ["u"]', 'inconsistent = [["u"]]', r"\[published\[0\].inconsistent\] must be a list"),
     ("speed = 0.30, u = 0.29,", "u = 0.29,", r"\[published\[0\].values.speed\] missing"),
+    ("tolerance = { speed = 0.005, ", "tolerance = { ", r"\[published\[0\].tolerance.speed\] missing"),
 ])
 def test_9_a_vehicle_file_is_checked_to_its_published_rows(tmp_path, old, new, match):
     """A [[published]] row missing an input was a KeyError, a string value a ValueError, an
     unhashable name in `inconsistent` a TypeError, an `exact` reading without the printed speed a
     KeyError in `glider vehicles` (internal errors); unknown keys, a misspelled limit field or a
-    negative tolerance passed."""
+    negative tolerance passed, and a value without a tolerance was judged "outside" whatever it
+    computed to."""
     path = _edited(ROOT / "glider" / "data" / "vehicles" / "rogue.toml", tmp_path / "v.toml", old, new, 1)
     with pytest.raises(glider.ParameterError, match=r"v.toml: " + match):
         glider.load_params(path)
