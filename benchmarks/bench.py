@@ -256,7 +256,8 @@ def bench_field(params) -> dict:
 def bench_batch(params) -> dict:
     spec = SweepSpec(scenario="spiral", runs=1000, seed=1, loops=(LoopSpec("bc", "simplified"),),
                      start_offset_std={"x": 0.5, "y": 0.5, "z": 0.2, "psi": 0.3},
-                     params_rel_std={"m1": 0.05, "C_D0": 0.1})
+                     params_rel_std={"m1": 0.05, "C_D0": 0.1},
+                     params_follow={"m_rb": "m1"})
     run_sweep(SweepSpec(**{**vars(spec), "runs": 20}), params=params, progress=False)
     two = run_sweep(spec, params=params, workers=2, progress=False).seconds
     one_spec = SweepSpec(**{**vars(spec), "runs": 200})
@@ -312,7 +313,8 @@ def bench_engines(params, runs: int = 600, repeats: int = 3) -> dict:
 
     spec = SweepSpec(scenario="spiral", runs=runs, seed=1, loops=(LoopSpec("bc", "simplified"),),
                      start_offset_std={"x": 0.5, "y": 0.5, "z": 0.2, "psi": 0.3},
-                     params_rel_std={"m1": 0.05, "C_D0": 0.1})
+                     params_rel_std={"m1": 0.05, "C_D0": 0.1},
+                     params_follow={"m_rb": "m1"})
     client = connect("local", 2)
     try:
         client.gather(client.map(_noop, range(100), pure=False))
@@ -370,7 +372,8 @@ def bench_case_overhead(params, cases: int = 60) -> dict:
                                           LoopSpec("bc", "exact", "observer"),
                                           LoopSpec("pid", None, "observer", "paper")))):
             spec = SweepSpec(scenario="spiral", runs=cases, seed=1, loops=loops,
-                             start_offset_std={"x": 0.5}, params_rel_std={"m1": 0.05})
+                             start_offset_std={"x": 0.5}, params_rel_std={"m1": 0.05},
+                             params_follow={"m_rb": "m1"})
             runner = CaseRunner(spec, params)
 
             def before(runner=runner, spec=spec, loops=loops):

@@ -405,7 +405,11 @@ def make_case(spec: SweepSpec, params: Params, x_start: np.ndarray, index: int) 
     factors = {name: math.exp(std * rng.standard_normal())
                for name, std in spec.params_rel_std.items()}
     inputs.update({f"factor.{name}": f for name, f in factors.items()})
-    plant = perturbed_plant(params, factors, spec.params_follow)
+    try:
+        plant = perturbed_plant(params, factors, spec.params_follow)
+    except ArgumentError as exc:          # e.g. a drawn mass below the rigid-body mass
+        raise ArgumentError(f"case {index}'s drawn plant is not one: {exc} (narrow params_rel_std, "
+                            "or make the parameter follow another in params_follow)") from None
     current = spec.current
     if spec.current_speed is not None:
         speed = inputs["current.speed"] = rng.uniform(*spec.current_speed)
@@ -834,6 +838,14 @@ def check_vehicle(spec: SweepSpec, params: Params, where: str | None = None) -> 
             if where is not None:
                 raise SweepSpecError(where, f"{table}.{unknown[0]}", problem)
             raise ArgumentError(f"{table}.{unknown[0]}: {problem}")
+    lightest = min(("m1", "m2", "m3"), key=params.value) if "m_rb" in params.names() else None
+    if lightest in spec.params_rel_std and "m_rb" not in spec.params_rel_std \
+            and "m_rb" not in spec.params_follow:       # the total mass nearest the rigid-body mass
+        problem = (f"{lightest} is drawn but the rigid-body mass is not: add m_rb = \"{lightest}\" "
+                   f"(a drawn {lightest} below m_rb = {params.m_rb:g} kg is a negative added mass)")
+        if where is not None:
+            raise SweepSpecError(where, "params_follow.m_rb", problem)
+        raise ArgumentError(f"params_follow.m_rb: {problem}")
     problem = None
     if spec.identify is not None:
         from .identify import configuration_problem

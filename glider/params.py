@@ -193,6 +193,11 @@ class Params(NamedVector):
             if problem:
                 raise ArgumentError(f"{key} {problem}")
         values = tuple((k, float(changes.get(k, v))) for k, v in self.values)
+        new = dict(values)
+        if "m_rb" in new and new["m_rb"] > min(new["m1"], new["m2"], new["m3"]):
+            raise ArgumentError(f"m_rb = {new['m_rb']:g} kg exceeds the total mass m1, m2 or m3 "
+                                f"({new['m1']:g}, {new['m2']:g}, {new['m3']:g} kg; the rest is added "
+                                "mass): change m_rb with them")
         return Params(self.configuration, values, self.limits, self.source, self.name,
                       self.published, self.actuators, self.energy)
 

@@ -37,7 +37,7 @@ LOOPS = (LoopSpec("bc", "exact"), LoopSpec("bc", "exact", "observer"),
          LoopSpec("pid", None, "observer", "paper"))
 SPEC = SweepSpec(scenario="spiral", runs=14, seed=11, duration=160.0, loops=LOOPS,
                  start_offset_std={"x": 0.5, "psi": 0.2}, params_rel_std={"m1": 0.05, "m3": 0.05},
-                 actuators="vehicle", current_speed=(0.0, 0.05))
+                 params_follow={"m_rb": "m1"}, actuators="vehicle", current_speed=(0.0, 0.05))
 """Small, but through every path: state and observer feedback (two observer loops share a case's
 noise), the field loop (random current, actuator dynamics), perturbed starts and plant."""
 SPEC_TOML = """scenario = "spiral"

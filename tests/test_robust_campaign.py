@@ -17,6 +17,7 @@ from glider.batch import (
     METRICS,
     case_metrics,
     case_options,
+    check_vehicle,
     iter_cases,
     load_sweep_spec,
     make_case,
@@ -66,6 +67,21 @@ def test_bad_fields_name_the_file_and_key():
                      ({"robust_gains": {"w_d": -1.0}}, "robust_gains")):
         with pytest.raises(glider.SweepSpecError, match=rf"spec\.toml.*\[{key}\]"):
             parse_sweep_spec({**BASE, **bad}, "spec.toml")
+
+
+def test_a_drawn_mass_takes_the_rigid_body_mass_with_it(params):
+    """m1 (5.2 kg) drawn without m_rb (4.5 kg): one case in about 400 at 5 % had m1 below m_rb, a
+    negative added mass, which a current acts through. The vehicle check refuses the spec naming
+    params_follow.m_rb; m_rb drawn or following passes; Params.replace refuses such a plant."""
+    spec = parse_sweep_spec({**BASE, "params_rel_std": {"m1": 0.05, "m3": 0.05}}, "spec.toml")
+    with pytest.raises(glider.SweepSpecError, match=r"spec\.toml: \[params_follow\.m_rb\] m1 is drawn"):
+        check_vehicle(spec, params, "spec.toml")
+    for extra in ({"params_follow": {"m_rb": "m1"}}, {"params_rel_std": {"m1": 0.05, "m_rb": 0.05}}):
+        check_vehicle(parse_sweep_spec({**BASE, "params_rel_std": {"m1": 0.05}, **extra}), params)
+    check_vehicle(parse_sweep_spec({**BASE, "params_rel_std": {"m3": 0.05}}), params)  # 8.5 kg
+    with pytest.raises(glider.ArgumentError, match=r"m_rb = 4.5 kg exceeds the total mass"):
+        params.replace(m1=4.4)
+    assert params.replace(m1=4.4, m_rb=4.4).m1 == 4.4
 
 
 def test_a_tied_parameter_takes_the_factor_of_the_one_it_follows(params):
@@ -123,8 +139,9 @@ def test_case_metrics_keep_the_commanded_inputs_total_variation(params):
 
 def test_feasibility_apart_in_the_report(params, tmp_path):
     """campaign_feasibility rebuilds each stored case's plant and decides as feasible() does on
-    make_case's plant; the report then gives the feasible and infeasible cases' percentiles."""
-    spec = parse_sweep_spec({**BASE, "runs": 6, "seed": 3, "duration": 20.0, "controllers": ["bc-exact"],
+    make_case's plant; the report then gives the feasible and infeasible cases' percentiles. (Seed
+    4: seed 3 draws an m3 of 4.49 kg, below its m_rb, 5.52 kg with m1's factor: not a plant.)"""
+    spec = parse_sweep_spec({**BASE, "runs": 6, "seed": 4, "duration": 20.0, "controllers": ["bc-exact"],
                              "params_rel_std": {"m1": 0.1, "m3": 0.25, "mbar": 0.25},
                              "params_follow": {"m_rb": "m1"}, "current": {"random_speed": [0.0, 0.05]}})
     run_sweep(spec, params, workers=1, progress=False, store=tmp_path / "c")
@@ -204,7 +221,7 @@ def test_campaign_feasibility_reads_each_cases_current(params, tmp_path):
     a campaign with a fixed current uses its uniform part."""
     spec = parse_sweep_spec({"scenario": "sawtooth", "runs": 6, "seed": 5, "duration": 5.0,
                              "controllers": ["bc-exact"], "params_rel_std": {"m1": 0.02},
-                             "current": {"random_speed": [0.08, 0.15]}})
+                             "params_follow": {"m_rb": "m1"}, "current": {"random_speed": [0.08, 0.15]}})
     run_sweep(spec, params, workers=1, progress=False, store=tmp_path / "c")
     got = campaign_feasibility(open_store(tmp_path / "c"))
     scenario = load_scenario("sawtooth")
@@ -216,6 +233,6 @@ def test_campaign_feasibility_reads_each_cases_current(params, tmp_path):
     for north, ok in ((-0.12, False), (0.04, True)):
         fixed = parse_sweep_spec({"scenario": "sawtooth", "runs": 2, "seed": 4, "duration": 5.0,
                                   "controllers": ["bc-exact"], "params_rel_std": {"m1": 0.02},
-                                  "current": {"uniform": [north, 0.0, 0.0]}})
+                                  "params_follow": {"m_rb": "m1"}, "current": {"uniform": [north, 0.0, 0.0]}})
         run_sweep(fixed, params, workers=1, progress=False, store=tmp_path / f"f{north}", overwrite=True)
         assert campaign_feasibility(open_store(tmp_path / f"f{north}")).tolist() == [ok, ok]

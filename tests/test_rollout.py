@@ -83,6 +83,9 @@ psi = 0.2
 [params_rel_std]
 m1 = 0.05
 C_D0 = 0.1
+
+[params_follow]
+m_rb = "m1"
 """
 
 
@@ -113,7 +116,8 @@ def test_sweep_is_seeded_and_matches_single_runs(tmp_path, params):
     one by one through glider.simulate (for each feedback, dead reckoning included)."""
     loops = (LoopSpec("bc", "exact"), LoopSpec("bc", "exact", "dead-reckoning"))
     spec = SweepSpec(scenario="spiral", runs=6, seed=3, duration=160.0, loops=loops,
-                     start_offset_std={"x": 0.5, "psi": 0.2}, params_rel_std={"m1": 0.05})
+                     start_offset_std={"x": 0.5, "psi": 0.2}, params_rel_std={"m1": 0.05},
+                     params_follow={"m_rb": "m1"})
     a = run_sweep(spec, params=params, workers=2, progress=False)
     b = run_sweep(spec, params=params, workers=1, progress=False)
     for loop in loops:
