@@ -330,8 +330,7 @@ def mission_step(variant, s: ca.SX, u_copy_input: ca.SX, noise: ca.SX, *args: ca
                              ca.logic_and(bottom, last_yo))
     go_up = ca.logic_and(desc, ca.logic_or(bottom, want))
     top = ca.logic_and(ca.logic_and(asc, ca.logic_not(to_surface)), ahead <= mission["min_depth"])
-    surfaced = ca.logic_and(ca.logic_and(asc, to_surface),
-                            ca.logic_or(depth <= mission["surface_depth"], xc[2] <= 0))
+    surfaced = ca.logic_and(ca.logic_and(asc, to_surface), depth <= mission["surface_depth"])
     fix = ca.logic_or(surfaced, ca.logic_and(surf, t >= ms["next_fix"]))
     new["yos"] = ca.if_else(wait_over, 0, ms["yos"] + ca.if_else(top, 1, 0))
     new["to_surface"] = ca.if_else(wait_over, 0, ca.if_else(to_surface, 1, 0))

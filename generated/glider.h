@@ -1167,7 +1167,7 @@ int glider_guidance_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_
  * Outputs (res[i]):
  *   0. s_next[163]: step state after the period
  *   1. out[162]: record of the period (manifest: rollout)
- * Cost: 7701 CasADi instructions. Work: sz_arg 16, sz_res 2, sz_iw 0, sz_w 518. Returns 0 on success.
+ * Cost: 7699 CasADi instructions. Work: sz_arg 16, sz_res 2, sz_iw 0, sz_w 518. Returns 0 on success.
  */
 int glider_step_mission_bc_exact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);
@@ -1195,7 +1195,7 @@ int glider_step_mission_bc_exact_work(casadi_int* sz_arg, casadi_int* sz_res, ca
  * Outputs (res[i]):
  *   0. s_next[195]: step state after the period
  *   1. out[162]: record of the period (manifest: rollout)
- * Cost: 9763 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 604. Returns 0 on success.
+ * Cost: 9761 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 604. Returns 0 on success.
  */
 int glider_step_mission_bc_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int glider_step_mission_bc_robust_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w);

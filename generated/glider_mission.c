@@ -2821,8 +2821,6 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a075=(a075&&a098);
   a020=arg[12]? arg[12][36] : 0;
   a020=(a089<=a020);
-  a091=(a004<=a029);
-  a020=(a020||a091);
   a075=(a075&&a020);
   a020=(a075?a018:0);
   a091=(!a075);
@@ -10233,7 +10231,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  * Outputs (res[i]):
  *   0. s_next[163]: step state after the period
  *   1. out[162]: record of the period (manifest: rollout)
- * Cost: 7701 CasADi instructions. Work: sz_arg 16, sz_res 2, sz_iw 0, sz_w 518. Returns 0 on success.
+ * Cost: 7699 CasADi instructions. Work: sz_arg 16, sz_res 2, sz_iw 0, sz_w 518. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_step_mission_bc_exact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f6(arg, res, iw, w, mem);
@@ -10705,8 +10703,6 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a075=(a075&&a098);
   a020=arg[13]? arg[13][36] : 0;
   a020=(a089<=a020);
-  a091=(a004<=a029);
-  a020=(a020||a091);
   a075=(a075&&a020);
   a020=(a075?a018:0);
   a091=(!a075);
@@ -20180,7 +20176,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
  * Outputs (res[i]):
  *   0. s_next[195]: step state after the period
  *   1. out[162]: record of the period (manifest: rollout)
- * Cost: 9763 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 604. Returns 0 on success.
+ * Cost: 9761 CasADi instructions. Work: sz_arg 17, sz_res 2, sz_iw 0, sz_w 604. Returns 0 on success.
  */
 CASADI_SYMBOL_EXPORT int glider_step_mission_bc_robust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f7(arg, res, iw, w, mem);

@@ -172,7 +172,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 
     params = load_params(args.params)
     scenario = load_scenario(args.scenario)
-    _check_controllers(args)
+    _check_controllers(args, params)
     inputs = {"vehicle": params.source, "scenario": scenario.source}
     current = _current(args)
     if current is not None:
@@ -207,10 +207,14 @@ def _once(option: str, values: Sequence[str]) -> None:
         seen.add(value)
 
 
-def _check_controllers(args: argparse.Namespace) -> None:
+def _check_controllers(args: argparse.Namespace, params) -> None:
     """``simulate --controller``: each loop once, and ``--law`` / ``--feedback`` only where a
-    label does not name its own (``bc-exact+obs`` with ``--feedback state`` is a contradiction)."""
-    from .loops import LoopSpec
+    label does not name its own (``bc-exact+obs`` with ``--feedback state`` is a contradiction);
+    each loop one the vehicle can run, and the robust law's ``--dt`` within its bound: checked
+    before the output folder is touched, so that a later loop's refusal cannot leave an earlier
+    run's folder emptied."""
+    from .control import resolve_robust_gains, robust_period
+    from .loops import LoopSpec, all_loops, variant_on
     from .simulate import _loop_of
 
     seen = {}
@@ -224,9 +228,11 @@ def _check_controllers(args: argparse.Namespace) -> None:
             except ValueError as exc:
                 raise ArgumentError(f"--controller: {exc}") from None
             if args.feedback is not None and loop.feedback != args.feedback:
+                other = loop.with_feedback(args.feedback)
+                advice = (f"give the label {other.label}" if other in all_loops()
+                          else f"loop {loop.label} has no {args.feedback} variant")
                 raise ArgumentError(f"--feedback {args.feedback} contradicts --controller {name}, "
-                                    f"which names its feedback ({loop.feedback}): give the label "
-                                    f"{loop.with_feedback(args.feedback).label}")
+                                    f"which names its feedback ({loop.feedback}): {advice}")
             if args.law is not None and loop.law is not None and loop.law != args.law:
                 raise ArgumentError(f"--law {args.law} contradicts --controller {name}")
             if args.pid_gains is not None and loop.controller == "pid" and loop.pid_gains != args.pid_gains:
@@ -235,6 +241,12 @@ def _check_controllers(args: argparse.Namespace) -> None:
             raise ArgumentError(f"--controller: {name!r} is the loop {loop.label!r} of "
                                 f"{seen[loop.label][0]!r} again")
         seen[loop.label] = (name, loop)
+        try:
+            variant_on(loop, params.configuration, f"vehicle {params.name}")
+            if loop.law == "robust":
+                robust_period(args.dt, resolve_robust_gains(None), "--dt")
+        except ArgumentError as exc:
+            raise ArgumentError(f"--controller {name}: {exc}") from None
     if args.pid_gains is not None and all(loop.controller != "pid" for _, loop in seen.values()):
         raise ArgumentError(f"--pid-gains {args.pid_gains} is for the PID; --controller "
                             f"{' '.join(args.controller)} has none")
@@ -259,6 +271,12 @@ def _cmd_mission(args: argparse.Namespace) -> int:
     from .plots import mission_figure, save_figure
 
     mission = load_mission(args.file)
+    if args.prior_current is not None:
+        from .mission import MAX_PRIOR_CURRENT
+
+        if any(abs(v) > MAX_PRIOR_CURRENT for v in args.prior_current):
+            raise ArgumentError(f"--prior-current: must be within +-{MAX_PRIOR_CURRENT:g} m/s per axis "
+                                f"(a glider flies at 0.2-0.5 m/s), got {list(args.prior_current)!r}")
     if args.seed is not None or args.prior_current is not None:
         from dataclasses import replace
 
@@ -314,7 +332,8 @@ def _cmd_mission(args: argparse.Namespace) -> int:
     print("\n".join(text[4:]))
     print(f"wrote {', '.join(str(p) for p in written)} and mission.md, mission.json in {out.path}/")
     if result.status != "complete":
-        print(f"glider: error: mission {mission.name} did not complete: {result.status}", file=sys.stderr)
+        what = "missed a waypoint" if result.status.startswith("complete,") else "did not complete"
+        print(f"glider: error: mission {mission.name} {what}: {result.status}", file=sys.stderr)
         return EXIT_FAILURE
     return 0
 

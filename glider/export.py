@@ -38,7 +38,14 @@ from . import engines
 from ._data import packaged_toml, read_toml
 from ._manifest import PACKAGE_DIR, REBUILD, manifest, vector
 from ._native import function
-from .control import BacksteppingGains, RobustGains, resolve_gains, resolve_robust_gains, robust_period
+from .control import (
+    APPLIED_SLACK,
+    BacksteppingGains,
+    RobustGains,
+    resolve_gains,
+    resolve_robust_gains,
+    robust_period,
+)
 from .errors import ArgumentError, GliderError, ParameterError, StaleLibraryError, SteadyStateError
 from .observer import ObserverGains
 from .outputs import RUN_MANIFEST, OutputDir, read_run_record
@@ -69,9 +76,17 @@ with saturated inputs); period 60 has a non-finite measurement."""
 SEED = 20261214
 SKIP_APPLIED_EVERY = 7
 NAN_APPLIED_PERIOD = 90
+OUTSIDE_APPLIED_PERIOD = 120
 """The two-phase golden sequence reports the applied input every period but one in
-``SKIP_APPLIED_EVERY`` (the next control step then takes the command), and a non-finite one at
-period ``NAN_APPLIED_PERIOD`` (refused: the same)."""
+``SKIP_APPLIED_EVERY`` (the next control step then takes the command), a non-finite one at
+period ``NAN_APPLIED_PERIOD`` and one beyond the limits at ``OUTSIDE_APPLIED_PERIOD`` (refused:
+the same)."""
+SPIKE_PERIOD = 140
+"""At this period of the PID's golden sequence a gyro spikes (w2 with |w2| dt = 8): the observer
+holds."""
+MAX_RATE_STEP = 2.0
+"""``|w| dt`` beyond which the library's observer holds a measurement (its RK4 step cannot take it;
+``glider_robot.c``'s ``rates_steppable``)."""
 STATUS_ENOSTEP, STATUS_EINVAL = -5, -1
 MEMORY_BLOCKS = (("started", 1), ("d_hat", 3), ("zeta_hat", 3), ("d_pred", 12), ("last", 12),
                  ("m0_shed", 1), ("m0_ratio", 1), ("m0_ref_last", 1),
@@ -345,12 +360,17 @@ class _Oracle:
         """``glider_control_applied``."""
         if g["pending"] is None:
             return STATUS_ENOSTEP
-        if not np.isfinite(u).all():
+        limits = [vector("params").index(f"{n}_{b}") for n in ("m0", "rp1", "delta")
+                  for b in ("min", "max")]
+        lower, upper = np.asarray(self.c.p)[limits][0::2], np.asarray(self.c.p)[limits][1::2]
+        slack = APPLIED_SLACK * (upper - lower)
+        if not np.isfinite(u).all() or not ((lower - slack <= u) & (u <= upper + slack)).all():
             return STATUS_EINVAL
         y, _, x, zeta, table, u_ref = g["pending"]
         status = 0
+        steppable = (np.abs(y[6:9]) * self.c.dt <= MAX_RATE_STEP).all()
         r_next = self.step.evaluate(r_hat=g["r_hat"], anchor=g["anchor"], y=y, u=u)["r_hat_next"]
-        if np.isfinite(r_next).all() and np.isfinite(y[0:3]).all():
+        if steppable and np.isfinite(r_next).all() and np.isfinite(y[0:3]).all():
             g["r_hat"], g["anchor"] = r_next, y[0:3].copy()
         else:
             status |= 2
@@ -557,6 +577,8 @@ def _golden_source(params: Params, law: str, law_function: str, update_function:
         n = min(SEQUENCE_PERIODS, result.blocks["x"].shape[0])
         ys, refs, init = (q(a) for a in _measurements(result, setup, n))
         ys[NAN_PERIOD, 5 if controller == "bc" else 2] = math.nan
+        if controller == "pid":        # (the robust law's filter turns a spike into a transient
+            ys[SPIKE_PERIOD, 7] = 8.0 / c.dt     # whose float32 rounding the bound does not cover)
         sequences[controller] = (init, ys, refs, oracle.sequence(controller, init, ys, refs))
     # the two-phase step: the applied input is the command through the vehicle's actuators (rate
     # limits; a lag where it has none), reported every period but some, once non-finite
@@ -573,6 +595,8 @@ def _golden_source(params: Params, law: str, law_function: str, update_function:
         applied[k] = [float(k % SKIP_APPLIED_EVERY != SKIP_APPLIED_EVERY - 1), *q(position)]
         if k == NAN_APPLIED_PERIOD:
             applied[k, 1 + k % 3] = math.nan
+        if k == OUTSIDE_APPLIED_PERIOD:
+            applied[k, 1] = 1.5 * params.limits.upper[0]
         done = oracle.applied(g, applied[k, 1:4]) if applied[k, 0] else 0
         rows.append(oracle.row(g, out, status, done))
     sequences["two"] = (init, ys, refs, rows)

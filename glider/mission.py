@@ -291,9 +291,10 @@ class Mission:
         return np.array([float(self.navigation[n]) for n in vector("nav_settings")])
 
 
-def _parse_time(text: str) -> datetime:
-    value = datetime.fromisoformat(text.replace("Z", "+00:00"))
-    return value if value.tzinfo else value.replace(tzinfo=UTC)
+def _parse_time(text: str | datetime) -> datetime:
+    """An ISO 8601 time (a TOML datetime too), in UTC (a time without a zone is read as UTC)."""
+    value = text if isinstance(text, datetime) else datetime.fromisoformat(text.replace("Z", "+00:00"))
+    return (value if value.tzinfo else value.replace(tzinfo=UTC)).astimezone(UTC)
 
 
 def _defaults(section: str) -> dict[str, float]:
@@ -388,7 +389,8 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
     except ArgumentError as exc:
         r.fail("name", str(exc))
     for key in ("description", "vehicle", "platform", "start_time"):
-        if key in data and not isinstance(data[key], str):
+        if key in data and not isinstance(data[key], str) and not (
+                key == "start_time" and isinstance(data[key], datetime)):
             r.fail(key, "must be a string")
     vehicle_name = beside(str(path), data.get("vehicle", ""))     # a file: from the mission's folder
     if vehicle_name:
@@ -403,6 +405,10 @@ def parse_mission(data: dict, path: Path | str = "<memory>") -> Mission:
             r.fail("vehicle", f"vehicle {vehicle.name} has no [energy] table, which a mission's "
                    "energy account needs")
     start_time = data.get("start_time", Mission.start_time)
+    if isinstance(start_time, datetime):       # an unquoted TOML datetime: as its quoted text
+        if start_time.tzinfo is None:
+            r.fail("start_time", f"must name its zone (Z for UTC), got {start_time.isoformat()}")
+        start_time = start_time.astimezone(UTC).isoformat().replace("+00:00", "Z")
     try:
         year = _parse_time(start_time).year
     except ValueError:
@@ -601,9 +607,10 @@ def _cross_check(m: Mission, r: _Reader) -> None:
                    f"{MAX_RANGE / 1e3:g} km (the local frame is a tangent plane)")
     for k in range(1, len(m.waypoints)):
         leg = math.dist(m.waypoints[k - 1], m.waypoints[k])
-        if leg <= m.capture_radius:
-            r.fail(f"waypoints[{k}]", f"is {leg:.1f} m from waypoints[{k - 1}], within the capture "
-                   f"radius ({m.capture_radius:g} m): capturing one would capture the other")
+        if leg <= 2 * m.capture_radius:        # a point within the radius of both: one capture,
+            r.fail(f"waypoints[{k}]", f"is {leg:.1f} m from waypoints[{k - 1}], not more than twice "
+                   f"the capture radius ({m.capture_radius:g} m): capturing one could capture the "
+                   "other in the same period")
     if m.max_depth <= m.min_depth + 1.0:
         r.fail("yo.max_depth", f"must be more than 1 m below yo.min_depth ({m.min_depth} m), got "
                f"{m.max_depth}")
@@ -816,7 +823,11 @@ def prepare_mission(mission: Mission | str | Path, params: Params | None = None,
     meta = loop_variant(variant)
     arguments = {name: arguments[name] for name, _ in meta["constants"]}
     every = int(round(m.record_period / dt))
-    allowance = m.deploy_wait + m.gps_wait + 900.0
+    glide = _deployment_glide(m, p)
+    sink = float((_rotation(*glide[3:6]) @ glide[6:9])[2])    # the copy's dive sink rate (m/s)
+    #    the periods beyond max_time: the deployment's wait, and a climb from the depth limit at
+    #    half the dive's vertical speed (the time limit comes underwater) and the last wait
+    allowance = m.deploy_wait + m.gps_wait + max(900.0, 2 * m.abort_depth / max(abs(sink), 1e-3))
     steps = int(math.ceil((m.max_time + allowance) / dt))
     sigma = np.concatenate([sensors.sigma, [m.gps_noise, m.gps_noise]])
     need, limit = 8 * (-(-steps // every) * meta["n_out"] + steps // 100 * sigma.size), memory_limit()
@@ -825,21 +836,27 @@ def prepare_mission(mission: Mission | str | Path, params: Params | None = None,
                            f"a {m.max_time:g} s mission at run.dt = {dt:g} s needs "
                            f"{need / 2**30:.1f} GiB, more than the {limit / 2**30:.1f} GiB allowed: "
                            f"shorten it, raise run.record_period, or raise {MEMORY_LIMIT_ENV}")
-    initial = _initial_state(m, p, meta, sensors, sigma)
+    initial = _initial_state(m, p, meta, sensors, sigma, glide)
     return MissionSetup(m, p, variant, steps, every, arguments, initial, sigma, sensors)
 
 
+def _deployment_glide(m: Mission, p: Params) -> np.ndarray:
+    """The steady dive glide of the guidance's inputs (:func:`glider.prepare.first_glide`)."""
+    u0 = np.array([m.guidance["m0"], m.guidance["rp1"], 0.0])
+    return np.array(first_glide(p, u0, m.source, "guidance", MissionError,
+                                "the vehicle deploys in the steady dive glide of guidance.m0 and "
+                                "guidance.rp1", "steady dive glide at guidance.m0 and guidance.rp1"))
+
+
 def _initial_state(m: Mission, p: Params, meta: dict, sensors: SensorModel,
-                   sigma: np.ndarray) -> np.ndarray:
+                   sigma: np.ndarray, glide: np.ndarray) -> np.ndarray:
     """The loop's state at deployment: the copy and the vehicle in the steady dive glide through
     the water at the surface depth, heading for the first waypoint, at the surface (waiting for
     fixes). The vehicle's body velocity is over ground (the plant's form), so it is the glide's
     plus the water's; the observer starts from ``1 - observer_init_error`` times the glide's
     through-water velocity, which is what it estimates."""
     u0 = np.array([m.guidance["m0"], m.guidance["rp1"], 0.0])
-    copy = np.array(first_glide(p, u0, m.source, "guidance", MissionError,
-                                "the vehicle deploys in the steady dive glide of guidance.m0 and "
-                                "guidance.rp1", "steady dive glide at guidance.m0 and guidance.rp1"))
+    copy = glide.copy()
     copy[0], copy[1], copy[2] = m.start[0], m.start[1], m.surface_depth
     first = m.waypoints[0]
     copy[5] = math.atan2(first[1] - m.start[1], first[0] - m.start[0])
@@ -958,12 +975,22 @@ class MissionResult:
 
     @property
     def status(self) -> str:
-        """``complete``, ``aborted: ...``, ``running`` (out of periods) or ``diverged: ...``."""
+        """``complete`` (every waypoint reached: its true distance at the capture within the
+        radius), ``complete, waypoint(s) ... missed`` (the plan flown, some captured on an
+        estimate that was not true), ``aborted: ...``, ``unfinished: ...`` (the run's periods
+        ran out before the vehicle was back at the surface) or ``diverged: ...``."""
         if self.reason in (1, 2, 3, 4):
             from .engines import REASONS
 
             return f"diverged: {REASONS[self.reason]} at t = {self.steps * self.mission.dt:.1f} s"
-        return STATUS[int(self.last("status"))]
+        state = STATUS[int(self.last("status"))]
+        if self.reason == 0:                     # not ended by the mission (reason 5): out of periods
+            return (f"unfinished: out of periods at t = {self.duration:.1f} s, the vehicle not back at "
+                    f"the surface (mission status: {state})")
+        missed = [str(w["waypoint"]) for w in self.waypoints if not w["reached"]]
+        if state == "complete" and missed:
+            return f"complete, waypoint{'s' if len(missed) > 1 else ''} {', '.join(missed)} missed"
+        return state
 
     @property
     def duration(self) -> float:

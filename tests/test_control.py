@@ -199,6 +199,8 @@ def test_exact_law_closed_loop_identity(params):
     residuals, saturated = run_identity(params, "exact", OFF_PLANE, np.array([0.05, 0.005, 0.5]))
     assert not saturated
     assert residuals.max() <= 1e-4, residuals.max()
+    # a regression guard beside the documented 1e-4 (README, Verification): measured 1.7e-7
+    assert residuals.max() <= 1e-5, residuals.max()
 
 
 def test_simplified_law_identity_in_the_vertical_plane(params):

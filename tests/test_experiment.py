@@ -14,6 +14,8 @@ from scipy.integrate import solve_ivp
 import glider
 from glider.cli import main as cli_main
 from glider.experiment import load_run
+from glider.metrics import total_variation_per_s, velocity_error_metrics
+from glider.observer import SensorModel
 from glider.reference import virtual_copy
 from glider.scenario import ScenarioError, load_scenario, parse_scenario
 
@@ -65,16 +67,32 @@ def test_rk4_plant_matches_adaptive_integration(params):
     assert worst < 1e-6, worst
 
 
+EXACT_LAW_REGRESSION = {"sawtooth": (0.09, 5e-5, 0.8), "spiral": (0.2, 1e-6, 1.8),
+                        "arbitrary": (0.1, 7e-5, 1.0)}
+"""Regression bounds on the exact law after the transient: planar (m), z_e (m), theta_e (deg) RMS."""
+
+
 @pytest.mark.parametrize("scenario", ["sawtooth", "spiral", "arbitrary"])
 def test_exact_law_tracks_every_scenario(runs, scenario):
     """After the transient: planar < 0.3 m RMS; z_e < 5 cm, theta_e < 3 deg (15 cm, 5 deg sawtooth)."""
     r = runs[(scenario, "exact")]
     after = r.t > TRANSIENT
     z_bound, th_bound = (0.15, 5.0) if scenario == "sawtooth" else (0.05, 3.0)
+    planar, depth = _rms(r.errors[after, 0]), _rms(r.position_error[after, 2])
+    pitch = math.degrees(_rms(r.position_error[after, 3]))
     assert r.status == "ok"
-    assert _rms(r.errors[after, 0]) < 0.3
-    assert _rms(r.position_error[after, 2]) < z_bound
-    assert math.degrees(_rms(r.position_error[after, 3])) < th_bound
+    assert planar < 0.3
+    assert depth < z_bound
+    assert pitch < th_bound
+    # The paper's bounds above are far from what the exact law does; these guard regressions (about
+    # 10x the measured value, 2-3x where that would reach the paper's bound; the spiral's depth,
+    # at rounding level, 200x, not to depend on a machine's rounding). Measured: planar
+    # 0.0088 / 0.097 / 0.031 m, z_e 4.2e-6 / 5.0e-9 / 7.2e-6 m, theta_e 0.080 / 0.89 / 0.29 deg
+    # (sawtooth / spiral / arbitrary).
+    planar_reg, depth_reg, pitch_reg = EXACT_LAW_REGRESSION[scenario]
+    assert planar < planar_reg, planar
+    assert depth < depth_reg, depth
+    assert pitch < pitch_reg, pitch
 
 
 @pytest.mark.parametrize("scenario", ["spiral", "arbitrary"])
@@ -112,9 +130,40 @@ def test_metrics_are_consistent(runs):
     m = r.metrics
     assert m["rms_after"]["rho_e"] == pytest.approx(_rms(r.errors[r.t > TRANSIENT, 0]))
     assert m["final"]["x_e"] == pytest.approx(r.position_error[-1, 0])
-    assert 0 <= m["saturated_fraction"]["delta"] <= 1
-    assert m["total_variation_per_s"]["m0"] == pytest.approx(
-        np.abs(np.diff(r.u[:, 0])).sum() / r.t[-1])
+    for k, name in enumerate(r.input_names):
+        flag = r.signal("flags", f"saturated_{name}")
+        assert m["saturated_fraction"][name] == pytest.approx(np.mean(flag != 0), rel=1e-12)
+        assert m["effort_rms"][name] == pytest.approx(np.sqrt(np.mean(r.u[:, k] ** 2)), rel=1e-12)
+        assert m["total_variation_per_s"][name] == pytest.approx(
+            np.abs(np.diff(r.u[:, k])).sum() / (r.t[-1] - r.t[0]), rel=1e-12)
+    assert 0 < m["saturated_fraction"]["delta"] < 1       # measured 1.2 %: not a trivial 0 or 1
+
+
+def test_total_variation_is_per_second_of_the_run_not_since_zero():
+    """The time axis need not start at 0: |1 - 0| + |3 - 1| over the 2 s from 10 to 12 s."""
+    t = np.array([10.0, 11.0, 12.0])
+    u = np.array([[0.0, 5.0], [1.0, 4.0], [3.0, 6.0]])
+    np.testing.assert_allclose(total_variation_per_s(t, u), [1.5, 1.5], rtol=1e-15)
+    np.testing.assert_allclose(total_variation_per_s(t[:2] + 100.0, u[:2]), [1.0, 1.0], rtol=1e-15)
+    assert np.isnan(total_variation_per_s(t[:1], u[:1])).all()
+
+
+def test_velocity_error_metrics_by_their_definitions(params):
+    """rms_settled, max_settled: RMS and max of |v_hat - v| after settle (t > settle, default 20 s);
+    last_above_5pct: the last time |v_hat - v| > 0.05 |v| (a noisy observer run, seeded)."""
+    r = glider.simulate("spiral", "bc", params=params, feedback="observer", duration=60.0,
+                        sensors=SensorModel.default(seed=7))
+    err = np.sqrt(np.sum((r.x_hat[:, 6:9] - r.x[:, 6:9]) ** 2, axis=1))
+    speed = np.sqrt(np.sum(r.x[:, 6:9] ** 2, axis=1))
+    above = r.t[err > 0.05 * speed]
+    assert 0 < above.max() < 20                    # measured 6.02 s (3.90 s at 10 %, 59.2 s at 3 %)
+    assert r.metrics["velocity_error"] == velocity_error_metrics(r)
+    for settle, got in ((20.0, velocity_error_metrics(r)), (30.0, velocity_error_metrics(r, 30.0))):
+        late = err[r.t > settle]
+        assert got["settle_s"] == settle
+        assert got["rms_settled"] == pytest.approx(np.sqrt(np.mean(late ** 2)), rel=1e-12)
+        assert got["max_settled"] == pytest.approx(late.max(), rel=1e-12)
+        assert got["last_above_5pct"] == above.max()
 
 
 def test_divergence_stops_with_a_report_and_keeps_the_data(params):

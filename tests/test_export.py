@@ -585,6 +585,40 @@ def test_robust_memory_restarts_and_the_two_phase_step_in_c(libraries):
     assert list(a.robust_state) == list(b.robust_state) and list(a.r_hat) == list(b.r_hat)
 
 
+@pytest.mark.parametrize("law", ["exact", "robust"])
+def test_a_gyro_spike_is_held_and_an_impossible_applied_input_refused(libraries, params, law):
+    """One w2 sample of 300 rad/s (|w| dt = 6): its observer step was finite but wild, every later
+    one overflowed, and the observer held that state for good (v_hat 1e54 m/s, MEMORY_HELD every
+    period). It is held as a bad reading; the next clean periods step on. An applied input 30x
+    beyond a limit was taken (the observer then diverged): it is refused as the package refuses
+    it, and one within the slack is not."""
+    lib = libraries[law, False]
+    y0 = np.r_[0, 0, 1.0, 0, -0.45, 0, 0, 0, 0]
+    ref = (np.r_[0.5, 0, 1.0, -0.45], np.r_[0.25, 0, 0.1, 0], np.zeros(4))
+    g = lib.start(y0, [0.25, 0, 0.01])
+    statuses, speeds = [], []
+    for k in range(300):
+        y = y0.copy()
+        y[0] += 0.25 * 0.02 * k
+        if k == 50:
+            y[7] = 300.0
+        before = list(g.r_hat)
+        statuses.append(lib.step(g, y, *ref).status)
+        if k == 50:
+            assert list(g.r_hat) == before              # held, not stepped
+        speeds.append(np.abs(list(g.r_hat)[3:6]).max())
+    assert statuses[50] & 2 and not any(s & 2 for i, s in enumerate(statuses) if i != 50), statuses
+    assert max(speeds) < 1.0, max(speeds)
+    upper, lower = params.limits.upper, params.limits.lower
+    out = lib.control_step(g, y0, *ref)
+    wild = np.array(out.u[:])
+    wild[2] = 30 * upper[2]
+    assert lib.applied(g, wild) == -1 and g.pending == 1          # refused, the period still open
+    near = np.array(out.u[:])
+    near[0] = upper[0] + 0.005 * (upper[0] - lower[0])             # within the 1 % slack
+    assert lib.applied(g, near) >= 0 and g.pending == 0
+
+
 def test_in_the_loop_refuses_another_vehicle(libraries, params):
     with pytest.raises(ArgumentError, match="exported for another vehicle"):
         run_in_loop(libraries["exact", False], "spiral", params=params.replace(m1=5.3), duration=1.0)

@@ -407,7 +407,7 @@ def test_a_wait_confirms_one_capture(already, monkeypatch):
 
     m = replace(short(waypoints=[{"north": 150.0, "east": 0.0}, {"north": 250.0, "east": 0.0}]),
                 gps_wait=120.0, waypoints=((150.0, 0.0), (152.0, 0.0)))   # a file may not say so
-    with pytest.raises(MissionError, match="within the capture radius"):
+    with pytest.raises(MissionError, match="not more than twice the capture radius"):
         prepare_mission(m)
     monkeypatch.setattr(glider.mission, "check_mission", lambda mission: mission)
     setup = prepare_mission(m)
@@ -558,8 +558,13 @@ BAD_FILES = [
      ("run", "record_period", 20.0)),
     ("", "[run.record_period] must not exceed half of surfacing.gps_interval",
      ("run", "record_period", 10.0)),
-    ("", "[waypoints[1]] is 0.0 m from waypoints[0], within the capture radius",
+    ("", "[waypoints[1]] is 0.0 m from waypoints[0], not more than twice the capture radius",
      ("waypoints", [{"north": 100.0, "east": 0.0}] * 2)),
+    ("", "[waypoints[1]] is 30.0 m from waypoints[0], not more than twice the capture radius (15 m)",
+     ("waypoints", [{"north": 100.0, "east": 0.0}, {"north": 130.0, "east": 0.0}])),
+    ("start_time = 2025-06-02T08:00:00\n", "[start_time] must name its zone"),   # a TOML datetime
+    ("", "[start_time] must be within the years 1970-2200",
+     ("start_time", None, "1970-01-01T00:30:00+01:00")),
     ("", "[waypoints[0]] is 10000.0 km from the frame's origin; at most 20 km",
      ("waypoints", [{"north": 1e7, "east": 0.0}])),
     ("", "[surfacing.every_seconds] must be 0 (none) or at least surfacing.gps_wait",
@@ -832,6 +837,59 @@ def test_missions_need_the_paper_configuration_and_an_energy_table():
     r = run_mission(short(limits={"max_depth": 10.0, "max_time": 300.0}),
                     current=Current(uniform=(0.0, 0.0, 0.0)))
     assert r.mission.current.is_still
+
+
+def test_a_start_time_is_read_in_utc_and_may_be_a_toml_datetime(tmp_path):
+    """1970-01-01T00:30+01:00 is 23:30 UTC the day before, before the epoch: refused above (its
+    local year had been taken). An unquoted TOML datetime is the same time as the quoted text."""
+    path = tmp_path / "m.toml"
+    path.write_text("start_time = 2025-06-02T10:00:00+02:00\n" + _toml(SHORT))
+    m = load_mission(path)
+    assert m.start_time == "2025-06-02T08:00:00Z"
+    assert m.epoch == short().epoch == 1748851200.0       # the default, 2025-06-02T08:00:00Z
+
+
+def test_waypoints_missed_on_a_wrong_estimate_are_not_complete(tmp_path):
+    """Surfacing every 3 yos only, the survey moves on underwater when the dead-reckoned estimate
+    is within the radius: waypoints 1 and 2 were passed 21.7 and 20.4 m from them (20 m radius).
+    The plan is flown, but the status says which were missed and the command exits 1."""
+    m = glider.mission.with_rules(load_mission("lake-survey"), "every_yos=3")
+    r = run_mission(m)
+    missed = [w["waypoint"] for w in r.waypoints if not w["reached"]]
+    assert missed and all(w["true_distance"] > m.capture_radius for w in r.waypoints
+                          if w["waypoint"] in missed)
+    assert r.status == f"complete, waypoint{'s' if len(missed) > 1 else ''} " \
+        f"{', '.join(map(str, missed))} missed"
+    assert r.summary["status"] == r.status
+    path = tmp_path / "m.toml"
+    text = Path(m.source).read_text()
+    path.write_text(text.replace("at_waypoints = true", "at_waypoints = false").replace(
+        "every_yos = 0 ", "every_yos = 3 "))
+    run = subprocess.run([sys.executable, "-m", "glider", "mission", str(path), "--out",
+                          str(tmp_path / "out"), "--no-progress", "--no-netcdf"],
+                         capture_output=True, text=True)
+    assert run.returncode == 1 and run.stderr.count("\n") == 1, run.stderr
+    assert "missed a waypoint: complete, waypoint" in run.stderr
+
+
+def test_a_deep_mission_has_the_periods_to_climb_after_its_time_limit():
+    """A 300 m yo: the time limit comes underwater, and the climb from the bottom takes longer
+    than the fixed 900 s the run once allowed beyond it (it ended underwater, reported as aborted
+    at the time limit). The run's periods now cover the climb: it ends at the surface."""
+    m = short(yo={"min_depth": 1.0, "max_depth": 300.0},
+              limits={"max_depth": 310.0, "max_time": 3000.0},
+              waypoints=[{"north": 3000.0, "east": 0.0}])
+    r = run_mission(m)
+    assert r.reason == 5 and r.status == "aborted: time limit", r.status
+    assert r["mission.phase"][-1] == 3 and r.duration > m.max_time + 900
+    cut = replace(r, reason=0)                           # as if the periods had run out
+    assert cut.status.startswith("unfinished: out of periods at t = ")
+
+
+def test_the_prior_current_flag_is_checked_as_itself(capsys):
+    assert main(["mission", "lake-survey", "--prior-current", "3,0", "--out", "unused"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("glider: error: --prior-current: must be within +-2 m/s") and "toml" not in err
 
 
 def test_a_glider_deployed_inside_the_first_waypoints_circle_has_reached_it():

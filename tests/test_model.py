@@ -28,6 +28,7 @@ def test_rhs_matches_independent_numpy(model, params, rng):
         x, u = random_state(rng), random_input(rng, params)
         worst = max(worst, relative_error(model.rhs(x, u), reference_model.rhs(x, u, params)))
     assert worst <= 1e-10, worst
+    assert worst <= 1e-13, worst    # regression guard beside the documented 1e-10 (measured 1.4e-15)
 
 
 def test_jacobians_match_central_differences(model, params, rng):

@@ -115,7 +115,13 @@ def test_sensor_model_noise_is_seeded_and_scaled():
     a, b = model.noise(2000), SensorModel.default(seed=3).noise(2000)
     np.testing.assert_array_equal(a, b)
     assert np.all(a[:, :2] == 0)                                    # x, y known
-    np.testing.assert_allclose(a.std(axis=0)[2:], model.sigma[2:], rtol=0.1)
+    # against the constructor's fields, not model.sigma (which could mix them up): z, angles, rates
+    expected = np.r_[model.depth_noise, [model.angle_noise] * 3, [model.rate_noise] * 3]
+    np.testing.assert_allclose(a.std(axis=0)[2:], expected, rtol=0.1)
+    distinct = SensorModel(angle_noise=0.02, rate_noise=0.05, depth_noise=0.1, seed=5)
+    c = distinct.noise(2000)
+    assert np.all(c[:, :2] == 0)
+    np.testing.assert_allclose(c.std(axis=0)[2:], np.r_[0.1, [0.02] * 3, [0.05] * 3], rtol=0.1)
     biased = SensorModel(0, 0, 0, bias=np.r_[np.zeros(6), 0.01, 0, 0])
     assert np.all(biased.noise(5)[:, 6] == 0.01)
 

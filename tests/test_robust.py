@@ -736,6 +736,12 @@ def test_the_robust_law_refuses_a_period_it_cannot_predict_over(params, tmp_path
     with pytest.raises(glider.ArgumentError, match=r"w_d dt = 2.5 must be below 2"):
         fast.step(x, ref, 0.1)
     assert np.all(np.isfinite(fast.step(x, ref, 0.05).u))
+    # the boundary: w_d dt exactly 2 (20 * 0.1 == 2.0 in floating point) is refused, just below is not
+    assert 20.0 * 0.1 == 2.0 and 0.1 <= MAX_ROBUST_DT
+    with pytest.raises(glider.ArgumentError, match=r"w_d dt = 2 must be below 2"):
+        glider.BacksteppingController(params, law="robust", robust_gains={"w_d": 20.0}).step(x, ref, 0.1)
+    below = glider.BacksteppingController(params, law="robust", robust_gains={"w_d": 19.9})
+    assert np.all(np.isfinite(below.step(x, ref, 0.1).u))
     for bad in (math.nan, -1.0, "x"):
         with pytest.raises(glider.ArgumentError, match="dt must be a positive"):
             glider.BacksteppingController(params, law="exact").step(x, ref, bad)

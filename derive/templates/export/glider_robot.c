@@ -47,6 +47,38 @@ static int all_finite(const glider_real *v, int n)
     return 1;
 }
 
+/* A baked build's functions read the compiled-in values, not a config's: any other config than
+ * glider_vehicle would be ignored silently. */
+#if GLIDER_BAKED
+#define GLIDER_BAKED_ONLY(c) do { if ((c) != &glider_vehicle) return GLIDER_EBAKED; } while (0)
+#else
+#define GLIDER_BAKED_ONLY(c) do { (void)(c); } while (0)
+#endif
+
+/* An angular rate that one RK4 step of the period cannot take (|w| dt > 2, as the package bounds
+ * the robust law's w_d dt; far beyond any glider's turn, a gyro's spike): the observer's step from
+ * it is finite but wild, and every later one overflows. Such a sample is held as a non-finite one. */
+static int rates_steppable(const glider_real *y, glider_real dt)
+{
+    int i;
+    for (i = GLIDER_MEASUREMENT_w1; i <= GLIDER_MEASUREMENT_w3; i++)
+        if (!(-2 <= y[i] * dt && y[i] * dt <= 2)) return 0;
+    return 1;
+}
+
+/* An applied input within the limits in config->p, with a slack of GLIDER_APPLIED_SLACK of each
+ * range for the actuators' readings (the package's glider.control.applied_input). */
+static int within_limits(const glider_config *c, const glider_real *u)
+{
+    int i;
+    for (i = 0; i < GLIDER_N_INPUT; i++) {
+        glider_real lo = c->p[GLIDER_PARAMS_m0_min + 2 * i], hi = c->p[GLIDER_PARAMS_m0_min + 2 * i + 1];
+        glider_real slack = (glider_real)GLIDER_APPLIED_SLACK * (hi - lo);
+        if (!(lo - slack <= u[i] && u[i] <= hi + slack)) return 0;
+    }
+    return 1;
+}
+
 static void copy(glider_real *to, const glider_real *from, int n)
 {
     int i;
@@ -162,6 +194,7 @@ int glider_observe(glider *g, const glider_real y[GLIDER_N_MEASUREMENT],
     glider_real *res[glider_observer_step_local_SZ_RES];
     glider_real next[GLIDER_N_OBSERVER_LOCAL];
     if (g == NULL || g->config == NULL || y == NULL || u == NULL) return GLIDER_EINVAL;
+    if (!rates_steppable(y, g->config->dt)) return GLIDER_MEMORY_HELD;
     arg[0] = g->r_hat;
     arg[1] = g->anchor;
     arg[2] = y;
@@ -187,6 +220,7 @@ int glider_robust_law(const glider_config *c, const glider_real robust_state[GLI
     glider_real *res[GLIDER_LAW_SZ_RES];
     if (c == NULL || robust_state == NULL || x == NULL || ref == NULL || out == NULL)
         return GLIDER_EINVAL;
+    GLIDER_BAKED_ONLY(c);
     arg[0] = x;
     arg[1] = ref->pose;
     arg[2] = ref->pose_dot;
@@ -220,6 +254,7 @@ int glider_robust_advance(const glider_config *c, glider_real robust_state[GLIDE
     glider_real next[GLIDER_N_ROBUST_LOCAL];
     if (c == NULL || robust_state == NULL || x == NULL || zeta == NULL || F == NULL
         || u_applied == NULL || u_ref == NULL) return GLIDER_EINVAL;
+    GLIDER_BAKED_ONLY(c);
     arg[0] = robust_state;
     arg[1] = x;
     arg[2] = zeta;
@@ -241,6 +276,7 @@ int glider_law(const glider_config *c, const glider_real x[GLIDER_N_STATE],
     const glider_real *arg[GLIDER_LAW_SZ_ARG];
     glider_real *res[GLIDER_LAW_SZ_RES];
     if (c == NULL || x == NULL || ref == NULL || out == NULL) return GLIDER_EINVAL;
+    GLIDER_BAKED_ONLY(c);
     arg[0] = x;
     arg[1] = ref->pose;
     arg[2] = ref->pose_dot;
@@ -270,6 +306,7 @@ int glider_pid_law(const glider_config *c, glider_real pid_state[GLIDER_N_PID_ST
     int status;
     if (c == NULL || pid_state == NULL || x == NULL || ref == NULL || out == NULL)
         return GLIDER_EINVAL;
+    GLIDER_BAKED_ONLY(c);
     arg[0] = x;
     arg[1] = ref->pose;
     arg[2] = ref->pose_dot;
@@ -300,7 +337,8 @@ int glider_control_applied(glider *g, const glider_real u_applied[GLIDER_N_INPUT
     int status;
     if (g == NULL || g->config == NULL || u_applied == NULL) return GLIDER_EINVAL;
     if (!g->pending) return GLIDER_ENOSTEP;
-    if (!all_finite(u_applied, GLIDER_N_INPUT)) return GLIDER_EINVAL;
+    if (!all_finite(u_applied, GLIDER_N_INPUT) || !within_limits(g->config, u_applied))
+        return GLIDER_EINVAL;
     copy(u, u_applied, GLIDER_N_INPUT);
     status = glider_observe(g, g->y_pending, u);
     if (status < 0) return status;

@@ -39,7 +39,7 @@
  * Memory. Nothing is allocated and there is no writable global: every call works on the structs it
  * is given (reentrant; any number of instances). The calls use the stack only: `make m4-test`
  * reports the peak of one glider_step (on a Cortex-M4F about 0.6 KB in float and 1.3 KB in double
- * for the exact law, 0.9 and 1.7 KB for the robust law).
+ * for the exact law, 1.0 and 1.9 KB for the robust law; a baked build a little less).
  * Parameters and gains live in a glider_config, passed at glider_init and read through the
  * instance; glider_vehicle is the exported vehicle's (const, in flash). A build with GLIDER_BAKED=1
  * compiles those values into the code as constants instead (README.md, "Parameters").
@@ -47,8 +47,10 @@
  * Safety. A law meets a non-finite value (a NaN measurement, an overflow): its command is then the
  * safe input (neutral trim, u = 0 within the limits), flags[GLIDER_FLAGS_non_finite] = 1 and the
  * call returns GLIDER_SAFE_INPUT. The observer's and the PID's memory is never overwritten with a
- * non-finite value (GLIDER_MEMORY_HELD: the previous one is kept); the robust law's memory starts
- * over instead (GLIDER_MEMORY_RESTARTED: its first period then uses the state as given).
+ * non-finite value (GLIDER_MEMORY_HELD: the previous one is kept), nor stepped with an angular rate
+ * one step of the period cannot take (|w| dt > 2: a gyro's spike, held the same way); the robust
+ * law's memory starts over instead (GLIDER_MEMORY_RESTARTED: its first period then uses the state
+ * as given).
  */
 #ifndef GLIDER_ROBOT_H
 #define GLIDER_ROBOT_H
@@ -337,7 +339,8 @@ enum {
                                   setting but pitch_ratio, smooth not 0 or 1, resolve not 0, 1
                                   or 2, m0_floor or k_bias above 1, |pitch_ratio| above 0.5) */
     GLIDER_EBAKED = -3,      /**< a baked build (GLIDER_BAKED=1) given a config other than
-                                  glider_vehicle (its values are compiled in) */
+                                  glider_vehicle (its values are compiled in), by glider_init or
+                                  a law's call */
     GLIDER_EGENERATED = -4,  /**< a generated function reported an error (never expected) */
     GLIDER_ENOSTEP = -5      /**< glider_control_applied without a glider_control_step before it
                                   (nothing changed) */
@@ -345,6 +348,10 @@ enum {
 
 /** Which controller glider_step runs. */
 enum { GLIDER_BACKSTEPPING = 0, GLIDER_PID = 1 };
+
+/** How far beyond a limit, as a fraction of the input's range, glider_control_applied takes an
+ *  applied input (the actuators' readings; the package's glider.control.APPLIED_SLACK). */
+#define GLIDER_APPLIED_SLACK 0.01
 
 /** Everything that is constant for a vehicle: parameters, gains and the control period. */
 typedef struct glider_config {
@@ -497,8 +504,9 @@ int glider_control_step(glider *g, const glider_real y[GLIDER_N_MEASUREMENT],
  * robust law, its estimator and its prediction of the next state take it. Call it once per
  * glider_control_step, before the next one. Returns GLIDER_OK, GLIDER_MEMORY_HELD and/or
  * GLIDER_MEMORY_RESTARTED; GLIDER_ENOSTEP without an open period; GLIDER_EINVAL for a NULL or
- * non-finite u_applied (nothing changes: the period stays open, and the next glider_control_step
- * closes it with the command).
+ * non-finite u_applied, or one outside the limits by more than GLIDER_APPLIED_SLACK of a range
+ * (nothing changes: the period stays open, and the next glider_control_step closes it with the
+ * command).
  */
 int glider_control_applied(glider *g, const glider_real u_applied[GLIDER_N_INPUT]);
 
@@ -507,7 +515,8 @@ int glider_estimate(const glider *g, const glider_real y[GLIDER_N_MEASUREMENT],
                     glider_real x_hat[GLIDER_N_STATE]);
 
 /** The observer's step over one period with y and the applied input u held; then re-anchors on
- *  y's position. Returns GLIDER_OK or GLIDER_MEMORY_HELD. */
+ *  y's position. Returns GLIDER_OK or GLIDER_MEMORY_HELD (a non-finite next state, or a rate in y
+ *  with |w| dt > 2: nothing changes). */
 int glider_observe(glider *g, const glider_real y[GLIDER_N_MEASUREMENT],
                    const glider_real u[GLIDER_N_INPUT]);
 

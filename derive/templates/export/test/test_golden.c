@@ -311,6 +311,21 @@ static long test_errors(void)
     failures += glider_init(&g, NULL, 7, y0, v0) != GLIDER_EINVAL;
 #if GLIDER_BAKED
     failures += glider_init(&g, &bad, GLIDER_BACKSTEPPING, y0, v0) != GLIDER_EBAKED;
+    {   /* a law's call too: its values are compiled in, another config's would be ignored */
+        static const glider_reference ref;       /* zeros */
+        static glider_output out;
+        glider_real x[GLIDER_N_STATE] = {0}, pid[GLIDER_N_PID_STATE] = {0};
+#if GLIDER_ROBUST
+        glider_real memory[GLIDER_N_ROBUST_LOCAL] = {0}, zeta[GLIDER_N_ZETA] = {0}, F[15] = {0};
+        failures += glider_robust_law(&bad, memory, x, &ref, &out) != GLIDER_EBAKED;
+        failures += glider_robust_advance(&bad, memory, x, zeta, F, v0, v0) != GLIDER_EBAKED;
+        failures += glider_robust_law(&glider_vehicle, memory, x, &ref, &out) < 0;
+#else
+        failures += glider_law(&bad, x, &ref, &out) != GLIDER_EBAKED;
+        failures += glider_law(&glider_vehicle, x, &ref, &out) < 0;
+#endif
+        failures += glider_pid_law(&bad, pid, x, &ref, &out) != GLIDER_EBAKED;
+    }
 #else
     failures += glider_init(&g, &bad, GLIDER_BACKSTEPPING, y0, v0) != GLIDER_ECONFIG;
 #endif
