@@ -31,8 +31,11 @@ def read_toml(path: str | Path, error: type[DataFileError]) -> dict:
     """Read and parse a user's TOML file; every problem is an ``error(path, key, problem)``:
     a missing or unreadable file (key ``file``), text that is not UTF-8 or not TOML (``toml``)."""
     path = Path(path)
-    if not path.is_file():
-        raise error(path, "file", "does not exist" if not path.exists() else "is not a file")
+    try:
+        if not path.is_file():
+            raise error(path, "file", "does not exist" if not path.exists() else "is not a file")
+    except OSError as exc:                          # a name too long for the file system
+        raise error(path, "file", f"cannot be read: {exc.strerror or exc}") from None
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as exc:

@@ -333,7 +333,7 @@ def connect(scheduler: str, workers: int = 2):
                             f"{scheduler!r}")
     try:
         return Client(scheduler, timeout=30)
-    except (OSError, TimeoutError) as exc:
+    except (OSError, TimeoutError, ValueError) as exc:     # ValueError: a malformed address
         raise ArgumentError(f"--scheduler {scheduler}: cannot connect ({exc})") from None
 
 

@@ -390,6 +390,12 @@ def _cmd_tune(args: argparse.Namespace) -> int:
     from .tune import tune_pid, write_gains
 
     target = Path(args.write)              # checked before the optimisation, not after it
+    try:
+        target.stat()
+    except (FileNotFoundError, NotADirectoryError):       # the latter is said below
+        pass
+    except OSError as exc:                 # a name too long for the file system
+        raise ArgumentError(f"--write {target} cannot be written: {exc.strerror or exc}") from None
     if target.is_dir():
         raise ArgumentError(f"--write {target} is a folder: give a TOML file")
     if target.is_symlink() or (target.exists() and not target.is_file()):
@@ -585,6 +591,13 @@ def _vector3(text: str) -> tuple[float, float, float]:
     return _numbers(text, "N,E,D")
 
 
+def _given(text: str) -> str:
+    """A flag's text, not empty (an empty path or address had been taken as not given)."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError("must not be empty")
+    return text
+
+
 def _number(text: str) -> float:
     try:
         value = float(text)
@@ -655,7 +668,7 @@ def build_parser() -> argparse.ArgumentParser:
                      "noise, or the observer with x, y dead-reckoned")
     sim.add_argument("--current", type=_vector3, default=None, metavar="N,E,D",
                      help="uniform current (m/s, north,east,down), replacing the scenario's")
-    sim.add_argument("--current-profile", default=None, metavar="CSV",
+    sim.add_argument("--current-profile", default=None, metavar="CSV", type=_given,
                      help="depth profile of the current (CSV with depth, east, north columns)")
     sim.add_argument("--actuators", choices=("ideal", "vehicle"), default="ideal",
                      help="actuator dynamics of plant and copy (default: ideal)")
@@ -673,7 +686,7 @@ def build_parser() -> argparse.ArgumentParser:
                          help="seed of the sensor and GPS noise (default: the mission's)")
     mission.add_argument("--current", type=_vector3, default=None, metavar="N,E,D",
                          help="uniform current (m/s), replacing the mission's")
-    mission.add_argument("--current-profile", default=None, metavar="CSV",
+    mission.add_argument("--current-profile", default=None, metavar="CSV", type=_given,
                          help="depth profile of the current (CSV with depth, east, north columns)")
     mission.add_argument("--prior-current", type=_vector2, default=None, metavar="N,E",
                          help="a prior of the depth-averaged current (m/s; an ADCP cast, the last "
@@ -704,7 +717,7 @@ def build_parser() -> argparse.ArgumentParser:
                             "results/sweep)")
     sweep.add_argument("--workers", type=_positive_int, default=2,
                        help="threads, or worker processes with --scheduler local (default: 2)")
-    sweep.add_argument("--scheduler", default=None, metavar="local|tcp://HOST:PORT",
+    sweep.add_argument("--scheduler", default=None, metavar="local|tcp://HOST:PORT", type=_given,
                        help="run on Dask: 'local' starts a LocalCluster of --workers processes, an "
                             "address uses a running cluster (pip install 'glider[cluster]')")
     sweep.add_argument("--batch-size", type=_positive_int, default=None, metavar="CASES",
@@ -854,6 +867,12 @@ def _one_line_warnings(fallback, debug=lambda: False):
     return format_warning
 
 
+def _one_line(text: str) -> str:
+    """``text`` with its control characters escaped (a key or a path may hold a newline): the
+    command line answers in one line."""
+    return "".join(c if c.isprintable() or c == " " else repr(c)[1:-1] for c in text)
+
+
 def _status_of(exc: Exception) -> int:
     """The exit status of a command that raised ``exc``: 2 for a usage error, else 1."""
     return EXIT_USAGE if isinstance(exc, USAGE_ERRORS) else EXIT_FAILURE
@@ -895,7 +914,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if _interrupted(exc):
             return _say_interrupted(args)
         _clear_progress_bars()
-        print(f"glider: error: {exc}", file=sys.stderr)
+        print(f"glider: error: {_one_line(str(exc))}", file=sys.stderr)
         return _status_of(exc)
     except Exception as exc:  # a bug: say so in one line; --debug shows it
         if getattr(args, "debug", False):
@@ -903,8 +922,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         if _interrupted(exc):                             # a cleanup failed under the interrupt
             return _say_interrupted(args)
         _clear_progress_bars()
-        print(f"glider: internal error: {type(exc).__name__}: {exc} (rerun with --debug for the "
-              "traceback, and please report it)", file=sys.stderr)
+        print(f"glider: internal error: {type(exc).__name__}: {_one_line(str(exc))} (rerun with "
+              "--debug for the traceback, and please report it)", file=sys.stderr)
         return EXIT_FAILURE
     finally:
         warnings.formatwarning = formatted

@@ -171,6 +171,11 @@ class Current(NamedVector):
             unknown = sorted(set(tide) - {"amplitude", "period", "phase", "direction"})
             if unknown:
                 raise ArgumentError(f"unknown key {unknown[0]!r}")
+            for key, other in (("amplitude", "period"), ("period", "amplitude")):
+                if tide and key not in tide:       # a default period of 1 s, or an amplitude of 0
+                    raise DataFileError(where, f"current.tide.{key}", f"missing (a tide needs its "
+                                        f"amplitude and its period; {other} is given)"
+                                        if other in tide else "missing")
             profile = table.get("profile", ())
             if "profile_csv" in table:
                 base = Path(where).parent if where != "<memory>" else Path(".")

@@ -75,6 +75,8 @@ def memory_limit() -> float:
         gib = DEFAULT_MEMORY_LIMIT_GB if text is None else float(text)
     except ValueError:
         raise ArgumentError(f"{MEMORY_LIMIT_ENV} must be a number of GiB, got {text!r}") from None
+    if not (math.isfinite(gib) and gib > 0):         # nan or inf would switch the guard off
+        raise ArgumentError(f"{MEMORY_LIMIT_ENV} must be a positive, finite number of GiB, got {text!r}")
     return gib * 2**30
 
 

@@ -442,16 +442,26 @@ def open_store(path: str | Path, partial: bool = False):
     """
     import xarray as xr
 
-    store = _store_path(path)
-    if not Path(path).exists():
-        raise StoreError(f"{path} does not exist")
-    if not (store / "zarr.json").is_file():
+    try:
+        store = _store_path(path)
+        if not Path(path).exists():
+            raise StoreError(f"{path} does not exist")
+        holds = (store / "zarr.json").is_file()
+    except OSError as exc:                          # a name too long for the file system
+        raise StoreError(f"{path} cannot be read: {exc.strerror or exc}") from None
+    if not holds:
         raise StoreError(f"{path} holds no campaign store ({STORE_NAME})")
     record = read_record(store)
     missing = [key for key in RECORD_KEYS if key not in record]
     if missing:
         raise StoreError(f"{store} is damaged: its record lacks {', '.join(missing)} (rerun the sweep "
                          "with --overwrite)")
+    for key, kind in RECORD_TYPES.items():          # what the report reads without a check of its own
+        value = record[key]
+        if not isinstance(value, kind) or isinstance(value, bool) or (
+                kind is list and not all(isinstance(v, str) for v in value)):
+            raise StoreError(f"{store} is damaged: its record's {key} is {type(value).__name__} "
+                             f"{str(value)[:40]!r} (rerun the sweep with --overwrite)")
     for meta in sorted(store.glob("*/zarr.json")):   # before zarr reads them (its failures are noisy)
         try:
             json.loads(meta.read_bytes())
@@ -489,6 +499,9 @@ def open_store(path: str | Path, partial: bool = False):
 
 RECORD_KEYS = ("format", "spec", "vehicle", "runs", "loops", "batch_size", "batches", "metrics")
 """What every store's record holds (:func:`open_store` checks)."""
+RECORD_TYPES = {"spec": dict, "vehicle": dict, "runs": int, "loops": list, "batch_size": int,
+                "batches": int, "metrics": list}
+"""The type of each of those entries (``loops`` and ``metrics`` lists of names)."""
 
 
 def _check_complete_cases(data, store: Path, record: dict) -> None:

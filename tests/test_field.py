@@ -345,7 +345,8 @@ def test_a_current_refuses_what_it_cannot_mean():
     """A current's parts must be sequences (5 was a raw TypeError), its profile's knots at least
     MIN_KNOT_SPACING apart (1e-14 m apart, the hinges rounded a 0.1 m/s step to 0.0625) and its
     tide's period at least MIN_TIDE_PERIOD (1e-320 s made the frequency inf); a table's tide
-    phase of true is refused by key (it was read as 1 degree)."""
+    phase of true is refused by key (it was read as 1 degree), and a table's tide without its
+    period (a 1 s tide) or its amplitude (none)."""
     from glider.field import MIN_KNOT_SPACING
 
     for kw, match in ((dict(uniform=5), "current uniform must be a sequence"),
@@ -362,6 +363,9 @@ def test_a_current_refuses_what_it_cannot_mean():
     assert water[1] == pytest.approx(0.1, abs=1e-10) and water[0] == 0.0   # east, below the step
     with pytest.raises(glider.DataFileError, match=r"\[current.tide.phase\] must be a number, got True"):
         Current.from_table({"tide": {"amplitude": 0.02, "period": 600.0, "phase": True}}, "x.toml")
+    for tide, key in (({"amplitude": 0.1}, "period"), ({"period": 3600.0}, "amplitude")):
+        with pytest.raises(glider.DataFileError, match=rf"\[current.tide.{key}\] missing"):
+            Current.from_table({"tide": tide}, "x.toml")     # had been a 1 s tide, or none
 
 
 def test_actuators_and_sensor_timing_name_what_they_cannot_take(params):

@@ -348,7 +348,9 @@ def test_1_a_rerun_that_fails_before_writing_leaves_the_earlier_run_as_it_was(tm
     out = tmp_path / "out"
     assert cli_main(["simulate", "--scenario", "spiral", "--duration", "2", "--out", str(out)]) == 0
     first = verify(out)
-    for argv in (["--duration", "0"], ["--controller", "bc-vertical"]):
+    for argv in (["--duration", "0"], ["--controller", "bc-vertical"],
+                 ["--controller", "bc", "bc-robust", "--dt", "0.5", "--substeps", "3"],  # the 2nd
+                 ["--controller", "bc", "bc-vertical"]):                              # refused
         assert cli_main(["simulate", "--scenario", "spiral", *argv, "--out", str(out)]) == 2
         assert verify(out) == first and not (out / JOURNAL).exists()
     capsys.readouterr()
@@ -556,9 +558,29 @@ def test_4_nothing_is_written_outside_the_output_folder(tmp_path):
      "bad.toml: [row 1] the header must name depth, east and north"),
     (["simulate", "--scenario", "spiral", "--actuators", "fast", "--out", "{tmp}/o"],
      "invalid choice"),
+    (["simulate", "--scenario", "spiral", "--controller", "bc", "pid", "--dt", "1.0", "--out", "{tmp}/o"],
+     "dt / substeps = 1 s is longer than the longest RK4 step of the vehicle, 0.2 s"),
+    (["simulate", "--scenario", "spiral", "--controller", "bc-exact+obs", "--dt", "0.5", "--substeps",
+      "3", "--out", "{tmp}/o"], "dt = 0.5 s is longer than the observer's longest period"),
+    (["simulate", "--scenario", "rogue-sawtooth", "--params", "rogue", "--controller", "bc-vertical",
+      "--feedback", "observer", "--out", "{tmp}/o"], "loop bc-vertical has no observer variant"),
+    (["simulate", "--scenario", "spiral", "--current-profile", "", "--out", "{tmp}/o"],
+     "argument --current-profile: must not be empty"),                      # had been still water
+    (["sweep", "--spec", "docs/sweep_spiral.toml", "--scheduler", "", "--out", "{tmp}/o"],
+     "argument --scheduler: must not be empty"),                            # had been threads
+    (["sweep", "--spec", "docs/sweep_spiral.toml", "--scheduler", "tcp://localhost", "--out", "{tmp}/o"],
+     "--scheduler tcp://localhost: cannot connect (missing port"),          # an internal error
+    (["steady", "0.05", "0.005", "0", "--params", "{tmp}/" + "a" * 300 + ".toml"],
+     ".toml: [file] cannot be read: File name too long"),                   # a raw errno, exit 1
+    (["report", "{tmp}/" + "a" * 300, "--out", "{tmp}/o"], "cannot be read: File name too long"),
+    (["tune-pid", "--scenario", "spiral", "--write", "{tmp}/" + "a" * 300 + ".toml"],
+     "cannot be written: File name too long"),
+    (["simulate", "--scenario", "{tmp}/newline.toml", "--out", "{tmp}/o"],
+     "newline.toml: [bad\\nkey] unknown field"),                            # three lines had
 ])
 def test_5_user_errors_are_one_line_and_exit_2(tmp_path, capsys, argv, match):
     (tmp_path / "bad.toml").write_text("name = [")
+    (tmp_path / "newline.toml").write_text('"bad\\nkey" = 1\n')   # a TOML escape: a newline in the key
     (tmp_path / "a_file").write_text("")
     argv = [a.replace("{tmp}", str(tmp_path)) for a in argv]
     try:
@@ -691,6 +713,10 @@ def test_8_duration_below_dt_and_memory_hungry_runs_are_refused(params, monkeypa
     monkeypatch.setenv("GLIDER_MEMORY_LIMIT_GB", "0.001")
     with pytest.raises(glider.ArgumentError, match="more than the 0.0 GiB allowed"):
         glider.simulate("spiral", params=params)
+    for text in ("nan", "inf", "-1", "0"):          # nan and inf had switched the guard off
+        monkeypatch.setenv("GLIDER_MEMORY_LIMIT_GB", text)
+        with pytest.raises(glider.ArgumentError, match="must be a positive, finite number of GiB"):
+            glider.simulate("spiral", params=params, duration=1e9)
 
 
 @pytest.mark.parametrize("engine", ["rollout", "python"])
