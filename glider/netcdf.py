@@ -330,10 +330,16 @@ def mission_dataset(result: MissionResult):
     data["waypoint_lon"] = ("waypoint", wp_lon, {"long_name": "Waypoint longitude",
                                                  "standard_name": "longitude", "units": "degrees_east"})
     data["waypoint_time_reached"] = ("waypoint", epoch + np.array([w["t"] for w in wps]), {
-        "long_name": "Time the waypoint's capture was confirmed (NaN: not reached)",
+        "long_name": "Time the mission took the waypoint as reached (NaN: never)",
+        "comment": "Confirmed by a fix at the surface (at_waypoints), or the dead-reckoned estimate "
+                   "within the capture radius underwater; waypoint_reached says whether the "
+                   "vehicle truly was",
         "units": TIME_UNITS, "calendar": "gregorian", "standard_name": "time"})
     data["waypoint_distance_true"] = ("waypoint", np.array([w["true_distance"] for w in wps]), {
-        "long_name": "True distance to the waypoint when its capture was confirmed", "units": "m"})
+        "long_name": "True distance to the waypoint when the mission took it as reached", "units": "m"})
+    data["waypoint_reached"] = ("waypoint", np.array([w["reached"] for w in wps], dtype=np.int8), {
+        "long_name": "Waypoint truly reached (its true distance then within the capture radius)",
+        "flag_values": np.array([0, 1], dtype=np.int8), "flag_meanings": "missed reached"})
     ids = np.unique(profile[profile >= 1])
     mid = np.empty(ids.size, dtype=int)
     for i, p in enumerate(ids):

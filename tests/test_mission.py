@@ -749,6 +749,10 @@ def test_the_netcdf_file(tmp_path, flown):
         assert "coverage_content_type" in var.attrs, name
     assert ds["lat_true"].attrs["coverage_content_type"] == "modelResult"
     assert ds["lat_qc"].attrs["coverage_content_type"] == "qualityInformation"
+    # which waypoints were truly reached, and when the mission took each as reached
+    assert ds["waypoint_reached"].values.tolist() == [int(w["reached"]) for w in flown.waypoints]
+    np.testing.assert_array_equal(ds["waypoint_distance_true"].values,
+                                  [w["true_distance"] for w in flown.waypoints])      # NaN: never
     # the depth sensor the file describes is the run's
     assert ds["depth"].attrs["accuracy"] == flown.setup.sensors.depth_noise
     assert ds["depth"].attrs["instrument"] == "instrument_depth" and "instrument_depth" in ds.variables
