@@ -282,6 +282,9 @@ def _configuration(path: Path, data: dict) -> tuple[str, str]:
     return config, hydro
 
 
+ANGLE_INPUTS = ("delta", "gamma")
+"""The inputs that are angles (rad): their limits lie within [-pi, pi]."""
+
 PUBLISHED_KEYS = ("case", "note", "inputs", "values", "exact", "exact_values", "tolerance",
                   "inconsistent", "inverse")
 """The keys of a ``[[published]]`` row (``glider.validation`` says what each reading means)."""
@@ -438,6 +441,9 @@ def parse_params(data: dict, path: Path | str = "<memory>", name: str = "") -> P
             raise ParameterError(path, f"limits.{key}", f"min ({lo}) must be below max ({hi})")
         if mass == "totals" and not lo <= 0 <= hi:
             raise ParameterError(path, f"limits.{key}", f"range [{lo}, {hi}] must contain 0")
+        if key in ANGLE_INPUTS and not -math.pi <= lo < hi <= math.pi:     # as steady_state takes
+            raise ParameterError(path, f"limits.{key}", f"range [{lo}, {hi}] must be within "
+                                 "[-pi, pi] (an angle, in rad)")
         bounds.append((lo, hi))
     actuators = _actuators(path, data.get("actuators"), inputs)
     energy = _energy(path, data.get("energy"))

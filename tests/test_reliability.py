@@ -1019,6 +1019,15 @@ def test_9_a_vehicle_file_is_checked_to_its_published_rows(tmp_path, old, new, m
         glider.load_params(path)
 
 
+def test_9_an_angle_inputs_limits_lie_within_pi(tmp_path):
+    """A tail limit of +-100 rad was accepted (and flown), while steady_state refuses |delta| > pi."""
+    path = _edited(DEFAULT_VEHICLE, tmp_path / "v.toml", "delta = { min = -1.0471975511965976, "
+                   "max = 1.0471975511965976,", "delta = { min = -100.0, max = 100.0,", 1)
+    with pytest.raises(glider.ParameterError, match=r"\[limits.delta\] range \[-100.0, 100.0\] must be "
+                       r"within \[-pi, pi\]"):
+        glider.load_params(path)
+
+
 def test_9_a_vehicle_without_the_scenarios_first_glide_is_a_steady_state_error(tmp_path, capsys):
     """The vehicle's physics, not only the file: the error keeps its type (exit 1) and names the
     scenario's first segment and the vehicle."""
