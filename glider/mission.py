@@ -1038,7 +1038,9 @@ class MissionResult:
         return out
 
     def _energy_at(self, t: float) -> dict[str, float]:
-        return {k: float(np.interp(t, self.t, self[f"mission.energy_{k}"]))
+        times, rows = self.events          # the state after the last period too: the last
+        names = vector("mission_state")    # segment's energy to the mission's end, not its last record
+        return {k: float(np.interp(t, times, rows[:, names.index(f"energy_{k}")]))
                 for k in ("pump", "mass", "tail", "hotel")}
 
     @property

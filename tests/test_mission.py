@@ -843,6 +843,36 @@ def test_missions_need_the_paper_configuration_and_an_energy_table():
     assert r.mission.current.is_still
 
 
+def test_the_reports_numbers_by_their_definitions():
+    """What a review's mutations showed unchecked: each segment's energy runs from its dive to the
+    next dive (its surfacing included), so the segments' energies and the deployment wait's add
+    up to the mission's, per consumer; the summary's DAC and position errors are over the
+    segments after the first, its first error the first segment's; a fix's true position is the
+    vehicle's at the fix (records every period here)."""
+    r = run_mission(load_mission("lake-survey-shear"))     # its first segment's DAC the worst
+    segs = r.segments                      # (the last had ended at the last record, 0.15 J short)
+    wait = {k: float(np.interp(segs[0]["dive"], r.t, r[f"mission.energy_{k}"]))
+            for k in ("pump", "mass", "tail", "hotel")}
+    for key in wait:
+        assert sum(s[f"energy_{key}"] for s in segs) + wait[key] == pytest.approx(r.energy[key],
+                                                                                  rel=1e-12)
+    assert sum(s["energy"] for s in segs) + sum(wait.values()) == pytest.approx(r.energy["total"])
+    summary = r.summary
+    assert summary["max_dac_error_after_first_cm_s"] == 100 * max(s["dac_error"] for s in segs[1:])
+    assert summary["max_error_percent_after_first"] == max(s["error_percent"] for s in segs[1:])
+    assert summary["first_error_percent"] == segs[0]["error_percent"]
+    assert summary["segments"] == len(segs) and summary["waypoints_reached"] == 4
+    assert max(s["dac_error"] for s in segs[1:]) != max(s["dac_error"] for s in segs)  # the first differs
+    m = short(run={"record_period": 0.05, "seed": 4})
+    flown = run_mission(m)
+    fixes = flown.fixes
+    at = np.searchsorted(flown.t, fixes["t"] - 1e-9)
+    assert np.abs(flown.t[at] - fixes["t"]).max() < 1e-9             # every fix at a record
+    np.testing.assert_array_equal(fixes["true_north"], flown["x.x"][at])
+    np.testing.assert_array_equal(fixes["true_east"], flown["x.y"][at])
+    assert np.abs(fixes["north"] - fixes["true_north"]).max() < 5 * m.gps_noise
+
+
 def test_a_start_time_is_read_in_utc_and_may_be_a_toml_datetime(tmp_path):
     """1970-01-01T00:30+01:00 is 23:30 UTC the day before, before the epoch: refused above (its
     local year had been taken). An unquoted TOML datetime is the same time as the quoted text."""
