@@ -47,7 +47,7 @@ from .control import (
     robust_period,
 )
 from .errors import ArgumentError, GliderError, ParameterError, StaleLibraryError, SteadyStateError
-from .observer import ObserverGains
+from .observer import MAX_OBSERVER_DT, ObserverGains
 from .outputs import RUN_MANIFEST, OutputDir, read_run_record
 from .params import Params, load_params
 from .pid import PIDGains
@@ -727,6 +727,10 @@ def export_c(out: str | Path, vehicle: str | Path | Params | None = None, law: s
     _check_vehicle(params)
     if isinstance(dt, bool) or not isinstance(dt, (int, float)) or not (math.isfinite(dt) and dt > 0):
         raise ArgumentError(f"dt must be a positive number of seconds, got {dt!r}")
+    if dt > MAX_OBSERVER_DT:
+        raise ArgumentError(f"dt = {dt:g} s is longer than the observer's longest period, "
+                            f"{MAX_OBSERVER_DT:g} s (the library's observer takes one RK4 step of the "
+                            "vehicle's velocity per period)")
     if dt < MIN_DT:
         raise ArgumentError(f"dt must be at least {MIN_DT:g} s (the golden runs fly every packaged "
                             f"scenario at it), got {dt!r}")

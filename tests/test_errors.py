@@ -81,7 +81,7 @@ def test_a_run_stopped_early_still_has_metrics_a_row_and_figures(params, kept):
     where the run is too short) in the table, and both figures still draw."""
     from glider.plots import observer_figure, scenario_figure
 
-    r = glider.simulate("spiral", params=params, dt=3.0, duration=100.0, feedback="observer")
+    r = glider.simulate("spiral", params=params.replace(J1=2e-5), duration=100.0, feedback="observer")
     stopped = dataclasses.replace(r, t=r.t[:kept], blocks={k: v[:kept] for k, v in r.blocks.items()},
                                   reference=r.reference.truncated(kept))
     m = stopped.metrics

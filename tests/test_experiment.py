@@ -167,8 +167,10 @@ def test_velocity_error_metrics_by_their_definitions(params):
 
 
 def test_divergence_stops_with_a_report_and_keeps_the_data(params):
-    """A 3 s control period makes RK4 blow up: the run stops, says when and why, keeps the rest."""
-    r = glider.simulate("spiral", "bc", params=params, dt=3.0, duration=100.0)
+    """A roll inertia of 2e-5 kg m^2 (a mode far beyond what an RK4 step of 0.02 s holds) makes
+    the run blow up: it stops, says when and why, keeps the rest. (A 3 s period did, before such
+    a period was refused.)"""
+    r = glider.simulate("spiral", "bc", params=params.replace(J1=2e-5), duration=100.0)
     assert r.status == "diverged"
     assert "non-finite" in r.message and "t = " in r.message
     assert r.t.size == r.x.shape[0] == r.u.shape[0] >= 1

@@ -7,6 +7,7 @@ import dataclasses
 import json
 import math
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -1426,20 +1427,22 @@ def test_11_a_sweep_shorter_than_the_transient_says_so_in_its_table():
 
 
 def test_11_export_refuses_a_control_period_its_golden_runs_cannot_hold(tmp_path):
-    """`export c --dt` too long for the golden sequences (150 periods of 300 s scenarios) says
-    so, and one at which the closed loop diverges names the loop and the scenario; both reached an
-    internal error (a sample larger than the diverged run) or spoke of a duration not asked for.
-    Nothing is written."""
+    """`export c --dt` longer than the observer's period (the golden sequences' 150 periods of
+    300 s scenarios allowed 2 s), and a vehicle on which the closed loop diverges, named with the
+    loop and the scenario: both reached an internal error (a sample larger than the diverged run)
+    or spoke of a duration not asked for. Nothing is written."""
     from glider.export import export_c
 
-    for dt, match in ((1e300, r"--dt 1e\+300: the golden sequences hold 150 control periods .* "
-                              r"\(dt at most 2 s\)"),
-                      (2.5, r"dt at most 2 s"),
-                      (0.5, r"--dt 0.5: the closed loop bc-exact\+obs diverges on the golden "
-                            r"scenario \w+: stopped at t = ")):
-        with pytest.raises(glider.ArgumentError, match=match):
+    for dt in (1e300, 2.5, 0.5):
+        with pytest.raises(glider.ArgumentError, match=re.escape(f"dt = {dt:g} s is longer than the "
+                                                                 "observer's longest period, 0.2 s")):
             export_c(tmp_path / "lib", law="exact", dt=dt)
         assert not (tmp_path / "lib").exists()
+    weak = glider.load_params().replace(J1=2e-5)            # diverges within three periods
+    with pytest.raises(glider.ArgumentError, match=r"--dt 0.02: the closed loop bc-exact\+obs "
+                       r"diverges on the golden scenario \w+: stopped at t = "):
+        export_c(tmp_path / "lib", weak, law="exact")
+    assert not (tmp_path / "lib").exists()
 
 
 def test_11_a_sweep_spec_that_is_not_a_table_is_an_argument_error():

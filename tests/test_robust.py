@@ -745,9 +745,10 @@ def test_the_robust_law_refuses_a_period_it_cannot_predict_over(params, tmp_path
     for bad in (math.nan, -1.0, "x"):
         with pytest.raises(glider.ArgumentError, match="dt must be a positive"):
             glider.BacksteppingController(params, law="exact").step(x, ref, bad)
-    with pytest.raises(glider.ArgumentError, match="dt = 0.25 s is longer"):
-        glider.simulate("spiral", "bc-robust", params=params, dt=0.25, duration=10.0)
-    assert glider.simulate("spiral", "bc-exact", params=params, dt=0.25, duration=10.0).status == "ok"
+    with pytest.raises(glider.ArgumentError, match="dt = 0.25 s is longer than the robust law's"):
+        glider.simulate("spiral", "bc-robust", params=params, dt=0.25, substeps=2, duration=10.0)
+    assert glider.simulate("spiral", "bc-exact", params=params, dt=0.25, substeps=2,
+                           duration=10.0).status == "ok"             # the plant in two RK4 steps
     with pytest.raises(glider.ArgumentError, match="dt = 0.5 s is longer"):
         export_c(tmp_path / "x", law="robust", dt=0.5)
     text = (Path(glider.__file__).parent / "data" / "missions" / "lake-survey.toml").read_text()

@@ -50,8 +50,9 @@ def test_rollout_with_model_mismatch_matches(params):
 
 
 def test_rollout_divergence_report_matches(params):
-    fast = glider.simulate("spiral", params=params, dt=3.0, duration=100.0)
-    slow = glider.simulate("spiral", params=params, dt=3.0, duration=100.0, engine="python")
+    weak = params.replace(J1=2e-5)                  # diverges within three periods
+    fast = glider.simulate("spiral", params=weak, duration=100.0)
+    slow = glider.simulate("spiral", params=weak, duration=100.0, engine="python")
     assert fast.status == slow.status == "diverged"
     assert fast.t.size == slow.t.size and "non-finite" in fast.message
     np.testing.assert_array_equal(fast.x, slow.x)
