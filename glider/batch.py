@@ -839,13 +839,20 @@ def check_vehicle(spec: SweepSpec, params: Params, where: str | None = None) -> 
                 raise SweepSpecError(where, f"{table}.{unknown[0]}", problem)
             raise ArgumentError(f"{table}.{unknown[0]}: {problem}")
     lightest = min(("m1", "m2", "m3"), key=params.value) if "m_rb" in params.names() else None
-    if lightest in spec.params_rel_std and "m_rb" not in spec.params_rel_std \
-            and "m_rb" not in spec.params_follow:       # the total mass nearest the rigid-body mass
-        problem = (f"{lightest} is drawn but the rigid-body mass is not: add m_rb = \"{lightest}\" "
-                   f"(a drawn {lightest} below m_rb = {params.m_rb:g} kg is a negative added mass)")
+    drawn = sorted({"m1", "m2", "m3"} & set(spec.params_rel_std)) if lightest else []
+    key, problem = None, None
+    if drawn and "m_rb" in spec.params_rel_std:       # drawn on its own, it exceeds a drawn mass
+        key, problem = "params_rel_std.m_rb", (
+            f"the rigid-body mass drawn on its own exceeds a drawn total mass in some cases (at 5 % "
+            f"on m1 and m_rb, 2 in 100): make it follow one, params_follow m_rb = \"{lightest}\"")
+    elif lightest in spec.params_rel_std and "m_rb" not in spec.params_follow:
+        key, problem = "params_follow.m_rb", (      # the total mass nearest the rigid-body mass
+            f"{lightest} is drawn but the rigid-body mass is not: add m_rb = \"{lightest}\" (a "
+            f"drawn {lightest} below m_rb = {params.m_rb:g} kg is a negative added mass)")
+    if problem:
         if where is not None:
-            raise SweepSpecError(where, "params_follow.m_rb", problem)
-        raise ArgumentError(f"params_follow.m_rb: {problem}")
+            raise SweepSpecError(where, key, problem)
+        raise ArgumentError(f"{key}: {problem}")
     problem = None
     if spec.identify is not None:
         from .identify import configuration_problem

@@ -215,6 +215,7 @@ def _check_controllers(args: argparse.Namespace, params) -> None:
     run's folder emptied."""
     from .control import resolve_robust_gains, robust_period
     from .loops import LoopSpec, all_loops, variant_on
+    from .observer import MAX_OBSERVER_DT
     from .simulate import _loop_of
 
     seen = {}
@@ -245,6 +246,9 @@ def _check_controllers(args: argparse.Namespace, params) -> None:
             variant_on(loop, params.configuration, f"vehicle {params.name}")
             if loop.law == "robust":
                 robust_period(args.dt, resolve_robust_gains(None), "--dt")
+            if loop.feedback != "state" and args.dt > MAX_OBSERVER_DT:
+                raise ArgumentError(f"--dt = {args.dt:g} s is longer than the observer's longest "
+                                    f"period, {MAX_OBSERVER_DT:g} s")
         except ArgumentError as exc:
             raise ArgumentError(f"--controller {name}: {exc}") from None
     if args.pid_gains is not None and all(loop.controller != "pid" for _, loop in seen.values()):
@@ -428,7 +432,11 @@ def _check_not_in_a_store(out) -> None:
     """A sweep's folder holds its store (``campaign.zarr``); a folder inside a zarr store is not one."""
     path = Path(out).resolve()
     for folder in (path, *path.parents):
-        if (folder / "zarr.json").is_file() or (folder / ".zgroup").is_file():
+        try:
+            inside = (folder / "zarr.json").is_file() or (folder / ".zgroup").is_file()
+        except OSError as exc:                       # a name too long for the file system
+            raise ArgumentError(f"--out {out} cannot be used: {exc.strerror or exc}") from None
+        if inside:
             raise ArgumentError(f"--out {out} is inside the zarr store {folder}: give the campaign's "
                                 f"folder (its store is the campaign.zarr there)")
 

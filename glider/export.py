@@ -75,7 +75,7 @@ NAN_PERIOD = 60
 with saturated inputs); period 60 has a non-finite measurement."""
 SEED = 20261214
 SKIP_APPLIED_EVERY = 7
-NAN_APPLIED_PERIOD = 90
+NAN_APPLIED_PERIOD = 89
 OUTSIDE_APPLIED_PERIOD = 120
 """The two-phase golden sequence reports the applied input every period but one in
 ``SKIP_APPLIED_EVERY`` (the next control step then takes the command), a non-finite one at
@@ -592,7 +592,9 @@ def _golden_source(params: Params, law: str, law_function: str, update_function:
     for k, (y, ref) in enumerate(zip(ys, refs, strict=True)):
         out, status = oracle.control_step(g, y, ref)
         position = actuate.evaluate(position=position, command=out["u"])["next"]
-        applied[k] = [float(k % SKIP_APPLIED_EVERY != SKIP_APPLIED_EVERY - 1), *q(position)]
+        reported = (k % SKIP_APPLIED_EVERY != SKIP_APPLIED_EVERY - 1
+                    or k in (NAN_APPLIED_PERIOD, OUTSIDE_APPLIED_PERIOD))   # the refusals are reported
+        applied[k] = [float(reported), *q(position)]
         if k == NAN_APPLIED_PERIOD:
             applied[k, 1 + k % 3] = math.nan
         if k == OUTSIDE_APPLIED_PERIOD:

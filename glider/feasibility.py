@@ -28,7 +28,7 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from ._checks import as_vector
-from .errors import ArgumentError, ArgumentTypeError, GliderError, StandStillError
+from .errors import ArgumentError, ArgumentTypeError, GliderError, StandStillError, StoreError
 from .model import steady_state
 from .params import Params
 from .scenario import Scenario, Sine, load_scenario
@@ -359,5 +359,10 @@ def campaign_feasibility(data, params: Params | None = None) -> np.ndarray:
             current = (float(fixed[0]), float(fixed[1]))
         if any(current) and courses is None:
             courses = condition_courses(scenario, params)
-        out[case] = feasible(perturbed_plant(params, factors, follow), params, scenario, current, courses)[0]
+        try:
+            plant = perturbed_plant(params, factors, follow)
+        except ArgumentError as exc:          # a store written before such plants were refused
+            raise StoreError(f"case {case}'s plant is not one ({exc}): the store predates the check "
+                             "of the rigid-body mass; rerun the sweep") from None
+        out[case] = feasible(plant, params, scenario, current, courses)[0]
     return out

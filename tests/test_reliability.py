@@ -351,7 +351,8 @@ def test_1_a_rerun_that_fails_before_writing_leaves_the_earlier_run_as_it_was(tm
     first = verify(out)
     for argv in (["--duration", "0"], ["--controller", "bc-vertical"],
                  ["--controller", "bc", "bc-robust", "--dt", "0.5", "--substeps", "3"],  # the 2nd
-                 ["--controller", "bc", "bc-vertical"]):                              # refused
+                 ["--controller", "bc", "bc-vertical"],                               # refused
+                 ["--controller", "bc", "bc-exact+obs", "--dt", "0.3", "--substeps", "2"]):
         assert cli_main(["simulate", "--scenario", "spiral", *argv, "--out", str(out)]) == 2
         assert verify(out) == first and not (out / JOURNAL).exists()
     capsys.readouterr()
@@ -574,6 +575,8 @@ def test_4_nothing_is_written_outside_the_output_folder(tmp_path):
     (["steady", "0.05", "0.005", "0", "--params", "{tmp}/" + "a" * 300 + ".toml"],
      ".toml: [file] cannot be read: File name too long"),                   # a raw errno, exit 1
     (["report", "{tmp}/" + "a" * 300, "--out", "{tmp}/o"], "cannot be read: File name too long"),
+    (["sweep", "--spec", "docs/sweep_spiral.toml", "--out", "{tmp}/" + "a" * 300],
+     "cannot be used: File name too long"),
     (["tune-pid", "--scenario", "spiral", "--write", "{tmp}/" + "a" * 300 + ".toml"],
      "cannot be written: File name too long"),
     (["simulate", "--scenario", "{tmp}/newline.toml", "--out", "{tmp}/o"],

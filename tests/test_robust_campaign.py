@@ -72,12 +72,17 @@ def test_bad_fields_name_the_file_and_key():
 def test_a_drawn_mass_takes_the_rigid_body_mass_with_it(params):
     """m1 (5.2 kg) drawn without m_rb (4.5 kg): one case in about 400 at 5 % had m1 below m_rb, a
     negative added mass, which a current acts through. The vehicle check refuses the spec naming
-    params_follow.m_rb; m_rb drawn or following passes; Params.replace refuses such a plant."""
+    params_follow.m_rb, and m_rb drawn on its own; m_rb following passes; Params.replace refuses
+    such a plant."""
     spec = parse_sweep_spec({**BASE, "params_rel_std": {"m1": 0.05, "m3": 0.05}}, "spec.toml")
     with pytest.raises(glider.SweepSpecError, match=r"spec\.toml: \[params_follow\.m_rb\] m1 is drawn"):
         check_vehicle(spec, params, "spec.toml")
-    for extra in ({"params_follow": {"m_rb": "m1"}}, {"params_rel_std": {"m1": 0.05, "m_rb": 0.05}}):
-        check_vehicle(parse_sweep_spec({**BASE, "params_rel_std": {"m1": 0.05}, **extra}), params)
+    check_vehicle(parse_sweep_spec({**BASE, "params_rel_std": {"m1": 0.05},
+                                    "params_follow": {"m_rb": "m1"}}), params)
+    alone = parse_sweep_spec({**BASE, "params_rel_std": {"m1": 0.05, "m_rb": 0.05}})
+    with pytest.raises(glider.ArgumentError, match=r"params_rel_std.m_rb: the rigid-body mass drawn "
+                       "on its own exceeds"):          # 20 of 1000 cases had m_rb above m1
+        check_vehicle(alone, params)
     check_vehicle(parse_sweep_spec({**BASE, "params_rel_std": {"m3": 0.05}}), params)  # 8.5 kg
     with pytest.raises(glider.ArgumentError, match=r"m_rb = 4.5 kg exceeds the total mass"):
         params.replace(m1=4.4)

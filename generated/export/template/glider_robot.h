@@ -47,10 +47,10 @@
  * Safety. A law meets a non-finite value (a NaN measurement, an overflow): its command is then the
  * safe input (neutral trim, u = 0 within the limits), flags[GLIDER_FLAGS_non_finite] = 1 and the
  * call returns GLIDER_SAFE_INPUT. The observer's and the PID's memory is never overwritten with a
- * non-finite value (GLIDER_MEMORY_HELD: the previous one is kept), nor stepped with an angular rate
- * one step of the period cannot take (|w| dt > 2: a gyro's spike, held the same way); the robust
- * law's memory starts over instead (GLIDER_MEMORY_RESTARTED: its first period then uses the state
- * as given).
+ * non-finite value (GLIDER_MEMORY_HELD: the previous one is kept), and the observer's is not stepped
+ * with an angular rate one step of the period cannot take (|w| dt > 2: a gyro's spike, held the same
+ * way; the PID's steps on); the robust law's memory starts over instead (GLIDER_MEMORY_RESTARTED:
+ * its first period then uses the state as given).
  */
 #ifndef GLIDER_ROBOT_H
 #define GLIDER_ROBOT_H
