@@ -169,3 +169,31 @@ class OneRun:
 
     def __exit__(self, *exc) -> None:
         self._lock.release()
+
+    def __copy__(self) -> OneRun:
+        return OneRun(self.what)          # a copy is another run: a guard of its own
+
+    def __deepcopy__(self, memo) -> OneRun:
+        return OneRun(self.what)
+
+
+class HoldsOneRun:
+    """Of an object guarded by a :class:`OneRun` in ``self._lock``: ``copy.copy`` gives the copy
+    a guard of its own (a shallow copy had shared it, and two threads stepping the original and
+    its copy were refused as one run). The run's memory is rebound, never written in place, so
+    the copy's and the original's runs do not mix."""
+
+    def __copy__(self):
+        new = self.__class__.__new__(self.__class__)
+        new.__dict__.update(self.__dict__)
+        new._lock = OneRun(self._lock.what)
+        return new
+
+    def __deepcopy__(self, memo):
+        """As :meth:`__copy__`, with the arrays copied: the compiled functions (their buffers
+        under their own locks, which cannot be copied) stay shared, as between threads."""
+        new = self.__copy__()
+        for key, value in new.__dict__.items():
+            if isinstance(value, np.ndarray):
+                new.__dict__[key] = value.copy()
+        return new

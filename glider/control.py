@@ -16,7 +16,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from ._checks import OneRun, as_vector, positive_seconds
+from ._checks import HoldsOneRun, OneRun, as_vector, positive_seconds
 from ._data import packaged_toml
 from ._manifest import NamedVector, vector
 from ._native import function
@@ -450,7 +450,7 @@ def _flags(values: np.ndarray) -> dict[str, bool]:
     return {name: bool(v) for name, v in zip(vector("flags"), values, strict=True)}
 
 
-class BacksteppingController:
+class BacksteppingController(HoldsOneRun):
     """The backstepping tracking controller, compiled from the symbolic derivation.
 
     The paper's laws are stateless and safe to share between threads. The vertical-plane law

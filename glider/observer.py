@@ -11,7 +11,7 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
-from ._checks import OneRun, as_vector, number_problem, optional_instance, positive_seconds
+from ._checks import HoldsOneRun, OneRun, as_vector, number_problem, optional_instance, positive_seconds
 from ._data import packaged_toml
 from ._manifest import NamedVector
 from ._native import function
@@ -145,7 +145,7 @@ MAX_OBSERVER_DT = MAX_RK4_STEP
 (:data:`glider.model.MAX_RK4_STEP`)."""
 
 
-class VelocityObserver:
+class VelocityObserver(HoldsOneRun):
     """The compiled sliding mode observer, stepped at the control rate.
 
     It has memory (the estimate): one instance per run. A second thread that steps it while a

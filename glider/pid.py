@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._checks import OneRun, as_vector, number_problem, positive_seconds
+from ._checks import HoldsOneRun, OneRun, as_vector, number_problem, positive_seconds
 from ._data import packaged_path, packaged_toml, read_toml
 from ._manifest import NamedVector, vector
 from ._native import function
@@ -145,7 +145,7 @@ class PIDGains(NamedVector):
         return cls.from_table(tables[name], name, where)
 
 
-class PIDController:
+class PIDController(HoldsOneRun):
     """The paper's PID baseline, stepped at a fixed rate (generated ``glider_pid``).
 
     It acts on the backstepping errors z_e, xi and psi_e, so the backstepping gains ``c``, ``eps``

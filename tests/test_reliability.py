@@ -485,6 +485,20 @@ def test_3_an_object_with_a_runs_memory_refuses_a_second_thread(params):
                "observer": (observer, lambda o: o.step(y, s.u, 0.02))}
     for name, (obj, call) in objects.items():
         _second_thread_refused(obj, "step_fn" if name == "observer" else "function", call)
+    import copy
+
+    for name, (obj, call) in objects.items():    # a copy is another run, with a guard of its own
+        for copier in (copy.copy, copy.deepcopy):            # (deepcopy had been a TypeError)
+            clone = copier(obj)
+            assert clone._lock is not obj._lock
+            with obj._lock:                      # the original inside a step: the copy is not refused
+                call(clone)
+            call(obj)                            # the same run from the same memory: the same step
+            arrays = [k for k, v in vars(obj).items() if isinstance(v, np.ndarray)]
+            assert arrays, name
+            for key in arrays:                   # the memory after it, and the copy's its own
+                np.testing.assert_array_equal(vars(clone)[key], vars(obj)[key], err_msg=f"{name} {key}")
+                assert vars(clone)[key] is not vars(obj)[key] or copier is copy.copy
 
 
 def _second_thread_refused(obj, attribute: str, call) -> None:
