@@ -226,10 +226,11 @@ def field_figure(rows: Sequence[dict]) -> Figure:
             ax.set_ylabel(label)
             ax.set_title(f"{scenario}: {label.split(' (')[0]}", fontsize=10)
             ax.grid(alpha=0.3, axis="y", which="both")
-    axes[0, 0].legend(fontsize=8)
+    handles, labels = axes[0, 0].get_legend_handles_labels()    # outside: it had hidden bars
+    fig.legend(handles, labels, loc="outside lower center", ncol=len(bases), fontsize=9)
     fig.suptitle("The paper's experiment in the field: still water vs a 5 cm/s cross current, "
-                 "actuator dynamics (5 g/s, 1 mm/s, 2 rad/s), and both with the observer",
-                 fontsize=12)
+                 "actuator dynamics (5 g/s, 1 mm/s, 2 rad/s), and both with the observer\n"
+                 "(log scale; a value below 1e-4 is drawn at 1e-4)", fontsize=12)
     return fig
 
 
@@ -273,15 +274,21 @@ def mission_figure(result) -> Figure:
     ax.plot([m.start[1]], [m.start[0]], "s", color="k", ms=8, label="deployment")
     span = max(np.ptp(true_e), np.ptp(true_n), 1.0)
     scale = 0.15 * span / 0.1            # an arrow of 10 cm/s is 15 % of the map
+    tips = []
     for s in segs:
         for (north, east), color in (((s["dac_north"], s["dac_east"]), "tab:red"),
                                      ((s["true_north"], s["true_east"]), "k")):
+            tips.append((s["east_uv"] + scale * east, s["north_uv"] + scale * north))
             ax.annotate("", xy=(s["east_uv"] + scale * east, s["north_uv"] + scale * north),
-                        xytext=(s["east_uv"], s["north_uv"]),
+                        xytext=(s["east_uv"], s["north_uv"]), annotation_clip=False,  # a tip past
+                        # the map's edge had hidden the whole arrow
                         arrowprops={"arrowstyle": "->", "color": color, "lw": 2 if color == "k" else 1.5,
                                     "alpha": 0.6 if color == "k" else 1.0})
         ax.annotate(str(s["segment"]), (s["east_uv"], s["north_uv"]), xytext=(-12, -12),
                     textcoords="offset points", fontsize=9, color="tab:red")
+    if tips:                             # the map holds every arrow's tip
+        ax.update_datalim(tips)
+        ax.autoscale_view()
     x0, y0 = min(true_e.min(), wp[:, 1].min()), max(true_n.max(), wp[:, 0].max())
     ax.annotate("", xy=(x0 + scale * 0.1, y0 + 0.08 * span), xytext=(x0, y0 + 0.08 * span),
                 arrowprops={"arrowstyle": "->", "color": "0.3", "lw": 1.5})

@@ -249,7 +249,7 @@ def _title(data) -> str:
     return f"campaign '{spec['scenario']}', seed {spec['seed']}: {stored} per loop"
 
 
-def cdf_figure(data) -> Figure:
+def cdf_figure(data, cases: np.ndarray | None = None, what: str = "selected") -> Figure:
     """The empirical CDF of each metric, one panel per metric, a line per loop (log x axis when
     the values span more than two decades), over the runs without a value too (diverged, or a
     metric a run cannot have, such as an RMS after 150 s of a shorter run): they count as above
@@ -260,9 +260,15 @@ def cdf_figure(data) -> Figure:
     ----------
     data : xarray.Dataset
         From :func:`glider.store.open_store`.
+    cases : ndarray of bool or None
+        Only these cases (e.g. the feasible ones), said in the title.
+    what : str
+        What ``cases`` are, for the title (``"feasible"``).
     """
     keys = metric_names(data)
     done = done_cases(data)
+    if cases is not None:
+        done = done & case_mask(data, cases, "cases")
     cols = min(3, max(1, len(keys)))
     rows = -(-max(1, len(keys)) // cols)
     fig = Figure(figsize=(5.4 * cols, 4.3 * rows), constrained_layout=True)
@@ -300,7 +306,8 @@ def cdf_figure(data) -> Figure:
         elif not spans:
             ax.text(0.5, 0.5, "no run has a value (diverged, or too short)", ha="center",
                     transform=ax.transAxes)
-    fig.suptitle(_title(data) + " (dotted: median and 90th percentile)")
+    over = f"; over the {int(done.sum())} {what} cases only" if cases is not None else ""
+    fig.suptitle(_title(data) + over + " (dotted: median and 90th percentile)")
     return fig
 
 
@@ -357,8 +364,8 @@ def sensitivity_figure(data, rows: list[dict] | None = None) -> Figure | None:
                 ax.legend(fontsize=8, loc="lower right")
     shown = (f"; the {FIGURE_INPUTS} strongest of {len({r['input'] for r in rows})} draws, all in the "
              "tables" if len({r["input"] for r in rows}) > FIGURE_INPUTS else "")
-    fig.suptitle(_title(data) + ": which draw explains each metric (diverged runs left out"
-                 f"{shown};\nrho: monotone effect and its sign; S1: share of the metric's variance the "
+    fig.suptitle(_title(data) + ": which draw explains each metric\n(diverged runs left out"
+                 f"{shown}; rho: monotone effect and its sign;\nS1: share of the metric's variance the "
                  "draw alone explains)")
     return fig
 
@@ -378,7 +385,8 @@ def write_report(data, out, prefix: str = "sweep", feasible: np.ndarray | None =
     feasible : ndarray of bool or None
         Per case, whether the plant can trim to the reference
         (:func:`glider.feasibility.campaign_feasibility`): adds the percentiles over the
-        feasible and the infeasible cases apart.
+        feasible and the infeasible cases apart, and draws the CDFs over the feasible cases (the
+        sensitivity, as its table, over all).
 
     Returns
     -------
@@ -406,7 +414,7 @@ def write_report(data, out, prefix: str = "sweep", feasible: np.ndarray | None =
     text = "\n".join(parts)
     files = [write_text(out.target(f"{prefix}.md"), text),
              write_text(out.target(f"{prefix}.json"), json_text(numbers)),
-             save_figure(cdf_figure(data), out.target(f"{prefix}_cdf.png"))]
+             save_figure(cdf_figure(data, feasible, "feasible"), out.target(f"{prefix}_cdf.png"))]
     figure = sensitivity_figure(data, sens)
     if figure is not None:
         files.append(save_figure(figure, out.target(f"{prefix}_sensitivity.png")))
