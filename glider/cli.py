@@ -215,7 +215,7 @@ def _check_controllers(args: argparse.Namespace, params) -> None:
     run's folder emptied."""
     from .control import resolve_robust_gains, robust_period
     from .loops import LoopSpec, all_loops, variant_on
-    from .observer import MAX_OBSERVER_DT
+    from .observer import check_observer_period
     from .simulate import _loop_of
 
     seen = {}
@@ -246,9 +246,8 @@ def _check_controllers(args: argparse.Namespace, params) -> None:
             variant_on(loop, params.configuration, f"vehicle {params.name}")
             if loop.law == "robust":
                 robust_period(args.dt, resolve_robust_gains(None), "--dt")
-            if loop.feedback != "state" and args.dt > MAX_OBSERVER_DT:
-                raise ArgumentError(f"--dt = {args.dt:g} s is longer than the observer's longest "
-                                    f"period, {MAX_OBSERVER_DT:g} s")
+            if loop.feedback != "state":
+                check_observer_period(args.dt, "--dt")
         except ArgumentError as exc:
             raise ArgumentError(f"--controller {name}: {exc}") from None
     if args.pid_gains is not None and all(loop.controller != "pid" for _, loop in seen.values()):
@@ -275,12 +274,11 @@ def _cmd_mission(args: argparse.Namespace) -> int:
     from .plots import mission_figure, save_figure
 
     mission = load_mission(args.file)
-    if args.prior_current is not None:
-        from .mission import MAX_PRIOR_CURRENT
+    from .mission import prior_current_problem
 
-        if any(abs(v) > MAX_PRIOR_CURRENT for v in args.prior_current):
-            raise ArgumentError(f"--prior-current: must be within +-{MAX_PRIOR_CURRENT:g} m/s per axis "
-                                f"(a glider flies at 0.2-0.5 m/s), got {list(args.prior_current)!r}")
+    problem = prior_current_problem(args.prior_current)
+    if problem:
+        raise ArgumentError(f"--prior-current: {problem}")
     if args.seed is not None or args.prior_current is not None:
         from dataclasses import replace
 

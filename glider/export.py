@@ -47,7 +47,7 @@ from .control import (
     robust_period,
 )
 from .errors import ArgumentError, GliderError, ParameterError, StaleLibraryError, SteadyStateError
-from .observer import MAX_OBSERVER_DT, ObserverGains
+from .observer import ObserverGains, check_observer_period
 from .outputs import RUN_MANIFEST, OutputDir, read_run_record
 from .params import Params, load_params
 from .pid import PIDGains
@@ -333,6 +333,10 @@ class _Oracle:
         self.step = function("glider_observer_step_local", p=c.p, obs_gains=c.obs_gains, h=dt)
         self.flag = vector("flags").index("non_finite")
         self.started = vector("robust_local").index("started")
+        limits = np.asarray(c.p)[[vector("params").index(f"{n}_{b}") for n in ("m0", "rp1", "delta")
+                                  for b in ("min", "max")]]
+        slack = APPLIED_SLACK * (limits[1::2] - limits[0::2])     # what glider_control_applied takes
+        self.lower, self.upper = limits[0::2] - slack, limits[1::2] + slack
 
     def law_outputs(self, x, ref, memory=None) -> dict[str, np.ndarray]:
         """``glider_law`` (``glider_robust_law`` with its memory and the reference's input),
@@ -360,11 +364,8 @@ class _Oracle:
         """``glider_control_applied``."""
         if g["pending"] is None:
             return STATUS_ENOSTEP
-        limits = [vector("params").index(f"{n}_{b}") for n in ("m0", "rp1", "delta")
-                  for b in ("min", "max")]
-        lower, upper = np.asarray(self.c.p)[limits][0::2], np.asarray(self.c.p)[limits][1::2]
-        slack = APPLIED_SLACK * (upper - lower)
-        if not np.isfinite(u).all() or not ((lower - slack <= u) & (u <= upper + slack)).all():
+        lower, upper = self.lower, self.upper
+        if not np.isfinite(u).all() or not ((lower <= u) & (u <= upper)).all():
             return STATUS_EINVAL
         y, _, x, zeta, table, u_ref = g["pending"]
         status = 0
@@ -729,10 +730,7 @@ def export_c(out: str | Path, vehicle: str | Path | Params | None = None, law: s
     _check_vehicle(params)
     if isinstance(dt, bool) or not isinstance(dt, (int, float)) or not (math.isfinite(dt) and dt > 0):
         raise ArgumentError(f"dt must be a positive number of seconds, got {dt!r}")
-    if dt > MAX_OBSERVER_DT:
-        raise ArgumentError(f"dt = {dt:g} s is longer than the observer's longest period, "
-                            f"{MAX_OBSERVER_DT:g} s (the library's observer takes one RK4 step of the "
-                            "vehicle's velocity per period)")
+    check_observer_period(dt)
     if dt < MIN_DT:
         raise ArgumentError(f"dt must be at least {MIN_DT:g} s (the golden runs fly every packaged "
                             f"scenario at it), got {dt!r}")

@@ -588,6 +588,20 @@ def check_mission(mission: object) -> Mission:
 
 
 MAX_PRIOR_CURRENT = 2.0
+
+
+def prior_current_problem(value: tuple[float, float] | None) -> str | None:
+    """Why a prior current (north, east; m/s) is out of bounds, or None (None: no prior).
+
+    Parameters
+    ----------
+    value : (float, float) or None
+        The prior.
+    """
+    if value is not None and any(abs(v) > MAX_PRIOR_CURRENT for v in value):
+        return (f"must be within +-{MAX_PRIOR_CURRENT:g} m/s per axis (a glider flies at 0.2-0.5 "
+                f"m/s), got {list(value)!r}")
+    return None
 """The largest prior current a mission accepts (m/s per axis): a glider flies at 0.2-0.5 m/s."""
 
 
@@ -683,9 +697,9 @@ def _cross_check(m: Mission, r: _Reader) -> None:
         if not isinstance(value, str) or not value.strip():
             r.fail(f"metadata.{key}", f"must be a non-empty string (global attributes are strings), "
                    f"got {value!r}")
-    if m.prior_current is not None and any(abs(v) > MAX_PRIOR_CURRENT for v in m.prior_current):
-        r.fail("navigation.prior_current", f"must be within +-{MAX_PRIOR_CURRENT:g} m/s per axis (a "
-               f"glider flies at 0.2-0.5 m/s), got {list(m.prior_current)!r}")
+    problem = prior_current_problem(m.prior_current)
+    if problem:
+        r.fail("navigation.prior_current", problem)
 
 
 def packaged_missions() -> list[str]:

@@ -145,6 +145,23 @@ MAX_OBSERVER_DT = MAX_RK4_STEP
 (:data:`glider.model.MAX_RK4_STEP`)."""
 
 
+def check_observer_period(dt: float, name: str = "dt") -> None:
+    """:class:`ArgumentError` naming ``name`` if the positive period ``dt`` (s) is longer than
+    :data:`MAX_OBSERVER_DT` (the observer, the export's observer and an observer loop's period).
+
+    Parameters
+    ----------
+    dt : float
+        The period (s).
+    name : str
+        The argument's name in the message.
+    """
+    if dt > MAX_OBSERVER_DT:
+        raise ArgumentError(f"{name} = {dt:g} s is longer than the observer's longest period, "
+                            f"{MAX_OBSERVER_DT:g} s (one RK4 step of the vehicle's velocity per "
+                            "period, whose fastest mode is about 14 1/s)")
+
+
 class VelocityObserver(HoldsOneRun):
     """The compiled sliding mode observer, stepped at the control rate.
 
@@ -230,10 +247,7 @@ class VelocityObserver(HoldsOneRun):
             The period (s), at most :data:`MAX_OBSERVER_DT`.
         """
         dt = positive_seconds(dt, "dt")
-        if dt > MAX_OBSERVER_DT:
-            raise ArgumentError(f"dt = {dt:g} s is longer than the observer's longest period, "
-                                f"{MAX_OBSERVER_DT:g} s (one RK4 step of the vehicle's velocity, whose "
-                                "fastest mode is about 14 1/s)")
+        check_observer_period(dt)
         self._advance(as_vector(y, 9, "y"), applied_input(self.params, u), dt)
 
     def _advance(self, y: np.ndarray, u: np.ndarray, dt: float) -> None:

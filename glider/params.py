@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -193,13 +193,19 @@ class Params(NamedVector):
             if problem:
                 raise ArgumentError(f"{key} {problem}")
         values = tuple((k, float(changes.get(k, v))) for k, v in self.values)
-        new = dict(values)
-        if "m_rb" in new and new["m_rb"] > min(new["m1"], new["m2"], new["m3"]):
-            raise ArgumentError(f"m_rb = {new['m_rb']:g} kg exceeds the total mass m1, m2 or m3 "
-                                f"({new['m1']:g}, {new['m2']:g}, {new['m3']:g} kg; the rest is added "
-                                "mass): change m_rb with them")
+        problem = _rigid_body_problem(dict(values))
+        if problem:
+            raise ArgumentError(f"{problem}: change m_rb with them")
         return Params(self.configuration, values, self.limits, self.source, self.name,
                       self.published, self.actuators, self.energy)
+
+
+def _rigid_body_problem(values: Mapping[str, float]) -> str | None:
+    """Why the rigid-body mass ``m_rb`` exceeds a total mass (a negative added mass), or None."""
+    if "m_rb" in values and values["m_rb"] > min(values["m1"], values["m2"], values["m3"]):
+        return (f"m_rb = {values['m_rb']:g} kg exceeds the total mass m1, m2 or m3 ({values['m1']:g}, "
+                f"{values['m2']:g}, {values['m3']:g} kg; the rest is added mass)")
+    return None
 
 
 def _value_problem(mass: str, key: str, value: object) -> str | None:
@@ -448,9 +454,9 @@ def parse_params(data: dict, path: Path | str = "<memory>", name: str = "") -> P
     actuators = _actuators(path, data.get("actuators"), inputs)
     energy = _energy(path, data.get("energy"))
     published = _published(path, data.get("published", []), tuple(inputs))
-    if "m_rb" in raw and raw["m_rb"] > min(raw["m1"], raw["m2"], raw["m3"]):
-        raise ParameterError(path, "parameters.m_rb", "the rigid-body mass cannot exceed the total "
-                             "masses m1, m2, m3 (the rest is added mass)")
+    problem = _rigid_body_problem(raw)
+    if problem:
+        raise ParameterError(path, "parameters.m_rb", problem)
     return Params(config, tuple((k, raw[k]) for k in names), Limits(tuple(inputs), tuple(bounds)),
                   str(path), name or path.stem, tuple(published), actuators, energy)
 

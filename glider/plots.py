@@ -279,9 +279,8 @@ def mission_figure(result) -> Figure:
         for (north, east), color in (((s["dac_north"], s["dac_east"]), "tab:red"),
                                      ((s["true_north"], s["true_east"]), "k")):
             tips.append((s["east_uv"] + scale * east, s["north_uv"] + scale * north))
-            ax.annotate("", xy=(s["east_uv"] + scale * east, s["north_uv"] + scale * north),
-                        xytext=(s["east_uv"], s["north_uv"]), annotation_clip=False,  # a tip past
-                        # the map's edge had hidden the whole arrow
+            ax.annotate("", xy=tips[-1], xytext=(s["east_uv"], s["north_uv"]),
+                        annotation_clip=False,  # a tip past the map's edge had hidden the whole arrow
                         arrowprops={"arrowstyle": "->", "color": color, "lw": 2 if color == "k" else 1.5,
                                     "alpha": 0.6 if color == "k" else 1.0})
         ax.annotate(str(s["segment"]), (s["east_uv"], s["north_uv"]), xytext=(-12, -12),

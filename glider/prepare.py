@@ -32,7 +32,7 @@ from .errors import ArgumentError, GliderWarning, ScenarioError, SteadyStateErro
 from .field import Actuators, Current, SensorTiming, resolve_actuators, resolve_current
 from .loops import LoopSpec, feedback_suffix, variant_on
 from .model import MAX_RK4_STEP, MAX_SUBSTEPS
-from .observer import MAX_OBSERVER_DT, ObserverGains, SensorModel
+from .observer import ObserverGains, SensorModel, check_observer_period
 from .params import Params, load_params
 from .pid import PIDGains
 from .reference import copy_start
@@ -473,9 +473,8 @@ def prepare(scenario: str | Scenario, loop: LoopSpec | None, options: RunOptions
         raise ArgumentError(f"dt / substeps = {dt / o.substeps:g} s is longer than the longest RK4 "
                             f"step of the vehicle, {MAX_RK4_STEP:g} s (glider.model.MAX_RK4_STEP): "
                             f"give substeps >= {math.ceil(dt / MAX_RK4_STEP - 1e-12)}")
-    if fb != "state" and dt > MAX_OBSERVER_DT:
-        raise ArgumentError(f"dt = {dt:g} s is longer than the observer's longest period, "
-                            f"{MAX_OBSERVER_DT:g} s (one RK4 step of the vehicle's velocity per period)")
+    if fb != "state":
+        check_observer_period(dt)
     scen = _scenario(scenario, o.duration)
     params = o.params or load_params()
     plant = o.plant_params or params
